@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.22)
+# C is declared because Debian's PCL config pulls in VTK, which needs MPI::MPI_C.
+project(tabletop VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+option(TABLETOP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TABLETOP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+# OpenBLAS is linked directly (not the libblas alternative) so the dense GP algebra always gets its
+# runtime-dispatched kernels; the trials run one BLAS thread each.
+find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+
+# Provenance recorded in every run's manifest.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(TABLETOP_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+string(STRIP "${TABLETOP_CXX_FLAGS}" TABLETOP_CXX_FLAGS)
+
+# The default data root: ../shared/data beside the checkout, when it exists at run time.
+get_filename_component(TABLETOP_DEFAULT_DATA_ROOT "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# One static library per module: src/<module>/*.cpp with public headers in src/<module>/include.
+function(tabletop_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(tabletop_${name} STATIC ${_sources})
+  add_library(tabletop::${name} ALIAS tabletop_${name})
+  target_include_directories(tabletop_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src/${name}/include)
+  target_link_libraries(tabletop_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+tabletop_module(core DEPS Eigen3::Eigen Threads::Threads PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(tabletop_core PRIVATE
+  TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TABLETOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  TABLETOP_CXX_FLAGS="${TABLETOP_CXX_FLAGS}"
+  TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}"
+  TABLETOP_VERSION="${PROJECT_VERSION}")
+tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY})
+tabletop_module(synth DEPS tabletop::core tabletop::maps)
+tabletop_module(maps DEPS tabletop::core)
+tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES})
+target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS})
+tabletop_module(segment DEPS tabletop::core)
+tabletop_module(studies DEPS tabletop::core tabletop::gp tabletop::maps tabletop::synth tabletop::io
+  tabletop::segment PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(tabletop_studies PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(tabletop src/app/main.cpp)
+target_link_libraries(tabletop PRIVATE tabletop::studies CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(tabletop PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(TABLETOP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(tabletop_bench_gpc bench/gpc_bench.cpp)
+  target_link_libraries(tabletop_bench_gpc PRIVATE tabletop::studies benchmark::benchmark)
+endif()
+
+if(TABLETOP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

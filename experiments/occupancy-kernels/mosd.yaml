@@ -1,0 +1,12 @@
+# Recorded data: the 45 mOSD table-top scenes (Kinect, learn split) under the data root.
+# Scored on held-out observed cells (5-fold): there is no ground truth behind real occluders.
+study: occupancy-kernels
+seed: 2011
+source: recorded
+recorded:
+  dir: mosd/learn
+  cell_size_m: 0.01
+  folds: 5
+gp:
+  kernels: [SE, SEARD, Mat1, Mat3, Mat5, RQ, NN]
+  free_samples: [400]

@@ -1,0 +1,200 @@
+#!/usr/bin/python3
+"""Benchmark scikit-learn's Laplace GP classifier on a tabletop data file.
+
+Usage::
+
+    /usr/bin/python3 scripts/bench_sklearn_gpc.py DATA.csv [--repeat N]
+
+DATA.csv has the header ``set,w,v,label`` (``set`` is ``train`` or
+``test``, ``w``/``v`` are coordinates, ``label`` is -1 or 1; for test rows
+it is the ground-truth occupancy).  An optional first line
+``# kernel=SE sf=1.0 ell=3.0 likelihood=logistic`` gives the start of the
+hyperparameter search (``sf`` is the signal standard deviation, so
+sklearn's ConstantKernel starts at sf**2; defaults sf=1, ell=1).  Only the
+SE kernel and the logistic likelihood are available in sklearn.
+
+The classifier ``ConstantKernel(sf**2) * RBF(ell)`` (bounds 1e-5..1e5) is
+fitted with L-BFGS-B (no restarts) and evaluated with ROC AUC on the test
+rows.  Fit and predict are timed separately; each time is the best of N
+repeats, ``total_s`` is the fastest single repeat (fit + predict).  One
+JSON object is printed to stdout (``warnings`` lists sklearn's warnings,
+e.g. a hyperparameter stuck at a bound); on bad input one line goes to
+stderr and the exit status is 2.
+"""
+import argparse
+import csv
+import json
+import sys
+import time
+import warnings
+
+import numpy as np
+import sklearn
+from sklearn.gaussian_process import GaussianProcessClassifier
+from sklearn.gaussian_process.kernels import RBF, ConstantKernel
+from sklearn.metrics import roc_auc_score
+
+BOUNDS = (1e-5, 1e5)
+DEFAULT_START = {"kernel": "SE", "sf": "1.0", "ell": "1.0",
+                 "likelihood": "logistic"}
+COLUMNS = ("set", "w", "v", "label")
+
+
+class InputError(Exception):
+    """Bad command-line input or data file."""
+
+
+def parse_comment(line):
+    """The key=value pairs of a '# ...' header comment."""
+    settings = {}
+    for item in line.lstrip("#").split():
+        key, separator, value = item.partition("=")
+        if not separator:
+            raise InputError(f"header comment: '{item}' is not key=value")
+        settings[key] = value
+    return settings
+
+
+def kernel_start(settings):
+    """Validated (sf, ell) starting values from the header settings."""
+    start = {**DEFAULT_START, **settings}
+    if start["kernel"] != "SE" or start["likelihood"] != "logistic":
+        raise InputError("sklearn supports only kernel=SE likelihood=logistic")
+    try:
+        sf, ell = float(start["sf"]), float(start["ell"])
+    except ValueError:
+        raise InputError("header comment: sf and ell must be numbers") from None
+    if not (sf > 0 and ell > 0):
+        raise InputError("header comment: sf and ell must be positive")
+    return sf, ell
+
+
+def parse_row(row, line):
+    """(set, [w, v], label) of one data row."""
+    try:
+        point = [float(row["w"]), float(row["v"])]
+        label = float(row["label"])
+    except (TypeError, ValueError):
+        raise InputError(f"line {line}: w, v and label must be numbers") from None
+    if row["set"] not in ("train", "test") or label not in (-1.0, 1.0):
+        raise InputError(f"line {line}: set must be train/test, label -1/1")
+    return row["set"], point, int(label)
+
+
+def read_data(path):
+    """Kernel start and the train/test inputs and labels of DATA.csv."""
+    with open(path, newline="", encoding="utf-8") as stream:
+        lines = stream.read().splitlines()
+    settings = {}
+    first_data_line = 1
+    if lines and lines[0].startswith("#"):
+        settings = parse_comment(lines[0])
+        lines, first_data_line = lines[1:], 2
+    reader = csv.DictReader(lines)
+    if reader.fieldnames is None or not set(COLUMNS) <= set(reader.fieldnames):
+        raise InputError(f"header must contain {','.join(COLUMNS)}")
+    data = {"train": ([], []), "test": ([], [])}
+    for offset, row in enumerate(reader, start=1):
+        subset, point, label = parse_row(row, first_data_line + offset)
+        data[subset][0].append(point)
+        data[subset][1].append(label)
+    for subset, (points, labels) in data.items():
+        if len(set(labels)) < 2:
+            raise InputError(f"the {subset} set needs both labels -1 and 1")
+    arrays = {k: (np.array(p), np.array(y)) for k, (p, y) in data.items()}
+    return kernel_start(settings), arrays["train"], arrays["test"]
+
+
+def run_once(start, train, test):
+    """Fit and predict once; returns (model, probabilities, fit_s, predict_s,
+    warning messages)."""
+    sf, ell = start
+    kernel = ConstantKernel(sf**2, BOUNDS) * RBF(ell, BOUNDS)
+    gpc = GaussianProcessClassifier(
+        kernel,
+        optimizer="fmin_l_bfgs_b",
+        n_restarts_optimizer=0,
+        max_iter_predict=100,
+    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        t0 = time.perf_counter()
+        gpc.fit(train[0], (train[1] > 0).astype(int))
+        t1 = time.perf_counter()
+        probabilities = gpc.predict_proba(test[0])[:, 1]
+        t2 = time.perf_counter()
+    messages = sorted({str(w.message) for w in caught})
+    return gpc, probabilities, t1 - t0, t2 - t1, messages
+
+
+def blas_info():
+    """Short description of the native thread pools, or None."""
+    try:
+        from threadpoolctl import threadpool_info
+    except ImportError:
+        return None
+    return "; ".join(
+        f"{pool.get('internal_api')} {pool.get('version')} "
+        f"({pool.get('threading_layer', 'n/a')}, {pool.get('num_threads')} threads)"
+        for pool in threadpool_info()
+    )
+
+
+def benchmark(path, repeat):
+    """The benchmark result as a dict."""
+    start, train, test = read_data(path)
+    runs = [run_once(start, train, test) for _ in range(repeat)]
+    gpc, probabilities = runs[-1][0], runs[-1][1]
+    learned = gpc.kernel_
+    return {
+        "impl": "scikit-learn",
+        "version": sklearn.__version__,
+        "n_train": len(train[1]),
+        "n_test": len(test[1]),
+        "repeat": repeat,
+        "fit_s": min(r[2] for r in runs),
+        "predict_s": min(r[3] for r in runs),
+        "total_s": min(r[2] + r[3] for r in runs),
+        "auc": float(roc_auc_score(test[1] > 0, probabilities)),
+        "learned": {
+            "sf": float(np.sqrt(learned.k1.constant_value)),
+            "ell": float(learned.k2.length_scale),
+        },
+        "lml": float(gpc.log_marginal_likelihood_value_),
+        "blas": blas_info(),
+        "warnings": runs[-1][4],
+    }
+
+
+def parse_args(argv):
+    """Command-line arguments."""
+    parser = argparse.ArgumentParser(
+        description="Time scikit-learn's GP classifier on DATA.csv."
+    )
+    parser.add_argument("data", help="CSV with header set,w,v,label")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="take the best time of N runs (default 1)")
+    args = parser.parse_args(argv)
+    if args.repeat < 1:
+        parser.error("--repeat must be at least 1")
+    return args
+
+
+def main(argv):
+    """Entry point; returns the exit status."""
+    args = parse_args(argv)
+    try:
+        result = benchmark(args.data, args.repeat)
+    except OSError as error:
+        print(f"bench_sklearn_gpc.py: {args.data}: {error.strerror}",
+              file=sys.stderr)
+        return 2
+    except InputError as error:
+        print(f"bench_sklearn_gpc.py: {args.data}: {error}", file=sys.stderr)
+        return 2
+    print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,649 @@
+#!/usr/bin/python3
+"""Make the figures of a tabletop run from its CSV tables.
+
+Usage::
+
+    /usr/bin/python3 scripts/plot.py RUN_DIR
+
+Reads ``RUN_DIR/figures.json`` and writes every figure it lists as
+``RUN_DIR/figures/<name>.png`` (150 dpi) and ``RUN_DIR/figures/<name>.svg``.
+Figures show only what is in the named CSV tables: rows are filtered and
+grouped, never re-aggregated.  Exit status 0 on success; on a bad spec or
+a missing/malformed file one line ``plot.py: <file>: <problem>`` goes to
+stderr and the exit status is 2.
+
+Spec format::
+
+    {"figures": [{"name": "roc_kernels", "kind": "roc", ...}, ...]}
+
+``name`` (letters, digits, ``_ . -``) and ``kind`` are required for every
+figure; other keys depend on the kind.  Unknown keys are an error.  Table
+paths are relative to RUN_DIR.  CSV cells are text; an empty cell is a
+missing value and numeric columns must parse as float.
+
+Keys shared by several kinds:
+
+``filter`` (optional)
+    Object column -> value; keep rows whose cell text equals ``str(value)``
+    (so ``1`` matches ``1`` but not ``1.0``).
+``series`` / ``group`` / ``hue`` / ``facet``
+    Column names; each distinct cell text gives one line / x category /
+    side-by-side colour / subplot, in order of first appearance.
+``label_format`` (optional, ``roc`` and ``scatter``)
+    ``str.format`` string over the columns of the first row of a series,
+    e.g. ``"{kernel} (AUC {auc:.3f})"``; numeric cells are floats, empty
+    cells ``None``.  Default label: the series cell text.
+
+Kinds (keys required unless marked optional):
+
+``roc``: ``table`` (columns ``fpr``, ``tpr``), ``series``, ``title``;
+    optional ``filter``, ``label_format``, ``facet`` (one subplot per value,
+    side by side, shared axes).  TPR against FPR per series (points sorted
+    by fpr, then tpr) with the dashed chance diagonal.
+``box``: ``table`` (one row per trial), ``value``, ``group``, ``title``,
+    ``ylabel``; optional ``hue``, ``filter``.  Box plots (whiskers at
+    1.5 IQR, outliers shown); rows with an empty value are skipped; without
+    ``hue`` each category label shows its n.
+``bar_ci``: ``table`` (aggregated, columns ``mean``, ``ci95_low``,
+    ``ci95_high``), ``group``, ``title``, ``ylabel``; optional ``hue``,
+    ``filter``.  Bars at ``mean`` with error bars to the CI bounds; at most
+    one row per group/hue (filter the rest away).
+``occupancy_example``: ``table`` (columns ``w``, ``v`` integer cell indices,
+    w = x/column, v = y/row; ``truth`` 0/1; ``camera_p`` 0..1, empty =
+    unobserved = 0.5; ``gp_p`` 0..1; ``gp_mean``, ``gp_std`` latent
+    predictive mean/std; ``train_label`` empty, 1 or -1), ``row`` (a v
+    index), ``title``.  Panels: (a) ground truth, (b) grid after the camera
+    with the training points, (c) GP probability of occupancy, (d) the chosen
+    row: latent mean +/- 2 std, ground truth (+1 occupied / -1 free) and the
+    training points on that row.  Cells without a value are drawn orange.
+``scatter``: ``table``, ``x``, ``y``, ``title``, ``xlabel``, ``ylabel``;
+    optional ``series``, ``filter``, ``label_format``, ``logx``, ``logy``
+    (booleans).  Rows missing x or y are skipped.
+"""
+import csv
+import json
+import math
+import os
+import re
+import sys
+from dataclasses import dataclass
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+DPI = 150
+FORMATS = ("png", "svg")
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_.-]+")
+GRID_CMAP = matplotlib.colormaps["gray_r"].with_extremes(bad="tab:orange")
+OCCUPIED_MARK = {"marker": "+", "color": "red"}
+FREE_MARK = {"marker": ".", "color": "blue"}
+
+
+class SpecError(Exception):
+    """A problem with the spec or a file; reported as ``<file>: <problem>``."""
+
+    def __init__(self, path, problem):
+        super().__init__(f"{path}: {problem}")
+
+
+@dataclass
+class Row:
+    """One CSV data row: its line number and its cells as text."""
+
+    line: int
+    cells: dict
+
+
+class Table:
+    """A CSV file read with the csv module; cells stay text until parsed."""
+
+    def __init__(self, path):
+        self.path = path
+        try:
+            with open(path, newline="", encoding="utf-8") as stream:
+                self.columns, self.rows = self._read(stream)
+        except OSError as error:
+            raise SpecError(path, error.strerror or str(error)) from None
+        except (csv.Error, UnicodeDecodeError) as error:
+            raise SpecError(path, f"malformed CSV: {error}") from None
+
+    def _read(self, stream):
+        """Return the header and the data rows, checking field counts."""
+        reader = csv.reader(stream)
+        columns = next(reader, None)
+        if not columns:
+            raise SpecError(self.path, "no header line")
+        rows = []
+        for cells in reader:
+            if not cells:
+                continue
+            if len(cells) != len(columns):
+                raise SpecError(
+                    self.path,
+                    f"line {reader.line_num}: {len(cells)} fields, "
+                    f"header has {len(columns)}",
+                )
+            rows.append(Row(reader.line_num, dict(zip(columns, cells))))
+        return columns, rows
+
+    def check_columns(self, columns):
+        """Fail unless every column exists."""
+        for column in columns:
+            if column not in self.columns:
+                raise SpecError(self.path, f"no column '{column}'")
+
+    def number(self, row, column):
+        """The cell as a float, or None if it is empty."""
+        cell = row.cells[column]
+        if cell == "":
+            return None
+        try:
+            return float(cell)
+        except ValueError:
+            raise SpecError(
+                self.path,
+                f"line {row.line}: column '{column}': not a number: '{cell}'",
+            ) from None
+
+    def index(self, row, column):
+        """The cell as a non-negative integer index."""
+        value = self.number(row, column)
+        if value is None or value < 0 or not value.is_integer():
+            raise SpecError(
+                self.path,
+                f"line {row.line}: column '{column}': not a cell index: "
+                f"'{row.cells[column]}'",
+            )
+        return int(value)
+
+    def values(self, row):
+        """All cells parsed for label formatting: float, None or text."""
+        parsed = {}
+        for column, cell in row.cells.items():
+            try:
+                parsed[column] = None if cell == "" else float(cell)
+            except ValueError:
+                parsed[column] = cell
+        return parsed
+
+    def pairs(self, rows, x_column, y_column):
+        """(x, y) numbers of the rows where both cells are present."""
+        points = []
+        for row in rows:
+            x, y = self.number(row, x_column), self.number(row, y_column)
+            if x is not None and y is not None:
+                points.append((x, y))
+        return points
+
+    def select(self, conditions):
+        """Rows whose cells equal str(value) for every column -> value."""
+        self.check_columns(conditions)
+        wanted = {column: str(value) for column, value in conditions.items()}
+        return [
+            row
+            for row in self.rows
+            if all(row.cells[c] == text for c, text in wanted.items())
+        ]
+
+
+class Run:
+    """A run directory: resolves tables (cached) and phrases spec errors."""
+
+    def __init__(self, run_dir):
+        self.run_dir = run_dir
+        self.spec_path = os.path.join(run_dir, "figures.json")
+        self._tables = {}
+
+    def error(self, spec, problem):
+        """A SpecError about figure ``spec`` in figures.json."""
+        return SpecError(self.spec_path, f"figure '{spec['name']}': {problem}")
+
+    def table(self, spec):
+        """The Table named by the figure's ``table`` key."""
+        path = os.path.join(self.run_dir, spec["table"])
+        if path not in self._tables:
+            self._tables[path] = Table(path)
+        return self._tables[path]
+
+    def select(self, spec, columns):
+        """The figure's table and its filtered rows; checks ``columns``."""
+        table = self.table(spec)
+        table.check_columns(column for column in columns if column)
+        rows = table.select(spec.get("filter", {}))
+        if not rows:
+            raise self.error(spec, f"no rows of {spec['table']} pass the filter")
+        return table, rows
+
+    def label(self, spec, table, row, value):
+        """Legend label of a series whose first row is ``row``."""
+        if "label_format" not in spec:
+            return value
+        try:
+            return spec["label_format"].format(**table.values(row))
+        except KeyError as error:
+            raise self.error(spec, f"label_format: no column {error}") from None
+        except (ValueError, TypeError, IndexError) as error:
+            raise self.error(spec, f"label_format: {error}") from None
+
+
+def group_rows(rows, column):
+    """Rows grouped by the text of ``column``, in order of first appearance."""
+    groups = {}
+    for row in rows:
+        groups.setdefault(row.cells[column], []).append(row)
+    return groups
+
+
+def offsets(count, width=0.8):
+    """Bar/box width and centre offsets for ``count`` side-by-side items."""
+    step = width / count
+    return step, [(j - (count - 1) / 2) * step for j in range(count)]
+
+
+def color(index):
+    """The index-th colour of matplotlib's default cycle."""
+    return f"C{index % 10}"
+
+
+def draw_roc(run, spec):
+    """ROC curves, one line per series, optionally faceted."""
+    series, facet = spec["series"], spec.get("facet")
+    table, rows = run.select(spec, ["fpr", "tpr", series, facet])
+    colors = {value: color(i) for i, value in enumerate(group_rows(rows, series))}
+    facets = group_rows(rows, facet) if facet else {None: rows}
+    fig = Figure(figsize=(4.4 * len(facets) + 0.4, 4.8), layout="constrained")
+    axes = fig.subplots(1, len(facets), sharex=True, sharey=True, squeeze=False)
+    for ax, (facet_value, facet_rows) in zip(axes[0], facets.items()):
+        ax.plot([0, 1], [0, 1], linestyle="--", color="grey", linewidth=0.8)
+        for value, series_rows in group_rows(facet_rows, series).items():
+            points = sorted(table.pairs(series_rows, "fpr", "tpr"))
+            ax.plot(
+                [p[0] for p in points],
+                [p[1] for p in points],
+                color=colors[value],
+                label=run.label(spec, table, series_rows[0], value),
+            )
+        ax.set(xlim=(0, 1), ylim=(0, 1), aspect="equal")
+        ax.set_xlabel("false positive rate")
+        ax.legend(loc="lower right", fontsize="small")
+        if facet:
+            ax.set_title(f"{facet}={facet_value}")
+    axes[0][0].set_ylabel("true positive rate")
+    if facet:
+        fig.suptitle(spec["title"])
+    else:
+        axes[0][0].set_title(spec["title"])
+    return fig
+
+
+def category_axes(spec, n_items):
+    """A figure with one axis sized for ``n_items`` boxes or bars."""
+    width = max(5.0, 0.5 + 0.55 * n_items)
+    fig = Figure(figsize=(min(width, 16.0), 4.8), layout="constrained")
+    ax = fig.add_subplot()
+    ax.set_title(spec["title"])
+    ax.set_xlabel(spec["group"])
+    ax.set_ylabel(spec["ylabel"])
+    return fig, ax
+
+
+def hue_rows(rows, hue, value):
+    """The rows of one hue (all rows if there is no hue)."""
+    return rows if hue is None else [r for r in rows if r.cells[hue] == value]
+
+
+def draw_box(run, spec):
+    """Box plots of ``value`` per group (and hue)."""
+    value, group, hue = spec["value"], spec["group"], spec.get("hue")
+    table, rows = run.select(spec, [value, group, hue])
+    rows = [row for row in rows if table.number(row, value) is not None]
+    if not rows:
+        raise run.error(spec, f"column '{value}' is empty in every row")
+    groups = group_rows(rows, group)
+    hues = list(group_rows(rows, hue)) if hue else [None]
+    fig, ax = category_axes(spec, len(groups) * len(hues))
+    step, shifts = offsets(len(hues))
+    for j, hue_value in enumerate(hues):
+        data, positions = [], []
+        for i, members in enumerate(groups.values()):
+            values = [table.number(r, value) for r in hue_rows(members, hue, hue_value)]
+            if values:
+                data.append(values)
+                positions.append(i + shifts[j])
+        parts = ax.boxplot(
+            data,
+            positions=positions,
+            widths=0.85 * step,
+            whis=1.5,
+            showfliers=True,
+            patch_artist=True,
+            manage_ticks=False,
+            medianprops={"color": "black"},
+        )
+        for box in parts["boxes"]:
+            box.set(facecolor=color(j), alpha=0.6)
+    ax.set_xticks(range(len(groups)))
+    if hue:
+        ax.set_xticklabels(list(groups))
+        handles = [Patch(facecolor=color(j), alpha=0.6) for j in range(len(hues))]
+        ax.legend(handles, hues, title=hue, fontsize="small")
+    else:
+        ax.set_xticklabels([f"{g}\nn={len(m)}" for g, m in groups.items()])
+    return fig
+
+
+def bar_and_error(run, spec, table, rows):
+    """Mean and (below, above) CI distances of the single row in ``rows``."""
+    if len(rows) > 1:
+        raise run.error(
+            spec,
+            f"{spec['table']} lines {rows[0].line} and {rows[1].line} fall in "
+            "the same bar; add a filter",
+        )
+    row = rows[0]
+    mean = table.number(row, "mean")
+    low, high = table.number(row, "ci95_low"), table.number(row, "ci95_high")
+    if mean is None:
+        return None
+    below = math.nan if low is None else mean - low
+    above = math.nan if high is None else high - mean
+    if below < 0 or above < 0:
+        raise SpecError(
+            table.path,
+            f"line {row.line}: CI [{low}, {high}] does not contain mean {mean}",
+        )
+    return mean, below, above
+
+
+def draw_bar_ci(run, spec):
+    """Bars of ``mean`` with asymmetric 95 % CI error bars."""
+    group, hue = spec["group"], spec.get("hue")
+    table, rows = run.select(spec, ["mean", "ci95_low", "ci95_high", group, hue])
+    groups = group_rows(rows, group)
+    hues = list(group_rows(rows, hue)) if hue else [None]
+    fig, ax = category_axes(spec, len(groups) * len(hues))
+    step, shifts = offsets(len(hues), width=0.8 if hue else 0.6)
+    for j, hue_value in enumerate(hues):
+        xs, means, errors = [], [], []
+        for i, members in enumerate(groups.values()):
+            selected = hue_rows(members, hue, hue_value)
+            bar = bar_and_error(run, spec, table, selected) if selected else None
+            if bar is not None:
+                xs.append(i + shifts[j])
+                means.append(bar[0])
+                errors.append(bar[1:])
+        ax.bar(
+            xs,
+            means,
+            width=0.9 * step,
+            yerr=np.array(errors).T.reshape(2, -1),
+            capsize=3,
+            color=color(j),
+            label=hue_value,
+        )
+    ax.set_xticks(range(len(groups)))
+    ax.set_xticklabels(list(groups))
+    if hue:
+        ax.legend(title=hue, fontsize="small")
+    return fig
+
+
+OCCUPANCY_COLUMNS = ["w", "v", "truth", "camera_p", "gp_p", "gp_mean", "gp_std",
+                     "train_label"]
+
+
+def occupancy_grids(table, cells):
+    """Truth, camera and GP-probability grids indexed [v, w]."""
+    height = max(v for _, v, _ in cells) + 1
+    width = max(w for w, _, _ in cells) + 1
+    grids = {name: np.full((height, width), np.nan)
+             for name in ("truth", "camera_p", "gp_p")}
+    for w, v, row in cells:
+        for name, grid in grids.items():
+            value = table.number(row, name)
+            if value is None and name == "camera_p":
+                value = 0.5
+            grid[v, w] = np.nan if value is None else value
+    return grids
+
+
+def training_points(table, cells):
+    """Cells with a training label, split into occupied (+1) and free (-1)."""
+    occupied, free = [], []
+    for w, v, row in cells:
+        label = table.number(row, "train_label")
+        if label is None:
+            continue
+        if label not in (1.0, -1.0):
+            raise SpecError(
+                table.path, f"line {row.line}: train_label must be 1, -1 or empty"
+            )
+        (occupied if label > 0 else free).append((w, v))
+    return occupied, free
+
+
+def mark_points(ax, occupied, free, size=14):
+    """Overlay occupied and free training points given as (x, y) pairs
+    (labelled even when there are none, so legends stay complete)."""
+    for points, style, name in (
+        (occupied, OCCUPIED_MARK, "training: occupied (+1)"),
+        (free, FREE_MARK, "training: free (-1)"),
+    ):
+        ax.scatter([p[0] for p in points], [p[1] for p in points], s=size,
+                   linewidths=1.0, label=name, **style)
+
+
+def column_array(table, rows, name):
+    """The numbers of ``name`` in ``rows``, NaN where missing."""
+    values = (table.number(row, name) for row in rows)
+    return np.array([np.nan if x is None else x for x in values])
+
+
+def draw_row_profile(ax, table, cells, row_index, train):
+    """Panel (d): latent mean +/- 2 std, truth and training labels on a row."""
+    on_row = sorted((w, row.line, row) for w, v, row in cells if v == row_index)
+    ws = np.array([w for w, _, _ in on_row])
+    rows = [row for _, _, row in on_row]
+    mean = column_array(table, rows, "gp_mean")
+    std = column_array(table, rows, "gp_std")
+    truth = column_array(table, rows, "truth")
+    ax.fill_between(ws, mean - 2 * std, mean + 2 * std, color="C0", alpha=0.25,
+                    label="latent mean +/- 2 std")
+    ax.plot(ws, mean, color="C0", label="latent predictive mean")
+    ax.step(ws, 2 * truth - 1, where="mid", color="black", linewidth=1,
+            label="ground truth (occupied +1, free -1)")
+    ax.axhline(0, color="grey", linestyle=":", linewidth=0.8)
+    occupied, free = train
+    mark_points(ax, [(w, 1.0) for w, v in occupied if v == row_index],
+                [(w, -1.0) for w, v in free if v == row_index], size=40)
+    ax.set_xlim(-0.5, max(w for w, _, _ in cells) + 0.5)
+    ax.set_xlabel("w (cell column)")
+    ax.set_ylabel("latent f")
+    ax.set_title(f"(d) row v = {row_index}")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=5,
+              fontsize="small")
+
+
+def draw_occupancy_example(run, spec):
+    """Ground truth, camera view, GP prediction and one row in detail."""
+    table = run.table(spec)
+    table.check_columns(OCCUPANCY_COLUMNS)
+    if not table.rows:
+        raise SpecError(table.path, "no data rows")
+    cells = [(table.index(r, "w"), table.index(r, "v"), r) for r in table.rows]
+    grids = occupancy_grids(table, cells)
+    row_index = spec["row"]
+    if not 0 <= row_index < grids["truth"].shape[0]:
+        raise run.error(spec, f"row {row_index} is outside the grid")
+    train = training_points(table, cells)
+
+    fig = Figure(figsize=(13.0, 8.6), layout="constrained")
+    layout = fig.add_gridspec(2, 3, height_ratios=(1.3, 1.0))
+    panels = (
+        ("(a) ground truth", "truth"),
+        ("(b) after the camera (unobserved = 0.5)", "camera_p"),
+        ("(c) GP P(occupied)", "gp_p"),
+    )
+    for k, (title, name) in enumerate(panels):
+        ax = fig.add_subplot(layout[0, k])
+        image = ax.imshow(grids[name], origin="lower", cmap=GRID_CMAP,
+                          vmin=0.0, vmax=1.0, interpolation="nearest")
+        ax.axhline(row_index, color="tab:green", linewidth=1.0)
+        ax.set(title=title, xlabel="w", ylabel="v")
+        if name == "camera_p":
+            mark_points(ax, *train)
+        if name == "gp_p":
+            fig.colorbar(image, ax=ax, shrink=0.8, label="P(occupied)")
+    draw_row_profile(fig.add_subplot(layout[1, :]), table, cells, row_index,
+                     train)
+    fig.suptitle(spec["title"])
+    return fig
+
+
+def draw_scatter(run, spec):
+    """Scatter plot of y against x, optionally one colour per series."""
+    series = spec.get("series")
+    table, rows = run.select(spec, [spec["x"], spec["y"], series])
+    groups = group_rows(rows, series) if series else {None: rows}
+    fig = Figure(figsize=(6.0, 4.8), layout="constrained")
+    ax = fig.add_subplot()
+    for i, (value, members) in enumerate(groups.items()):
+        points = table.pairs(members, spec["x"], spec["y"])
+        label = run.label(spec, table, members[0], value) if series else None
+        ax.scatter([p[0] for p in points], [p[1] for p in points], s=16,
+                   color=color(i), label=label)
+    if spec.get("logx"):
+        ax.set_xscale("log")
+    if spec.get("logy"):
+        ax.set_yscale("log")
+    ax.set(title=spec["title"], xlabel=spec["xlabel"], ylabel=spec["ylabel"])
+    if series:
+        ax.legend(fontsize="small")
+    return fig
+
+
+# kind -> (drawing function, required keys, optional keys)
+KINDS = {
+    "roc": (draw_roc, {"table", "series", "title"},
+            {"filter", "label_format", "facet"}),
+    "box": (draw_box, {"table", "value", "group", "title", "ylabel"},
+            {"hue", "filter"}),
+    "bar_ci": (draw_bar_ci, {"table", "group", "title", "ylabel"},
+               {"hue", "filter"}),
+    "occupancy_example": (draw_occupancy_example, {"table", "row", "title"},
+                          set()),
+    "scatter": (draw_scatter, {"table", "x", "y", "title", "xlabel", "ylabel"},
+                {"series", "filter", "label_format", "logx", "logy"}),
+}
+KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool}
+TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",
+              bool: "a boolean"}
+
+
+def has_type(value, expected):
+    """isinstance that does not count booleans as integers."""
+    if expected is int and isinstance(value, bool):
+        return False
+    return isinstance(value, expected)
+
+
+def check_figure(run, spec):
+    """Fail unless one figure entry has a known kind and well-typed keys."""
+    kind = spec.get("kind")
+    if kind not in KINDS:
+        raise run.error(spec, f"unknown kind {json.dumps(kind)}")
+    _, required, optional = KINDS[kind]
+    missing = sorted(required - spec.keys())
+    if missing:
+        raise run.error(spec, f"missing key '{missing[0]}'")
+    unknown = sorted(spec.keys() - required - optional - {"name", "kind"})
+    if unknown:
+        raise run.error(spec, f"unknown key '{unknown[0]}' for kind '{kind}'")
+    for key, value in spec.items():
+        expected = KEY_TYPES.get(key, str)
+        if not has_type(value, expected):
+            raise run.error(spec, f"key '{key}' must be {TYPE_NAMES[expected]}")
+    for column, value in spec.get("filter", {}).items():
+        if not isinstance(value, (str, int, float)):
+            raise run.error(spec, f"filter value for '{column}' must be a scalar")
+
+
+def load_spec(run):
+    """The validated list of figure entries of figures.json."""
+    try:
+        with open(run.spec_path, encoding="utf-8") as stream:
+            document = json.load(stream)
+    except OSError as error:
+        raise SpecError(run.spec_path, error.strerror or str(error)) from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise SpecError(run.spec_path, f"invalid JSON: {error}") from None
+    figures = document.get("figures") if isinstance(document, dict) else None
+    if not isinstance(figures, list):
+        raise SpecError(run.spec_path, "top level must be {\"figures\": [...]}")
+    names = set()
+    for position, spec in enumerate(figures):
+        if not isinstance(spec, dict):
+            raise SpecError(run.spec_path, f"figure #{position} is not an object")
+        name = spec.get("name")
+        if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
+            raise SpecError(run.spec_path, f"figure #{position}: bad name "
+                            f"{json.dumps(name)}")
+        if name in names:
+            raise SpecError(run.spec_path, f"duplicate figure name '{name}'")
+        names.add(name)
+        check_figure(run, spec)
+    return figures
+
+
+def save(fig, out_dir, name):
+    """Write <name>.png and <name>.svg atomically (temporary file + rename)."""
+    for extension in FORMATS:
+        final = os.path.join(out_dir, f"{name}.{extension}")
+        temporary = os.path.join(out_dir, f".{name}.{os.getpid()}.{extension}")
+        metadata = {"Date": None} if extension == "svg" else None
+        try:
+            fig.savefig(temporary, format=extension, dpi=DPI, metadata=metadata,
+                        bbox_inches="tight")
+            os.replace(temporary, final)
+        except OSError as error:
+            raise SpecError(final, error.strerror or str(error)) from None
+        finally:
+            if os.path.exists(temporary):
+                os.remove(temporary)
+
+
+def make_figures(run_dir):
+    """Validate the spec, then draw and save every figure."""
+    run = Run(run_dir)
+    figures = load_spec(run)
+    out_dir = os.path.join(run_dir, "figures")
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as error:
+        raise SpecError(out_dir, error.strerror or str(error)) from None
+    matplotlib.rcParams["svg.hashsalt"] = "tabletop"  # reproducible SVG ids
+    for spec in figures:
+        draw = KINDS[spec["kind"]][0]
+        save(draw(run, spec), out_dir, spec["name"])
+
+
+def main(argv):
+    """Command-line entry point; returns the exit status."""
+    if len(argv) != 2:
+        print("usage: plot.py RUN_DIR", file=sys.stderr)
+        return 2
+    try:
+        make_figures(argv[1])
+    except SpecError as error:
+        print(f"plot.py: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

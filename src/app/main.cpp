@@ -1,0 +1,90 @@
+// The `tabletop` command: run experiment configs, list and describe studies, re-derive reports,
+// compare runs. Bad input prints one line and exits 2; `compare` exits 1 when runs differ.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "tabletop/core/error.hpp"
+#include "tabletop/studies/runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace tabletop;
+
+namespace {
+
+fs::path experiments_dir() {
+  if (const char* e = std::getenv("TABLETOP_EXPERIMENTS"); e && *e) return e;
+  const fs::path here = fs::current_path() / "experiments";
+  if (fs::is_directory(here)) return here;
+  return fs::path(TABLETOP_SOURCE_DIR) / "experiments";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tabletop: experiment and evaluation harness for table-top scene understanding"};
+  app.require_subcommand(1);
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  studies::RunRequest run;
+  std::string config, data_root;
+  auto* run_cmd = app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
+  run_cmd->add_option("config", config, "Experiment config (YAML)")->required();
+  run_cmd->add_option("--set", run.overrides, "Override a config key: key=value (repeatable)");
+  run_cmd->add_option("--out", run.out_dir, "Results root (default: results)");
+  run_cmd->add_option("--name", run.name, "Run name (default: the config file's stem)");
+  run_cmd->add_option("--jobs,-j", run.jobs, "Trials run in parallel (default: 1)");
+  run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
+  run_cmd->add_option("--data-root", data_root, "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or log lines on stderr");
+
+  auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
+  std::string study;
+  auto* describe_cmd = app.add_subcommand("describe", "Every parameter of a study: key, type, default, range, doc");
+  describe_cmd->add_option("study", study, "Study name")->required();
+
+  std::string run_dir;
+  auto* report_cmd = app.add_subcommand("report", "Re-derive tables, figures and report.md of a run from its trials");
+  report_cmd->add_option("run_dir", run_dir, "Run directory")->required();
+
+  std::string run_a, run_b;
+  studies::CompareOptions cmp;
+  auto* compare_cmd = app.add_subcommand("compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
+  compare_cmd->add_option("run_a", run_a, "First run directory")->required();
+  compare_cmd->add_option("run_b", run_b, "Second run directory (the reference)")->required();
+  compare_cmd->add_option("--rtol", cmp.rtol, "Relative tolerance (default 1e-9)");
+  compare_cmd->add_option("--atol", cmp.atol, "Absolute tolerance (default 1e-12)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (run_cmd->parsed()) {
+      run.config = config;
+      run.data_root = data_root;
+      run.command_line = command_line;
+      const fs::path out = studies::run_config(run);
+      std::cout << out.string() << "\n";
+    } else if (list_cmd->parsed()) {
+      studies::list_studies(experiments_dir(), std::cout);
+    } else if (describe_cmd->parsed()) {
+      studies::describe_study(study, std::cout);
+    } else if (report_cmd->parsed()) {
+      studies::report_run(run_dir);
+      std::cout << (fs::path(run_dir) / "report.md").string() << "\n";
+    } else if (compare_cmd->parsed()) {
+      return studies::compare_runs(run_a, run_b, cmp, std::cout) == 0 ? 0 : 1;
+    }
+  } catch (const Error& e) {
+    std::cerr << "tabletop: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tabletop: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+#pragma once
+// Progress of long work on stderr: "label: done/total (pct) elapsed, ETA". On a terminal the line
+// is redrawn in place (at most 5 times a second); otherwise a line is written every few seconds.
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+#include <ostream>
+#include <string>
+
+namespace tabletop {
+
+class Progress {
+ public:
+  Progress(std::string label, std::size_t total, std::ostream& out, bool is_terminal,
+           double log_interval_s = 5.0, bool quiet = false);
+  /// Progress on std::cerr, a terminal when stderr is one. Silent when `quiet`.
+  static Progress on_stderr(std::string label, std::size_t total, bool quiet = false);
+
+  void advance(std::size_t count = 1);
+  /// Final line (always written, unless quiet).
+  void finish();
+  double elapsed_s() const;
+
+ private:
+  void print_locked(bool final);
+  std::string label_;
+  std::size_t total_, done_ = 0;
+  std::ostream* out_;
+  bool terminal_, quiet_ = false, finished_ = false;
+  double interval_s_;
+  std::chrono::steady_clock::time_point start_, last_print_;
+  std::mutex mutex_;
+};
+
+/// "1h02m", "3m05s", "12.3s".
+std::string format_duration(double seconds);
+
+}  // namespace tabletop

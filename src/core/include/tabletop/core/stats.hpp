@@ -1,0 +1,47 @@
+#pragma once
+// Summary statistics across scenes, paired tests, and ranking metrics (AUC, ROC).
+#include <cstddef>
+#include <vector>
+
+namespace tabletop {
+
+struct Summary {
+  std::size_t n = 0;
+  double mean = 0, stddev = 0;        // stddev: sample (n - 1) standard deviation
+  double ci95_low = 0, ci95_high = 0;  // Student-t interval of the mean; NaN when n < 2
+  double median = 0, min = 0, max = 0;
+};
+/// NaN entries are ignored (they are failed or undefined trials).
+Summary summarize(const std::vector<double>& values);
+
+/// Two-sided 0.975 quantile of Student's t with `dof` degrees of freedom.
+double student_t_975(double dof);
+
+struct PairedTest {
+  std::size_t n = 0;            // pairs with a non-zero difference (zeros are dropped: Wilcoxon)
+  std::size_t n_zero = 0;       // pairs with a zero difference
+  std::size_t wins_a = 0;       // pairs where a > b
+  double statistic = 0;         // W+ : sum of the ranks of the positive differences
+  double p_value = 1;           // two-sided, exact under the sign-flip null (ties by mid-ranks)
+  double median_difference = 0; // median of a - b over all pairs
+};
+/// Wilcoxon signed-rank test of a - b, exact: the null distribution of W+ is enumerated over
+/// all 2^n sign assignments of the (mid-)ranks by dynamic programming, so ties are handled
+/// exactly. NaN pairs are dropped.
+PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double>& b);
+
+/// Area under the ROC curve: P(score of a positive > score of a negative) + 0.5 P(tie).
+/// Labels are 1 (positive) and 0 (negative). NaN when either class is empty.
+double auc(const std::vector<double>& scores, const std::vector<int>& labels);
+
+struct RocPoint {
+  double fpr, tpr;
+};
+/// The ROC curve through every distinct threshold, from (0,0) to (1,1); tied scores give one
+/// diagonal step. Empty when either class is empty.
+std::vector<RocPoint> roc_curve(const std::vector<double>& scores, const std::vector<int>& labels);
+/// TPR at each false-positive rate of `fpr_grid`, linear between the curve's points (the
+/// vertical averaging of Fawcett 2006 averages these across scenes).
+std::vector<double> roc_at(const std::vector<RocPoint>& curve, const std::vector<double>& fpr_grid);
+
+}  // namespace tabletop

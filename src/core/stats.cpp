@@ -1,0 +1,182 @@
+#include "tabletop/core/stats.hpp"
+
+#include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace tabletop {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// Mid-ranks (1-based) of `v`, ties sharing the mean of their ranks.
+std::vector<double> mid_ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto i, auto j) { return v[i] < v[j]; });
+  std::vector<double> ranks(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double r = 0.5 * static_cast<double>(i + j) + 1.0;
+    for (std::size_t k = i; k <= j; ++k) ranks[order[k]] = r;
+    i = j + 1;
+  }
+  return ranks;
+}
+
+}  // namespace
+
+double student_t_975(double dof) {
+  if (!(dof > 0)) return kNaN;
+  return boost::math::quantile(boost::math::students_t(dof), 0.975);
+}
+
+Summary summarize(const std::vector<double>& values) {
+  std::vector<double> v;
+  for (double x : values)
+    if (!std::isnan(x)) v.push_back(x);
+  Summary s;
+  s.n = v.size();
+  if (v.empty()) {
+    s.mean = s.stddev = s.ci95_low = s.ci95_high = s.median = s.min = s.max = kNaN;
+    return s;
+  }
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(s.n);
+  double ss = 0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.stddev = s.n > 1 ? std::sqrt(ss / static_cast<double>(s.n - 1)) : kNaN;
+  if (s.n > 1) {
+    const double half = student_t_975(static_cast<double>(s.n - 1)) * s.stddev /
+                        std::sqrt(static_cast<double>(s.n));
+    s.ci95_low = s.mean - half;
+    s.ci95_high = s.mean + half;
+  } else {
+    s.ci95_low = s.ci95_high = kNaN;
+  }
+  s.median = median_of(v);
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  return s;
+}
+
+PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("wilcoxon_signed_rank: sizes differ");
+  PairedTest t;
+  std::vector<double> all_diffs, diffs;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::isnan(a[i]) || std::isnan(b[i])) continue;
+    const double d = a[i] - b[i];
+    all_diffs.push_back(d);
+    if (d > 0) ++t.wins_a;
+    if (d == 0) ++t.n_zero;
+    else diffs.push_back(d);
+  }
+  t.median_difference = median_of(all_diffs);
+  t.n = diffs.size();
+  if (t.n == 0) {
+    t.p_value = 1.0;
+    return t;
+  }
+  std::vector<double> absd(diffs.size());
+  for (std::size_t i = 0; i < diffs.size(); ++i) absd[i] = std::fabs(diffs[i]);
+  const std::vector<double> ranks = mid_ranks(absd);
+  // Doubled ranks are integers even with ties (mid-ranks are multiples of 1/2).
+  std::vector<long> r2(ranks.size());
+  long total = 0, w2 = 0;
+  for (std::size_t i = 0; i < ranks.size(); ++i) {
+    r2[i] = std::lround(2 * ranks[i]);
+    total += r2[i];
+    if (diffs[i] > 0) w2 += r2[i];
+  }
+  t.statistic = 0.5 * static_cast<double>(w2);
+  // count[s] = number of sign assignments (as a probability) whose doubled W+ equals s.
+  std::vector<double> prob(static_cast<std::size_t>(total) + 1, 0.0);
+  prob[0] = 1.0;
+  long reach = 0;
+  for (long r : r2) {
+    for (long s = reach; s >= 0; --s) {
+      if (prob[s] == 0) continue;
+      prob[s + r] += 0.5 * prob[s];
+      prob[s] *= 0.5;
+    }
+    reach += r;
+  }
+  // Two-sided: twice the smaller tail, capped at 1.
+  double lower = 0, upper = 0;
+  for (long s = 0; s <= total; ++s) {
+    if (s <= w2) lower += prob[s];
+    if (s >= w2) upper += prob[s];
+  }
+  t.p_value = std::min(1.0, 2.0 * std::min(lower, upper));
+  return t;
+}
+
+double auc(const std::vector<double>& scores, const std::vector<int>& labels) {
+  if (scores.size() != labels.size()) throw std::invalid_argument("auc: sizes differ");
+  const std::vector<double> ranks = mid_ranks(scores);
+  double rank_sum = 0;
+  std::size_t pos = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] == 1) rank_sum += ranks[i], ++pos;
+  const std::size_t neg = labels.size() - pos;
+  if (pos == 0 || neg == 0) return kNaN;
+  // Mann-Whitney U of the positives divided by the number of pairs.
+  const double u = rank_sum - 0.5 * static_cast<double>(pos) * static_cast<double>(pos + 1);
+  return u / (static_cast<double>(pos) * static_cast<double>(neg));
+}
+
+std::vector<RocPoint> roc_curve(const std::vector<double>& scores,
+                                const std::vector<int>& labels) {
+  if (scores.size() != labels.size()) throw std::invalid_argument("roc_curve: sizes differ");
+  std::vector<std::size_t> order(scores.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto i, auto j) { return scores[i] > scores[j]; });
+  const double pos = static_cast<double>(std::count(labels.begin(), labels.end(), 1));
+  const double neg = static_cast<double>(labels.size()) - pos;
+  if (pos == 0 || neg == 0) return {};
+  std::vector<RocPoint> curve{{0.0, 0.0}};
+  double tp = 0, fp = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    (labels[order[i]] == 1 ? tp : fp) += 1;
+    if (i + 1 == order.size() || scores[order[i + 1]] != scores[order[i]])
+      curve.push_back({fp / neg, tp / pos});
+  }
+  return curve;
+}
+
+std::vector<double> roc_at(const std::vector<RocPoint>& curve,
+                           const std::vector<double>& fpr_grid) {
+  std::vector<double> out;
+  out.reserve(fpr_grid.size());
+  if (curve.empty()) {
+    out.assign(fpr_grid.size(), kNaN);
+    return out;
+  }
+  for (double f : fpr_grid) {
+    // The last point with fpr <= f, and the next one; vertical segments take their top.
+    std::size_t k = 0;
+    while (k + 1 < curve.size() && curve[k + 1].fpr <= f) ++k;
+    if (k + 1 == curve.size() || curve[k].fpr == f) {
+      out.push_back(curve[k].tpr);
+      continue;
+    }
+    const RocPoint& p = curve[k];
+    const RocPoint& q = curve[k + 1];
+    out.push_back(p.tpr + (q.tpr - p.tpr) * (f - p.fpr) / (q.fpr - p.fpr));
+  }
+  return out;
+}
+
+}  // namespace tabletop

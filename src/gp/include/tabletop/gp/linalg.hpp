@@ -1,0 +1,22 @@
+#pragma once
+// Dense kernels of the GP algebra on OpenBLAS/LAPACK (runtime-dispatched SIMD); the O(n^3) steps
+// dominate every GP fit, so they go to the tuned library rather than Eigen's portable code.
+#include <Eigen/Core>
+
+namespace tabletop::gp {
+
+/// Lower Cholesky factor in place (upper triangle zeroed). False when A is not positive definite.
+bool cholesky_lower(Eigen::MatrixXd& a);
+/// B <- L^-1 B for lower-triangular L.
+void solve_lower(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
+/// B <- L^-T B for lower-triangular L.
+void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
+/// A^T A (symmetric, both triangles filled).
+Eigen::MatrixXd gram(const Eigen::MatrixXd& a);
+/// One BLAS thread per caller: trials run in parallel, each single-threaded, so results do not
+/// depend on --jobs. Call before any GP work.
+void use_single_threaded_blas();
+/// OpenBLAS's build/configuration string (for the manifest).
+const char* blas_config();
+
+}  // namespace tabletop::gp

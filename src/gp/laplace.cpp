@@ -1,0 +1,196 @@
+#include "tabletop/gp/laplace.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+
+#include "tabletop/gp/linalg.hpp"
+
+namespace tabletop::gp {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr double kLogSqrt2Pi = 0.91893853320467274178;
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / M_SQRT2); }
+
+// log Phi(z) and r(z) = N(z) / Phi(z), stable for very negative z (asymptotic series).
+void probit_terms(double z, double& log_phi, double& ratio) {
+  if (z > -25.0) {
+    const double phi = normal_cdf(z);
+    log_phi = std::log(phi);
+    ratio = std::exp(-0.5 * z * z - kLogSqrt2Pi - log_phi);
+    return;
+  }
+  // Phi(z) ~ N(z)/(-z) (1 - 1/z^2 + 3/z^4) for z -> -inf.
+  const double z2 = z * z;
+  const double series = 1.0 - 1.0 / z2 + 3.0 / (z2 * z2);
+  log_phi = -0.5 * z2 - kLogSqrt2Pi - std::log(-z) + std::log(series);
+  ratio = -z / series;
+}
+
+// Log likelihood terms at f: sum log p, first derivative, W = -second derivative, third
+// derivative (for the gradient of the marginal likelihood).
+struct LikTerms {
+  double log_p = 0;
+  VectorXd d1, w, d3;
+};
+
+LikTerms likelihood_terms(Likelihood lik, const VectorXd& y, const VectorXd& f) {
+  const Eigen::Index n = f.size();
+  LikTerms t;
+  t.d1.resize(n), t.w.resize(n), t.d3.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (lik == Likelihood::kProbit) {
+      // R&W eq. 3.16 with z = y f: d/df = y r, W = r (z + r), d3 = -y dW/dz.
+      const double z = y(i) * f(i);
+      double log_phi, r;
+      probit_terms(z, log_phi, r);
+      t.log_p += log_phi;
+      t.d1(i) = y(i) * r;
+      t.w(i) = r * (z + r);
+      t.d3(i) = -y(i) * r * (1.0 - (z + r) * (z + 2.0 * r));
+    } else {
+      // R&W eq. 3.15 with t = (y + 1) / 2 and pi = sigmoid(f).
+      const double target = 0.5 * (y(i) + 1.0);
+      const double pi = f(i) >= 0 ? 1.0 / (1.0 + std::exp(-f(i)))
+                                  : std::exp(f(i)) / (1.0 + std::exp(f(i)));
+      const double yf = y(i) * f(i);
+      t.log_p += yf >= 0 ? -std::log1p(std::exp(-yf)) : yf - std::log1p(std::exp(yf));
+      t.d1(i) = target - pi;
+      t.w(i) = pi * (1.0 - pi);
+      t.d3(i) = -pi * (1.0 - pi) * (1.0 - 2.0 * pi);
+    }
+  }
+  return t;
+}
+
+// B = I + sW K sW, factored; false when not positive definite (it always is in exact
+// arithmetic, W >= 0 for both log-concave likelihoods).
+bool factor_b(const MatrixXd& k, const VectorXd& sw, MatrixXd& l) {
+  l = sw.asDiagonal() * k * sw.asDiagonal();
+  l.diagonal().array() += 1.0;
+  return cholesky_lower(l);
+}
+
+}  // namespace
+
+Likelihood parse_likelihood(const std::string& name) {
+  if (name == "probit") return Likelihood::kProbit;
+  if (name == "logistic") return Likelihood::kLogistic;
+  throw std::invalid_argument("unknown likelihood '" + name + "' (probit or logistic)");
+}
+
+std::string to_string(Likelihood l) { return l == Likelihood::kProbit ? "probit" : "logistic"; }
+
+LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y,
+                       Likelihood lik, bool with_gradient, const VectorXd* alpha_init,
+                       const LaplaceOptions& options) {
+  const Eigen::Index n = x.rows();
+  if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
+  const MatrixXd k = kernel.matrix(x);
+  LaplaceFit fit;
+  VectorXd a = (alpha_init && alpha_init->size() == n) ? *alpha_init : VectorXd::Zero(n);
+  VectorXd f = k * a;
+  LikTerms t = likelihood_terms(lik, y, f);
+  double psi = -0.5 * a.dot(f) + t.log_p;
+  MatrixXd l;
+  for (int it = 0; it < options.max_newton_iterations; ++it) {
+    const VectorXd sw = t.w.array().sqrt().matrix();
+    if (!factor_b(k, sw, l)) break;
+    // Newton step (alg. 3.1 lines 5-8).
+    const VectorXd b = t.w.cwiseProduct(f) + t.d1;
+    MatrixXd rhs = sw.cwiseProduct(k * b);
+    solve_lower(l, rhs);
+    solve_lower_transposed(l, rhs);
+    VectorXd a_new = b - sw.cwiseProduct(rhs.col(0));
+    // Step halving keeps the objective from decreasing.
+    double psi_new = 0;
+    VectorXd f_new;
+    LikTerms t_new;
+    for (int halving = 0; halving < 30; ++halving) {
+      f_new = k * a_new;
+      t_new = likelihood_terms(lik, y, f_new);
+      psi_new = -0.5 * a_new.dot(f_new) + t_new.log_p;
+      if (psi_new >= psi - 1e-12 * std::fabs(psi)) break;
+      a_new = 0.5 * (a + a_new);
+    }
+    const double change = psi_new - psi;
+    a = std::move(a_new), f = std::move(f_new), t = std::move(t_new), psi = psi_new;
+    fit.newton_iterations = it + 1;
+    if (std::fabs(change) < options.objective_tolerance) {
+      fit.converged = true;
+      break;
+    }
+  }
+  fit.alpha = a;
+  fit.f_hat = f;
+  fit.dlogp = t.d1;
+  fit.sqrt_w = t.w.array().sqrt().matrix();
+  if (!factor_b(k, fit.sqrt_w, l)) {
+    fit.converged = false;
+    fit.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
+    return fit;
+  }
+  fit.chol_b = l;
+  fit.log_marginal_likelihood = psi - l.diagonal().array().log().sum();
+  if (!with_gradient) return fit;
+
+  // Alg. 5.1. R = sW B^-1 sW, C = L^-1 sW K.
+  const VectorXd& sw = fit.sqrt_w;
+  MatrixXd m = sw.asDiagonal();
+  solve_lower(l, m);  // L^-1 sW
+  const MatrixXd r = gram(m);
+  MatrixXd c = sw.asDiagonal() * k;
+  solve_lower(l, c);
+  // s2 = d log q / d f_hat = +1/2 diag((K^-1 + W)^-1) * d3: the -1/2 log|B| term gives
+  // -1/2 [(K^-1 + W)^-1]_ii dW_ii/df_i with dW_ii/df_i = -d3_i. (Alg. 5.1 prints the sign with
+  // W's derivative folded in; GPML and scikit-learn use this form, and the finite-difference
+  // test pins it.)
+  const VectorXd s2 =
+      0.5 * (k.diagonal() - c.colwise().squaredNorm().transpose()).cwiseProduct(t.d3);
+  const std::vector<MatrixXd> dk = kernel.gradients(x);
+  fit.lml_gradient.resize(static_cast<Eigen::Index>(dk.size()));
+  for (std::size_t j = 0; j < dk.size(); ++j) {
+    const MatrixXd& cj = dk[j];
+    const double s1 = 0.5 * a.dot(cj * a) - 0.5 * (r.array() * cj.array()).sum();
+    const VectorXd bj = cj * t.d1;
+    const VectorXd s3 = bj - k * (r * bj);
+    fit.lml_gradient(static_cast<Eigen::Index>(j)) = s1 + s2.dot(s3);
+  }
+  return fit;
+}
+
+LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
+                                  const MatrixXd& x_star, Likelihood lik) {
+  LaplacePrediction p;
+  const MatrixXd ks = kernel.cross(x, x_star);  // n x m
+  p.mean = ks.transpose() * fit.dlogp;
+  MatrixXd v = fit.sqrt_w.asDiagonal() * ks;
+  solve_lower(fit.chol_b, v);
+  p.variance = (kernel.diag(x_star) - v.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  p.probability.resize(p.mean.size());
+  // Logistic: sigmoid(f) ~ sum_i c_i Phi(kappa_i f) with kappa_i = sqrt(2) lambda_i, whose
+  // Gaussian average is sum_i c_i Phi(kappa_i mu / sqrt(1 + kappa_i^2 s^2)).
+  static constexpr double kLambda[5] = {0.41, 0.4, 0.37, 0.44, 0.39};
+  static constexpr double kCoef[5] = {-1854.8214151, 3516.89893646, 221.29346712, 128.12323805,
+                                      -2010.49422654};
+  for (Eigen::Index i = 0; i < p.mean.size(); ++i) {
+    const double mu = p.mean(i), s2 = p.variance(i);
+    if (lik == Likelihood::kProbit) {
+      p.probability(i) = normal_cdf(mu / std::sqrt(1.0 + s2));
+    } else {
+      double sum = 0;
+      for (int j = 0; j < 5; ++j) {
+        const double kappa = M_SQRT2 * kLambda[j];
+        sum += kCoef[j] * normal_cdf(kappa * mu / std::sqrt(1.0 + kappa * kappa * s2));
+      }
+      p.probability(i) = std::clamp(sum, 0.0, 1.0);
+    }
+  }
+  return p;
+}
+
+}  // namespace tabletop::gp

@@ -1,0 +1,56 @@
+#include "tabletop/gp/linalg.hpp"
+
+extern "C" {
+void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+void openblas_set_num_threads(int num_threads);
+char* openblas_get_config(void);
+}
+
+namespace tabletop::gp {
+
+bool cholesky_lower(Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.rows());
+  if (n == 0) return true;
+  int info = 0;
+  dpotrf_("L", &n, a.data(), &n, &info);
+  a.triangularView<Eigen::StrictlyUpper>().setZero();
+  return info == 0;
+}
+
+void solve_lower(const Eigen::MatrixXd& l, Eigen::MatrixXd& b) {
+  const int m = static_cast<int>(b.rows()), n = static_cast<int>(b.cols());
+  if (m == 0 || n == 0) return;
+  const double one = 1.0;
+  const int lda = static_cast<int>(l.rows());
+  dtrsm_("L", "L", "N", "N", &m, &n, &one, l.data(), &lda, b.data(), &m);
+}
+
+void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b) {
+  const int m = static_cast<int>(b.rows()), n = static_cast<int>(b.cols());
+  if (m == 0 || n == 0) return;
+  const double one = 1.0;
+  const int lda = static_cast<int>(l.rows());
+  dtrsm_("L", "L", "T", "N", &m, &n, &one, l.data(), &lda, b.data(), &m);
+}
+
+Eigen::MatrixXd gram(const Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.cols()), k = static_cast<int>(a.rows());
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  if (n == 0) return c;
+  const double one = 1.0, zero = 0.0;
+  const int lda = std::max(1, k);
+  dsyrk_("L", "T", &n, &k, &one, a.data(), &lda, &zero, c.data(), &n);
+  c.triangularView<Eigen::StrictlyUpper>() = c.transpose();
+  return c;
+}
+
+void use_single_threaded_blas() { openblas_set_num_threads(1); }
+
+const char* blas_config() { return openblas_get_config(); }
+
+}  // namespace tabletop::gp

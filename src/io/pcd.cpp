@@ -1,0 +1,250 @@
+#include "tabletop/io/pcd.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <string>
+#include <system_error>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
+
+#include "tabletop/core/error.hpp"
+
+namespace tabletop::io {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
+  throw DataError(path.string() + ": " + what);
+}
+
+// Value of one scalar of type `datatype` stored at `bytes` (unaligned), as double.
+bool read_scalar(const std::uint8_t* bytes, std::uint8_t datatype, double& value) {
+  using Field = pcl::PCLPointField;
+  auto load = [bytes](auto v) {
+    std::memcpy(&v, bytes, sizeof(v));
+    return static_cast<double>(v);
+  };
+  switch (datatype) {
+    case Field::INT8:
+      value = load(std::int8_t{});
+      return true;
+    case Field::UINT8:
+      value = load(std::uint8_t{});
+      return true;
+    case Field::INT16:
+      value = load(std::int16_t{});
+      return true;
+    case Field::UINT16:
+      value = load(std::uint16_t{});
+      return true;
+    case Field::INT32:
+      value = load(std::int32_t{});
+      return true;
+    case Field::UINT32:
+      value = load(std::uint32_t{});
+      return true;
+    case Field::INT64:
+      value = load(std::int64_t{});
+      return true;
+    case Field::UINT64:
+      value = load(std::uint64_t{});
+      return true;
+    case Field::FLOAT32:
+      value = load(float{});
+      return true;
+    case Field::FLOAT64:
+      value = load(double{});
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::size_t scalar_size(std::uint8_t datatype) {
+  using Field = pcl::PCLPointField;
+  switch (datatype) {
+    case Field::INT8:
+    case Field::UINT8:
+      return 1;
+    case Field::INT16:
+    case Field::UINT16:
+      return 2;
+    case Field::INT32:
+    case Field::UINT32:
+    case Field::FLOAT32:
+      return 4;
+    case Field::INT64:
+    case Field::UINT64:
+    case Field::FLOAT64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+// Index of field `name` in `cloud.fields`, checked to fit inside one point; -1 when absent.
+int checked_field(const pcl::PCLPointCloud2& cloud, const std::string& name,
+                  const std::filesystem::path& path, bool floating_only) {
+  const int index = pcl::getFieldIndex(cloud, name);
+  if (index < 0) return -1;
+  const pcl::PCLPointField& field = cloud.fields[static_cast<std::size_t>(index)];
+  const std::size_t size = scalar_size(field.datatype);
+  const bool is_float = field.datatype == pcl::PCLPointField::FLOAT32 ||
+                        field.datatype == pcl::PCLPointField::FLOAT64;
+  if (size == 0 || (floating_only && !is_float) || (!floating_only && is_float)) {
+    fail(path, "field '" + name + "' has unsupported datatype " +
+                   std::to_string(static_cast<int>(field.datatype)));
+  }
+  if (field.offset + size > cloud.point_step) {
+    fail(path, "field '" + name + "' at offset " + std::to_string(field.offset) +
+                   " does not fit in point_step " + std::to_string(cloud.point_step));
+  }
+  return index;
+}
+
+// Splits a file name into runs of digits and non-digits and compares run by run: digit runs by
+// numeric value (leading zeros ignored), other runs by character. Ties fall back to plain order.
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  while (i < a.size() && j < b.size()) {
+    if (is_digit(a[i]) && is_digit(b[j])) {
+      std::size_t ie = i;
+      std::size_t je = j;
+      while (ie < a.size() && is_digit(a[ie])) ++ie;
+      while (je < b.size() && is_digit(b[je])) ++je;
+      std::size_t is = i;
+      std::size_t js = j;
+      while (is + 1 < ie && a[is] == '0') ++is;
+      while (js + 1 < je && b[js] == '0') ++js;
+      const std::size_t len_a = ie - is;
+      const std::size_t len_b = je - js;
+      if (len_a != len_b) return len_a < len_b;
+      const int cmp = a.compare(is, len_a, b, js, len_b);
+      if (cmp != 0) return cmp < 0;
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  if ((i < a.size()) != (j < b.size())) return i >= a.size();
+  return a < b;
+}
+
+bool has_pcd_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".pcd";
+}
+
+}  // namespace
+
+std::size_t PointCloud::count_finite() const {
+  return static_cast<std::size_t>(std::count_if(
+      points.begin(), points.end(), [](const Eigen::Vector3f& p) { return p.allFinite(); }));
+}
+
+PointCloud read_pcd(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail(path, "file does not exist");
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
+
+  pcl::PCLPointCloud2 cloud;
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  int pcd_version = 0;
+  int status = -1;
+  try {
+    pcl::PCDReader reader;
+    status = reader.read(path.string(), cloud, origin, orientation, pcd_version);
+  } catch (const std::exception& e) {
+    fail(path, std::string("unreadable PCD: ") + e.what());
+  }
+  if (status < 0) {
+    fail(path, "unreadable PCD (pcl::PCDReader status " + std::to_string(status) + ")");
+  }
+
+  const int ix = checked_field(cloud, "x", path, true);
+  const int iy = checked_field(cloud, "y", path, true);
+  const int iz = checked_field(cloud, "z", path, true);
+  if (ix < 0 || iy < 0 || iz < 0) fail(path, "no x/y/z fields");
+  const int il = checked_field(cloud, "label", path, false);
+
+  const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
+  if (n == 0) fail(path, "zero points");
+  if (cloud.row_step < static_cast<std::size_t>(cloud.width) * cloud.point_step ||
+      cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height) {
+    fail(path, "data holds " + std::to_string(cloud.data.size()) + " bytes, fewer than " +
+                   std::to_string(cloud.width) + " x " + std::to_string(cloud.height) +
+                   " points need");
+  }
+
+  PointCloud out;
+  out.width = cloud.width;
+  out.height = cloud.height;
+  out.sensor_origin = origin.head<3>();
+  out.points.resize(n);
+  if (il >= 0) out.labels.resize(n);
+
+  const std::uint32_t off_x = cloud.fields[static_cast<std::size_t>(ix)].offset;
+  const std::uint32_t off_y = cloud.fields[static_cast<std::size_t>(iy)].offset;
+  const std::uint32_t off_z = cloud.fields[static_cast<std::size_t>(iz)].offset;
+  const std::uint8_t type_x = cloud.fields[static_cast<std::size_t>(ix)].datatype;
+  const std::uint8_t type_y = cloud.fields[static_cast<std::size_t>(iy)].datatype;
+  const std::uint8_t type_z = cloud.fields[static_cast<std::size_t>(iz)].datatype;
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+  std::size_t i = 0;
+  for (std::uint32_t row = 0; row < cloud.height; ++row) {
+    const std::uint8_t* row_bytes =
+        cloud.data.data() + static_cast<std::size_t>(row) * cloud.row_step;
+    for (std::uint32_t col = 0; col < cloud.width; ++col, ++i) {
+      const std::uint8_t* p = row_bytes + static_cast<std::size_t>(col) * cloud.point_step;
+      double x = 0.0;
+      double y = 0.0;
+      double z = 0.0;
+      read_scalar(p + off_x, type_x, x);
+      read_scalar(p + off_y, type_y, y);
+      read_scalar(p + off_z, type_z, z);
+      Eigen::Vector3f v(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+      out.points[i] = v.allFinite() ? v : Eigen::Vector3f::Constant(kNaN);
+      if (il >= 0) {
+        const pcl::PCLPointField& f = cloud.fields[static_cast<std::size_t>(il)];
+        double label = 0.0;
+        read_scalar(p + f.offset, f.datatype, label);
+        out.labels[i] = label < 0.0 ? 0u : static_cast<std::uint32_t>(label);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> list_pcd_files(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw DataError("list_pcd_files: " + dir.string() + ": not an existing directory");
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file(ec) && has_pcd_extension(entry.path())) files.push_back(entry.path());
+  }
+  if (ec) throw DataError("list_pcd_files: " + dir.string() + ": " + ec.message());
+  if (files.empty()) throw DataError("list_pcd_files: " + dir.string() + ": holds no .pcd file");
+  std::sort(files.begin(), files.end(),
+            [](const std::filesystem::path& a, const std::filesystem::path& b) {
+              return natural_less(a.filename().string(), b.filename().string());
+            });
+  return files;
+}
+
+}  // namespace tabletop::io

@@ -1,0 +1,44 @@
+#pragma once
+// The harness: run a config into a run directory, re-derive a run's report, compare two runs.
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace tabletop::studies {
+
+struct RunRequest {
+  std::filesystem::path config;
+  std::vector<std::string> overrides;  // key=value
+  std::filesystem::path out_dir = "results";
+  std::string name;  // default: the config file's stem
+  int jobs = 1;
+  bool force = false;
+  std::filesystem::path data_root;  // empty: $TABLETOP_DATA, else the default when it exists
+  std::string command_line;
+  bool quiet = false;  // no progress lines
+};
+
+/// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
+/// anything is written.
+std::filesystem::path run_config(const RunRequest& request);
+
+/// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
+void report_run(const std::filesystem::path& run_dir, bool quiet = false);
+
+struct CompareOptions {
+  double rtol = 1e-9, atol = 1e-12;
+};
+/// Prints the metrics of two runs side by side; returns the number of values that differ
+/// beyond tolerance (or are missing on one side).
+int compare_runs(const std::filesystem::path& a, const std::filesystem::path& b,
+                 const CompareOptions& options, std::ostream& out);
+
+/// The data root: explicit, else $TABLETOP_DATA, else the build's default when it exists.
+std::filesystem::path resolve_data_root(const std::filesystem::path& explicit_root);
+
+/// `tabletop list` and `tabletop describe` output.
+void list_studies(const std::filesystem::path& experiments_dir, std::ostream& out);
+void describe_study(const std::string& name, std::ostream& out);
+
+}  // namespace tabletop::studies

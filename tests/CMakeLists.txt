@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per module: tests/<module>/*_test.cpp, linked against that module (and what
+# its tests need); every TEST is its own ctest case.
+function(tabletop_tests module)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT _sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${_sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(${module}_tests PRIVATE
+    TABLETOP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}"
+    TABLETOP_BINARY="$<TARGET_FILE:tabletop>")
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+endfunction()
+
+tabletop_tests(core tabletop::core)
+tabletop_tests(gp tabletop::gp)
+tabletop_tests(maps tabletop::maps)
+tabletop_tests(synth tabletop::synth)
+tabletop_tests(io tabletop::io)
+tabletop_tests(segment tabletop::segment tabletop::io)
+tabletop_tests(studies tabletop::studies)
+tabletop_tests(app tabletop::core)

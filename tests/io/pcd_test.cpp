@@ -1,0 +1,209 @@
+#include "tabletop/io/pcd.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tabletop/core/error.hpp"
+
+namespace tabletop::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Root of the recorded data (the shared/data folder): $TABLETOP_DATA, else the build's default.
+fs::path data_root() {
+  if (const char* root = std::getenv("TABLETOP_DATA"); root != nullptr && *root != '\0') {
+    return fs::path(root);
+  }
+#ifdef TABLETOP_DEFAULT_DATA_ROOT
+  return fs::path(TABLETOP_DEFAULT_DATA_ROOT);
+#else
+  return {};
+#endif
+}
+
+// A fresh scratch directory for one test, removed by the fixture.
+class PcdFilesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / (std::string("tabletop_pcd_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path write(const std::string& name, const std::string& content) const {
+    const fs::path path = dir_ / name;
+    std::ofstream out(path, std::ios::binary);
+    out << content;
+    return path;
+  }
+  fs::path dir_;
+};
+
+TEST(ReadPcdTest, ReadsOrganisedMosdSceneWithLabels) {
+  const fs::path path = data_root() / "mosd" / "learn" / "learn0.pcd";
+  if (!fs::exists(path)) GTEST_SKIP() << "recorded data absent: " << path << " (set TABLETOP_DATA)";
+  const PointCloud cloud = read_pcd(path);
+  EXPECT_EQ(cloud.width, 640u);
+  EXPECT_EQ(cloud.height, 480u);
+  EXPECT_TRUE(cloud.is_organised());
+  ASSERT_EQ(cloud.points.size(), 640u * 480u);
+  EXPECT_EQ(cloud.labels.size(), cloud.points.size());
+  EXPECT_GT(cloud.count_finite(), 100000u);
+  EXPECT_TRUE(cloud.sensor_origin.isZero());
+  // Camera frame: every measured point lies in front of the camera, within Kinect range.
+  for (const Eigen::Vector3f& p : cloud.points) {
+    if (!p.allFinite()) {
+      EXPECT_TRUE(std::isnan(p.x()) && std::isnan(p.y()) && std::isnan(p.z()));
+      continue;
+    }
+    ASSERT_GT(p.z(), 0.0f);
+    ASSERT_LT(p.z(), 10.0f);
+  }
+}
+
+TEST(ReadPcdTest, MugSceneHasNoLabels) {
+  const fs::path path = data_root() / "pcl" / "table_scene_mug_stereo_textured.pcd";
+  if (!fs::exists(path)) GTEST_SKIP() << "recorded data absent: " << path << " (set TABLETOP_DATA)";
+  const PointCloud cloud = read_pcd(path);
+  EXPECT_EQ(cloud.width, 640u);
+  EXPECT_EQ(cloud.height, 480u);
+  EXPECT_EQ(cloud.points.size(), 640u * 480u);
+  EXPECT_TRUE(cloud.labels.empty());
+  EXPECT_GT(cloud.count_finite(), 0u);
+}
+
+TEST_F(PcdFilesTest, MissingFileThrowsNamingThePath) {
+  const fs::path path = dir_ / "no_such_cloud.pcd";
+  try {
+    read_pcd(path);
+    FAIL() << "expected DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PcdFilesTest, GarbageFileThrows) {
+  const fs::path path = write("garbage.pcd", "this is not a point cloud\n\x01\x02\x03 \xff\xfe\n");
+  try {
+    read_pcd(path);
+    FAIL() << "expected DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PcdFilesTest, ReadsAsciiLabelsViewpointAndInvalidPoints) {
+  const fs::path path = write("small.pcd",
+                              "# .PCD v0.7 - Point Cloud Data file format\n"
+                              "VERSION 0.7\n"
+                              "FIELDS x y z label\n"
+                              "SIZE 4 4 4 4\n"
+                              "TYPE F F F U\n"
+                              "COUNT 1 1 1 1\n"
+                              "WIDTH 3\n"
+                              "HEIGHT 1\n"
+                              "VIEWPOINT 0.5 -1 2 1 0 0 0\n"
+                              "POINTS 3\n"
+                              "DATA ascii\n"
+                              "0.1 0.2 0.3 7\n"
+                              "nan nan nan 0\n"
+                              "-1 2.5 4 42\n");
+  const PointCloud cloud = read_pcd(path);
+  EXPECT_EQ(cloud.width, 3u);
+  EXPECT_EQ(cloud.height, 1u);
+  EXPECT_FALSE(cloud.is_organised());
+  ASSERT_EQ(cloud.points.size(), 3u);
+  EXPECT_EQ(cloud.count_finite(), 2u);
+  EXPECT_TRUE(cloud.points[0].isApprox(Eigen::Vector3f(0.1f, 0.2f, 0.3f)));
+  EXPECT_TRUE(std::isnan(cloud.points[1].z()));
+  EXPECT_TRUE(cloud.points[2].isApprox(Eigen::Vector3f(-1.0f, 2.5f, 4.0f)));
+  ASSERT_EQ(cloud.labels.size(), 3u);
+  EXPECT_EQ(cloud.labels[0], 7u);
+  EXPECT_EQ(cloud.labels[2], 42u);
+  EXPECT_TRUE(cloud.sensor_origin.isApprox(Eigen::Vector3f(0.5f, -1.0f, 2.0f)));
+}
+
+TEST_F(PcdFilesTest, CloudWithoutXyzThrows) {
+  const fs::path path = write("intensity.pcd",
+                              "VERSION 0.7\n"
+                              "FIELDS intensity\n"
+                              "SIZE 4\n"
+                              "TYPE F\n"
+                              "COUNT 1\n"
+                              "WIDTH 2\n"
+                              "HEIGHT 1\n"
+                              "VIEWPOINT 0 0 0 1 0 0 0\n"
+                              "POINTS 2\n"
+                              "DATA ascii\n"
+                              "1\n"
+                              "2\n");
+  try {
+    read_pcd(path);
+    FAIL() << "expected DataError";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("x/y/z"), std::string::npos) << what;
+  }
+}
+
+TEST_F(PcdFilesTest, EmptyCloudThrows) {
+  const fs::path path = write("empty.pcd",
+                              "VERSION 0.7\n"
+                              "FIELDS x y z\n"
+                              "SIZE 4 4 4\n"
+                              "TYPE F F F\n"
+                              "COUNT 1 1 1\n"
+                              "WIDTH 0\n"
+                              "HEIGHT 1\n"
+                              "VIEWPOINT 0 0 0 1 0 0 0\n"
+                              "POINTS 0\n"
+                              "DATA ascii\n");
+  EXPECT_THROW(read_pcd(path), DataError);
+}
+
+TEST_F(PcdFilesTest, ListsPcdFilesInNaturalOrder) {
+  for (const char* name : {"learn10.pcd", "learn2.pcd", "learn1.pcd", "learn02b.pcd"}) {
+    write(name, "x");
+  }
+  write("notes.txt", "not a cloud");
+  fs::create_directories(dir_ / "sub.pcd");  // a directory, not a file
+  const std::vector<fs::path> files = list_pcd_files(dir_);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[0].filename().string(), "learn1.pcd");
+  EXPECT_EQ(files[1].filename().string(), "learn2.pcd");
+  EXPECT_EQ(files[2].filename().string(), "learn02b.pcd");
+  EXPECT_EQ(files[3].filename().string(), "learn10.pcd");
+}
+
+TEST_F(PcdFilesTest, ListingMissingOrEmptyDirectoryThrows) {
+  EXPECT_THROW(list_pcd_files(dir_ / "absent"), DataError);
+  write("readme.txt", "no clouds here");
+  EXPECT_THROW(list_pcd_files(dir_), DataError);
+}
+
+TEST(ListPcdFilesTest, ListsMosdLearnSplit) {
+  const fs::path dir = data_root() / "mosd" / "learn";
+  if (!fs::is_directory(dir)) {
+    GTEST_SKIP() << "recorded data absent: " << dir << " (set TABLETOP_DATA)";
+  }
+  const std::vector<fs::path> files = list_pcd_files(dir);
+  ASSERT_GE(files.size(), 11u);
+  EXPECT_EQ(files[0].filename().string(), "learn0.pcd");
+  EXPECT_EQ(files[2].filename().string(), "learn2.pcd");
+  EXPECT_EQ(files[10].filename().string(), "learn10.pcd");
+}
+
+}  // namespace
+}  // namespace tabletop::io
