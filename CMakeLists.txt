@@ -72,7 +72,7 @@ target_compile_definitions(tabletop PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_
 if(TABLETOP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(tabletop_bench_gpc bench/gpc_bench.cpp)
-  target_link_libraries(tabletop_bench_gpc PRIVATE tabletop::studies benchmark::benchmark)
+  target_link_libraries(tabletop_bench_gpc PRIVATE tabletop::gp tabletop::synth tabletop::maps benchmark::benchmark)
 endif()
 
 if(TABLETOP_BUILD_TESTS)

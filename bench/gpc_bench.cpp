@@ -1,1 +1,149 @@
-int main() { return 0; }
+// Benchmark: one GP classification fit (hyperparameters learned) and prediction of a 70 x 70
+// grid from 1000 training cells (200 occupied, 800 free), the thesis's largest setting.
+// `--export-data=FILE` also writes the data set for scripts/bench_sklearn_gpc.py, so that
+// scripts/bench-gpc times scikit-learn on exactly the same cells, kernel and start.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+#include "tabletop/gp/classifier.hpp"
+#include "tabletop/gp/linalg.hpp"
+#include "tabletop/maps/occupancy_grid.hpp"
+#include "tabletop/maps/training_samples.hpp"
+#include "tabletop/synth/scene2d.hpp"
+
+namespace {
+
+using namespace tabletop;
+
+constexpr int kGrid = 70;
+constexpr std::size_t kOccupied = 200, kFree = 800;
+
+struct Data {
+  Eigen::MatrixXd x, grid;
+  Eigen::VectorXd y;
+  std::vector<int> truth;
+  std::uint64_t scene_seed = 0;
+};
+
+// The first seeded scene whose camera grid offers 200 occupied and 800 free observed cells.
+Data make_data() {
+  for (std::uint64_t seed = 1;; ++seed) {
+    Rng rng = Rng::derive(2011, "bench/gpc", seed);
+    synth::Scene2DParams sp;
+    const synth::Scene2D scene = synth::generate_scene2d(sp, rng);
+    maps::BeamSensorParams b;
+    maps::OccupancyGrid grid(kGrid, kGrid);
+    maps::CameraPose2D pose;
+    pose.position = Eigen::Vector2d(-10.0, 0.5 * (kGrid - 1));
+    for (int o = 0; o < 3; ++o) {
+      pose.heading_rad = rng.uniform(-M_PI / 6, M_PI / 6);
+      maps::integrate_scan(grid, synth::simulate_scan(scene, pose, b, rng), b);
+    }
+    std::vector<double> prob;
+    std::vector<std::size_t> cells;
+    for (std::size_t c = 0; c < grid.size(); ++c)
+      if (grid.observed(c)) prob.push_back(grid.probability(c)), cells.push_back(c);
+    const auto sel = maps::select_training_cells(prob, kOccupied, kFree, rng);
+    if (sel.occupied.size() < kOccupied || sel.free.size() < kFree) continue;
+    Data d;
+    d.scene_seed = seed;
+    std::vector<std::size_t> chosen = sel.occupied;
+    chosen.insert(chosen.end(), sel.free.begin(), sel.free.end());
+    d.x.resize(static_cast<Eigen::Index>(chosen.size()), 2);
+    d.y.resize(static_cast<Eigen::Index>(chosen.size()));
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      const std::size_t c = cells[chosen[k]];
+      d.x.row(k) << static_cast<double>(c % kGrid), static_cast<double>(c / kGrid);
+      d.y(k) = prob[chosen[k]] > 0.5 ? 1.0 : -1.0;
+    }
+    d.grid.resize(kGrid * kGrid, 2);
+    for (int c = 0; c < kGrid * kGrid; ++c) d.grid.row(c) << c % kGrid, c / kGrid;
+    d.truth.assign(scene.occupied.begin(), scene.occupied.end());
+    return d;
+  }
+}
+
+const Data& data() {
+  static const Data d = make_data();
+  return d;
+}
+
+constexpr double kInitEll = 3.0, kInitSf = 1.0;
+
+void fit_predict(benchmark::State& state, gp::Likelihood lik) {
+  const Data& d = data();
+  double auc_value = 0, ell = 0, sf = 0, lml = 0, fit_s = 0, predict_s = 0;
+  int evaluations = 0;
+  for (auto _ : state) {
+    gp::KernelInit init;
+    init.length_scale = kInitEll;
+    init.signal_std = kInitSf;
+    gp::GpClassifier gpc(gp::make_kernel("SE", 2, init), lik);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto report = gpc.fit(d.x, d.y);
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto pred = gpc.predict(d.grid);
+    predict_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    fit_s = std::chrono::duration<double>(t1 - t0).count();
+    evaluations = report.evaluations;
+    benchmark::DoNotOptimize(pred.probability.data());
+    std::vector<double> p(pred.probability.data(), pred.probability.data() + pred.probability.size());
+    auc_value = auc(p, d.truth);
+    ell = std::exp(gpc.kernel().params()(0));
+    sf = std::exp(gpc.kernel().params()(1));
+    lml = report.final_lml;
+  }
+  state.counters["auc"] = auc_value;
+  state.counters["ell"] = ell;
+  state.counters["sf"] = sf;
+  state.counters["lml"] = lml;
+  state.counters["fit_s"] = fit_s;
+  state.counters["predict_s"] = predict_s;
+  state.counters["evaluations"] = evaluations;
+  state.counters["n_train"] = static_cast<double>(d.x.rows());
+}
+
+void BM_GpcFitPredictLogistic(benchmark::State& s) { fit_predict(s, gp::Likelihood::kLogistic); }
+void BM_GpcFitPredictProbit(benchmark::State& s) { fit_predict(s, gp::Likelihood::kProbit); }
+BENCHMARK(BM_GpcFitPredictLogistic)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_GpcFitPredictProbit)->Unit(benchmark::kSecond)->Iterations(3);
+
+void export_data(const std::string& path) {
+  const Data& d = data();
+  std::ofstream out(path);
+  if (!out) {
+    std::cerr << "gpc_bench: cannot write " << path << "\n";
+    std::exit(2);
+  }
+  out.precision(17);
+  out << "# kernel=SE sf=" << kInitSf << " ell=" << kInitEll << " likelihood=logistic\n";
+  out << "set,w,v,label\n";
+  for (Eigen::Index i = 0; i < d.x.rows(); ++i)
+    out << "train," << d.x(i, 0) << "," << d.x(i, 1) << "," << d.y(i) << "\n";
+  for (Eigen::Index i = 0; i < d.grid.rows(); ++i)
+    out << "test," << d.grid(i, 0) << "," << d.grid(i, 1) << "," << (d.truth[i] ? 1 : -1) << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gp::use_single_threaded_blas();
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--export-data=", 14) == 0) export_data(argv[i] + 14);
+    else rest.push_back(argv[i]);
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

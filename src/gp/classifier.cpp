@@ -67,8 +67,6 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
   x_ = x;
   HyperFitReport report;
   const Eigen::VectorXd theta0 = kernel_->params();
-  report.initial_lml = laplace_fit(*kernel_, x_, y, likelihood_, false, nullptr,
-                                   options.laplace).log_marginal_likelihood;
   if (options.optimise) {
     // Ceres takes ownership of the function.
     auto* objective = new NegativeLogMarginal(*kernel_, x_, y, likelihood_, options);
@@ -87,6 +85,7 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
     report.message = summary.message;
     report.iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.evaluations = objective->evaluations();
+    report.initial_lml = -summary.initial_cost;
     // Ceres returns the best point it accepted.
     if (!theta.allFinite()) theta = theta0;
     kernel_->set_params(theta);
@@ -94,6 +93,7 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
     report.status = "FIXED";
   }
   posterior_ = laplace_fit(*kernel_, x_, y, likelihood_, false, nullptr, options.laplace);
+  if (!options.optimise) report.initial_lml = posterior_.log_marginal_likelihood;
   report.final_lml = posterior_.log_marginal_likelihood;
   report.laplace_converged = posterior_.converged;
   return report;

@@ -92,10 +92,18 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
   const MatrixXd k = kernel.matrix(x);
   LaplaceFit fit;
-  VectorXd a = (alpha_init && alpha_init->size() == n) ? *alpha_init : VectorXd::Zero(n);
-  VectorXd f = k * a;
+  // Start at f = 0, or at f = K alpha_init when that has the higher objective (a warm start
+  // from far-away hyperparameters can be worse than none).
+  VectorXd a = VectorXd::Zero(n);
+  VectorXd f = VectorXd::Zero(n);
   LikTerms t = likelihood_terms(lik, y, f);
-  double psi = -0.5 * a.dot(f) + t.log_p;
+  double psi = t.log_p;
+  if (alpha_init && alpha_init->size() == n) {
+    VectorXd f_warm = k * (*alpha_init);
+    LikTerms t_warm = likelihood_terms(lik, y, f_warm);
+    const double psi_warm = -0.5 * alpha_init->dot(f_warm) + t_warm.log_p;
+    if (psi_warm > psi) a = *alpha_init, f = std::move(f_warm), t = std::move(t_warm), psi = psi_warm;
+  }
   MatrixXd l;
   for (int it = 0; it < options.max_newton_iterations; ++it) {
     const VectorXd sw = t.w.array().sqrt().matrix();
@@ -138,19 +146,22 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   fit.log_marginal_likelihood = psi - l.diagonal().array().log().sum();
   if (!with_gradient) return fit;
 
-  // Alg. 5.1. R = sW B^-1 sW, C = L^-1 sW K.
+  // Alg. 5.1 with R = sW B^-1 sW from one inverse (instead of two triangular solves with n
+  // right-hand sides). diag((K^-1 + W)^-1) = (1 - diag(B^-1)) / W, from
+  // K = sW^-1 (B - I) sW^-1; its rounding error, ~eps / W_i, is multiplied by d3_i = O(W_i).
   const VectorXd& sw = fit.sqrt_w;
-  MatrixXd m = sw.asDiagonal();
-  solve_lower(l, m);  // L^-1 sW
-  const MatrixXd r = gram(m);
-  MatrixXd c = sw.asDiagonal() * k;
-  solve_lower(l, c);
+  const MatrixXd b_inv = inverse_from_cholesky(l);
+  const MatrixXd r = sw.asDiagonal() * b_inv * sw.asDiagonal();
+  VectorXd sigma_diag(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = sw(i) * sw(i);
+    sigma_diag(i) = w > 1e-300 ? (1.0 - b_inv(i, i)) / w : k(i, i);
+  }
   // s2 = d log q / d f_hat = +1/2 diag((K^-1 + W)^-1) * d3: the -1/2 log|B| term gives
   // -1/2 [(K^-1 + W)^-1]_ii dW_ii/df_i with dW_ii/df_i = -d3_i. (Alg. 5.1 prints the sign with
   // W's derivative folded in; GPML and scikit-learn use this form, and the finite-difference
   // test pins it.)
-  const VectorXd s2 =
-      0.5 * (k.diagonal() - c.colwise().squaredNorm().transpose()).cwiseProduct(t.d3);
+  const VectorXd s2 = 0.5 * sigma_diag.cwiseProduct(t.d3);
   const std::vector<MatrixXd> dk = kernel.gradients(x);
   fit.lml_gradient.resize(static_cast<Eigen::Index>(dk.size()));
   for (std::size_t j = 0; j < dk.size(); ++j) {

@@ -1,5 +1,7 @@
 #include "tabletop/gp/linalg.hpp"
 
+#include <malloc.h>
+
 extern "C" {
 void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
@@ -7,6 +9,7 @@ void dtrsm_(const char* side, const char* uplo, const char* transa, const char* 
             const int* ldb);
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void openblas_set_num_threads(int num_threads);
 char* openblas_get_config(void);
 }
@@ -49,7 +52,24 @@ Eigen::MatrixXd gram(const Eigen::MatrixXd& a) {
   return c;
 }
 
-void use_single_threaded_blas() { openblas_set_num_threads(1); }
+Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l) {
+  Eigen::MatrixXd inv = l;
+  const int n = static_cast<int>(l.rows());
+  if (n == 0) return inv;
+  int info = 0;
+  dpotri_("L", &n, inv.data(), &n, &info);
+  inv.triangularView<Eigen::StrictlyUpper>() = inv.transpose();
+  return inv;
+}
+
+void use_single_threaded_blas() {
+  openblas_set_num_threads(1);
+  // The n x n matrices of a fit (8 MB at n = 1000) are allocated and freed many times per
+  // evaluation; served by mmap, each costs page faults that took a quarter of a fit's time.
+  // Keeping them in the heap removes that (memory is returned at exit).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
 
 const char* blas_config() { return openblas_get_config(); }
 

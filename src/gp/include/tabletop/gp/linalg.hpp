@@ -11,10 +11,12 @@ bool cholesky_lower(Eigen::MatrixXd& a);
 void solve_lower(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
 /// B <- L^-T B for lower-triangular L.
 void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
+/// A^-1 from the lower Cholesky factor L of A (LAPACK potri: 2n^3/3 flops).
+Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l);
 /// A^T A (symmetric, both triangles filled).
 Eigen::MatrixXd gram(const Eigen::MatrixXd& a);
 /// One BLAS thread per caller: trials run in parallel, each single-threaded, so results do not
-/// depend on --jobs. Call before any GP work.
+/// depend on --jobs; also keeps large matrices in the heap. Call once before any GP work.
 void use_single_threaded_blas();
 /// OpenBLAS's build/configuration string (for the manifest).
 const char* blas_config();
