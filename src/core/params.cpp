@@ -15,6 +15,8 @@ namespace tabletop {
 namespace {
 
 std::string format_number(double v) {
+  // Whole numbers print as integers (100000, not 1e+05): they are read by people.
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   char buf[64];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   std::string s(buf, end);
@@ -453,6 +455,11 @@ std::string Params::to_yaml(const ParamSchema& schema) const {
   out << YAML::BeginMap;
   std::vector<std::string> open;  // currently open section path components
   for (const auto& spec : schema.specs()) {
+    // A key that does not apply (its only_if condition is false) is left out, so the resolved
+    // config reads back under the same strict rules.
+    if (!spec.active_if_key.empty() &&
+        format_value(at(spec.active_if_key)) != spec.active_if_value)
+      continue;
     std::vector<std::string> parts;
     std::stringstream ss(spec.key);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);

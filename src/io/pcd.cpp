@@ -5,6 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
 #include <limits>
 #include <string>
 #include <system_error>
@@ -147,6 +152,76 @@ bool has_pcd_extension(const std::filesystem::path& path) {
   return ext == ".pcd";
 }
 
+// PCL's reader trusts the header (it crashed on a text file here), so the header is checked
+// first: the keywords PCD v0.7 requires, consistent field lists, WIDTH x HEIGHT = POINTS, a
+// known DATA encoding, and enough bytes for the points.
+void check_pcd_header(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the file");
+  std::map<std::string, std::vector<std::string>> keys;
+  std::string line;
+  std::size_t header_bytes = 0, line_no = 0;
+  const std::size_t kMaxHeaderBytes = 1 << 16;
+  while (std::getline(in, line)) {
+    ++line_no;
+    header_bytes += line.size() + 1;
+    if (header_bytes > kMaxHeaderBytes) fail(path, "no PCD header (no DATA line in the first 64 KiB)");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    static const std::set<std::string> kKnown{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
+                                              "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (!kKnown.count(key))
+      fail(path, "line " + std::to_string(line_no) + ": not a PCD header line: '" +
+                     line.substr(0, 40) + "'");
+    std::vector<std::string> values;
+    for (std::string w; words >> w;) values.push_back(w);
+    keys[key] = values;
+    if (key == "DATA") break;
+  }
+  for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS", "DATA"})
+    if (!keys.count(k) || keys[k].empty()) fail(path, std::string("PCD header has no ") + k + " line");
+  const std::size_t nf = keys["FIELDS"].size();
+  if (keys["SIZE"].size() != nf || keys["TYPE"].size() != nf ||
+      (keys.count("COUNT") && keys["COUNT"].size() != nf))
+    fail(path, "PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
+  auto number = [&](const std::string& key, const std::string& v) {
+    std::size_t pos = 0;
+    unsigned long long x = 0;
+    try {
+      x = std::stoull(v, &pos);
+    } catch (const std::exception&) {
+      pos = 0;
+    }
+    if (pos != v.size() || v.empty() || v[0] == '-') fail(path, "PCD header: " + key + " '" + v + "' is not a count");
+    return static_cast<std::size_t>(x);
+  };
+  std::size_t point_bytes = 0;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const std::size_t count = keys.count("COUNT") ? number("COUNT", keys["COUNT"][i]) : 1;
+    point_bytes += number("SIZE", keys["SIZE"][i]) * count;
+  }
+  const std::size_t width = number("WIDTH", keys["WIDTH"][0]);
+  const std::size_t height = number("HEIGHT", keys["HEIGHT"][0]);
+  const std::size_t points = number("POINTS", keys["POINTS"][0]);
+  if (width * height != points)
+    fail(path, "PCD header: WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
+                   ") is not POINTS (" + std::to_string(points) + ")");
+  const std::string& data = keys["DATA"][0];
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    fail(path, "PCD header: DATA '" + data + "' is not ascii, binary or binary_compressed");
+  std::error_code ec;
+  const std::size_t file_bytes = std::filesystem::file_size(path, ec);
+  const std::size_t body = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
+  if (data == "binary" && body < points * point_bytes)
+    fail(path, "PCD body holds " + std::to_string(body) + " bytes; " + std::to_string(points) +
+                   " points need " + std::to_string(points * point_bytes));
+  if (data == "binary_compressed" && points > 0 && body < 8)
+    fail(path, "PCD body is too short for binary_compressed data");
+}
+
 }  // namespace
 
 std::size_t PointCloud::count_finite() const {
@@ -159,6 +234,7 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) fail(path, "file does not exist");
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
 
+  check_pcd_header(path);
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();

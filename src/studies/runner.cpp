@@ -388,7 +388,8 @@ void list_studies(const fs::path& experiments_dir, std::ostream& out) {
 void describe_study(const std::string& name, std::ostream& out) {
   const Study& s = find_study(name, "describe");
   out << s.name() << ": " << s.title() << "\n\n";
-  for (const auto& spec : config_schema(s).specs()) {
+  const ParamSchema schema = config_schema(s);
+  for (const auto& spec : schema.specs()) {
     out << spec.key << "  (" << to_string(spec.type) << ", default " << format_value(spec.default_value);
     const std::string c = spec.constraint();
     if (!c.empty()) out << ", " << c;

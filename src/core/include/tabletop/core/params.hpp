@@ -85,7 +85,8 @@ class Params {
   /// A ConfigError for a cross-key constraint, formatted like the parser's own errors.
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
 
-  /// The resolved config as YAML, in declaration order, nested by the dotted keys.
+  /// The resolved config as YAML, in declaration order, nested by the dotted keys; keys that do
+  /// not apply under this config's settings (only_if) are left out.
   std::string to_yaml(const ParamSchema& schema) const;
 
   void set(const std::string& key, ParamValue value, std::string origin);

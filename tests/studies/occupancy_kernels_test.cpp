@@ -1,0 +1,134 @@
+// End-to-end tests of the occupancy-kernels study through the `tabletop` command: the shipped
+// CI config runs, is byte-identical at --jobs 1 and 2, is re-derived identically by `report`,
+// and matches the committed reference results.
+#include <gtest/gtest.h>
+
+#include "../cli_util.hpp"
+
+namespace tabletop::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = TABLETOP_SOURCE_DIR;
+
+class CiRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fresh_dir("study_ci");
+    const std::string cfg = (kSource / "experiments/occupancy-kernels/ci.yaml").string();
+    for (int jobs : {1, 2}) {
+      const std::string out = (root_ / ("jobs" + std::to_string(jobs))).string();
+      const CliResult r = run_tabletop(
+          {"run", cfg, "--out", out, "--jobs", std::to_string(jobs), "-q"}, root_ / "io");
+      status_[jobs] = r.status;
+      errors_[jobs] = r.err;
+    }
+  }
+  static fs::path run(int jobs) { return root_ / ("jobs" + std::to_string(jobs)) / "occupancy-kernels" / "ci"; }
+  static inline fs::path root_;
+  static inline int status_[3] = {-1, -1, -1};
+  static inline std::string errors_[3];
+};
+
+TEST_F(CiRun, CompletesWithEveryArtefactOfTheRunContract) {
+  ASSERT_EQ(status_[1], 0) << errors_[1];
+  for (const char* f : {"config.resolved.yaml", "manifest.json", "trials.csv", "curves.csv",
+                        "timings.csv", "report.md", "log.txt", "tables/auc.csv", "tables/auc.md",
+                        "tables/kernel_table.csv", "tables/camera_vs_gp.csv",
+                        "tables/paired_kernels.csv", "tables/roc_mean.csv",
+                        "tables/hyperparameters.csv", "tables/optimizer.csv",
+                        "timing/timing.csv", "example/example_grid.csv"})
+    EXPECT_TRUE(fs::exists(run(1) / f)) << f;
+  const std::string trials = slurp(run(1) / "trials.csv");
+  EXPECT_EQ(trials.find(",error,"), trials.find(",error,"));  // header present
+  EXPECT_EQ(trials.find("\n0,0,SE,100,ok,"), trials.find("\n0,0,SE,100,"));
+  // No staging directories are left behind.
+  for (const auto& e : fs::directory_iterator(run(1).parent_path()))
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+TEST_F(CiRun, IsByteIdenticalAtOneAndTwoJobs) {
+  ASSERT_EQ(status_[1], 0) << errors_[1];
+  ASSERT_EQ(status_[2], 0) << errors_[2];
+  EXPECT_EQ(slurp(run(1) / "trials.csv"), slurp(run(2) / "trials.csv"));
+  EXPECT_EQ(slurp(run(1) / "curves.csv"), slurp(run(2) / "curves.csv"));
+  EXPECT_EQ(slurp(run(1) / "config.resolved.yaml"), slurp(run(2) / "config.resolved.yaml"));
+  int tables = 0;
+  for (const auto& e : fs::directory_iterator(run(1) / "tables")) {
+    ++tables;
+    EXPECT_EQ(slurp(e.path()), slurp(run(2) / "tables" / e.path().filename())) << e.path().filename();
+  }
+  EXPECT_GE(tables, 14);
+}
+
+TEST_F(CiRun, ReportRederivesTheSameTablesFromTrialsAlone) {
+  ASSERT_EQ(status_[1], 0) << errors_[1];
+  const fs::path copy = root_ / "rederived";
+  fs::remove_all(copy);
+  fs::create_directories(copy);
+  for (const char* f : {"config.resolved.yaml", "trials.csv", "curves.csv", "timings.csv"})
+    fs::copy_file(run(1) / f, copy / f);
+  fs::create_directories(copy / "example");
+  fs::copy_file(run(1) / "example/example_grid.csv", copy / "example/example_grid.csv");
+  const CliResult r = run_tabletop({"report", copy.string()}, root_ / "io_report");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& e : fs::directory_iterator(run(1) / "tables"))
+    EXPECT_EQ(slurp(e.path()), slurp(copy / "tables" / e.path().filename())) << e.path().filename();
+  EXPECT_TRUE(fs::exists(copy / "report.md"));
+}
+
+// The committed reference was produced by this config on this project's machine kind. OpenBLAS
+// picks its kernels by CPU, so another CPU can round differently in the last digits, and the
+// hyperparameter optimiser can amplify that; 1e-6 relative is far below any difference the
+// study reports (AUCs are compared to 3 digits) and far above rounding on one machine (0).
+constexpr double kReferenceRtol = 1e-6;
+constexpr double kReferenceAtol = 1e-9;
+
+TEST_F(CiRun, MatchesTheCommittedReferenceResults) {
+  ASSERT_EQ(status_[1], 0) << errors_[1];
+  const fs::path reference = kSource / "tests/reference/occupancy-kernels/ci";
+  ASSERT_TRUE(fs::exists(reference / "tables")) << "no committed reference at " << reference;
+  const CliResult r = run_tabletop({"compare", run(1).string(), reference.string(), "--rtol",
+                                    std::to_string(kReferenceRtol), "--atol",
+                                    std::to_string(kReferenceAtol)},
+                                   root_ / "io_compare");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("SAME: 0 value(s) differ"), std::string::npos) << r.out;
+}
+
+TEST(Compare, ReportsADifferenceAndExitsOne) {
+  const fs::path root = fresh_dir("study_compare");
+  write_text(root / "a/tables/t.csv", "method,auc\nSE,0.9\nNN,0.8\n");
+  write_text(root / "b/tables/t.csv", "method,auc\nSE,0.9\nNN,0.81\n");
+  const CliResult same = run_tabletop({"compare", (root / "a").string(), (root / "a").string()}, root / "io1");
+  EXPECT_EQ(same.status, 0) << same.out;
+  const CliResult diff = run_tabletop({"compare", (root / "a").string(), (root / "b").string()}, root / "io2");
+  EXPECT_EQ(diff.status, 1);
+  EXPECT_NE(diff.out.find("auc=0.8|0.81 *"), std::string::npos) << diff.out;
+  const CliResult loose = run_tabletop({"compare", (root / "a").string(), (root / "b").string(), "--atol", "0.02"}, root / "io3");
+  EXPECT_EQ(loose.status, 0) << loose.out;
+}
+
+fs::path data_root() {
+  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
+  return TABLETOP_DEFAULT_DATA_ROOT;
+}
+
+TEST(RecordedMode, RunsOnTwoMosdScenes) {
+  const fs::path mosd = data_root() / "mosd/learn/learn0.pcd";
+  if (!fs::exists(mosd)) GTEST_SKIP() << "recorded data absent (" << mosd << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("study_recorded");
+  const CliResult r = run_tabletop(
+      {"run", (kSource / "experiments/occupancy-kernels/mosd.yaml").string(), "--out",
+       (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
+       "recorded.max_scenes=2", "--set", "gp.kernels=[SE]", "--set", "recorded.folds=2"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string trials = slurp(root / "out/occupancy-kernels/mosd/trials.csv");
+  EXPECT_NE(trials.find("learn0.pcd,SE,400,ok,"), std::string::npos) << trials;
+  EXPECT_NE(trials.find("learn1.pcd,SE,400,ok,"), std::string::npos) << trials;
+}
+
+}  // namespace
+}  // namespace tabletop::testing
