@@ -1,5 +1,6 @@
 // Benchmark: one GP classification fit (hyperparameters learned) and prediction of a 70 x 70
 // grid from 1000 training cells (200 occupied, 800 free), the thesis's largest setting.
+// `--blas-threads=N` lets that one fit use N cores (trials of a study run one BLAS thread each).
 // `--export-data=FILE` also writes the data set for scripts/bench_sklearn_gpc.py, so that
 // scripts/bench-gpc times scikit-learn on exactly the same cells, kernel and start.
 #include <benchmark/benchmark.h>
@@ -81,7 +82,7 @@ constexpr double kInitEll = 3.0, kInitSf = 1.0;
 void fit_predict(benchmark::State& state, gp::Likelihood lik) {
   const Data& d = data();
   double auc_value = 0, ell = 0, sf = 0, lml = 0, fit_s = 0, predict_s = 0;
-  int evaluations = 0;
+  int evaluations = 0, newton = 0;
   for (auto _ : state) {
     gp::KernelInit init;
     init.length_scale = kInitEll;
@@ -94,6 +95,7 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik) {
     predict_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     fit_s = std::chrono::duration<double>(t1 - t0).count();
     evaluations = report.evaluations;
+    newton = report.newton_iterations;
     benchmark::DoNotOptimize(pred.probability.data());
     std::vector<double> p(pred.probability.data(), pred.probability.data() + pred.probability.size());
     auc_value = auc(p, d.truth);
@@ -108,6 +110,7 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik) {
   state.counters["fit_s"] = fit_s;
   state.counters["predict_s"] = predict_s;
   state.counters["evaluations"] = evaluations;
+  state.counters["newton"] = newton;
   state.counters["n_train"] = static_cast<double>(d.x.rows());
 }
 
@@ -134,11 +137,15 @@ void export_data(const std::string& path) {
 
 }  // namespace
 
+extern "C" void openblas_set_num_threads(int);
+
 int main(int argc, char** argv) {
   gp::use_single_threaded_blas();
   std::vector<char*> rest;
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--export-data=", 14) == 0) export_data(argv[i] + 14);
+    else if (std::strncmp(argv[i], "--blas-threads=", 15) == 0)
+      openblas_set_num_threads(std::atoi(argv[i] + 15));  // one fit on several cores
     else rest.push_back(argv[i]);
   }
   int n = static_cast<int>(rest.size());

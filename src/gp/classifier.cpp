@@ -12,8 +12,8 @@ namespace {
 class NegativeLogMarginal final : public ceres::FirstOrderFunction {
  public:
   NegativeLogMarginal(Kernel& kernel, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                      Likelihood lik, const HyperFitOptions& options)
-      : kernel_(kernel), x_(x), y_(y), lik_(lik), options_(options) {}
+                      Likelihood lik, const HyperFitOptions& options, WarmStart& warm)
+      : kernel_(kernel), x_(x), y_(y), lik_(lik), options_(options), warm_(warm) {}
 
   bool Evaluate(const double* params, double* cost, double* gradient) const override {
     const Eigen::Map<const Eigen::VectorXd> theta(params, kernel_.num_params());
@@ -21,11 +21,13 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
       return false;
     kernel_.set_params(theta);
     LaplaceFit fit =
-        laplace_fit(kernel_, x_, y_, lik_, gradient != nullptr, &warm_alpha_, options_.laplace);
+        laplace_fit(kernel_, x_, y_, lik_, gradient != nullptr, &warm_, options_.laplace);
     ++evaluations_;
+    newton_iterations_ += fit.newton_iterations;
     if (!std::isfinite(fit.log_marginal_likelihood)) return false;
     if (gradient && !fit.lml_gradient.allFinite()) return false;
-    warm_alpha_ = fit.alpha;
+    warm_.alpha = fit.alpha;
+    warm_.f = fit.f_hat;
     *cost = -fit.log_marginal_likelihood;
     if (gradient)
       for (int k = 0; k < kernel_.num_params(); ++k) gradient[k] = -fit.lml_gradient(k);
@@ -33,6 +35,7 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
   }
   int NumParameters() const override { return kernel_.num_params(); }
   int evaluations() const { return evaluations_; }
+  int newton_iterations() const { return newton_iterations_; }
 
  private:
   Kernel& kernel_;
@@ -40,8 +43,9 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
   const Eigen::VectorXd& y_;
   Likelihood lik_;
   const HyperFitOptions& options_;
-  mutable Eigen::VectorXd warm_alpha_;
+  WarmStart& warm_;  // the last mode, shared with the final fit
   mutable int evaluations_ = 0;
+  mutable int newton_iterations_ = 0;
 };
 
 std::string termination_name(ceres::TerminationType t) {
@@ -67,9 +71,10 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
   x_ = x;
   HyperFitReport report;
   const Eigen::VectorXd theta0 = kernel_->params();
+  WarmStart warm;
   if (options.optimise) {
     // Ceres takes ownership of the function.
-    auto* objective = new NegativeLogMarginal(*kernel_, x_, y, likelihood_, options);
+    auto* objective = new NegativeLogMarginal(*kernel_, x_, y, likelihood_, options, warm);
     ceres::GradientProblem problem(objective);
     ceres::GradientProblemSolver::Options solver;
     solver.line_search_direction_type = ceres::LBFGS;
@@ -85,6 +90,7 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
     report.message = summary.message;
     report.iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.evaluations = objective->evaluations();
+    report.newton_iterations = objective->newton_iterations();
     report.initial_lml = -summary.initial_cost;
     // Ceres returns the best point it accepted.
     if (!theta.allFinite()) theta = theta0;
@@ -92,9 +98,11 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
   } else {
     report.status = "FIXED";
   }
-  posterior_ = laplace_fit(*kernel_, x_, y, likelihood_, false, nullptr, options.laplace);
+  // The final mode starts from the optimiser's last one (used only if better than f = 0).
+  posterior_ = laplace_fit(*kernel_, x_, y, likelihood_, false, &warm, options.laplace);
   if (!options.optimise) report.initial_lml = posterior_.log_marginal_likelihood;
   report.final_lml = posterior_.log_marginal_likelihood;
+  report.newton_iterations += posterior_.newton_iterations;
   report.laplace_converged = posterior_.converged;
   return report;
 }

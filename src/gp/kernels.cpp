@@ -61,21 +61,30 @@ class Isotropic : public Kernel {
     return VectorXd::Constant(x.rows(), sf2() * profile(ArrayXXd::Zero(1, 1))(0, 0));
   }
   std::vector<MatrixXd> gradients(const MatrixXd& x) const override {
+    MatrixXd k;
+    std::vector<MatrixXd> g;
+    matrix_and_gradients(x, k, g);
+    return g;
+  }
+  void matrix_and_gradients(const MatrixXd& x, MatrixXd& k,
+                            std::vector<MatrixXd>& g) const override {
     check_dims(x, x, dim_, name());
     const ArrayXXd d = scaled_sq_dist(x, x, VectorXd::Constant(dim_, std::exp(-theta_(0))));
-    std::vector<MatrixXd> g;
-    g.push_back(sf2() * dprofile_dlogell(d).matrix());
-    g.push_back(2.0 * sf2() * profile(d).matrix());
-    extra_gradients(d, g);
-    return g;
+    const ArrayXXd p = profile(d);
+    k = sf2() * p.matrix();
+    g.clear();
+    g.push_back(sf2() * dprofile_dlogell(d, p).matrix());
+    g.push_back(2.0 * k);
+    extra_gradients(d, p, g);
   }
 
  protected:
   double sf2() const { return std::exp(2.0 * theta_(1)); }
-  // g as a function of the scaled squared distance D = r^2 / ell^2, and d g / d log ell.
+  // g as a function of the scaled squared distance D = r^2 / ell^2, and d g / d log ell given
+  // g itself (so no second pass of exponentials).
   virtual ArrayXXd profile(const ArrayXXd& d) const = 0;
-  virtual ArrayXXd dprofile_dlogell(const ArrayXXd& d) const = 0;
-  virtual void extra_gradients(const ArrayXXd&, std::vector<MatrixXd>&) const {}
+  virtual ArrayXXd dprofile_dlogell(const ArrayXXd& d, const ArrayXXd& g) const = 0;
+  virtual void extra_gradients(const ArrayXXd&, const ArrayXXd&, std::vector<MatrixXd>&) const {}
   int dim_;
 };
 
@@ -88,7 +97,7 @@ class SquaredExponential : public Isotropic {
 
  protected:
   ArrayXXd profile(const ArrayXXd& d) const override { return (-0.5 * d).exp(); }
-  ArrayXXd dprofile_dlogell(const ArrayXXd& d) const override { return d * (-0.5 * d).exp(); }
+  ArrayXXd dprofile_dlogell(const ArrayXXd& d, const ArrayXXd& g) const override { return d * g; }
 };
 
 // Matern with nu = 1/2, 3/2, 5/2 (R&W eq. 4.17), t = sqrt(2 nu) r / ell.
@@ -107,13 +116,12 @@ class Matern : public Isotropic {
     if (twice_nu_ == 3) return (1.0 + t) * e;
     return (1.0 + t + t.square() / 3.0) * e;
   }
-  ArrayXXd dprofile_dlogell(const ArrayXXd& d) const override {
-    // dt / d log ell = -t, so d g / d log ell = -t g'(t).
+  ArrayXXd dprofile_dlogell(const ArrayXXd& d, const ArrayXXd& g) const override {
+    // dt / d log ell = -t, so d g / d log ell = -t g'(t); with e = exp(-t) recovered from g.
     const ArrayXXd t = std::sqrt(double(twice_nu_)) * d.sqrt();
-    const ArrayXXd e = (-t).exp();
-    if (twice_nu_ == 1) return t * e;
-    if (twice_nu_ == 3) return t.square() * e;
-    return t.square() * (1.0 + t) * e / 3.0;
+    if (twice_nu_ == 1) return t * g;
+    if (twice_nu_ == 3) return t.square() * g / (1.0 + t);
+    return t.square() * (1.0 + t) * g / (3.0 * (1.0 + t + t.square() / 3.0));
   }
   int twice_nu_;
 };
@@ -135,15 +143,15 @@ class RationalQuadratic : public Isotropic {
   ArrayXXd profile(const ArrayXXd& d) const override {
     return (1.0 + d / (2.0 * alpha())).pow(-alpha());
   }
-  ArrayXXd dprofile_dlogell(const ArrayXXd& d) const override {
+  ArrayXXd dprofile_dlogell(const ArrayXXd& d, const ArrayXXd& g) const override {
     const ArrayXXd u = 1.0 + d / (2.0 * alpha());
-    return u.pow(-alpha() - 1.0) * d;
+    return g / u * d;  // u^(-alpha - 1) D
   }
-  void extra_gradients(const ArrayXXd& d, std::vector<MatrixXd>& g) const override {
+  void extra_gradients(const ArrayXXd& d, const ArrayXXd& p,
+                       std::vector<MatrixXd>& g) const override {
     const double a = alpha();
     const ArrayXXd u = 1.0 + d / (2.0 * a);
-    const ArrayXXd k = u.pow(-a);
-    g.push_back(sf2() * (k * (-a * u.log() + d / (2.0 * u))).matrix());
+    g.push_back(sf2() * (p * (-a * u.log() + d / (2.0 * u))).matrix());
   }
 };
 

@@ -86,49 +86,69 @@ Likelihood parse_likelihood(const std::string& name) {
 std::string to_string(Likelihood l) { return l == Likelihood::kProbit ? "probit" : "logistic"; }
 
 LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y,
-                       Likelihood lik, bool with_gradient, const VectorXd* alpha_init,
+                       Likelihood lik, bool with_gradient, const WarmStart* warm,
                        const LaplaceOptions& options) {
   const Eigen::Index n = x.rows();
   if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
-  const MatrixXd k = kernel.matrix(x);
+  MatrixXd k;
+  std::vector<MatrixXd> dk;
+  if (with_gradient) kernel.matrix_and_gradients(x, k, dk);
+  else k = kernel.matrix(x);
   LaplaceFit fit;
-  // Start at f = 0, or at f = K alpha_init when that has the higher objective (a warm start
-  // from far-away hyperparameters can be worse than none).
+  MatrixXd l;
+  // Newton step from f (alg. 3.1 lines 4-8): the new a, or nothing when B is not PD.
+  auto newton_step = [&](const VectorXd& f_from, const LikTerms& t_from, VectorXd& a_out) {
+    const VectorXd sw = t_from.w.array().sqrt().matrix();
+    if (!factor_b(k, sw, l)) return false;
+    const VectorXd b = t_from.w.cwiseProduct(f_from) + t_from.d1;
+    MatrixXd rhs = sw.cwiseProduct(k * b);
+    solve_lower(l, rhs);
+    solve_lower_transposed(l, rhs);
+    a_out = b - sw.cwiseProduct(rhs.col(0));
+    return true;
+  };
+  auto objective = [&](const VectorXd& a_at, VectorXd& f_out, LikTerms& t_out) {
+    f_out = k * a_at;
+    t_out = likelihood_terms(lik, y, f_out);
+    return -0.5 * a_at.dot(f_out) + t_out.log_p;
+  };
+  // The start with the highest objective among: f = 0; f = K alpha of a previous mode; and one
+  // Newton step from that mode's latent values (the mode moves little when the hyperparameters
+  // do, while alpha = K^-1 f can change a lot).
   VectorXd a = VectorXd::Zero(n);
   VectorXd f = VectorXd::Zero(n);
   LikTerms t = likelihood_terms(lik, y, f);
   double psi = t.log_p;
-  if (alpha_init && alpha_init->size() == n) {
-    VectorXd f_warm = k * (*alpha_init);
-    LikTerms t_warm = likelihood_terms(lik, y, f_warm);
-    const double psi_warm = -0.5 * alpha_init->dot(f_warm) + t_warm.log_p;
-    if (psi_warm > psi) a = *alpha_init, f = std::move(f_warm), t = std::move(t_warm), psi = psi_warm;
+  if (warm && warm->alpha.size() == n && warm->f.size() == n) {
+    VectorXd f_w;
+    LikTerms t_w;
+    const double psi_w = objective(warm->alpha, f_w, t_w);
+    if (psi_w > psi) a = warm->alpha, f = std::move(f_w), t = std::move(t_w), psi = psi_w;
+    VectorXd a_s;
+    if (newton_step(warm->f, likelihood_terms(lik, y, warm->f), a_s)) {
+      ++fit.newton_iterations;
+      const double psi_s = objective(a_s, f_w, t_w);
+      if (psi_s > psi) a = std::move(a_s), f = std::move(f_w), t = std::move(t_w), psi = psi_s;
+    }
   }
-  MatrixXd l;
   for (int it = 0; it < options.max_newton_iterations; ++it) {
-    const VectorXd sw = t.w.array().sqrt().matrix();
-    if (!factor_b(k, sw, l)) break;
-    // Newton step (alg. 3.1 lines 5-8).
-    const VectorXd b = t.w.cwiseProduct(f) + t.d1;
-    MatrixXd rhs = sw.cwiseProduct(k * b);
-    solve_lower(l, rhs);
-    solve_lower_transposed(l, rhs);
-    VectorXd a_new = b - sw.cwiseProduct(rhs.col(0));
+    VectorXd a_new;
+    if (!newton_step(f, t, a_new)) break;
     // Step halving keeps the objective from decreasing.
     double psi_new = 0;
     VectorXd f_new;
     LikTerms t_new;
     for (int halving = 0; halving < 30; ++halving) {
-      f_new = k * a_new;
-      t_new = likelihood_terms(lik, y, f_new);
-      psi_new = -0.5 * a_new.dot(f_new) + t_new.log_p;
+      psi_new = objective(a_new, f_new, t_new);
       if (psi_new >= psi - 1e-12 * std::fabs(psi)) break;
       a_new = 0.5 * (a + a_new);
     }
     const double change = psi_new - psi;
     a = std::move(a_new), f = std::move(f_new), t = std::move(t_new), psi = psi_new;
-    fit.newton_iterations = it + 1;
-    if (std::fabs(change) < options.objective_tolerance) {
+    ++fit.newton_iterations;
+    // Quadratic convergence: after a step that gained `change`, the remaining gap is
+    // O(change^2), so a gain below sqrt(tolerance) leaves Psi within the tolerance.
+    if (std::fabs(change) < std::sqrt(options.objective_tolerance)) {
       fit.converged = true;
       break;
     }
@@ -162,7 +182,6 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   // W's derivative folded in; GPML and scikit-learn use this form, and the finite-difference
   // test pins it.)
   const VectorXd s2 = 0.5 * sigma_diag.cwiseProduct(t.d3);
-  const std::vector<MatrixXd> dk = kernel.gradients(x);
   fit.lml_gradient.resize(static_cast<Eigen::Index>(dk.size()));
   for (std::size_t j = 0; j < dk.size(); ++j) {
     const MatrixXd& cj = dk[j];

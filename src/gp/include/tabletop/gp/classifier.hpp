@@ -24,7 +24,8 @@ struct HyperFitReport {
   std::string status;       // CONVERGENCE, NO_CONVERGENCE, FAILURE, or FIXED when not optimised
   std::string message;
   int iterations = 0;
-  int evaluations = 0;
+  int evaluations = 0;        // marginal-likelihood evaluations
+  int newton_iterations = 0;  // Newton steps over all evaluations and the final fit
   double initial_lml = 0, final_lml = 0;
   bool laplace_converged = false;
 };

@@ -37,6 +37,12 @@ class Kernel {
   virtual Eigen::VectorXd diag(const Eigen::MatrixXd& x) const = 0;
   /// dK(X, X) / d theta_k for every log hyperparameter k, in param_names() order.
   virtual std::vector<Eigen::MatrixXd> gradients(const Eigen::MatrixXd& x) const = 0;
+  /// K(X, X) and its gradients together (kernels override it to share the distance work).
+  virtual void matrix_and_gradients(const Eigen::MatrixXd& x, Eigen::MatrixXd& k,
+                                    std::vector<Eigen::MatrixXd>& g) const {
+    k = matrix(x);
+    g = gradients(x);
+  }
 
  protected:
   Eigen::VectorXd theta_;

@@ -35,13 +35,17 @@ struct LaplaceFit {
   bool converged = false;
 };
 
+/// A previous mode (for other hyperparameters) to start Newton from.
+struct WarmStart {
+  Eigen::VectorXd alpha, f;
+};
+
 /// Finds the mode (alg. 3.1, with step halving when a Newton step lowers the objective) and the
 /// approximate log marginal likelihood; its gradient (alg. 5.1) when `with_gradient`.
-/// `alpha_init` (optional, size n) warm-starts Newton at f = K alpha_init.
+/// `warm` (optional) offers a previous mode as the start; it is used only where it beats f = 0.
 LaplaceFit laplace_fit(const Kernel& kernel, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
                        Likelihood likelihood, bool with_gradient,
-                       const Eigen::VectorXd* alpha_init = nullptr,
-                       const LaplaceOptions& options = {});
+                       const WarmStart* warm = nullptr, const LaplaceOptions& options = {});
 
 struct LaplacePrediction {
   Eigen::VectorXd mean;         // latent predictive mean
