@@ -29,12 +29,17 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// Runs TABLETOP_BINARY with `args` (in `cwd` when given); captures stdout, stderr, status.
+/// Runs TABLETOP_BINARY with `args`; captures stdout, stderr and the exit status.
+/// `env` (optional) holds NAME=value settings for the child's environment.
 inline CliResult run_tabletop(const std::vector<std::string>& args,
-                              const std::filesystem::path& scratch) {
+                              const std::filesystem::path& scratch,
+                              const std::vector<std::string>& env = {}) {
   std::filesystem::create_directories(scratch);
   const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  std::string cmd = shell_quote(TABLETOP_BINARY);
+  std::string cmd;
+  if (!env.empty()) cmd = "env ";
+  for (const auto& e : env) cmd += shell_quote(e) + " ";
+  cmd += shell_quote(TABLETOP_BINARY);
   for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
   const int rc = std::system(cmd.c_str());

@@ -32,7 +32,11 @@ BuildInfo build_info() {
   b.version = TABLETOP_VERSION;
   b.build_type = TABLETOP_BUILD_TYPE;
   b.cxx_flags = TABLETOP_CXX_FLAGS;
+#if defined(__clang__)
+  b.compiler = std::string("clang++ ") + __clang_version__;
+#else
   b.compiler = std::string("g++ ") + __VERSION__;
+#endif
   b.source_dir = TABLETOP_SOURCE_DIR;
   b.default_data_root = TABLETOP_DEFAULT_DATA_ROOT;
   b.libraries.emplace_back("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
@@ -80,6 +84,7 @@ std::string manifest_json(const Manifest& m) {
   j["git"] = {{"commit", g.commit}, {"dirty", g.dirty}};
   nlohmann::ordered_json libs;
   for (const auto& [name, version] : b.libraries) libs[name] = version;
+  for (const auto& [name, version] : m.libraries) libs[name] = version;
   j["build"] = {{"tabletop_version", b.version},
                 {"build_type", b.build_type},
                 {"cxx_flags", b.cxx_flags},

@@ -61,6 +61,8 @@ std::string termination_name(ceres::TerminationType t) {
 
 }  // namespace
 
+std::string ceres_version() { return CERES_VERSION_STRING; }
+
 GpClassifier::GpClassifier(std::unique_ptr<Kernel> kernel, Likelihood likelihood)
     : kernel_(std::move(kernel)), likelihood_(likelihood) {
   if (!kernel_) throw std::invalid_argument("GpClassifier: no kernel");

@@ -17,6 +17,7 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/pcl_config.h>
 
 #include "tabletop/core/error.hpp"
 
@@ -223,6 +224,8 @@ void check_pcd_header(const std::filesystem::path& path) {
 }
 
 }  // namespace
+
+std::string pcl_version() { return PCL_VERSION_PRETTY; }
 
 std::size_t PointCloud::count_finite() const {
   return static_cast<std::size_t>(std::count_if(

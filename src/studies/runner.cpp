@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <boost/version.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,7 +20,9 @@
 #include "tabletop/core/progress.hpp"
 #include "tabletop/core/provenance.hpp"
 #include "tabletop/core/run_dir.hpp"
+#include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
+#include "tabletop/io/pcd.hpp"
 #include "tabletop/studies/study.hpp"
 
 namespace fs = std::filesystem;
@@ -158,6 +162,62 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
 
 }  // namespace
 
+TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
+                       const std::function<void(const std::string&)>& log,
+                       std::vector<TrialOutput>* outputs_out) {
+  const std::size_t n = plan.num_trials();
+  std::vector<TrialOutput> outputs(n);
+  Progress progress = Progress::on_stderr(label, n, quiet);
+  std::atomic<std::size_t> failures{0};
+  parallel_for(
+      n, jobs,
+      [&](std::size_t i) {
+        try {
+          outputs[i] = plan.run_trial(i);
+        } catch (const std::exception& e) {
+          outputs[i] = TrialOutput{};
+          outputs[i].status = "error";
+          outputs[i].error = one_line(e.what());
+        }
+        if (outputs[i].status != "ok") {
+          ++failures;
+          if (log)
+            log("trial " + std::to_string(i) + ": " + outputs[i].status + ": " + outputs[i].error);
+        }
+      },
+      &progress);
+  progress.finish();
+
+  const auto keys = plan.key_columns();
+  TrialTables tables;
+  tables.trials = make_table(keys, {"status", "error"}, plan.result_columns());
+  tables.curves = make_table(keys, plan.curve_columns());
+  tables.timings = make_table(keys, plan.timing_columns());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<Cell> key = plan.trial_key(i);
+    auto row = [&](const std::vector<Cell>& rest, std::size_t width, bool with_status) {
+      std::vector<Cell> r{static_cast<std::int64_t>(i)};
+      r.insert(r.end(), key.begin(), key.end());
+      if (with_status) {
+        r.emplace_back(outputs[i].status);
+        r.emplace_back(outputs[i].error);
+      }
+      std::vector<Cell> padded = rest;
+      padded.resize(width);  // a failed trial has no results: missing cells
+      r.insert(r.end(), padded.begin(), padded.end());
+      return r;
+    };
+    tables.trials.add_row(row(outputs[i].results, plan.result_columns().size(), true));
+    for (const auto& c : outputs[i].curves)
+      tables.curves.add_row(row(c, plan.curve_columns().size(), false));
+    if (!outputs[i].timings.empty())
+      tables.timings.add_row(row(outputs[i].timings, plan.timing_columns().size(), false));
+  }
+  if (log) log(std::to_string(n - failures) + " of " + std::to_string(n) + " trials ok");
+  if (outputs_out) *outputs_out = std::move(outputs);
+  return tables;
+}
+
 fs::path resolve_data_root(const fs::path& explicit_root) {
   if (!explicit_root.empty()) {
     if (!fs::is_directory(explicit_root))
@@ -211,6 +271,10 @@ fs::path run_config(const RunRequest& req) {
   manifest.data_root = env.data_root.string();
   gp::use_single_threaded_blas();
   manifest.notes.emplace_back("blas", gp::blas_config());
+  manifest.libraries = {{"ceres", gp::ceres_version()},
+                        {"pcl", io::pcl_version()},
+                        {"boost", BOOST_LIB_VERSION},
+                        {"openblas", gp::blas_config()}};
 
   auto tp = std::chrono::steady_clock::now();
   const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
@@ -222,59 +286,16 @@ fs::path run_config(const RunRequest& req) {
   log.line("study " + study.name() + ", run " + name + ": " + std::to_string(n) + " trials on " +
            std::to_string(req.jobs) + " job(s)");
 
-  std::vector<TrialOutput> outputs(n);
-  Progress progress = Progress::on_stderr(study.name(), n, req.quiet);
-  std::atomic<std::size_t> failures{0};
   tp = std::chrono::steady_clock::now();
-  parallel_for(
-      n, req.jobs,
-      [&](std::size_t i) {
-        try {
-          outputs[i] = plan->run_trial(i);
-        } catch (const std::exception& e) {
-          outputs[i] = TrialOutput{};
-          outputs[i].status = "error";
-          outputs[i].error = one_line(e.what());
-        }
-        if (outputs[i].status != "ok") {
-          ++failures;
-          log.line("trial " + std::to_string(i) + ": " + outputs[i].status + ": " +
-                   outputs[i].error);
-        }
-      },
-      &progress);
-  progress.finish();
+  std::vector<TrialOutput> outputs;
+  const TrialTables tables = run_trials(*plan, req.jobs, req.quiet, study.name(),
+                                        [&](const std::string& l) { log.line(l); }, &outputs);
   stage("trials", tp);
-
-  const auto keys = plan->key_columns();
-  TrialTables tables;
-  tables.trials = make_table(keys, {"status", "error"}, plan->result_columns());
-  tables.curves = make_table(keys, plan->curve_columns());
-  tables.timings = make_table(keys, plan->timing_columns());
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::vector<Cell> key = plan->trial_key(i);
-    auto row = [&](const std::vector<Cell>& rest, std::size_t width, bool with_status) {
-      std::vector<Cell> r{static_cast<std::int64_t>(i)};
-      r.insert(r.end(), key.begin(), key.end());
-      if (with_status) {
-        r.emplace_back(outputs[i].status);
-        r.emplace_back(outputs[i].error);
-      }
-      std::vector<Cell> padded = rest;
-      padded.resize(width);  // a failed trial has no results: missing cells
-      r.insert(r.end(), padded.begin(), padded.end());
-      return r;
-    };
-    tables.trials.add_row(row(outputs[i].results, plan->result_columns().size(), true));
-    for (const auto& c : outputs[i].curves) tables.curves.add_row(row(c, plan->curve_columns().size(), false));
-    if (!outputs[i].timings.empty())
-      tables.timings.add_row(row(outputs[i].timings, plan->timing_columns().size(), false));
-    for (const auto& [path, content] : outputs[i].artifacts) run.write(path, content);
-  }
+  for (const auto& o : outputs)
+    for (const auto& [path, content] : o.artifacts) run.write(path, content);
   run.write("trials.csv", tables.trials.to_csv());
   if (!plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
   if (!plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
-  log.line(std::to_string(n - failures) + " of " + std::to_string(n) + " trials ok");
 
   tp = std::chrono::steady_clock::now();
   write_report(

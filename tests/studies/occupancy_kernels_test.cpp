@@ -110,6 +110,23 @@ TEST(Compare, ReportsADifferenceAndExitsOne) {
   EXPECT_EQ(loose.status, 0) << loose.out;
 }
 
+TEST(Figures, WithoutMatplotlibTablesAreWrittenAndTheReportSaysSo) {
+  const fs::path root = fresh_dir("study_no_matplotlib");
+  const fs::path cfg = root / "tiny.yaml";
+  write_text(cfg, "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
+                  "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n"
+                  "eval:\n  example_free_samples: 20\n");
+  // /bin/false stands for a Python without matplotlib: the probe `import matplotlib` fails.
+  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (root / "out").string()},
+                                   root / "io", {"TABLETOP_PYTHON=/bin/false"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run = root / "out/occupancy-kernels/tiny";
+  EXPECT_TRUE(fs::exists(run / "tables/auc.csv"));
+  EXPECT_FALSE(fs::exists(run / "figures/roc_kernels.png"));
+  EXPECT_NE(slurp(run / "report.md").find("Figures were not made: matplotlib is not available"), std::string::npos);
+  EXPECT_NE(r.err.find("matplotlib is not available"), std::string::npos) << r.err;
+}
+
 fs::path data_root() {
   if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
   return TABLETOP_DEFAULT_DATA_ROOT;

@@ -29,6 +29,7 @@ struct Manifest {
   int jobs = 1;
   std::vector<std::pair<std::string, double>> stage_seconds;
   std::vector<std::pair<std::string, std::string>> notes;  // free-form facts of the run
+  std::vector<std::pair<std::string, std::string>> libraries;  // beyond build_info()'s
 };
 /// manifest.json: the Manifest plus build, git, host and core count.
 std::string manifest_json(const Manifest& m);

@@ -30,6 +30,9 @@ struct HyperFitReport {
   bool laplace_converged = false;
 };
 
+/// The Ceres version this was built with (for run manifests).
+std::string ceres_version();
+
 class GpClassifier {
  public:
   GpClassifier(std::unique_ptr<Kernel> kernel, Likelihood likelihood);

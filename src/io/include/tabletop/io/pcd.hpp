@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,6 +38,9 @@ struct PointCloud {
 /// named `label` (any integer type) is read into `labels` when present; other fields are ignored.
 /// Throws tabletop::DataError("<path>: ...") when the file is missing, cannot be parsed, has no
 /// x/y/z field or holds zero points.
+/// The PCL version this was built with (for run manifests).
+std::string pcl_version();
+
 PointCloud read_pcd(const std::filesystem::path& path);
 
 /// The regular files ending in ".pcd" (any letter case) directly inside `dir`, sorted naturally by

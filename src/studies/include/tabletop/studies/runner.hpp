@@ -1,9 +1,12 @@
 #pragma once
 // The harness: run a config into a run directory, re-derive a run's report, compare two runs.
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "tabletop/studies/study.hpp"
 
 namespace tabletop::studies {
 
@@ -22,6 +25,14 @@ struct RunRequest {
 /// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
 /// anything is written.
 std::filesystem::path run_config(const RunRequest& request);
+
+/// Runs every trial of `plan` on `jobs` threads (progress on stderr unless quiet) and assembles
+/// trials.csv, curves.csv and timings.csv in trial order. A trial that throws is recorded with
+/// status "error" and its message; the others go on. `outputs` (optional) receives each trial's
+/// output (for its artifacts).
+TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
+                       const std::function<void(const std::string&)>& log,
+                       std::vector<TrialOutput>* outputs = nullptr);
 
 /// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
 void report_run(const std::filesystem::path& run_dir, bool quiet = false);

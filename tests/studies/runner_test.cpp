@@ -1,0 +1,56 @@
+// The harness's trial loop: failing trials are recorded and the run goes on; results are in
+// trial order whatever the number of jobs.
+#include "tabletop/studies/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace tabletop::studies {
+namespace {
+
+// Trial i yields i^2; trial 2 throws, trial 4 reports an algorithm outcome.
+class FakePlan final : public StudyPlan {
+ public:
+  std::size_t num_trials() const override { return 6; }
+  std::vector<std::string> key_columns() const override { return {"scene"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override { return {static_cast<std::int64_t>(i)}; }
+  std::vector<std::string> result_columns() const override { return {"value", "other"}; }
+  std::vector<std::string> curve_columns() const override { return {"x"}; }
+  TrialOutput run_trial(std::size_t i) const override {
+    if (i == 2) throw std::runtime_error("singular\nmatrix");
+    TrialOutput out;
+    out.results = {static_cast<std::int64_t>(i * i)};  // "other" left missing
+    out.curves = {{static_cast<double>(i)}, {static_cast<double>(i) + 0.5}};
+    if (i == 4) out.status = "no_convergence", out.error = "stopped at the iteration limit";
+    return out;
+  }
+};
+
+TEST(RunTrials, RecordsAFailingTrialAndGoesOn) {
+  FakePlan plan;
+  std::vector<std::string> lines;
+  const TrialTables t = run_trials(plan, 2, true, "fake", [&](const std::string& l) { lines.push_back(l); });
+  ASSERT_EQ(t.trials.size(), 6u);
+  EXPECT_EQ(t.trials.to_csv(),
+            "trial,scene,status,error,value,other\n"
+            "0,0,ok,,0,\n"
+            "1,1,ok,,1,\n"
+            "2,2,error,singular matrix,,\n"
+            "3,3,ok,,9,\n"
+            "4,4,no_convergence,stopped at the iteration limit,16,\n"
+            "5,5,ok,,25,\n");
+  EXPECT_EQ(t.curves.size(), 10u);  // two rows for each of the five trials that returned
+  EXPECT_EQ(lines.back(), "4 of 6 trials ok");
+}
+
+TEST(RunTrials, OrderDoesNotDependOnJobs) {
+  FakePlan plan;
+  const TrialTables one = run_trials(plan, 1, true, "fake", nullptr);
+  const TrialTables four = run_trials(plan, 4, true, "fake", nullptr);
+  EXPECT_EQ(one.trials.to_csv(), four.trials.to_csv());
+  EXPECT_EQ(one.curves.to_csv(), four.curves.to_csv());
+}
+
+}  // namespace
+}  // namespace tabletop::studies
