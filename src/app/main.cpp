@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   std::string study;
   auto* describe_cmd = app.add_subcommand("describe", "Every parameter of a study: key, type, default, range, doc");
   describe_cmd->add_option("study", study, "Study name")->required();
+  bool markdown = false;
+  describe_cmd->add_flag("--markdown", markdown, "As a Markdown table (docs/config/<study>.md)");
 
   std::string run_dir;
   auto* report_cmd = app.add_subcommand("report", "Re-derive tables, figures and report.md of a run from its trials");
@@ -72,7 +74,7 @@ int main(int argc, char** argv) {
     } else if (list_cmd->parsed()) {
       studies::list_studies(experiments_dir(), std::cout);
     } else if (describe_cmd->parsed()) {
-      studies::describe_study(study, std::cout);
+      studies::describe_study(study, std::cout, markdown);
     } else if (report_cmd->parsed()) {
       studies::report_run(run_dir);
       std::cout << (fs::path(run_dir) / "report.md").string() << "\n";

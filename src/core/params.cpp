@@ -16,7 +16,7 @@ namespace {
 
 std::string format_number(double v) {
   // Whole numbers print as integers (100000, not 1e+05): they are read by people.
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  if (v == std::floor(v) && std::fabs(v) < 1e16) return std::to_string(static_cast<long long>(v));
   char buf[64];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   std::string s(buf, end);

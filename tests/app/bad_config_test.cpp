@@ -169,6 +169,14 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
   EXPECT_NE(r.out.find("scenes  (int, default 100, [1, 100000], only when source is synthetic)"), std::string::npos) << r.out;
 }
 
+TEST(Cli, ConfigDocsAreUpToDate) {
+  const fs::path dir = fresh_dir("cli_docs");
+  const CliResult r = run_tabletop({"describe", "occupancy-kernels", "--markdown"}, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config/occupancy-kernels.md";
+  EXPECT_EQ(r.out, slurp(doc)) << "regenerate with: tabletop describe occupancy-kernels --markdown > " << doc;
+}
+
 TEST(Cli, ListNamesTheStudyAndItsConfigs) {
   const fs::path dir = fresh_dir("cli_list");
   const CliResult r = run_tabletop({"list"}, dir);

@@ -50,6 +50,7 @@ std::filesystem::path resolve_data_root(const std::filesystem::path& explicit_ro
 
 /// `tabletop list` and `tabletop describe` output.
 void list_studies(const std::filesystem::path& experiments_dir, std::ostream& out);
-void describe_study(const std::string& name, std::ostream& out);
+/// Plain text, or a Markdown table (the docs/config/ pages).
+void describe_study(const std::string& name, std::ostream& out, bool markdown = false);
 
 }  // namespace tabletop::studies
