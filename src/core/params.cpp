@@ -123,7 +123,7 @@ ParamValue node_value(const ParamSpec& spec, const YAML::Node& node, const std::
   } else if (node.IsScalar()) {
     items.push_back(node);  // a single value stands for a one-element list
   } else {
-    fail_at(loc, spec.key, "expected a list of " + to_string(spec.type) + ", got a mapping");
+    fail_at(loc, spec.key, "expected a " + to_string(spec.type) + ", got a mapping");
   }
   if (items.empty()) fail_at(loc, spec.key, "is an empty list; give at least one value");
   const ParamType elem = spec.type == ParamType::kIntList      ? ParamType::kInt
@@ -139,14 +139,14 @@ ParamValue node_value(const ParamSpec& spec, const YAML::Node& node, const std::
     std::vector<std::int64_t> v;
     for (auto& n : items) {
       v.push_back(std::get<std::int64_t>(scalar_value(spec, elem, n, loc)));
-      check_unique(n.Scalar());
+      check_unique(std::to_string(v.back()));
     }
     out = v;
   } else if (elem == ParamType::kDouble) {
     std::vector<double> v;
     for (auto& n : items) {
       v.push_back(std::get<double>(scalar_value(spec, elem, n, loc)));
-      check_unique(n.Scalar());
+      check_unique(format_number(v.back()));
     }
     out = v;
   } else {
@@ -181,9 +181,16 @@ bool is_section(const ParamSchema& schema, const std::string& path) {
 [[noreturn]] void unknown_key(const ParamSchema& schema, const std::string& loc,
                               const std::string& path) {
   const auto dot = path.rfind('.');
-  const std::string prefix = dot == std::string::npos ? "" : path.substr(0, dot + 1);
-  const std::string leaf = dot == std::string::npos ? path : path.substr(dot + 1);
-  const auto valid = keys_under(schema, prefix);
+  std::string prefix = dot == std::string::npos ? "" : path.substr(0, dot + 1);
+  std::string leaf = dot == std::string::npos ? path : path.substr(dot + 1);
+  auto valid = keys_under(schema, prefix);
+  while (valid.empty() && !prefix.empty()) {  // an unknown section: list its nearest known parent
+    const auto up = prefix.rfind('.', prefix.size() - 2);
+    leaf = path.substr(up == std::string::npos ? 0 : up + 1);
+    leaf = leaf.substr(0, leaf.find('.'));
+    prefix = up == std::string::npos ? "" : prefix.substr(0, up + 1);
+    valid = keys_under(schema, prefix);
+  }
   std::string best;
   std::size_t best_d = 3;  // suggest only close matches
   for (const auto& k : valid) {
@@ -250,7 +257,6 @@ Params resolve_root(const ParamSchema& schema, const YAML::Node& root, const std
     if (eq == std::string::npos || eq == 0)
       throw ConfigError("--set " + ov + ": expected key=value");
     const std::string key = ov.substr(0, eq);
-    const std::string loc = "--set " + ov;
     const ParamSpec* spec = schema.find(key);
     if (!spec) unknown_key(schema, "--set", key);
     YAML::Node node;
@@ -511,7 +517,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
+      const std::size_t sub = prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                       std::tolower(static_cast<unsigned char>(b[j - 1]))
+                                   ? 0
+                                   : 1);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
     }
     std::swap(prev, cur);

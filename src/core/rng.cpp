@@ -1,6 +1,7 @@
 #include "tabletop/core/rng.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace tabletop {
 
@@ -51,6 +52,7 @@ double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
 std::uint64_t Rng::uniform_index(std::uint64_t n) {
+  if (n == 0) throw std::invalid_argument("Rng::uniform_index: n must be > 0");
   // Rejection sampling removes the modulo bias.
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
   std::uint64_t x;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -15,13 +16,20 @@ namespace tabletop {
 void write_file_atomic(const fs::path& path, const std::string& content) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  // Unique per process and call, so concurrent writers never share a temporary file.
+  static std::atomic<unsigned long> counter{0};
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                       std::to_string(counter.fetch_add(1));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw IoError(path.string() + ": cannot write (" + tmp.string() + ")");
     out << content;
     out.flush();
-    if (!out) throw IoError(path.string() + ": write failed");
+    if (!out) {
+      out.close();
+      fs::remove(tmp, ec);
+      throw IoError(path.string() + ": write failed");
+    }
   }
   fs::rename(tmp, path, ec);
   if (ec) {

@@ -164,7 +164,8 @@ std::vector<double> roc_at(const std::vector<RocPoint>& curve,
     out.assign(fpr_grid.size(), kNaN);
     return out;
   }
-  for (double f : fpr_grid) {
+  for (double f_raw : fpr_grid) {
+    const double f = std::clamp(f_raw, 0.0, 1.0);
     // The last point with fpr <= f, and the next one; vertical segments take their top.
     std::size_t k = 0;
     while (k + 1 < curve.size() && curve[k + 1].fpr <= f) ++k;

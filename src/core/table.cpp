@@ -29,7 +29,9 @@ Cell parse_cell(const std::string& s) {
   const char* end = s.data() + s.size();
   if (auto [p, ec] = std::from_chars(s.data(), end, i); ec == std::errc() && p == end) return i;
   double d = 0;
-  if (auto [p, ec] = std::from_chars(s.data(), end, d); ec == std::errc() && p == end) return d;
+  if (auto [p, ec] = std::from_chars(s.data(), end, d); ec == std::errc() && p == end &&
+      std::isfinite(d))
+    return d;  // "nan" and "inf" stay text: a missing value is an empty cell
   return s;
 }
 
@@ -96,6 +98,7 @@ std::string Table::to_csv() const {
   out << "\n";
   for (const auto& row : rows_) {
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_escape(format_cell(row[i]));
+    if (row.size() == 1 && std::holds_alternative<std::monostate>(row[0])) out << "\"\"";  // not a blank line
     out << "\n";
   }
   return out.str();

@@ -49,7 +49,7 @@ void integrate_scan(OccupancyGrid& grid, const BeamScan& scan, const BeamSensorP
   const double first = scan.beam_angles_rad.front();
   const double spacing = scan.beam_angles_rad.size() > 1
                              ? scan.beam_angles_rad[1] - scan.beam_angles_rad[0]
-                             : 1.0;
+                             : params.beam_spacing_deg * M_PI / 180.0;
   const int beams = static_cast<int>(scan.beam_angles_rad.size());
   for (int v = 0; v < grid.rows; ++v) {
     for (int w = 0; w < grid.cols; ++w) {

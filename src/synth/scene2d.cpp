@@ -1,5 +1,6 @@
 #include "tabletop/synth/scene2d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,6 +17,10 @@ bool Shape2D::contains(double x, double y) const {
 Scene2D generate_scene2d(const Scene2DParams& p, Rng& rng) {
   if (p.cols <= 0 || p.rows <= 0)
     throw std::invalid_argument("generate_scene2d: grid size must be positive");
+  if (p.objects < 0 || !(p.min_size_cells > 0) || p.min_size_cells > p.max_size_cells ||
+      !(p.max_aspect >= 1))
+    throw std::invalid_argument("generate_scene2d: need objects >= 0, 0 < min_size <= max_size, "
+                                "max_aspect >= 1");
   Scene2D scene;
   scene.cols = p.cols;
   scene.rows = p.rows;
@@ -61,8 +66,9 @@ maps::BeamScan simulate_scan(const Scene2D& scene, const maps::CameraPose2D& pos
         break;
       }
     }
-    // A hit's range gets Gaussian noise; a miss reads the maximum range.
-    scan.ranges_cells.push_back(hit ? range + rng.normal(0.0, params.range_noise_cells) : range);
+    // A hit's range gets Gaussian noise (a range cannot be negative); a miss reads the maximum.
+    scan.ranges_cells.push_back(
+        hit ? std::max(0.0, range + rng.normal(0.0, params.range_noise_cells)) : range);
     scan.hit.push_back(hit ? 1 : 0);
   }
   return scan;

@@ -21,6 +21,9 @@ struct BadConfig {
   std::string message;              // expected error; "FILE" stands for the config's path
 };
 
+// Test names in ctest show the case's name, not its bytes.
+void PrintTo(const BadConfig& c, std::ostream* os) { *os << c.name; }
+
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size())
     s.replace(pos, from.size(), to);

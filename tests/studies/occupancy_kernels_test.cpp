@@ -2,6 +2,7 @@
 // CI config runs, is byte-identical at --jobs 1 and 2, is re-derived identically by `report`,
 // and matches the committed reference results.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "../cli_util.hpp"
 
@@ -12,27 +13,26 @@ namespace fs = std::filesystem;
 
 const fs::path kSource = TABLETOP_SOURCE_DIR;
 
+// Each run of the CI config is made once per test process, on first use (ctest runs every
+// test in its own process, in parallel: the directory is per process).
 class CiRun : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    root_ = fresh_dir("study_ci");
-    const std::string cfg = (kSource / "experiments/occupancy-kernels/ci.yaml").string();
-    for (int jobs : {1, 2}) {
-      const std::string out = (root_ / ("jobs" + std::to_string(jobs))).string();
+  static fs::path run(int jobs) {
+    static const fs::path root = fresh_dir("study_ci_" + std::to_string(::getpid()));
+    const fs::path out = root / ("jobs" + std::to_string(jobs));
+    const fs::path dir = out / "occupancy-kernels" / "ci";
+    if (!fs::exists(dir / "trials.csv")) {
+      const std::string cfg = (kSource / "experiments/occupancy-kernels/ci.yaml").string();
       const CliResult r = run_tabletop(
-          {"run", cfg, "--out", out, "--jobs", std::to_string(jobs), "-q"}, root_ / "io");
-      status_[jobs] = r.status;
-      errors_[jobs] = r.err;
+          {"run", cfg, "--out", out.string(), "--jobs", std::to_string(jobs), "-q"}, root / "io");
+      EXPECT_EQ(r.status, 0) << r.err;
     }
+    return dir;
   }
-  static fs::path run(int jobs) { return root_ / ("jobs" + std::to_string(jobs)) / "occupancy-kernels" / "ci"; }
-  static inline fs::path root_;
-  static inline int status_[3] = {-1, -1, -1};
-  static inline std::string errors_[3];
+  static fs::path scratch(const std::string& name) { return run(1).parent_path().parent_path().parent_path() / name; }
 };
 
 TEST_F(CiRun, CompletesWithEveryArtefactOfTheRunContract) {
-  ASSERT_EQ(status_[1], 0) << errors_[1];
   for (const char* f : {"config.resolved.yaml", "manifest.json", "trials.csv", "curves.csv",
                         "timings.csv", "report.md", "log.txt", "tables/auc.csv", "tables/auc.md",
                         "tables/kernel_table.csv", "tables/camera_vs_gp.csv",
@@ -49,8 +49,6 @@ TEST_F(CiRun, CompletesWithEveryArtefactOfTheRunContract) {
 }
 
 TEST_F(CiRun, IsByteIdenticalAtOneAndTwoJobs) {
-  ASSERT_EQ(status_[1], 0) << errors_[1];
-  ASSERT_EQ(status_[2], 0) << errors_[2];
   EXPECT_EQ(slurp(run(1) / "trials.csv"), slurp(run(2) / "trials.csv"));
   EXPECT_EQ(slurp(run(1) / "curves.csv"), slurp(run(2) / "curves.csv"));
   EXPECT_EQ(slurp(run(1) / "config.resolved.yaml"), slurp(run(2) / "config.resolved.yaml"));
@@ -63,15 +61,14 @@ TEST_F(CiRun, IsByteIdenticalAtOneAndTwoJobs) {
 }
 
 TEST_F(CiRun, ReportRederivesTheSameTablesFromTrialsAlone) {
-  ASSERT_EQ(status_[1], 0) << errors_[1];
-  const fs::path copy = root_ / "rederived";
+  const fs::path copy = scratch("rederived");
   fs::remove_all(copy);
   fs::create_directories(copy);
   for (const char* f : {"config.resolved.yaml", "trials.csv", "curves.csv", "timings.csv"})
     fs::copy_file(run(1) / f, copy / f);
   fs::create_directories(copy / "example");
   fs::copy_file(run(1) / "example/example_grid.csv", copy / "example/example_grid.csv");
-  const CliResult r = run_tabletop({"report", copy.string()}, root_ / "io_report");
+  const CliResult r = run_tabletop({"report", copy.string()}, scratch("io_report"));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const auto& e : fs::directory_iterator(run(1) / "tables"))
     EXPECT_EQ(slurp(e.path()), slurp(copy / "tables" / e.path().filename())) << e.path().filename();
@@ -86,13 +83,14 @@ constexpr double kReferenceRtol = 1e-6;
 constexpr double kReferenceAtol = 1e-9;
 
 TEST_F(CiRun, MatchesTheCommittedReferenceResults) {
-  ASSERT_EQ(status_[1], 0) << errors_[1];
   const fs::path reference = kSource / "tests/reference/occupancy-kernels/ci";
   ASSERT_TRUE(fs::exists(reference / "tables")) << "no committed reference at " << reference;
+  char rtol[32], atol[32];
+  std::snprintf(rtol, sizeof rtol, "%g", kReferenceRtol);
+  std::snprintf(atol, sizeof atol, "%g", kReferenceAtol);
   const CliResult r = run_tabletop({"compare", run(1).string(), reference.string(), "--rtol",
-                                    std::to_string(kReferenceRtol), "--atol",
-                                    std::to_string(kReferenceAtol)},
-                                   root_ / "io_compare");
+                                    rtol, "--atol", atol},
+                                   scratch("io_compare"));
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("SAME: 0 value(s) differ"), std::string::npos) << r.out;
 }
