@@ -55,8 +55,8 @@ LikTerms likelihood_terms(Likelihood lik, const VectorXd& y, const VectorXd& f) 
     } else {
       // R&W eq. 3.15 with t = (y + 1) / 2 and pi = sigmoid(f).
       const double target = 0.5 * (y(i) + 1.0);
-      const double pi = f(i) >= 0 ? 1.0 / (1.0 + std::exp(-f(i)))
-                                  : std::exp(f(i)) / (1.0 + std::exp(f(i)));
+      const double pi =
+          f(i) >= 0 ? 1.0 / (1.0 + std::exp(-f(i))) : std::exp(f(i)) / (1.0 + std::exp(f(i)));
       const double yf = y(i) * f(i);
       t.log_p += yf >= 0 ? -std::log1p(std::exp(-yf)) : yf - std::log1p(std::exp(yf));
       t.d1(i) = target - pi;
@@ -70,8 +70,13 @@ LikTerms likelihood_terms(Likelihood lik, const VectorXd& y, const VectorXd& f) 
 // B = I + sW K sW, factored; false when not positive definite (it always is in exact
 // arithmetic, W >= 0 for both log-concave likelihoods).
 bool factor_b(const MatrixXd& k, const VectorXd& sw, MatrixXd& l) {
-  l = sw.asDiagonal() * k * sw.asDiagonal();
-  l.diagonal().array() += 1.0;
+  // Only the lower triangle is formed: potrf reads nothing else.
+  const Eigen::Index n = k.rows();
+  l.resize(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    l.col(j).tail(n - j) = sw(j) * sw.tail(n - j).cwiseProduct(k.col(j).tail(n - j));
+    l(j, j) += 1.0;
+  }
   return cholesky_lower(l);
 }
 
@@ -85,15 +90,16 @@ Likelihood parse_likelihood(const std::string& name) {
 
 std::string to_string(Likelihood l) { return l == Likelihood::kProbit ? "probit" : "logistic"; }
 
-LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y,
-                       Likelihood lik, bool with_gradient, const WarmStart* warm,
-                       const LaplaceOptions& options) {
+LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y, Likelihood lik,
+                       bool with_gradient, const WarmStart* warm, const LaplaceOptions& options) {
   const Eigen::Index n = x.rows();
   if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
   MatrixXd k;
   std::vector<MatrixXd> dk;
-  if (with_gradient) kernel.matrix_and_gradients(x, k, dk);
-  else k = kernel.matrix(x);
+  if (with_gradient)
+    kernel.matrix_and_gradients(x, k, dk);
+  else
+    k = kernel.matrix(x);
   LaplaceFit fit;
   MatrixXd l;
   // Newton step from f (alg. 3.1 lines 4-8): the new a, or nothing when B is not PD.
@@ -101,14 +107,14 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
     const VectorXd sw = t_from.w.array().sqrt().matrix();
     if (!factor_b(k, sw, l)) return false;
     const VectorXd b = t_from.w.cwiseProduct(f_from) + t_from.d1;
-    MatrixXd rhs = sw.cwiseProduct(k * b);
+    MatrixXd rhs = sw.cwiseProduct(symmetric_times(k, b));
     solve_lower(l, rhs);
     solve_lower_transposed(l, rhs);
     a_out = b - sw.cwiseProduct(rhs.col(0));
     return true;
   };
   auto objective = [&](const VectorXd& a_at, VectorXd& f_out, LikTerms& t_out) {
-    f_out = k * a_at;
+    f_out = symmetric_times(k, a_at);
     t_out = likelihood_terms(lik, y, f_out);
     return -0.5 * a_at.dot(f_out) + t_out.log_p;
   };
@@ -185,9 +191,9 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   fit.lml_gradient.resize(static_cast<Eigen::Index>(dk.size()));
   for (std::size_t j = 0; j < dk.size(); ++j) {
     const MatrixXd& cj = dk[j];
-    const double s1 = 0.5 * a.dot(cj * a) - 0.5 * (r.array() * cj.array()).sum();
-    const VectorXd bj = cj * t.d1;
-    const VectorXd s3 = bj - k * (r * bj);
+    const double s1 = 0.5 * a.dot(symmetric_times(cj, a)) - 0.5 * (r.array() * cj.array()).sum();
+    const VectorXd bj = symmetric_times(cj, t.d1);
+    const VectorXd s3 = bj - symmetric_times(k, symmetric_times(r, bj));
     fit.lml_gradient(static_cast<Eigen::Index>(j)) = s1 + s2.dot(s3);
   }
   return fit;

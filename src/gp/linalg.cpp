@@ -10,6 +10,8 @@ void dtrsm_(const char* side, const char* uplo, const char* transa, const char* 
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
 void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
+            const double* x, const int* incx, const double* beta, double* y, const int* incy);
 void openblas_set_num_threads(int num_threads);
 char* openblas_get_config(void);
 }
@@ -39,6 +41,16 @@ void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b) {
   const double one = 1.0;
   const int lda = static_cast<int>(l.rows());
   dtrsm_("L", "L", "T", "N", &m, &n, &one, l.data(), &lda, b.data(), &m);
+}
+
+Eigen::VectorXd symmetric_times(const Eigen::MatrixXd& a, const Eigen::VectorXd& x) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+  if (n == 0) return y;
+  const double one = 1.0, zero = 0.0;
+  const int inc = 1;
+  dsymv_("L", &n, &one, a.data(), &n, x.data(), &inc, &zero, y.data(), &inc);
+  return y;
 }
 
 Eigen::MatrixXd gram(const Eigen::MatrixXd& a) {

@@ -44,8 +44,8 @@ struct WarmStart {
 /// approximate log marginal likelihood; its gradient (alg. 5.1) when `with_gradient`.
 /// `warm` (optional) offers a previous mode as the start; it is used only where it beats f = 0.
 LaplaceFit laplace_fit(const Kernel& kernel, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                       Likelihood likelihood, bool with_gradient,
-                       const WarmStart* warm = nullptr, const LaplaceOptions& options = {});
+                       Likelihood likelihood, bool with_gradient, const WarmStart* warm = nullptr,
+                       const LaplaceOptions& options = {});
 
 struct LaplacePrediction {
   Eigen::VectorXd mean;         // latent predictive mean

@@ -13,6 +13,8 @@ void solve_lower(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
 void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
 /// A^-1 from the lower Cholesky factor L of A (LAPACK potri: 2n^3/3 flops).
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l);
+/// A x for symmetric A, reading its lower triangle (BLAS symv).
+Eigen::VectorXd symmetric_times(const Eigen::MatrixXd& a, const Eigen::VectorXd& x);
 /// A^T A (symmetric, both triangles filled).
 Eigen::MatrixXd gram(const Eigen::MatrixXd& a);
 /// One BLAS thread per caller: trials run in parallel, each single-threaded, so results do not
