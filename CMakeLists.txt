@@ -27,6 +27,11 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io)
 # OpenBLAS is linked directly (not the libblas alternative) so the dense GP algebra always gets its
 # runtime-dispatched kernels; the trials run one BLAS thread each.
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+find_package(octomap REQUIRED)
+find_package(CGAL REQUIRED)
+# CHOLMOD ships no CMake config: the library, with its headers under suitesparse/.
+find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR NAMES cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # Provenance recorded in every run's manifest.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
@@ -55,9 +60,11 @@ target_compile_definitions(tabletop_core PRIVATE
   TABLETOP_CXX_FLAGS="${TABLETOP_CXX_FLAGS}"
   TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}"
   TABLETOP_VERSION="${PROJECT_VERSION}")
-tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY})
+tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
+target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
 tabletop_module(synth DEPS tabletop::core tabletop::maps)
-tabletop_module(maps DEPS tabletop::core)
+tabletop_module(maps DEPS tabletop::core PRIVATE_DEPS ${OCTOMAP_LIBRARIES} CGAL::CGAL)
+target_include_directories(tabletop_maps PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES})
 target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS})
 tabletop_module(segment DEPS tabletop::core)

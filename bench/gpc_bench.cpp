@@ -97,7 +97,8 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik) {
     evaluations = report.evaluations;
     newton = report.newton_iterations;
     benchmark::DoNotOptimize(pred.probability.data());
-    std::vector<double> p(pred.probability.data(), pred.probability.data() + pred.probability.size());
+    std::vector<double> p(pred.probability.data(),
+                          pred.probability.data() + pred.probability.size());
     auc_value = auc(p, d.truth);
     ell = std::exp(gpc.kernel().params()(0));
     sf = std::exp(gpc.kernel().params()(1));
@@ -143,10 +144,12 @@ int main(int argc, char** argv) {
   gp::use_single_threaded_blas();
   std::vector<char*> rest;
   for (int i = 0; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--export-data=", 14) == 0) export_data(argv[i] + 14);
+    if (std::strncmp(argv[i], "--export-data=", 14) == 0)
+      export_data(argv[i] + 14);
     else if (std::strncmp(argv[i], "--blas-threads=", 15) == 0)
       openblas_set_num_threads(std::atoi(argv[i] + 15));  // one fit on several cores
-    else rest.push_back(argv[i]);
+    else
+      rest.push_back(argv[i]);
   }
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());

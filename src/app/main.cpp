@@ -29,30 +29,35 @@ int main(int argc, char** argv) {
 
   studies::RunRequest run;
   std::string config, data_root;
-  auto* run_cmd = app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
+  auto* run_cmd =
+      app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
   run_cmd->add_option("config", config, "Experiment config (YAML)")->required();
   run_cmd->add_option("--set", run.overrides, "Override a config key: key=value (repeatable)");
   run_cmd->add_option("--out", run.out_dir, "Results root (default: results)");
   run_cmd->add_option("--name", run.name, "Run name (default: the config file's stem)");
   run_cmd->add_option("--jobs,-j", run.jobs, "Trials run in parallel (default: 1)");
   run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
-  run_cmd->add_option("--data-root", data_root, "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
+  run_cmd->add_option("--data-root", data_root,
+                      "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or log lines on stderr");
 
   auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
   std::string study;
-  auto* describe_cmd = app.add_subcommand("describe", "Every parameter of a study: key, type, default, range, doc");
+  auto* describe_cmd =
+      app.add_subcommand("describe", "Every parameter of a study: key, type, default, range, doc");
   describe_cmd->add_option("study", study, "Study name")->required();
   bool markdown = false;
   describe_cmd->add_flag("--markdown", markdown, "As a Markdown table (docs/config/<study>.md)");
 
   std::string run_dir;
-  auto* report_cmd = app.add_subcommand("report", "Re-derive tables, figures and report.md of a run from its trials");
+  auto* report_cmd = app.add_subcommand(
+      "report", "Re-derive tables, figures and report.md of a run from its trials");
   report_cmd->add_option("run_dir", run_dir, "Run directory")->required();
 
   std::string run_a, run_b;
   studies::CompareOptions cmp;
-  auto* compare_cmd = app.add_subcommand("compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
   compare_cmd->add_option("run_a", run_a, "First run directory")->required();
   compare_cmd->add_option("run_b", run_b, "Second run directory (the reference)")->required();
   compare_cmd->add_option("--rtol", cmp.rtol, "Relative tolerance (default 1e-9)");

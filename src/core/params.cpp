@@ -113,8 +113,9 @@ ParamValue node_value(const ParamSpec& spec, const YAML::Node& node, const std::
   if (node.IsNull()) fail_at(loc, spec.key, "has no value");
   if (!is_list(spec.type)) {
     if (node.IsSequence() || node.IsMap())
-      fail_at(loc, spec.key, "expected a single " + to_string(spec.type) + ", got a " +
-                                 (node.IsMap() ? "mapping" : "list"));
+      fail_at(loc, spec.key,
+              "expected a single " + to_string(spec.type) + ", got a " +
+                  (node.IsMap() ? "mapping" : "list"));
     return scalar_value(spec, spec.type, node, loc);
   }
   std::vector<YAML::Node> items;
@@ -199,7 +200,8 @@ bool is_section(const ParamSchema& schema, const std::string& path) {
   }
   std::string msg = "unknown key";
   if (!best.empty()) msg += "; did you mean '" + prefix + best + "'?";
-  msg += " (valid keys" + (prefix.empty() ? std::string() : " under '" + prefix.substr(0, prefix.size() - 1) + "'") +
+  msg += " (valid keys" +
+         (prefix.empty() ? std::string() : " under '" + prefix.substr(0, prefix.size() - 1) + "'") +
          ": " + join(valid, ", ") + ")";
   fail_at(loc, path, msg);
 }
@@ -220,8 +222,9 @@ void walk(const ParamSchema& schema, const YAML::Node& map, const std::string& p
       out[path] = Setting{node_value(*spec, it->second, loc), loc};
     } else if (is_section(schema, path)) {
       if (!it->second.IsMap())
-        fail_at(loc, path, "is a section; expected a mapping of: " +
-                               join(keys_under(schema, path + "."), ", "));
+        fail_at(
+            loc, path,
+            "is a section; expected a mapping of: " + join(keys_under(schema, path + "."), ", "));
       walk(schema, it->second, path + ".", source, out);
     } else {
       unknown_key(schema, loc, path);
@@ -312,13 +315,20 @@ void emit(YAML::Emitter& out, const ParamValue& v) {
 
 std::string to_string(ParamType type) {
   switch (type) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "float";
-    case ParamType::kString: return "string";
-    case ParamType::kIntList: return "list of int";
-    case ParamType::kDoubleList: return "list of float";
-    case ParamType::kStringList: return "list of string";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "float";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kIntList:
+      return "list of int";
+    case ParamType::kDoubleList:
+      return "list of float";
+    case ParamType::kStringList:
+      return "list of string";
   }
   return "?";
 }
@@ -327,10 +337,14 @@ std::string format_value(const ParamValue& value) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) return format_number(x);
-        else if constexpr (std::is_same_v<T, std::string>) return x;
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          return format_number(x);
+        else if constexpr (std::is_same_v<T, std::string>)
+          return x;
         else if constexpr (std::is_same_v<T, std::vector<double>>) {
           std::vector<std::string> s;
           for (double d : x) s.push_back(format_number(d));
@@ -366,9 +380,8 @@ ParamSchema& ParamSchema::add_int(const std::string& key, std::int64_t def,
   add({key, ParamType::kInt, doc, def, min, max});
   return *this;
 }
-ParamSchema& ParamSchema::add_double(const std::string& key, double def,
-                                     std::optional<double> min, std::optional<double> max,
-                                     const std::string& doc) {
+ParamSchema& ParamSchema::add_double(const std::string& key, double def, std::optional<double> min,
+                                     std::optional<double> max, const std::string& doc) {
   add({key, ParamType::kDouble, doc, def, min, max});
   return *this;
 }
@@ -463,8 +476,7 @@ std::string Params::to_yaml(const ParamSchema& schema) const {
   for (const auto& spec : schema.specs()) {
     // A key that does not apply (its only_if condition is false) is left out, so the resolved
     // config reads back under the same strict rules.
-    if (!spec.active_if_key.empty() &&
-        format_value(at(spec.active_if_key)) != spec.active_if_value)
+    if (!spec.active_if_key.empty() && format_value(at(spec.active_if_key)) != spec.active_if_value)
       continue;
     std::vector<std::string> parts;
     std::stringstream ss(spec.key);
@@ -496,7 +508,8 @@ std::string read_config_study(const std::filesystem::path& file) {
   YAML::Node root = load_yaml(read_text(file), source);
   const YAML::Node study = root["study"];
   if (!study) throw ConfigError(source + ": study: missing; every config names its study");
-  if (!study.IsScalar()) throw ConfigError(where(source, study.Mark()) + ": study: expected a name");
+  if (!study.IsScalar())
+    throw ConfigError(where(source, study.Mark()) + ": study: expected a name");
   return study.Scalar();
 }
 
@@ -517,10 +530,11 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                                       std::tolower(static_cast<unsigned char>(b[j - 1]))
-                                   ? 0
-                                   : 1);
+      const std::size_t sub =
+          prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                 std::tolower(static_cast<unsigned char>(b[j - 1]))
+                             ? 0
+                             : 1);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
     }
     std::swap(prev, cur);

@@ -75,8 +75,8 @@ void RunDirectory::commit() {
   fs::path old;
   if (fs::exists(final_)) {
     if (!force_) throw IoError(final_.string() + ": appeared during the run; not replaced");
-    old = final_.parent_path() / ("." + final_.filename().string() + ".old-" +
-                                  std::to_string(::getpid()));
+    old = final_.parent_path() /
+          ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
     fs::remove_all(old, ec);
     fs::rename(final_, old, ec);
     if (ec) throw IoError(final_.string() + ": cannot move the old run aside");

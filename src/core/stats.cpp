@@ -79,8 +79,10 @@ PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<
     const double d = a[i] - b[i];
     all_diffs.push_back(d);
     if (d > 0) ++t.wins_a;
-    if (d == 0) ++t.n_zero;
-    else diffs.push_back(d);
+    if (d == 0)
+      ++t.n_zero;
+    else
+      diffs.push_back(d);
   }
   t.median_difference = median_of(all_diffs);
   t.n = diffs.size();
@@ -136,8 +138,7 @@ double auc(const std::vector<double>& scores, const std::vector<int>& labels) {
   return u / (static_cast<double>(pos) * static_cast<double>(neg));
 }
 
-std::vector<RocPoint> roc_curve(const std::vector<double>& scores,
-                                const std::vector<int>& labels) {
+std::vector<RocPoint> roc_curve(const std::vector<double>& scores, const std::vector<int>& labels) {
   if (scores.size() != labels.size()) throw std::invalid_argument("roc_curve: sizes differ");
   std::vector<std::size_t> order(scores.size());
   std::iota(order.begin(), order.end(), 0);

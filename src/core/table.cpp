@@ -29,8 +29,8 @@ Cell parse_cell(const std::string& s) {
   const char* end = s.data() + s.size();
   if (auto [p, ec] = std::from_chars(s.data(), end, i); ec == std::errc() && p == end) return i;
   double d = 0;
-  if (auto [p, ec] = std::from_chars(s.data(), end, d); ec == std::errc() && p == end &&
-      std::isfinite(d))
+  if (auto [p, ec] = std::from_chars(s.data(), end, d);
+      ec == std::errc() && p == end && std::isfinite(d))
     return d;  // "nan" and "inf" stay text: a missing value is an empty cell
   return s;
 }
@@ -46,10 +46,14 @@ std::string format_cell(const Cell& cell) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, std::monostate>) return "";
-        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) return std::isfinite(x) ? shortest(x) : "";
-        else return x;
+        if constexpr (std::is_same_v<T, std::monostate>)
+          return "";
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          return std::isfinite(x) ? shortest(x) : "";
+        else
+          return x;
       },
       cell);
 }
@@ -94,11 +98,14 @@ std::string Table::text(std::size_t row, const std::string& col) const {
 
 std::string Table::to_csv() const {
   std::ostringstream out;
-  for (std::size_t i = 0; i < columns_.size(); ++i) out << (i ? "," : "") << csv_escape(columns_[i]);
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    out << (i ? "," : "") << csv_escape(columns_[i]);
   out << "\n";
   for (const auto& row : rows_) {
-    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_escape(format_cell(row[i]));
-    if (row.size() == 1 && std::holds_alternative<std::monostate>(row[0])) out << "\"\"";  // not a blank line
+    for (std::size_t i = 0; i < row.size(); ++i)
+      out << (i ? "," : "") << csv_escape(format_cell(row[i]));
+    if (row.size() == 1 && std::holds_alternative<std::monostate>(row[0]))
+      out << "\"\"";  // not a blank line
     out << "\n";
   }
   return out.str();
@@ -141,14 +148,20 @@ Table Table::from_csv(const std::string& text, const std::string& source_name) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_quotes) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') in_quotes = false;
-      else field += c, line += c == '\n';
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        in_quotes = false;
+      else
+        field += c, line += c == '\n';
       continue;
     }
-    if (c == '"' && field.empty()) in_quotes = true, field_started = true;
-    else if (c == ',') record.push_back(field), field.clear(), field_started = true;
-    else if (c == '\r') continue;
+    if (c == '"' && field.empty())
+      in_quotes = true, field_started = true;
+    else if (c == ',')
+      record.push_back(field), field.clear(), field_started = true;
+    else if (c == '\r')
+      continue;
     else if (c == '\n') {
       if (field_started || !field.empty() || !record.empty()) {
         record.push_back(field);
@@ -160,7 +173,8 @@ Table Table::from_csv(const std::string& text, const std::string& source_name) {
     }
   }
   if (in_quotes) throw DataError(source_name + ":" + std::to_string(line) + ": unterminated quote");
-  if (field_started || !field.empty() || !record.empty()) record.push_back(field), records.push_back(record);
+  if (field_started || !field.empty() || !record.empty())
+    record.push_back(field), records.push_back(record);
   if (records.empty()) throw DataError(source_name + ": empty table (no header line)");
   Table table(records[0]);
   for (std::size_t r = 1; r < records.size(); ++r) {

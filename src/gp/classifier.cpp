@@ -17,8 +17,7 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
 
   bool Evaluate(const double* params, double* cost, double* gradient) const override {
     const Eigen::Map<const Eigen::VectorXd> theta(params, kernel_.num_params());
-    if ((theta.array().abs() > options_.log_param_bound).any() || !theta.allFinite())
-      return false;
+    if ((theta.array().abs() > options_.log_param_bound).any() || !theta.allFinite()) return false;
     kernel_.set_params(theta);
     LaplaceFit fit =
         laplace_fit(kernel_, x_, y_, lik_, gradient != nullptr, &warm_, options_.laplace);
@@ -50,11 +49,16 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
 
 std::string termination_name(ceres::TerminationType t) {
   switch (t) {
-    case ceres::CONVERGENCE: return "CONVERGENCE";
-    case ceres::NO_CONVERGENCE: return "NO_CONVERGENCE";
-    case ceres::FAILURE: return "FAILURE";
-    case ceres::USER_SUCCESS: return "USER_SUCCESS";
-    case ceres::USER_FAILURE: return "USER_FAILURE";
+    case ceres::CONVERGENCE:
+      return "CONVERGENCE";
+    case ceres::NO_CONVERGENCE:
+      return "NO_CONVERGENCE";
+    case ceres::FAILURE:
+      return "FAILURE";
+    case ceres::USER_SUCCESS:
+      return "USER_SUCCESS";
+    case ceres::USER_FAILURE:
+      return "USER_FAILURE";
   }
   return "UNKNOWN";
 }

@@ -93,7 +93,9 @@ class SquaredExponential : public Isotropic {
   SquaredExponential(int dim, const KernelInit& init) : Isotropic(dim, init, 0) {}
   std::string name() const override { return "SE"; }
   std::vector<std::string> param_names() const override { return {"log_ell", "log_sf"}; }
-  std::unique_ptr<Kernel> clone() const override { return std::make_unique<SquaredExponential>(*this); }
+  std::unique_ptr<Kernel> clone() const override {
+    return std::make_unique<SquaredExponential>(*this);
+  }
 
  protected:
   ArrayXXd profile(const ArrayXXd& d) const override { return (-0.5 * d).exp(); }
@@ -103,7 +105,8 @@ class SquaredExponential : public Isotropic {
 // Matern with nu = 1/2, 3/2, 5/2 (R&W eq. 4.17), t = sqrt(2 nu) r / ell.
 class Matern : public Isotropic {
  public:
-  Matern(int dim, const KernelInit& init, int twice_nu) : Isotropic(dim, init, 0), twice_nu_(twice_nu) {}
+  Matern(int dim, const KernelInit& init, int twice_nu)
+      : Isotropic(dim, init, 0), twice_nu_(twice_nu) {}
   std::string name() const override { return "Mat" + std::to_string(twice_nu_); }
   std::vector<std::string> param_names() const override { return {"log_ell", "log_sf"}; }
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<Matern>(*this); }
@@ -136,7 +139,9 @@ class RationalQuadratic : public Isotropic {
   std::vector<std::string> param_names() const override {
     return {"log_ell", "log_sf", "log_alpha"};
   }
-  std::unique_ptr<Kernel> clone() const override { return std::make_unique<RationalQuadratic>(*this); }
+  std::unique_ptr<Kernel> clone() const override {
+    return std::make_unique<RationalQuadratic>(*this);
+  }
 
  protected:
   double alpha() const { return std::exp(theta_(2)); }
@@ -169,7 +174,9 @@ class SquaredExponentialArd : public Kernel {
     n.push_back("log_sf");
     return n;
   }
-  std::unique_ptr<Kernel> clone() const override { return std::make_unique<SquaredExponentialArd>(*this); }
+  std::unique_ptr<Kernel> clone() const override {
+    return std::make_unique<SquaredExponentialArd>(*this);
+  }
   MatrixXd cross(const MatrixXd& a, const MatrixXd& b) const override {
     check_dims(a, b, dim_, name());
     return sf2() * (-0.5 * scaled_sq_dist(a, b, inv_ell()).array()).exp().matrix();
@@ -193,8 +200,8 @@ class SquaredExponentialArd : public Kernel {
 };
 
 // Neural-network (arcsine) kernel, R&W eq. 4.29, on augmented inputs (1, x) with
-// Sigma = diag(sigma0^2, sigma^2 I): k = sf^2 (2/pi) asin(2 x~'S z~ / sqrt((1 + 2 x~'S x~)(1 + 2 z~'S z~))).
-// theta = [log sigma0, log sigma, log sf].
+// Sigma = diag(sigma0^2, sigma^2 I): k = sf^2 (2/pi) asin(2 x~'S z~ / sqrt((1 + 2 x~'S x~)(1 + 2
+// z~'S z~))). theta = [log sigma0, log sigma, log sf].
 class NeuralNetwork : public Kernel {
  public:
   NeuralNetwork(int dim, const KernelInit& init) : dim_(dim) {
@@ -223,8 +230,9 @@ class NeuralNetwork : public Kernel {
     const ArrayXXd dk_dz = sf2() * (2.0 / M_PI) / (1.0 - p.z.square()).sqrt();
     const ArrayXXd sqrt_bc = (p.b.replicate(1, p.c.cols()) * p.c.replicate(p.b.rows(), 1)).sqrt();
     auto dz = [&](const ArrayXXd& da, const Eigen::ArrayXd& db, const Eigen::RowVectorXd& dc) {
-      return ArrayXXd(da / sqrt_bc - 0.5 * p.z * ((db / p.b.col(0)).replicate(1, p.c.cols()) +
-                                                  (dc.array() / p.c.row(0)).replicate(p.b.rows(), 1)));
+      return ArrayXXd(da / sqrt_bc - 0.5 * p.z *
+                                         ((db / p.b.col(0)).replicate(1, p.c.cols()) +
+                                          (dc.array() / p.c.row(0)).replicate(p.b.rows(), 1)));
     };
     // d(sigma0^2)/d log sigma0 = 2 sigma0^2: a, b, c each gain 2 * 2 sigma0^2.
     const Eigen::Index n = x.rows();
@@ -234,14 +242,15 @@ class NeuralNetwork : public Kernel {
     const Eigen::ArrayXd sq = x.rowwise().squaredNorm().array();
     std::vector<MatrixXd> g;
     g.push_back((dk_dz * dz(da0, db0, db0.matrix().transpose())).matrix());
-    g.push_back((dk_dz * dz(4 * s2 * dot, 4 * s2 * sq, (4 * s2 * sq).matrix().transpose())).matrix());
+    g.push_back(
+        (dk_dz * dz(4 * s2 * dot, 4 * s2 * sq, (4 * s2 * sq).matrix().transpose())).matrix());
     g.push_back(2.0 * sf2() * (2.0 / M_PI) * p.z.asin().matrix());
     return g;
   }
 
  private:
   struct Parts {
-    ArrayXXd z;      // the asin argument
+    ArrayXXd z;         // the asin argument
     Eigen::ArrayXXd b;  // 1 + 2 x~'S x~ per row of a (column vector)
     Eigen::ArrayXXd c;  // 1 + 2 z~'S z~ per row of b (row vector)
   };

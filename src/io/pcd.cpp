@@ -6,13 +6,13 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
-#include <vector>
-#include <limits>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
@@ -166,14 +166,15 @@ void check_pcd_header(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++line_no;
     header_bytes += line.size() + 1;
-    if (header_bytes > kMaxHeaderBytes) fail(path, "no PCD header (no DATA line in the first 64 KiB)");
+    if (header_bytes > kMaxHeaderBytes)
+      fail(path, "no PCD header (no DATA line in the first 64 KiB)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream words(line);
     std::string key;
     words >> key;
-    static const std::set<std::string> kKnown{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
-                                              "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    static const std::set<std::string> kKnown{"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                              "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
     if (!kKnown.count(key))
       fail(path, "line " + std::to_string(line_no) + ": not a PCD header line: '" +
                      line.substr(0, 40) + "'");
@@ -183,7 +184,8 @@ void check_pcd_header(const std::filesystem::path& path) {
     if (key == "DATA") break;
   }
   for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS", "DATA"})
-    if (!keys.count(k) || keys[k].empty()) fail(path, std::string("PCD header has no ") + k + " line");
+    if (!keys.count(k) || keys[k].empty())
+      fail(path, std::string("PCD header has no ") + k + " line");
   const std::size_t nf = keys["FIELDS"].size();
   if (keys["SIZE"].size() != nf || keys["TYPE"].size() != nf ||
       (keys.count("COUNT") && keys["COUNT"].size() != nf))
@@ -196,7 +198,8 @@ void check_pcd_header(const std::filesystem::path& path) {
     } catch (const std::exception&) {
       pos = 0;
     }
-    if (pos != v.size() || v.empty() || v[0] == '-') fail(path, "PCD header: " + key + " '" + v + "' is not a count");
+    if (pos != v.size() || v.empty() || v[0] == '-')
+      fail(path, "PCD header: " + key + " '" + v + "' is not a count");
     return static_cast<std::size_t>(x);
   };
   std::size_t point_bytes = 0;
@@ -208,8 +211,8 @@ void check_pcd_header(const std::filesystem::path& path) {
   const std::size_t height = number("HEIGHT", keys["HEIGHT"][0]);
   const std::size_t points = number("POINTS", keys["POINTS"][0]);
   if (width * height != points)
-    fail(path, "PCD header: WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
-                   ") is not POINTS (" + std::to_string(points) + ")");
+    fail(path, "PCD header: WIDTH x HEIGHT (" + std::to_string(width) + " x " +
+                   std::to_string(height) + ") is not POINTS (" + std::to_string(points) + ")");
   const std::string& data = keys["DATA"][0];
   if (data != "ascii" && data != "binary" && data != "binary_compressed")
     fail(path, "PCD header: DATA '" + data + "' is not ascii, binary or binary_compressed");

@@ -61,8 +61,8 @@ void integrate_scan(OccupancyGrid& grid, const BeamScan& scan, const BeamSensorP
       if (k < 0 || k >= beams) continue;
       const double offset = bearing - scan.beam_angles_rad[k];
       if (std::fabs(offset) > 0.5 * spacing + 1e-12) continue;
-      const double p = inverse_sensor_model(range, offset, scan.ranges_cells[k], scan.hit[k] != 0,
-                                            params);
+      const double p =
+          inverse_sensor_model(range, offset, scan.ranges_cells[k], scan.hit[k] != 0, params);
       grid.update(static_cast<std::size_t>(v) * grid.cols + w, p);
     }
   }

@@ -58,9 +58,8 @@ struct GpOutcome {
   double fit_s = 0, predict_s = 0;
 };
 
-GpOutcome fit_and_predict(const Params& p, const std::string& kernel_name,
-                          const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                          const Eigen::MatrixXd& x_star) {
+GpOutcome fit_and_predict(const Params& p, const std::string& kernel_name, const Eigen::MatrixXd& x,
+                          const Eigen::VectorXd& y, const Eigen::MatrixXd& x_star) {
   GpOutcome o;
   gp::GpClassifier gpc(gp::make_kernel(kernel_name, 2, kernel_init(p)),
                        gp::parse_likelihood(p.get_string("gp.likelihood")));
@@ -120,8 +119,8 @@ void append_optimiser(const GpOutcome& o, std::vector<Cell>& row) {
   row.push_back(static_cast<std::int64_t>(o.report.laplace_converged ? 1 : 0));
 }
 
-const std::vector<std::string> kOptimiserColumns{"lml_initial",       "lml",
-                                                 "optimizer_status",  "optimizer_iterations",
+const std::vector<std::string> kOptimiserColumns{"lml_initial",           "lml",
+                                                 "optimizer_status",      "optimizer_iterations",
                                                  "optimizer_evaluations", "laplace_converged"};
 
 void add_curve(TrialOutput& out, const std::string& method, const std::string& subset,
@@ -152,10 +151,18 @@ class SyntheticPlan final : public StudyPlan {
     return {static_cast<std::int64_t>(s), kernels_[k], free_[f]};
   }
   std::vector<std::string> result_columns() const override {
-    std::vector<std::string> c{"n_cells",        "n_observed",       "n_unobserved",
-                               "n_occupied",     "n_occupied_unobserved", "n_train",
-                               "n_train_occupied", "n_train_free",   "auc_all",
-                               "auc_unobserved", "auc_observed",     "camera_auc_all",
+    std::vector<std::string> c{"n_cells",
+                               "n_observed",
+                               "n_unobserved",
+                               "n_occupied",
+                               "n_occupied_unobserved",
+                               "n_train",
+                               "n_train_occupied",
+                               "n_train_free",
+                               "auc_all",
+                               "auc_unobserved",
+                               "auc_observed",
+                               "camera_auc_all",
                                "camera_auc_unobserved"};
     c.insert(c.end(), kOptimiserColumns.begin(), kOptimiserColumns.end());
     c.insert(c.end(), hyperparameter_columns().begin(), hyperparameter_columns().end());
@@ -178,14 +185,17 @@ class SyntheticPlan final : public StudyPlan {
     std::vector<double> prob(n);
     std::vector<std::size_t> observed_cells;
     for (std::size_t c = 0; c < n; ++c) {
-      coords[c] = Eigen::Vector2d(static_cast<double>(c % camera.cols), static_cast<double>(c / camera.cols));
+      coords[c] = Eigen::Vector2d(static_cast<double>(c % camera.cols),
+                                  static_cast<double>(c / camera.cols));
       prob[c] = camera.probability(c);
       if (camera.observed(c)) observed_cells.push_back(c);
     }
     std::vector<Eigen::Vector2d> cand_coords;
     std::vector<double> cand_prob;
-    for (std::size_t c : observed_cells) cand_coords.push_back(coords[c]), cand_prob.push_back(prob[c]);
-    Rng sample_rng = Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(free_[f]));
+    for (std::size_t c : observed_cells)
+      cand_coords.push_back(coords[c]), cand_prob.push_back(prob[c]);
+    Rng sample_rng =
+        Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(free_[f]));
     const TrainingSet train = draw_training(p_, cand_coords, cand_prob, free_[f], sample_rng);
 
     Eigen::MatrixXd all(static_cast<Eigen::Index>(n), 2);
@@ -193,7 +203,8 @@ class SyntheticPlan final : public StudyPlan {
     const GpOutcome gp = fit_and_predict(p_, kernels_[k], train.x, train.y, all);
 
     std::vector<int> truth(scene.occupied.begin(), scene.occupied.end());
-    std::vector<double> gp_p(gp.prediction.probability.data(), gp.prediction.probability.data() + n);
+    std::vector<double> gp_p(gp.prediction.probability.data(),
+                             gp.prediction.probability.data() + n);
     std::vector<double> gp_un, cam_un, gp_obs;
     std::vector<int> truth_un, truth_obs;
     std::int64_t occ = 0, occ_un = 0;
@@ -231,7 +242,8 @@ class SyntheticPlan final : public StudyPlan {
     }
     if (static_cast<std::int64_t>(s) == p_.get_int("eval.example_scene") &&
         kernels_[k] == example_kernel_ && free_[f] == example_free_)
-      out.artifacts["example/example_grid.csv"] = example_table(camera, truth, gp, train, coords).to_csv();
+      out.artifacts["example/example_grid.csv"] =
+          example_table(camera, truth, gp, train, coords).to_csv();
     return out;
   }
 
@@ -278,7 +290,8 @@ class SyntheticPlan final : public StudyPlan {
   Table example_table(const maps::OccupancyGrid& camera, const std::vector<int>& truth,
                       const GpOutcome& gp, const TrainingSet& train,
                       const std::vector<Eigen::Vector2d>& coords) const {
-    Table t({"w", "v", "truth", "observed", "camera_p", "gp_p", "gp_mean", "gp_std", "train_label"});
+    Table t(
+        {"w", "v", "truth", "observed", "camera_p", "gp_p", "gp_mean", "gp_std", "train_label"});
     std::vector<Cell> label(camera.size());
     for (Eigen::Index r = 0; r < train.x.rows(); ++r) {
       const std::size_t c = static_cast<std::size_t>(train.x(r, 1)) * camera.cols +
@@ -321,16 +334,18 @@ class RecordedPlan final : public StudyPlan {
         scenes_(std::move(scenes)),
         grid_(fpr_grid(p.get_int("eval.roc_points"))) {}
 
-  std::size_t num_trials() const override { return scenes_.size() * free_.size() * kernels_.size(); }
+  std::size_t num_trials() const override {
+    return scenes_.size() * free_.size() * kernels_.size();
+  }
   std::vector<std::string> key_columns() const override { return {"scene", "kernel", "n_free"}; }
   std::vector<Cell> trial_key(std::size_t i) const override {
     const auto [s, f, k] = split(i);
     return {scenes_[s].name, kernels_[k], free_[f]};
   }
   std::vector<std::string> result_columns() const override {
-    std::vector<std::string> c{"n_cells", "n_observed", "n_occupied_observed", "n_occluded",
-                               "n_unknown", "folds", "auc_heldout", "baseline_auc_heldout",
-                               "mean_p_occluded"};
+    std::vector<std::string> c{
+        "n_cells", "n_observed",  "n_occupied_observed",  "n_occluded",     "n_unknown",
+        "folds",   "auc_heldout", "baseline_auc_heldout", "mean_p_occluded"};
     c.insert(c.end(), kOptimiserColumns.begin(), kOptimiserColumns.end());
     c.insert(c.end(), hyperparameter_columns().begin(), hyperparameter_columns().end());
     return c;
@@ -373,7 +388,8 @@ class RecordedPlan final : public StudyPlan {
     Rng fold_rng = Rng::derive(seed_, "occupancy-kernels/folds", s);
     std::vector<std::size_t> order(observed.size());
     for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
-    for (std::size_t j = order.size(); j > 1; --j) std::swap(order[j - 1], order[fold_rng.uniform_index(j)]);
+    for (std::size_t j = order.size(); j > 1; --j)
+      std::swap(order[j - 1], order[fold_rng.uniform_index(j)]);
     std::vector<int> fold_of(observed.size());
     for (std::size_t j = 0; j < order.size(); ++j) fold_of[order[j]] = static_cast<int>(j % folds);
 
@@ -388,15 +404,18 @@ class RecordedPlan final : public StudyPlan {
       std::vector<double> cand_prob;
       std::vector<std::size_t> held;
       for (std::size_t j = 0; j < observed.size(); ++j) {
-        if (fold_of[j] == fold) held.push_back(j);
-        else cand_coords.push_back(coord(observed[j])), cand_prob.push_back(prob[j]);
+        if (fold_of[j] == fold)
+          held.push_back(j);
+        else
+          cand_coords.push_back(coord(observed[j])), cand_prob.push_back(prob[j]);
       }
       Rng sample_rng = Rng::derive(seed_, "occupancy-kernels/recorded-sample",
                                    s * 1000 + static_cast<std::uint64_t>(fold),
                                    static_cast<std::uint64_t>(free_[f]));
       const TrainingSet train = draw_training(p_, cand_coords, cand_prob, free_[f], sample_rng);
       Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size() + occluded.size()), 2);
-      for (std::size_t j = 0; j < held.size(); ++j) query.row(j) = coord(observed[held[j]]).transpose();
+      for (std::size_t j = 0; j < held.size(); ++j)
+        query.row(j) = coord(observed[held[j]]).transpose();
       if (!occluded.empty()) query.bottomRows(occ_x.rows()) = occ_x;
       last = fit_and_predict(p_, kernels_[k], train.x, train.y, query);
       fit_s += last.fit_s, predict_s += last.predict_s;
@@ -409,15 +428,16 @@ class RecordedPlan final : public StudyPlan {
         p_occluded_sum += last.prediction.probability(static_cast<Eigen::Index>(held.size() + j));
     }
     TrialOutput out;
-    out.results = {static_cast<std::int64_t>(g.evidence.size()),
-                   static_cast<std::int64_t>(observed.size()),
-                   static_cast<std::int64_t>(occ),
-                   static_cast<std::int64_t>(occluded.size()),
-                   static_cast<std::int64_t>(unknown),
-                   static_cast<std::int64_t>(folds),
-                   number_cell(auc(scores, labels)),
-                   number_cell(auc(baseline, labels)),
-                   occluded.empty() ? Cell{} : number_cell(p_occluded_sum / (folds * occluded.size()))};
+    out.results = {
+        static_cast<std::int64_t>(g.evidence.size()),
+        static_cast<std::int64_t>(observed.size()),
+        static_cast<std::int64_t>(occ),
+        static_cast<std::int64_t>(occluded.size()),
+        static_cast<std::int64_t>(unknown),
+        static_cast<std::int64_t>(folds),
+        number_cell(auc(scores, labels)),
+        number_cell(auc(baseline, labels)),
+        occluded.empty() ? Cell{} : number_cell(p_occluded_sum / (folds * occluded.size()))};
     append_optimiser(last, out.results);  // the last fold's fit
     append_hyperparameters(last, out.results);
     out.timings = {fit_s / folds, predict_s / folds};
@@ -466,7 +486,8 @@ std::vector<RecordedScene> load_recorded(const Params& p, const RunEnv& env) {
     segment::PlaneFitParams pf;
     pf.inlier_distance_m = p.get_double("recorded.plane_inlier_distance_m");
     pf.seed = mix64(env.seed ^ std::hash<std::string>{}(file.filename().string()));
-    const segment::PlaneFit plane = segment::fit_support_plane(cloud.points, cloud.sensor_origin, pf);
+    const segment::PlaneFit plane =
+        segment::fit_support_plane(cloud.points, cloud.sensor_origin, pf);
     if (!plane.ok) throw DataError(file.string() + ": no table plane found: " + plane.message);
     RecordedScene rs;
     rs.name = file.filename().string();
@@ -505,47 +526,105 @@ ParamSchema schema() {
   s.add_int("scenes", 100, 1, 100000, "Number of synthetic scenes.").only_if("source", "synthetic");
   s.add_int("scene.cols", 70, 8, 1000, "Grid width [cells].").only_if("source", "synthetic");
   s.add_int("scene.rows", 70, 8, 1000, "Grid height [cells].").only_if("source", "synthetic");
-  s.add_int("scene.objects", 10, 0, 200, "Objects per scene (overlaps allowed).").only_if("source", "synthetic");
-  s.add_double("scene.min_size_cells", 2.0, 0.5, 500, "Smallest semi-axis / half side of an object [cells].").only_if("source", "synthetic");
-  s.add_double("scene.max_size_cells", 8.0, 0.5, 500, "Largest semi-axis / half side of an object [cells].").only_if("source", "synthetic");
-  s.add_double("scene.max_aspect", 3.0, 1.0, 20.0, "Largest aspect ratio of ellipses and rectangles.").only_if("source", "synthetic");
-  s.add_int("camera.observations", 3, 1, 100, "Camera observations per scene, all from one position.").only_if("source", "synthetic");
-  s.add_double("camera.offset_cells", 10.0, 0.0, 1000, "Camera distance to the left of the grid's left column [cells].").only_if("source", "synthetic");
-  s.add_double("camera.max_heading_deg", 30.0, 0.0, 89.0, "Viewing directions are uniform in +/- this angle about the grid's x axis [deg].").only_if("source", "synthetic");
-  s.add_double("camera.fov_deg", 45.0, 1.0, 179.0, "Horizontal field of view [deg].").only_if("source", "synthetic");
-  s.add_double("camera.beam_spacing_deg", 0.5, 0.01, 10.0, "Angle between neighbouring beams [deg].").only_if("source", "synthetic");
-  s.add_double("camera.range_noise_cells", 1.0, 0.01, 20.0, "Std of the Gaussian range noise [cells].").only_if("source", "synthetic");
-  s.add_double("camera.max_range_cells", 120.0, 1.0, 10000, "Range of a beam with no return [cells].").only_if("source", "synthetic");
-  s.add_double("camera.p_hit", 0.9, 0.5, 0.999, "Inverse sensor model: p(occ) at the measured range on the beam axis.").only_if("source", "synthetic");
-  s.add_double("camera.p_free", 0.35, 0.001, 0.5, "Inverse sensor model: p(occ) in front of the hit on the beam axis.").only_if("source", "synthetic");
-  s.add_double("camera.angular_sigma_deg", 0.25, 0.001, 10.0, "Gaussian fall-off of the evidence away from a beam's axis [deg].").only_if("source", "synthetic");
-  s.add_choice_list("gp.kernels", gp::kernel_names(), gp::kernel_names(), "Covariance functions to compare.");
-  s.add_choice("gp.likelihood", "probit", {"probit", "logistic"}, "Likelihood of the GP classifier.");
-  s.add_int_list("gp.free_samples", {200, 400, 600, 800}, 1, 100000, "Numbers of free training cells.");
-  s.add_int("gp.max_occupied_samples", 200, 1, 100000, "Cap on the number of occupied training cells.");
-  s.add_choice("gp.sampling", "confidence", {"confidence", "uniform"}, "Training cells drawn with probability proportional to |p(occ) - 0.5|, or uniformly.");
-  s.add_bool("gp.optimise", true, "Learn the hyperparameters per trial (Ceres L-BFGS on the Laplace marginal likelihood).");
+  s.add_int("scene.objects", 10, 0, 200, "Objects per scene (overlaps allowed).")
+      .only_if("source", "synthetic");
+  s.add_double("scene.min_size_cells", 2.0, 0.5, 500,
+               "Smallest semi-axis / half side of an object [cells].")
+      .only_if("source", "synthetic");
+  s.add_double("scene.max_size_cells", 8.0, 0.5, 500,
+               "Largest semi-axis / half side of an object [cells].")
+      .only_if("source", "synthetic");
+  s.add_double("scene.max_aspect", 3.0, 1.0, 20.0,
+               "Largest aspect ratio of ellipses and rectangles.")
+      .only_if("source", "synthetic");
+  s.add_int("camera.observations", 3, 1, 100,
+            "Camera observations per scene, all from one position.")
+      .only_if("source", "synthetic");
+  s.add_double("camera.offset_cells", 10.0, 0.0, 1000,
+               "Camera distance to the left of the grid's left column [cells].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.max_heading_deg", 30.0, 0.0, 89.0,
+               "Viewing directions are uniform in +/- this angle about the grid's x axis [deg].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.fov_deg", 45.0, 1.0, 179.0, "Horizontal field of view [deg].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.beam_spacing_deg", 0.5, 0.01, 10.0,
+               "Angle between neighbouring beams [deg].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.range_noise_cells", 1.0, 0.01, 20.0,
+               "Std of the Gaussian range noise [cells].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.max_range_cells", 120.0, 1.0, 10000,
+               "Range of a beam with no return [cells].")
+      .only_if("source", "synthetic");
+  s.add_double("camera.p_hit", 0.9, 0.5, 0.999,
+               "Inverse sensor model: p(occ) at the measured range on the beam axis.")
+      .only_if("source", "synthetic");
+  s.add_double("camera.p_free", 0.35, 0.001, 0.5,
+               "Inverse sensor model: p(occ) in front of the hit on the beam axis.")
+      .only_if("source", "synthetic");
+  s.add_double("camera.angular_sigma_deg", 0.25, 0.001, 10.0,
+               "Gaussian fall-off of the evidence away from a beam's axis [deg].")
+      .only_if("source", "synthetic");
+  s.add_choice_list("gp.kernels", gp::kernel_names(), gp::kernel_names(),
+                    "Covariance functions to compare.");
+  s.add_choice("gp.likelihood", "probit", {"probit", "logistic"},
+               "Likelihood of the GP classifier.");
+  s.add_int_list("gp.free_samples", {200, 400, 600, 800}, 1, 100000,
+                 "Numbers of free training cells.");
+  s.add_int("gp.max_occupied_samples", 200, 1, 100000,
+            "Cap on the number of occupied training cells.");
+  s.add_choice(
+      "gp.sampling", "confidence", {"confidence", "uniform"},
+      "Training cells drawn with probability proportional to |p(occ) - 0.5|, or uniformly.");
+  s.add_bool(
+      "gp.optimise", true,
+      "Learn the hyperparameters per trial (Ceres L-BFGS on the Laplace marginal likelihood).");
   s.add_int("gp.max_iterations", 50, 1, 10000, "L-BFGS iterations of the hyperparameter fit.");
-  s.add_double("gp.init.length_scale_cells", 3.0, 1e-3, 1e4, "Initial length scale of SE, SEARD, Matern and RQ [cells].");
+  s.add_double("gp.init.length_scale_cells", 3.0, 1e-3, 1e4,
+               "Initial length scale of SE, SEARD, Matern and RQ [cells].");
   s.add_double("gp.init.signal_std", 1.0, 1e-3, 1e3, "Initial signal standard deviation sf.");
   s.add_double("gp.init.rq_alpha", 1.0, 1e-3, 1e3, "Initial RQ shape alpha.");
   s.add_double("gp.init.nn_sigma0", 1.0, 1e-3, 1e3, "Initial NN bias-weight std sigma0.");
-  s.add_double("gp.init.nn_sigma_per_cell", 0.05, 1e-5, 1e3, "Initial NN input-weight std sigma [1/cells].");
-  s.add_int("eval.roc_points", 101, 3, 10001, "False-positive rates at which each ROC curve is sampled.");
-  s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure (synthetic).").only_if("source", "synthetic");
-  s.add_choice("eval.example_kernel", "SEARD", gp::kernel_names(), "Kernel of the example figure and of the ROC-across-sample-counts figure.");
-  s.add_int("eval.example_free_samples", 400, 1, 100000, "Free-sample count of the example figure and of the ROC-across-kernels figure.");
-  s.add_string("recorded.dir", "mosd/learn", "Folder of PCD files (relative paths are under the data root).").only_if("source", "recorded");
-  s.add_int("recorded.max_scenes", 0, 0, 100000, "Use only the first N files (natural order); 0: all.").only_if("source", "recorded");
-  s.add_double("recorded.cell_size_m", 0.01, 0.001, 1.0, "Grid cell edge [m].").only_if("source", "recorded");
-  s.add_double("recorded.min_height_m", 0.01, 0.0, 1.0, "Points higher than this above the table are object points [m].").only_if("source", "recorded");
-  s.add_double("recorded.max_height_m", 0.4, 0.01, 5.0, "Points higher than this are ignored [m].").only_if("source", "recorded");
-  s.add_double("recorded.table_band_m", 0.01, 0.0, 0.2, "Points within this of the plane are table surface [m].").only_if("source", "recorded");
-  s.add_double("recorded.plane_inlier_distance_m", 0.01, 1e-4, 0.2, "RANSAC inlier distance of the table plane [m].").only_if("source", "recorded");
-  s.add_int("recorded.max_cells_per_side", 300, 8, 5000, "Refuse grids larger than this per side.").only_if("source", "recorded");
-  s.add_int("recorded.folds", 5, 2, 50, "k of the k-fold evaluation over the observed cells.").only_if("source", "recorded");
-  s.add_double("recorded.p_point_occupied", 0.7, 0.5001, 0.999, "Evidence of one object point for its cell's occupancy.").only_if("source", "recorded");
-  s.add_double("recorded.p_point_free", 0.4, 0.001, 0.4999, "Evidence of one table point (p(occ) < 0.5).").only_if("source", "recorded");
+  s.add_double("gp.init.nn_sigma_per_cell", 0.05, 1e-5, 1e3,
+               "Initial NN input-weight std sigma [1/cells].");
+  s.add_int("eval.roc_points", 101, 3, 10001,
+            "False-positive rates at which each ROC curve is sampled.");
+  s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure (synthetic).")
+      .only_if("source", "synthetic");
+  s.add_choice("eval.example_kernel", "SEARD", gp::kernel_names(),
+               "Kernel of the example figure and of the ROC-across-sample-counts figure.");
+  s.add_int("eval.example_free_samples", 400, 1, 100000,
+            "Free-sample count of the example figure and of the ROC-across-kernels figure.");
+  s.add_string("recorded.dir", "mosd/learn",
+               "Folder of PCD files (relative paths are under the data root).")
+      .only_if("source", "recorded");
+  s.add_int("recorded.max_scenes", 0, 0, 100000,
+            "Use only the first N files (natural order); 0: all.")
+      .only_if("source", "recorded");
+  s.add_double("recorded.cell_size_m", 0.01, 0.001, 1.0, "Grid cell edge [m].")
+      .only_if("source", "recorded");
+  s.add_double("recorded.min_height_m", 0.01, 0.0, 1.0,
+               "Points higher than this above the table are object points [m].")
+      .only_if("source", "recorded");
+  s.add_double("recorded.max_height_m", 0.4, 0.01, 5.0, "Points higher than this are ignored [m].")
+      .only_if("source", "recorded");
+  s.add_double("recorded.table_band_m", 0.01, 0.0, 0.2,
+               "Points within this of the plane are table surface [m].")
+      .only_if("source", "recorded");
+  s.add_double("recorded.plane_inlier_distance_m", 0.01, 1e-4, 0.2,
+               "RANSAC inlier distance of the table plane [m].")
+      .only_if("source", "recorded");
+  s.add_int("recorded.max_cells_per_side", 300, 8, 5000, "Refuse grids larger than this per side.")
+      .only_if("source", "recorded");
+  s.add_int("recorded.folds", 5, 2, 50, "k of the k-fold evaluation over the observed cells.")
+      .only_if("source", "recorded");
+  s.add_double("recorded.p_point_occupied", 0.7, 0.5001, 0.999,
+               "Evidence of one object point for its cell's occupancy.")
+      .only_if("source", "recorded");
+  s.add_double("recorded.p_point_free", 0.4, 0.001, 0.4999,
+               "Evidence of one table point (p(occ) < 0.5).")
+      .only_if("source", "recorded");
   return s;
 }
 
@@ -556,16 +635,17 @@ void validate(const Params& p) {
                                          " is larger than scene.max_size_cells (" +
                                          format_value(p.value("scene.max_size_cells")) + ")");
     if (p.get_int("eval.example_scene") >= p.get_int("scenes"))
-      p.fail("eval.example_scene", std::to_string(p.get_int("eval.example_scene")) +
-                                       " is not a scene (scenes: " +
-                                       std::to_string(p.get_int("scenes")) + ")");
+      p.fail("eval.example_scene",
+             std::to_string(p.get_int("eval.example_scene")) +
+                 " is not a scene (scenes: " + std::to_string(p.get_int("scenes")) + ")");
   }
   if (p.was_set("eval.example_kernel") && example_kernel(p) != p.get_string("eval.example_kernel"))
-    p.fail("eval.example_kernel", "'" + p.get_string("eval.example_kernel") + "' is not in gp.kernels");
+    p.fail("eval.example_kernel",
+           "'" + p.get_string("eval.example_kernel") + "' is not in gp.kernels");
   if (p.was_set("eval.example_free_samples") &&
       example_free_samples(p) != p.get_int("eval.example_free_samples"))
-    p.fail("eval.example_free_samples", std::to_string(p.get_int("eval.example_free_samples")) +
-                                            " is not in gp.free_samples");
+    p.fail("eval.example_free_samples",
+           std::to_string(p.get_int("eval.example_free_samples")) + " is not in gp.free_samples");
 }
 
 std::unique_ptr<StudyPlan> make_plan(const Params& p, const RunEnv& env) {

@@ -61,7 +61,8 @@ std::string mean_pm_std(const Summary& s) {
 
 void add_summary(Table& t, std::vector<Cell> key, const Summary& s) {
   key.push_back(static_cast<std::int64_t>(s.n));
-  for (double v : {s.mean, s.stddev, s.ci95_low, s.ci95_high, s.median}) key.push_back(number_cell(v));
+  for (double v : {s.mean, s.stddev, s.ci95_low, s.ci95_high, s.median})
+    key.push_back(number_cell(v));
   t.add_row(std::move(key));
 }
 
@@ -108,13 +109,18 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
     const std::string subset = metrics[m].substr(4);  // "all", "unobserved", "heldout"
     for (const auto& f : frees) {
       for (const auto& k : kernels)
-        add_summary(auc_table, {k, f, subset}, summarize(values(by_scene(trials, k, f, metrics[m]))));
+        add_summary(auc_table, {k, f, subset},
+                    summarize(values(by_scene(trials, k, f, metrics[m]))));
       if (!kernels.empty())
         add_summary(auc_table, {"camera", f, subset},
                     summarize(values(by_scene(trials, kernels.front(), f, camera_metrics[m]))));
     }
   }
-  agg.tables.push_back({"auc", "AUC of the predicted p(occ) against the ground truth per method, free-sample count and cell subset, across scenes (mean, sample std, 95% Student-t interval)", auc_table});
+  agg.tables.push_back(
+      {"auc",
+       "AUC of the predicted p(occ) against the ground truth per method, free-sample count and "
+       "cell subset, across scenes (mean, sample std, 95% Student-t interval)",
+       auc_table});
 
   // Thesis layout: kernels x free-sample counts, mean ± std of the main metric.
   std::vector<std::string> cols{"kernel"};
@@ -122,15 +128,20 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
   Table layout(cols);
   for (const auto& k : kernels) {
     std::vector<Cell> row{k};
-    for (const auto& f : frees) row.emplace_back(mean_pm_std(summarize(values(by_scene(trials, k, f, main_metric)))));
+    for (const auto& f : frees)
+      row.emplace_back(mean_pm_std(summarize(values(by_scene(trials, k, f, main_metric)))));
     layout.add_row(row);
   }
-  agg.tables.push_back({"kernel_table", "Mean ± std across scenes of " + main_metric + " (rows: kernels; columns: numbers of free training samples), the thesis's table layout", layout});
+  agg.tables.push_back(
+      {"kernel_table",
+       "Mean ± std across scenes of " + main_metric +
+           " (rows: kernels; columns: numbers of free training samples), the thesis's table layout",
+       layout});
 
   // Camera-only grid against the GP-predicted grid, paired by scene.
-  Table cam(std::vector<std::string>{"kernel", "n_free", "subset", "n_pairs", "camera_mean", "gp_mean",
-                                     "mean_difference", "difference_ci95_low", "difference_ci95_high",
-                                     "gp_wins", "wilcoxon_p"});
+  Table cam(std::vector<std::string>{"kernel", "n_free", "subset", "n_pairs", "camera_mean",
+                                     "gp_mean", "mean_difference", "difference_ci95_low",
+                                     "difference_ci95_high", "gp_wins", "wilcoxon_p"});
   for (std::size_t m = 0; m < metrics.size(); ++m)
     for (const auto& f : frees)
       for (const auto& k : kernels) {
@@ -140,22 +151,28 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
         for (std::size_t i = 0; i < g.size(); ++i) d.push_back(g[i] - c[i]);
         const Summary sd = summarize(d), sg = summarize(g), sc = summarize(c);
         const PairedTest w = wilcoxon_signed_rank(g, c);
-        cam.add_row({k, f, metrics[m].substr(4), static_cast<std::int64_t>(sd.n), number_cell(sc.mean),
-                     number_cell(sg.mean), number_cell(sd.mean), number_cell(sd.ci95_low),
-                     number_cell(sd.ci95_high), static_cast<std::int64_t>(w.wins_a), number_cell(w.p_value)});
+        cam.add_row({k, f, metrics[m].substr(4), static_cast<std::int64_t>(sd.n),
+                     number_cell(sc.mean), number_cell(sg.mean), number_cell(sd.mean),
+                     number_cell(sd.ci95_low), number_cell(sd.ci95_high),
+                     static_cast<std::int64_t>(w.wins_a), number_cell(w.p_value)});
       }
-  agg.tables.push_back({"camera_vs_gp", "GP prediction against the camera-only grid (unobserved cells at 0.5), paired by scene: mean AUC difference with its 95% interval, scenes where the GP wins, exact Wilcoxon signed-rank p", cam});
+  agg.tables.push_back({"camera_vs_gp",
+                        "GP prediction against the camera-only grid (unobserved cells at 0.5), "
+                        "paired by scene: mean AUC difference with its 95% interval, scenes where "
+                        "the GP wins, exact Wilcoxon signed-rank p",
+                        cam});
 
   // Paired comparisons between kernels on the main metric.
-  Table pairs(std::vector<std::string>{"n_free", "kernel_a", "kernel_b", "n_pairs", "median_difference",
-                                       "a_wins", "wilcoxon_p", "p_holm"});
+  Table pairs(std::vector<std::string>{"n_free", "kernel_a", "kernel_b", "n_pairs",
+                                       "median_difference", "a_wins", "wilcoxon_p", "p_holm"});
   for (const auto& f : frees) {
     std::vector<std::vector<Cell>> rows;
     std::vector<double> ps;
     for (std::size_t a = 0; a < kernels.size(); ++a)
       for (std::size_t b = a + 1; b < kernels.size(); ++b) {
         std::vector<double> va, vb;
-        paired(by_scene(trials, kernels[a], f, main_metric), by_scene(trials, kernels[b], f, main_metric), va, vb);
+        paired(by_scene(trials, kernels[a], f, main_metric),
+               by_scene(trials, kernels[b], f, main_metric), va, vb);
         const PairedTest w = wilcoxon_signed_rank(va, vb);
         rows.push_back({f, kernels[a], kernels[b], static_cast<std::int64_t>(w.n + w.n_zero),
                         number_cell(w.median_difference), static_cast<std::int64_t>(w.wins_a),
@@ -168,12 +185,16 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
       pairs.add_row(rows[i]);
     }
   }
-  agg.tables.push_back({"paired_kernels", "Kernel A against kernel B on " + main_metric + ", paired by scene: exact Wilcoxon signed-rank p, and Holm-adjusted within each free-sample count", pairs});
+  agg.tables.push_back({"paired_kernels",
+                        "Kernel A against kernel B on " + main_metric +
+                            ", paired by scene: exact Wilcoxon signed-rank p, and Holm-adjusted "
+                            "within each free-sample count",
+                        pairs});
 
   // Learned hyperparameters and how the optimiser ended.
   Table hyp(summary_columns({"kernel", "n_free", "parameter"}));
-  Table opt(std::vector<std::string>{"kernel", "n_free", "trials", "ok", "convergence", "no_convergence",
-                                     "failure", "laplace_not_converged"});
+  Table opt(std::vector<std::string>{"kernel", "n_free", "trials", "ok", "convergence",
+                                     "no_convergence", "failure", "laplace_not_converged"});
   for (const auto& k : kernels)
     for (const auto& f : frees) {
       for (const auto& h : hyperparameter_columns()) {
@@ -195,14 +216,21 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
       }
       opt.add_row({k, f, n, ok, conv, noconv, fail, lap});
     }
-  agg.tables.push_back({"hyperparameters", "Learned log hyperparameters across scenes (inputs in cells)", hyp});
-  agg.tables.push_back({"optimizer", "Termination of the hyperparameter optimiser (Ceres L-BFGS) per kernel and sample count; laplace_not_converged counts final Newton fits that hit their iteration limit", opt});
+  agg.tables.push_back(
+      {"hyperparameters", "Learned log hyperparameters across scenes (inputs in cells)", hyp});
+  agg.tables.push_back(
+      {"optimizer",
+       "Termination of the hyperparameter optimiser (Ceres L-BFGS) per kernel and sample count; "
+       "laplace_not_converged counts final Newton fits that hit their iteration limit",
+       opt});
 
   // Vertically averaged ROC curves.
   const Table& curves = tt.curves;
   Table roc(std::vector<std::string>{"method", "n_free", "subset", "fpr", "tpr", "n"});
   if (curves.size() > 0) {
-    std::map<std::tuple<std::string, std::string, std::string, std::string>, std::pair<double, std::int64_t>> acc;
+    std::map<std::tuple<std::string, std::string, std::string, std::string>,
+             std::pair<double, std::int64_t>>
+        acc;
     std::vector<std::tuple<std::string, std::string, std::string, std::string>> order;
     std::set<std::string> ok_trials;
     for (std::size_t r = 0; r < trials.size(); ++r)
@@ -220,15 +248,17 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
     }
     for (const auto& key : order) {
       const auto& [sum, n] = acc[key];
-      roc.add_row({std::get<0>(key), std::get<1>(key), std::get<2>(key), std::stod(std::get<3>(key)),
-                   sum / n, n});
+      roc.add_row({std::get<0>(key), std::get<1>(key), std::get<2>(key),
+                   std::stod(std::get<3>(key)), sum / n, n});
     }
   }
-  agg.tables.push_back({"roc_mean", "ROC curves averaged vertically across scenes (TPR at fixed FPR, Fawcett 2006)", roc});
+  agg.tables.push_back(
+      {"roc_mean", "ROC curves averaged vertically across scenes (TPR at fixed FPR, Fawcett 2006)",
+       roc});
 
   // Timing (wall clock: not deterministic, excluded from `compare`).
-  Table timing(std::vector<std::string>{"kernel", "n_free", "n", "fit_s_mean", "fit_s_std", "fit_s_median",
-                                        "predict_s_mean", "predict_s_median"});
+  Table timing(std::vector<std::string>{"kernel", "n_free", "n", "fit_s_mean", "fit_s_std",
+                                        "fit_s_median", "predict_s_mean", "predict_s_median"});
   const Table& tm = tt.timings;
   for (const auto& k : kernels)
     for (const auto& f : frees) {
@@ -239,10 +269,14 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
         if (auto v = tm.number(r, "predict_s")) pred.push_back(*v);
       }
       const Summary sf = summarize(fit), sp = summarize(pred);
-      timing.add_row({k, f, static_cast<std::int64_t>(sf.n), number_cell(sf.mean), number_cell(sf.stddev),
-                      number_cell(sf.median), number_cell(sp.mean), number_cell(sp.median)});
+      timing.add_row({k, f, static_cast<std::int64_t>(sf.n), number_cell(sf.mean),
+                      number_cell(sf.stddev), number_cell(sf.median), number_cell(sp.mean),
+                      number_cell(sp.median)});
     }
-  agg.tables.push_back({"timing", "Wall time per trial of the hyperparameter fit and of the prediction of every query cell [s], one BLAS thread per trial", timing, false});
+  agg.tables.push_back({"timing",
+                        "Wall time per trial of the hyperparameter fit and of the prediction of "
+                        "every query cell [s], one BLAS thread per trial",
+                        timing, false});
 
   // Figures (specs for scripts/plot.py).
   const std::string ex_free = std::to_string(example_free_samples(p));
@@ -254,7 +288,10 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
   roc_k["filter"] = {{"n_free", ex_free}};
   roc_k["facet"] = subset_facet;
   roc_k["title"] = "ROC of every kernel and the camera-only grid, " + ex_free + " free samples";
-  agg.figures.push_back({"roc_kernels", "Mean ROC curves of all kernels and of the camera-only grid at " + ex_free + " free samples.", roc_k.dump()});
+  agg.figures.push_back({"roc_kernels",
+                         "Mean ROC curves of all kernels and of the camera-only grid at " +
+                             ex_free + " free samples.",
+                         roc_k.dump()});
   Json roc_s = figure("roc");
   roc_s["table"] = "tables/roc_mean.csv";
   roc_s["series"] = "n_free";
@@ -262,7 +299,10 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
   roc_s["facet"] = subset_facet;
   roc_s["label_format"] = "{n_free:.0f} free";
   roc_s["title"] = "ROC of " + ex_kernel + " across free-sample counts";
-  agg.figures.push_back({"roc_samples", "Mean ROC curves of " + ex_kernel + " for each number of free training samples.", roc_s.dump()});
+  agg.figures.push_back(
+      {"roc_samples",
+       "Mean ROC curves of " + ex_kernel + " for each number of free training samples.",
+       roc_s.dump()});
   Json box = figure("box");
   box["table"] = "trials.csv";
   box["value"] = main_metric;
@@ -270,21 +310,32 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
   box["hue"] = "n_free";
   box["title"] = main_metric + " per kernel and free-sample count";
   box["ylabel"] = "AUC";
-  agg.figures.push_back({"auc_box", "Distribution across scenes of " + main_metric + " per kernel (boxes per free-sample count).", box.dump()});
+  agg.figures.push_back({"auc_box",
+                         "Distribution across scenes of " + main_metric +
+                             " per kernel (boxes per free-sample count).",
+                         box.dump()});
   Json bars = figure("bar_ci");
   bars["table"] = "tables/auc.csv";
   bars["group"] = "method";
   bars["hue"] = "n_free";
   bars["filter"] = {{"subset", recorded ? "heldout" : "all"}};
-  bars["title"] = recorded ? "Held-out AUC: GP against the camera-only grid" : "AUC over all cells: GP against the camera-only grid";
+  bars["title"] = recorded ? "Held-out AUC: GP against the camera-only grid"
+                           : "AUC over all cells: GP against the camera-only grid";
   bars["ylabel"] = "AUC (mean, 95% CI)";
-  agg.figures.push_back({"camera_vs_gp", "Mean AUC with 95% intervals of every kernel and of the camera-only grid.", bars.dump()});
+  agg.figures.push_back({"camera_vs_gp",
+                         "Mean AUC with 95% intervals of every kernel and of the camera-only grid.",
+                         bars.dump()});
   if (!recorded) {
     Json ex = figure("occupancy_example");
     ex["table"] = "example/example_grid.csv";
     ex["row"] = static_cast<std::int64_t>(p.get_int("scene.rows") / 2);
-    ex["title"] = "Scene " + std::to_string(p.get_int("eval.example_scene")) + ", " + ex_kernel + ", " + ex_free + " free samples";
-    agg.figures.push_back({"example", "Ground truth, the grid after the camera with the training cells, the GP-predicted p(occ), and one row with the latent mean ± 2 std and the training cells on it.", ex.dump()});
+    ex["title"] = "Scene " + std::to_string(p.get_int("eval.example_scene")) + ", " + ex_kernel +
+                  ", " + ex_free + " free samples";
+    agg.figures.push_back(
+        {"example",
+         "Ground truth, the grid after the camera with the training cells, the GP-predicted "
+         "p(occ), and one row with the latent mean ± 2 std and the training cells on it.",
+         ex.dump()});
   }
 
   std::ostringstream notes;
@@ -292,14 +343,15 @@ Aggregation aggregate(const Params& p, const TrialTables& tt) {
     notes << "Recorded clouds: the table plane is fitted by RANSAC, points above it are projected "
              "into the grid, and cells hidden behind objects from the sensor are the real "
              "occlusions. There is no ground truth behind the occluders, so what is measured here "
-             "is the AUC on held-out observed cells (" << p.get_int("recorded.folds")
+             "is the AUC on held-out observed cells ("
+          << p.get_int("recorded.folds")
           << "-fold over the observed cells), not on the occluded cells; `mean_p_occluded` in "
              "trials.csv is the mean predicted p(occ) of the occluded cells. The camera-only "
              "baseline gives a held-out cell p = 0.5, hence AUC 0.5.";
   } else {
-    notes << "Synthetic scenes: " << p.get_int("scenes") << " scenes of "
-          << p.get_int("scene.cols") << " x " << p.get_int("scene.rows") << " cells with "
-          << p.get_int("scene.objects") << " objects, " << p.get_int("camera.observations")
+    notes << "Synthetic scenes: " << p.get_int("scenes") << " scenes of " << p.get_int("scene.cols")
+          << " x " << p.get_int("scene.rows") << " cells with " << p.get_int("scene.objects")
+          << " objects, " << p.get_int("camera.observations")
           << " camera observations from the left. `auc_all` is over every cell, "
              "`auc_unobserved` over the cells the camera gave no evidence for (the camera-only "
              "grid has p = 0.5 there, so its AUC on them is 0.5 by construction).";

@@ -83,7 +83,8 @@ std::string make_figures(const fs::path& dir, RunLog& log) {
   if (std::system(probe.c_str()) != 0)
     return "matplotlib is not available to " + py +
            " (install python3-matplotlib); tables were written, figures were not";
-  if (!fs::exists(plot_script())) return plot_script().string() + " not found; figures were not made";
+  if (!fs::exists(plot_script()))
+    return plot_script().string() + " not found; figures were not made";
   const fs::path err = dir / ".plot-stderr";
   const std::string cmd = shell_quote(py) + " " + shell_quote(plot_script().string()) + " " +
                           shell_quote(dir.string()) + " 2>" + shell_quote(err.string());
@@ -118,16 +119,18 @@ void write_report(const Study& study, const Params& params, const TrialTables& t
     for (const auto& r : tables.trials.rows()) n += format_cell(r[c]) == "ok";
     return n;
   }();
-  md << "Trials: " << tables.trials.size() << " (" << ok << " ok, "
-     << tables.trials.size() - ok << " not ok; see `trials.csv`, columns `status` and `error`).\n\n";
+  md << "Trials: " << tables.trials.size() << " (" << ok << " ok, " << tables.trials.size() - ok
+     << " not ok; see `trials.csv`, columns `status` and `error`).\n\n";
   if (!agg.notes_markdown.empty()) md << agg.notes_markdown << "\n\n";
   for (const auto& t : agg.tables) {
     const std::string folder = t.deterministic ? "tables/" : "timing/";
     write(folder + t.name + ".csv", t.table.to_csv());
     write(folder + t.name + ".md", t.table.to_markdown());
     md << "## " << t.name << "\n\n" << t.caption << " (`" << folder << t.name << ".csv`)\n\n";
-    if (t.table.size() <= 60) md << t.table.to_markdown() << "\n";
-    else md << "(" << t.table.size() << " rows: see the CSV.)\n\n";
+    if (t.table.size() <= 60)
+      md << t.table.to_markdown() << "\n";
+    else
+      md << "(" << t.table.size() << " rows: see the CSV.)\n\n";
   }
   nlohmann::json figs = nlohmann::json::array();
   for (const auto& f : agg.figures) {
@@ -144,8 +147,8 @@ void write_report(const Study& study, const Params& params, const TrialTables& t
       log.line("figures: " + figure_problem);
     } else {
       for (const auto& f : agg.figures)
-        md << "### " << f.name << "\n\n" << f.caption << "\n\n![" << f.name << "](figures/" << f.name
-           << ".png)\n\n";
+        md << "### " << f.name << "\n\n"
+           << f.caption << "\n\n![" << f.name << "](figures/" << f.name << ".png)\n\n";
     }
   }
   write("report.md", md.str());
@@ -288,8 +291,9 @@ fs::path run_config(const RunRequest& req) {
 
   tp = std::chrono::steady_clock::now();
   std::vector<TrialOutput> outputs;
-  const TrialTables tables = run_trials(*plan, req.jobs, req.quiet, study.name(),
-                                        [&](const std::string& l) { log.line(l); }, &outputs);
+  const TrialTables tables = run_trials(
+      *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
+      &outputs);
   stage("trials", tp);
   for (const auto& o : outputs)
     for (const auto& [path, content] : o.artifacts) run.write(path, content);
@@ -321,11 +325,14 @@ void report_run(const fs::path& run_dir, bool quiet) {
   const Study& study = find_study(read_config_study(config), config.string());
   const Params params = resolve_params(config_schema(study), config, {});
   TrialTables tables;
-  tables.trials = Table::from_csv(read_file(run_dir / "trials.csv"), (run_dir / "trials.csv").string());
+  tables.trials =
+      Table::from_csv(read_file(run_dir / "trials.csv"), (run_dir / "trials.csv").string());
   if (fs::exists(run_dir / "curves.csv"))
-    tables.curves = Table::from_csv(read_file(run_dir / "curves.csv"), (run_dir / "curves.csv").string());
+    tables.curves =
+        Table::from_csv(read_file(run_dir / "curves.csv"), (run_dir / "curves.csv").string());
   if (fs::exists(run_dir / "timings.csv"))
-    tables.timings = Table::from_csv(read_file(run_dir / "timings.csv"), (run_dir / "timings.csv").string());
+    tables.timings =
+        Table::from_csv(read_file(run_dir / "timings.csv"), (run_dir / "timings.csv").string());
   write_report(
       study, params, tables, run_dir,
       [&](const std::string& rel, const std::string& content) {
@@ -389,7 +396,8 @@ int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& opt
         << detail.str();
     differing += diffs;
   }
-  out << (differing ? "DIFFERENT: " : "SAME: ") << differing << " value(s) differ beyond tolerance\n";
+  out << (differing ? "DIFFERENT: " : "SAME: ") << differing
+      << " value(s) differ beyond tolerance\n";
   return differing;
 }
 
@@ -410,22 +418,25 @@ void describe_study(const std::string& name, std::ostream& out, bool markdown) {
   const Study& s = find_study(name, "describe");
   const ParamSchema schema = config_schema(s);
   if (markdown) {
-    out << "# Configuration of `" << s.name() << "`\n\n" << s.title()
-        << "\n\nGenerated by `tabletop describe " << s.name()
+    out << "# Configuration of `" << s.name() << "`\n\n"
+        << s.title() << "\n\nGenerated by `tabletop describe " << s.name()
         << " --markdown`; every key of a config, with its type, default and allowed values.\n\n"
         << "| key | type | default | allowed | applies when | description |\n"
         << "|---|---|---|---|---|---|\n";
     for (const auto& spec : schema.specs()) {
       out << "| `" << spec.key << "` | " << to_string(spec.type) << " | `"
           << format_value(spec.default_value) << "` | " << spec.constraint() << " | "
-          << (spec.active_if_key.empty() ? "" : "`" + spec.active_if_key + ": " + spec.active_if_value + "`")
+          << (spec.active_if_key.empty()
+                  ? ""
+                  : "`" + spec.active_if_key + ": " + spec.active_if_value + "`")
           << " | " << spec.doc << " |\n";
     }
     return;
   }
   out << s.name() << ": " << s.title() << "\n\n";
   for (const auto& spec : schema.specs()) {
-    out << spec.key << "  (" << to_string(spec.type) << ", default " << format_value(spec.default_value);
+    out << spec.key << "  (" << to_string(spec.type) << ", default "
+        << format_value(spec.default_value);
     const std::string c = spec.constraint();
     if (!c.empty()) out << ", " << c;
     if (!spec.active_if_key.empty())

@@ -19,8 +19,9 @@ Scene2D generate_scene2d(const Scene2DParams& p, Rng& rng) {
     throw std::invalid_argument("generate_scene2d: grid size must be positive");
   if (p.objects < 0 || !(p.min_size_cells > 0) || p.min_size_cells > p.max_size_cells ||
       !(p.max_aspect >= 1))
-    throw std::invalid_argument("generate_scene2d: need objects >= 0, 0 < min_size <= max_size, "
-                                "max_aspect >= 1");
+    throw std::invalid_argument(
+        "generate_scene2d: need objects >= 0, 0 < min_size <= max_size, "
+        "max_aspect >= 1");
   Scene2D scene;
   scene.cols = p.cols;
   scene.rows = p.rows;

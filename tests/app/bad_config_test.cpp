@@ -16,9 +16,9 @@ const std::string kTopKeys = "study, seed, source, scenes, scene, camera, gp, ev
 
 struct BadConfig {
   std::string name;
-  std::string yaml;                 // the config file's text
-  std::vector<std::string> extra;   // extra command-line arguments
-  std::string message;              // expected error; "FILE" stands for the config's path
+  std::string yaml;                // the config file's text
+  std::vector<std::string> extra;  // extra command-line arguments
+  std::string message;             // expected error; "FILE" stands for the config's path
 };
 
 // Test names in ctest show the case's name, not its bytes.
@@ -51,64 +51,125 @@ const std::string kHead = "study: occupancy-kernels\nseed: 1\nscenes: 2\n";
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, BadConfigTest,
     ::testing::Values(
-        BadConfig{"unknown_top_key", "study: occupancy-kernels\nseed: 1\nscenez: 2\n", {},
-                  "FILE:3: scenez: unknown key; did you mean 'scenes'? (valid keys: " + kTopKeys + ")"},
-        BadConfig{"unknown_nested_key", kHead + "gp:\n  kernal: [SE]\n", {},
-                  "FILE:5: gp.kernal: unknown key; did you mean 'gp.kernels'? (valid keys under 'gp': " + kGpKeys + ")"},
-        BadConfig{"kernel_typo", kHead + "gp:\n  kernels: [SE, SEard]\n", {},
+        BadConfig{
+            "unknown_top_key",
+            "study: occupancy-kernels\nseed: 1\nscenez: 2\n",
+            {},
+            "FILE:3: scenez: unknown key; did you mean 'scenes'? (valid keys: " + kTopKeys + ")"},
+        BadConfig{
+            "unknown_nested_key",
+            kHead + "gp:\n  kernal: [SE]\n",
+            {},
+            "FILE:5: gp.kernal: unknown key; did you mean 'gp.kernels'? (valid keys under 'gp': " +
+                kGpKeys + ")"},
+        BadConfig{"kernel_typo",
+                  kHead + "gp:\n  kernels: [SE, SEard]\n",
+                  {},
                   "FILE:5: gp.kernels: 'SEard' is not one of SE, SEARD, Mat1, Mat3, Mat5, RQ, NN"},
-        BadConfig{"likelihood_typo", kHead + "gp:\n  likelihood: probti\n", {},
+        BadConfig{"likelihood_typo",
+                  kHead + "gp:\n  likelihood: probti\n",
+                  {},
                   "FILE:5: gp.likelihood: 'probti' is not one of probit, logistic"},
-        BadConfig{"int_not_a_number", "study: occupancy-kernels\nseed: 1\nscenes: ten\n", {},
+        BadConfig{"int_not_a_number",
+                  "study: occupancy-kernels\nseed: 1\nscenes: ten\n",
+                  {},
                   "FILE:3: scenes: 'ten' is not an integer"},
-        BadConfig{"int_given_a_fraction", "study: occupancy-kernels\nseed: 1\nscenes: 2.5\n", {},
+        BadConfig{"int_given_a_fraction",
+                  "study: occupancy-kernels\nseed: 1\nscenes: 2.5\n",
+                  {},
                   "FILE:3: scenes: '2.5' is not an integer"},
-        BadConfig{"int_out_of_range", "study: occupancy-kernels\nseed: 1\nscenes: 0\n", {},
+        BadConfig{"int_out_of_range",
+                  "study: occupancy-kernels\nseed: 1\nscenes: 0\n",
+                  {},
                   "FILE:3: scenes: 0 is out of range [1, 100000]"},
-        BadConfig{"float_out_of_range", kHead + "camera:\n  fov_deg: 200\n", {},
+        BadConfig{"float_out_of_range",
+                  kHead + "camera:\n  fov_deg: 200\n",
+                  {},
                   "FILE:5: camera.fov_deg: 200 is out of range [1, 179]"},
-        BadConfig{"float_not_a_number", kHead + "camera:\n  p_hit: high\n", {},
+        BadConfig{"float_not_a_number",
+                  kHead + "camera:\n  p_hit: high\n",
+                  {},
                   "FILE:5: camera.p_hit: 'high' is not a finite number"},
-        BadConfig{"bool_not_a_bool", kHead + "gp:\n  optimise: yes\n", {},
+        BadConfig{"bool_not_a_bool",
+                  kHead + "gp:\n  optimise: yes\n",
+                  {},
                   "FILE:5: gp.optimise: 'yes' is not a boolean (true or false)"},
-        BadConfig{"set_but_unused", kHead + "recorded:\n  dir: my/clouds\n", {},
-                  "FILE:5: recorded.dir: is set but unused: it applies only when source is 'recorded', and source is 'synthetic'"},
-        BadConfig{"empty_list", kHead + "gp:\n  free_samples: []\n", {},
+        BadConfig{"set_but_unused",
+                  kHead + "recorded:\n  dir: my/clouds\n",
+                  {},
+                  "FILE:5: recorded.dir: is set but unused: it applies only when source is "
+                  "'recorded', and source is 'synthetic'"},
+        BadConfig{"empty_list",
+                  kHead + "gp:\n  free_samples: []\n",
+                  {},
                   "FILE:5: gp.free_samples: is an empty list; give at least one value"},
-        BadConfig{"duplicate_list_element", kHead + "gp:\n  kernels: [SE, NN, SE]\n", {},
+        BadConfig{"duplicate_list_element",
+                  kHead + "gp:\n  kernels: [SE, NN, SE]\n",
+                  {},
                   "FILE:5: gp.kernels: 'SE' is listed twice"},
-        BadConfig{"list_element_out_of_range", kHead + "gp:\n  free_samples: [200, 0]\n", {},
+        BadConfig{"list_element_out_of_range",
+                  kHead + "gp:\n  free_samples: [200, 0]\n",
+                  {},
                   "FILE:5: gp.free_samples: 0 is out of range [1, 100000]"},
-        BadConfig{"section_given_a_scalar", kHead + "gp: 3\n", {},
+        BadConfig{"section_given_a_scalar",
+                  kHead + "gp: 3\n",
+                  {},
                   "FILE:4: gp: is a section; expected a mapping of: " + kGpKeys},
-        BadConfig{"scalar_given_a_list", "study: occupancy-kernels\nseed: [1, 2]\n", {},
+        BadConfig{"scalar_given_a_list",
+                  "study: occupancy-kernels\nseed: [1, 2]\n",
+                  {},
                   "FILE:2: seed: expected a single int, got a list"},
-        BadConfig{"null_value", "study: occupancy-kernels\nseed:\nscenes: 2\n", {},
+        BadConfig{"null_value",
+                  "study: occupancy-kernels\nseed:\nscenes: 2\n",
+                  {},
                   "FILE:2: seed: has no value"},
-        BadConfig{"missing_study", "seed: 1\nscenes: 2\n", {},
+        BadConfig{"missing_study",
+                  "seed: 1\nscenes: 2\n",
+                  {},
                   "FILE: study: missing; every config names its study"},
-        BadConfig{"unknown_study", "study: occupancy\nseed: 1\n", {},
+        BadConfig{"unknown_study",
+                  "study: occupancy\nseed: 1\n",
+                  {},
                   "FILE: study: 'occupancy' is not one of occupancy-kernels"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
-        BadConfig{"not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
-        BadConfig{"yaml_syntax", "study: occupancy-kernels\ngp: [SE\n", {},
+        BadConfig{
+            "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
+        BadConfig{"yaml_syntax",
+                  "study: occupancy-kernels\ngp: [SE\n",
+                  {},
                   "FILE:3: YAML syntax error: end of sequence flow not found"},
-        BadConfig{"sizes_inverted", kHead + "scene:\n  min_size_cells: 9\n", {},
+        BadConfig{"sizes_inverted",
+                  kHead + "scene:\n  min_size_cells: 9\n",
+                  {},
                   "FILE:5: scene.min_size_cells: 9 is larger than scene.max_size_cells (8)"},
-        BadConfig{"example_scene_missing", kHead + "eval:\n  example_scene: 5\n", {},
+        BadConfig{"example_scene_missing",
+                  kHead + "eval:\n  example_scene: 5\n",
+                  {},
                   "FILE:5: eval.example_scene: 5 is not a scene (scenes: 2)"},
-        BadConfig{"example_kernel_not_run", kHead + "gp:\n  kernels: [SE]\neval:\n  example_kernel: NN\n", {},
+        BadConfig{"example_kernel_not_run",
+                  kHead + "gp:\n  kernels: [SE]\neval:\n  example_kernel: NN\n",
+                  {},
                   "FILE:7: eval.example_kernel: 'NN' is not in gp.kernels"},
-        BadConfig{"override_unknown_key", kHead, {"--set", "gp.kernal=SE"},
-                  "--set: gp.kernal: unknown key; did you mean 'gp.kernels'? (valid keys under 'gp': " + kGpKeys + ")"},
-        BadConfig{"override_bad_value", kHead, {"--set", "scenes=abc"},
+        BadConfig{
+            "override_unknown_key",
+            kHead,
+            {"--set", "gp.kernal=SE"},
+            "--set: gp.kernal: unknown key; did you mean 'gp.kernels'? (valid keys under 'gp': " +
+                kGpKeys + ")"},
+        BadConfig{"override_bad_value",
+                  kHead,
+                  {"--set", "scenes=abc"},
                   "--set: scenes: 'abc' is not an integer"},
-        BadConfig{"override_without_value", kHead, {"--set", "scenes"},
+        BadConfig{"override_without_value",
+                  kHead,
+                  {"--set", "scenes"},
                   "--set scenes: expected key=value"},
         BadConfig{"jobs_zero", kHead, {"--jobs", "0"}, "--jobs 0: must be >= 1"},
-        BadConfig{"recorded_dir_missing",
-                  "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: /nonexistent/clouds\n", {},
-                  "FILE:4: recorded.dir: '/nonexistent/clouds' is not a directory"}),
+        BadConfig{
+            "recorded_dir_missing",
+            "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: /nonexistent/clouds\n",
+            {},
+            "FILE:4: recorded.dir: '/nonexistent/clouds' is not a directory"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(BadInput, MissingConfigFile) {
@@ -124,7 +185,8 @@ TEST(BadInput, RecordedFolderWithoutClouds) {
   const fs::path cfg = dir / "rec.yaml";
   write_text(cfg, "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: " +
                       (dir / "clouds").string() + "\n");
-  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (dir / "results").string(), "-q"}, dir / "io");
+  const CliResult r =
+      run_tabletop({"run", cfg.string(), "--out", (dir / "results").string(), "-q"}, dir / "io");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find((dir / "clouds").string()), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -137,18 +199,22 @@ TEST(BadInput, RecordedFolderWithAGarbageCloud) {
   const fs::path cfg = dir / "rec.yaml";
   write_text(cfg, "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: " +
                       (dir / "clouds").string() + "\n");
-  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (dir / "results").string(), "-q"}, dir / "io");
+  const CliResult r =
+      run_tabletop({"run", cfg.string(), "--out", (dir / "results").string(), "-q"}, dir / "io");
   EXPECT_EQ(r.status, 2);
   const std::string last_line = r.err.substr(r.err.rfind("tabletop: error: "));
-  EXPECT_EQ(last_line.rfind("tabletop: error: " + (dir / "clouds" / "scene0.pcd").string() + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(
+      last_line.rfind("tabletop: error: " + (dir / "clouds" / "scene0.pcd").string() + ": ", 0), 0u)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir / "results" / "occupancy-kernels"));
 }
 
 TEST(BadInput, ExistingRunIsNotOverwrittenWithoutForce) {
   const fs::path dir = fresh_dir("badcfg_existing_run");
   const fs::path cfg = dir / "tiny.yaml";
-  write_text(cfg, "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
-                  "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n");
+  write_text(cfg,
+             "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
+             "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n");
   const std::string out = (dir / "results").string();
   const fs::path run_dir = dir / "results" / "occupancy-kernels" / "tiny";
   fs::create_directories(run_dir);
@@ -158,7 +224,8 @@ TEST(BadInput, ExistingRunIsNotOverwrittenWithoutForce) {
   EXPECT_EQ(r.err, "tabletop: error: " + run_dir.string() +
                        ": the run directory exists; choose another --name or pass --force\n");
   EXPECT_EQ(slurp(run_dir / "keep.txt"), "old results");
-  const CliResult forced = run_tabletop({"run", cfg.string(), "--out", out, "-q", "--force"}, dir / "io2");
+  const CliResult forced =
+      run_tabletop({"run", cfg.string(), "--out", out, "-q", "--force"}, dir / "io2");
   EXPECT_EQ(forced.status, 0) << forced.err;
   EXPECT_FALSE(fs::exists(run_dir / "keep.txt"));
   EXPECT_TRUE(fs::exists(run_dir / "trials.csv"));
@@ -168,8 +235,13 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
   const fs::path dir = fresh_dir("cli_describe");
   const CliResult r = run_tabletop({"describe", "occupancy-kernels"}, dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("gp.kernels  (list of string, default [SE, SEARD, Mat1, Mat3, Mat5, RQ, NN], one of SE, SEARD, Mat1, Mat3, Mat5, RQ, NN)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("scenes  (int, default 100, [1, 100000], only when source is synthetic)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gp.kernels  (list of string, default [SE, SEARD, Mat1, Mat3, Mat5, RQ, "
+                       "NN], one of SE, SEARD, Mat1, Mat3, Mat5, RQ, NN)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("scenes  (int, default 100, [1, 100000], only when source is synthetic)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, ConfigDocsAreUpToDate) {
@@ -177,7 +249,8 @@ TEST(Cli, ConfigDocsAreUpToDate) {
   const CliResult r = run_tabletop({"describe", "occupancy-kernels", "--markdown"}, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config/occupancy-kernels.md";
-  EXPECT_EQ(r.out, slurp(doc)) << "regenerate with: tabletop describe occupancy-kernels --markdown > " << doc;
+  EXPECT_EQ(r.out, slurp(doc))
+      << "regenerate with: tabletop describe occupancy-kernels --markdown > " << doc;
 }
 
 TEST(Cli, ListNamesTheStudyAndItsConfigs) {

@@ -51,7 +51,8 @@ TEST_P(KernelTest, IsPositiveSemiDefiniteOnRandomInputs) {
     auto k = make_kernel(GetParam(), 2);
     k->set_params(perturbed(*k, seed));
     const Eigen::MatrixXd km = k->matrix(random_inputs(60, 2, 100 + seed));
-    const double min_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(km).eigenvalues().minCoeff();
+    const double min_eig =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(km).eigenvalues().minCoeff();
     EXPECT_GE(min_eig, -kPsdTolerance * km.cwiseAbs().maxCoeff()) << "seed " << seed;
   }
 }

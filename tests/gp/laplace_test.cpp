@@ -54,11 +54,13 @@ TEST(LaplaceAgainstSklearn, ModeMarginalLikelihoodAndPredictions) {
   ASSERT_TRUE(fit.converged);
   const Eigen::VectorXd mode = vector_of(j["latent_mode"]);
   EXPECT_LE((fit.f_hat - mode).cwiseAbs().maxCoeff(), kSklearnTolerance);
-  EXPECT_NEAR(fit.log_marginal_likelihood, j["log_marginal_likelihood"].get<double>(), kSklearnTolerance);
+  EXPECT_NEAR(fit.log_marginal_likelihood, j["log_marginal_likelihood"].get<double>(),
+              kSklearnTolerance);
   const LaplacePrediction p = laplace_predict(*k, x, fit, xs, Likelihood::kLogistic);
   EXPECT_LE((p.mean - vector_of(j["latent_mean"])).cwiseAbs().maxCoeff(), kSklearnTolerance);
   EXPECT_LE((p.variance - vector_of(j["latent_var"])).cwiseAbs().maxCoeff(), kSklearnTolerance);
-  EXPECT_LE((p.probability - vector_of(j["predict_proba"])).cwiseAbs().maxCoeff(), kSklearnTolerance);
+  EXPECT_LE((p.probability - vector_of(j["predict_proba"])).cwiseAbs().maxCoeff(),
+            kSklearnTolerance);
 }
 
 TEST(LaplaceAgainstSklearn, LearnedHyperparametersReachTheSameOptimum) {
@@ -75,8 +77,10 @@ TEST(LaplaceAgainstSklearn, LearnedHyperparametersReachTheSameOptimum) {
   // Both optimisers stop where the gradient is ~1e-6: the optimum agrees to ~1e-4 relative.
   const auto& opt = j["optimized"];
   EXPECT_NEAR(r.final_lml, opt["log_marginal_likelihood"].get<double>(), 1e-6);
-  EXPECT_NEAR(std::exp(gpc.kernel().params()(0)), opt["ell"].get<double>(), 1e-3 * opt["ell"].get<double>());
-  EXPECT_NEAR(std::exp(2 * gpc.kernel().params()(1)), opt["sf2"].get<double>(), 1e-3 * opt["sf2"].get<double>());
+  EXPECT_NEAR(std::exp(gpc.kernel().params()(0)), opt["ell"].get<double>(),
+              1e-3 * opt["ell"].get<double>());
+  EXPECT_NEAR(std::exp(2 * gpc.kernel().params()(1)), opt["sf2"].get<double>(),
+              1e-3 * opt["sf2"].get<double>());
 }
 
 Eigen::MatrixXd random_inputs(int n, std::uint64_t seed) {
@@ -118,9 +122,11 @@ TEST_P(MarginalGradientTest, MatchesCentralDifferences) {
     Eigen::VectorXd tp = theta, tm = theta;
     tp(j) += kFdStep, tm(j) -= kFdStep;
     k->set_params(tp);
-    const double lp = laplace_fit(*k, x, y, c.likelihood, false, nullptr, tight).log_marginal_likelihood;
+    const double lp =
+        laplace_fit(*k, x, y, c.likelihood, false, nullptr, tight).log_marginal_likelihood;
     k->set_params(tm);
-    const double lm = laplace_fit(*k, x, y, c.likelihood, false, nullptr, tight).log_marginal_likelihood;
+    const double lm =
+        laplace_fit(*k, x, y, c.likelihood, false, nullptr, tight).log_marginal_likelihood;
     k->set_params(theta);
     const double fd = (lp - lm) / (2 * kFdStep);
     EXPECT_NEAR(fit.lml_gradient(j), fd, kFdTolerance * std::max(1.0, std::fabs(fd)))
@@ -136,8 +142,7 @@ std::vector<GradientCase> gradient_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernelsBothLikelihoods, MarginalGradientTest,
-                         ::testing::ValuesIn(gradient_cases()),
-                         [](const auto& info) {
+                         ::testing::ValuesIn(gradient_cases()), [](const auto& info) {
                            return info.param.kernel + "_" + to_string(info.param.likelihood);
                          });
 

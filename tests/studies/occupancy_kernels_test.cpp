@@ -29,16 +29,18 @@ class CiRun : public ::testing::Test {
     }
     return dir;
   }
-  static fs::path scratch(const std::string& name) { return run(1).parent_path().parent_path().parent_path() / name; }
+  static fs::path scratch(const std::string& name) {
+    return run(1).parent_path().parent_path().parent_path() / name;
+  }
 };
 
 TEST_F(CiRun, CompletesWithEveryArtefactOfTheRunContract) {
-  for (const char* f : {"config.resolved.yaml", "manifest.json", "trials.csv", "curves.csv",
-                        "timings.csv", "report.md", "log.txt", "tables/auc.csv", "tables/auc.md",
-                        "tables/kernel_table.csv", "tables/camera_vs_gp.csv",
-                        "tables/paired_kernels.csv", "tables/roc_mean.csv",
-                        "tables/hyperparameters.csv", "tables/optimizer.csv",
-                        "timing/timing.csv", "example/example_grid.csv"})
+  for (const char* f :
+       {"config.resolved.yaml", "manifest.json", "trials.csv", "curves.csv", "timings.csv",
+        "report.md", "log.txt", "tables/auc.csv", "tables/auc.md", "tables/kernel_table.csv",
+        "tables/camera_vs_gp.csv", "tables/paired_kernels.csv", "tables/roc_mean.csv",
+        "tables/hyperparameters.csv", "tables/optimizer.csv", "timing/timing.csv",
+        "example/example_grid.csv"})
     EXPECT_TRUE(fs::exists(run(1) / f)) << f;
   const std::string trials = slurp(run(1) / "trials.csv");
   EXPECT_EQ(trials.find(",error,"), trials.find(",error,"));  // header present
@@ -55,7 +57,8 @@ TEST_F(CiRun, IsByteIdenticalAtOneAndTwoJobs) {
   int tables = 0;
   for (const auto& e : fs::directory_iterator(run(1) / "tables")) {
     ++tables;
-    EXPECT_EQ(slurp(e.path()), slurp(run(2) / "tables" / e.path().filename())) << e.path().filename();
+    EXPECT_EQ(slurp(e.path()), slurp(run(2) / "tables" / e.path().filename()))
+        << e.path().filename();
   }
   EXPECT_GE(tables, 14);
 }
@@ -88,9 +91,9 @@ TEST_F(CiRun, MatchesTheCommittedReferenceResults) {
   char rtol[32], atol[32];
   std::snprintf(rtol, sizeof rtol, "%g", kReferenceRtol);
   std::snprintf(atol, sizeof atol, "%g", kReferenceAtol);
-  const CliResult r = run_tabletop({"compare", run(1).string(), reference.string(), "--rtol",
-                                    rtol, "--atol", atol},
-                                   scratch("io_compare"));
+  const CliResult r =
+      run_tabletop({"compare", run(1).string(), reference.string(), "--rtol", rtol, "--atol", atol},
+                   scratch("io_compare"));
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("SAME: 0 value(s) differ"), std::string::npos) << r.out;
 }
@@ -99,21 +102,25 @@ TEST(Compare, ReportsADifferenceAndExitsOne) {
   const fs::path root = fresh_dir("study_compare");
   write_text(root / "a/tables/t.csv", "method,auc\nSE,0.9\nNN,0.8\n");
   write_text(root / "b/tables/t.csv", "method,auc\nSE,0.9\nNN,0.81\n");
-  const CliResult same = run_tabletop({"compare", (root / "a").string(), (root / "a").string()}, root / "io1");
+  const CliResult same =
+      run_tabletop({"compare", (root / "a").string(), (root / "a").string()}, root / "io1");
   EXPECT_EQ(same.status, 0) << same.out;
-  const CliResult diff = run_tabletop({"compare", (root / "a").string(), (root / "b").string()}, root / "io2");
+  const CliResult diff =
+      run_tabletop({"compare", (root / "a").string(), (root / "b").string()}, root / "io2");
   EXPECT_EQ(diff.status, 1);
   EXPECT_NE(diff.out.find("auc=0.8|0.81 *"), std::string::npos) << diff.out;
-  const CliResult loose = run_tabletop({"compare", (root / "a").string(), (root / "b").string(), "--atol", "0.02"}, root / "io3");
+  const CliResult loose = run_tabletop(
+      {"compare", (root / "a").string(), (root / "b").string(), "--atol", "0.02"}, root / "io3");
   EXPECT_EQ(loose.status, 0) << loose.out;
 }
 
 TEST(Figures, WithoutMatplotlibTablesAreWrittenAndTheReportSaysSo) {
   const fs::path root = fresh_dir("study_no_matplotlib");
   const fs::path cfg = root / "tiny.yaml";
-  write_text(cfg, "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
-                  "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n"
-                  "eval:\n  example_free_samples: 20\n");
+  write_text(cfg,
+             "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
+             "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n"
+             "eval:\n  example_free_samples: 20\n");
   // /bin/false stands for a Python without matplotlib: the probe `import matplotlib` fails.
   const CliResult r = run_tabletop({"run", cfg.string(), "--out", (root / "out").string()},
                                    root / "io", {"TABLETOP_PYTHON=/bin/false"});
@@ -121,7 +128,8 @@ TEST(Figures, WithoutMatplotlibTablesAreWrittenAndTheReportSaysSo) {
   const fs::path run = root / "out/occupancy-kernels/tiny";
   EXPECT_TRUE(fs::exists(run / "tables/auc.csv"));
   EXPECT_FALSE(fs::exists(run / "figures/roc_kernels.png"));
-  EXPECT_NE(slurp(run / "report.md").find("Figures were not made: matplotlib is not available"), std::string::npos);
+  EXPECT_NE(slurp(run / "report.md").find("Figures were not made: matplotlib is not available"),
+            std::string::npos);
   EXPECT_NE(r.err.find("matplotlib is not available"), std::string::npos) << r.err;
 }
 

@@ -14,7 +14,9 @@ class FakePlan final : public StudyPlan {
  public:
   std::size_t num_trials() const override { return 6; }
   std::vector<std::string> key_columns() const override { return {"scene"}; }
-  std::vector<Cell> trial_key(std::size_t i) const override { return {static_cast<std::int64_t>(i)}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    return {static_cast<std::int64_t>(i)};
+  }
   std::vector<std::string> result_columns() const override { return {"value", "other"}; }
   std::vector<std::string> curve_columns() const override { return {"x"}; }
   TrialOutput run_trial(std::size_t i) const override {
@@ -30,7 +32,8 @@ class FakePlan final : public StudyPlan {
 TEST(RunTrials, RecordsAFailingTrialAndGoesOn) {
   FakePlan plan;
   std::vector<std::string> lines;
-  const TrialTables t = run_trials(plan, 2, true, "fake", [&](const std::string& l) { lines.push_back(l); });
+  const TrialTables t =
+      run_trials(plan, 2, true, "fake", [&](const std::string& l) { lines.push_back(l); });
   ASSERT_EQ(t.trials.size(), 6u);
   EXPECT_EQ(t.trials.to_csv(),
             "trial,scene,status,error,value,other\n"

@@ -28,7 +28,7 @@ struct Manifest {
   std::uint64_t seed = 0;
   int jobs = 1;
   std::vector<std::pair<std::string, double>> stage_seconds;
-  std::vector<std::pair<std::string, std::string>> notes;  // free-form facts of the run
+  std::vector<std::pair<std::string, std::string>> notes;      // free-form facts of the run
   std::vector<std::pair<std::string, std::string>> libraries;  // beyond build_info()'s
 };
 /// manifest.json: the Manifest plus build, git, host and core count.

@@ -7,7 +7,7 @@ namespace tabletop {
 
 struct Summary {
   std::size_t n = 0;
-  double mean = 0, stddev = 0;        // stddev: sample (n - 1) standard deviation
+  double mean = 0, stddev = 0;         // stddev: sample (n - 1) standard deviation
   double ci95_low = 0, ci95_high = 0;  // Student-t interval of the mean; NaN when n < 2
   double median = 0, min = 0, max = 0;
 };
@@ -18,12 +18,12 @@ Summary summarize(const std::vector<double>& values);
 double student_t_975(double dof);
 
 struct PairedTest {
-  std::size_t n = 0;            // pairs with a non-zero difference (zeros are dropped: Wilcoxon)
-  std::size_t n_zero = 0;       // pairs with a zero difference
-  std::size_t wins_a = 0;       // pairs where a > b
-  double statistic = 0;         // W+ : sum of the ranks of the positive differences
-  double p_value = 1;           // two-sided, exact under the sign-flip null (ties by mid-ranks)
-  double median_difference = 0; // median of a - b over all pairs
+  std::size_t n = 0;             // pairs with a non-zero difference (zeros are dropped: Wilcoxon)
+  std::size_t n_zero = 0;        // pairs with a zero difference
+  std::size_t wins_a = 0;        // pairs where a > b
+  double statistic = 0;          // W+ : sum of the ranks of the positive differences
+  double p_value = 1;            // two-sided, exact under the sign-flip null (ties by mid-ranks)
+  double median_difference = 0;  // median of a - b over all pairs
 };
 /// Wilcoxon signed-rank test of a - b, exact: the null distribution of W+ is enumerated over
 /// all 2^n sign assignments of the (mid-)ranks by dynamic programming, so ties are handled

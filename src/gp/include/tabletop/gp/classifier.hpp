@@ -11,17 +11,17 @@
 namespace tabletop::gp {
 
 struct HyperFitOptions {
-  bool optimise = true;          // false: keep the kernel's current hyperparameters
-  int max_iterations = 50;       // L-BFGS iterations
+  bool optimise = true;     // false: keep the kernel's current hyperparameters
+  int max_iterations = 50;  // L-BFGS iterations
   double gradient_tolerance = 1e-5;
   double function_tolerance = 1e-7;  // relative change of -log q
-  double log_param_bound = 10.0;  // |log hyperparameter| beyond this is treated as infeasible
+  double log_param_bound = 10.0;     // |log hyperparameter| beyond this is treated as infeasible
   LaplaceOptions laplace;
 };
 
 /// How the optimiser ended (Ceres' summary, reduced to what a results table needs).
 struct HyperFitReport {
-  std::string status;       // CONVERGENCE, NO_CONVERGENCE, FAILURE, or FIXED when not optimised
+  std::string status;  // CONVERGENCE, NO_CONVERGENCE, FAILURE, or FIXED when not optimised
   std::string message;
   int iterations = 0;
   int evaluations = 0;        // marginal-likelihood evaluations

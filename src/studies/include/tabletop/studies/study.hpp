@@ -59,7 +59,7 @@ struct ReportTable {
 };
 
 struct ReportFigure {
-  std::string name;       // file stem under figures/
+  std::string name;  // file stem under figures/
   std::string caption;
   std::string spec_json;  // one figure object of scripts/plot.py's figures.json
 };

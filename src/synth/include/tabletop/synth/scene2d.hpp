@@ -26,7 +26,7 @@ struct Scene2DParams {
   int objects = 10;
   double min_size_cells = 2.0;  // range of the larger semi-axis / half side
   double max_size_cells = 8.0;
-  double max_aspect = 3.0;      // a / b drawn uniformly in [1, max_aspect] (circles: 1)
+  double max_aspect = 3.0;  // a / b drawn uniformly in [1, max_aspect] (circles: 1)
 };
 
 struct Scene2D {

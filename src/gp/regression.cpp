@@ -1,0 +1,145 @@
+#include "tabletop/gp/regression.hpp"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tabletop/gp/linalg.hpp"
+
+namespace tabletop::gp {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr double kLog2Pi = 1.8378770664093454836;
+
+class NegativeLogMarginal final : public ceres::FirstOrderFunction {
+ public:
+  NegativeLogMarginal(Kernel& kernel, double& noise_std, const MatrixXd& x, const VectorXd& y,
+                      const HyperFitOptions& options)
+      : kernel_(kernel), noise_std_(noise_std), x_(x), y_(y), options_(options) {}
+  bool Evaluate(const double* params, double* cost, double* gradient) const override {
+    const int p = kernel_.num_params();
+    const Eigen::Map<const VectorXd> theta(params, p + 1);
+    if ((theta.array().abs() > options_.log_param_bound).any() || !theta.allFinite()) return false;
+    kernel_.set_params(theta.head(p));
+    noise_std_ = std::exp(theta(p));
+    const RegressionPosterior post = regression_posterior(kernel_, noise_std_, x_, y_, gradient);
+    ++evaluations_;
+    if (!post.ok || !std::isfinite(post.log_marginal_likelihood)) return false;
+    *cost = -post.log_marginal_likelihood;
+    if (gradient)
+      for (int k = 0; k <= p; ++k) gradient[k] = -post.lml_gradient(k);
+    return true;
+  }
+  int NumParameters() const override { return kernel_.num_params() + 1; }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  Kernel& kernel_;
+  double& noise_std_;
+  const MatrixXd& x_;
+  const VectorXd& y_;
+  const HyperFitOptions& options_;
+  mutable int evaluations_ = 0;
+};
+
+}  // namespace
+
+RegressionPosterior regression_posterior(const Kernel& kernel, double noise_std, const MatrixXd& x,
+                                         const VectorXd& y, bool with_gradient) {
+  const Eigen::Index n = x.rows();
+  if (y.size() != n) throw std::invalid_argument("regression_posterior: sizes differ");
+  RegressionPosterior post;
+  MatrixXd k;
+  std::vector<MatrixXd> dk;
+  if (with_gradient)
+    kernel.matrix_and_gradients(x, k, dk);
+  else
+    k = kernel.matrix(x);
+  const double noise_var = noise_std * noise_std;
+  post.chol = k;
+  post.chol.diagonal().array() += noise_var;
+  if (!cholesky_lower(post.chol)) return post;
+  MatrixXd a = y;
+  solve_lower(post.chol, a);
+  solve_lower_transposed(post.chol, a);
+  post.alpha = a.col(0);
+  post.log_marginal_likelihood = -0.5 * y.dot(post.alpha) -
+                                 post.chol.diagonal().array().log().sum() -
+                                 0.5 * static_cast<double>(n) * kLog2Pi;
+  post.ok = true;
+  if (!with_gradient) return post;
+  // Eq. 5.9: d lml / d theta_j = 1/2 tr((alpha alpha' - Ky^-1) dKy/dtheta_j).
+  const MatrixXd ky_inv = inverse_from_cholesky(post.chol);
+  const MatrixXd q = post.alpha * post.alpha.transpose() - ky_inv;
+  post.lml_gradient.resize(static_cast<Eigen::Index>(dk.size()) + 1);
+  for (std::size_t j = 0; j < dk.size(); ++j)
+    post.lml_gradient(static_cast<Eigen::Index>(j)) = 0.5 * (q.array() * dk[j].array()).sum();
+  // dKy / d log sigma_n = 2 sigma_n^2 I.
+  post.lml_gradient(static_cast<Eigen::Index>(dk.size())) = noise_var * q.trace();
+  return post;
+}
+
+RegressionPrediction regression_predict(const Kernel& kernel, const MatrixXd& x,
+                                        const RegressionPosterior& posterior,
+                                        const MatrixXd& x_star) {
+  if (!posterior.ok) throw std::logic_error("regression_predict without a posterior");
+  RegressionPrediction p;
+  MatrixXd ks = kernel.cross(x, x_star);
+  p.mean = ks.transpose() * posterior.alpha;
+  solve_lower(posterior.chol, ks);
+  p.variance = (kernel.diag(x_star) - ks.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  return p;
+}
+
+GpRegressor::GpRegressor(std::unique_ptr<Kernel> kernel, double noise_std)
+    : kernel_(std::move(kernel)), noise_std_(noise_std) {
+  if (!kernel_) throw std::invalid_argument("GpRegressor: no kernel");
+  if (!(noise_std > 0)) throw std::invalid_argument("GpRegressor: noise_std must be > 0");
+}
+
+HyperFitReport GpRegressor::fit(const MatrixXd& x, const VectorXd& y,
+                                const HyperFitOptions& options) {
+  x_ = x;
+  HyperFitReport report;
+  if (options.optimise) {
+    auto* objective = new NegativeLogMarginal(*kernel_, noise_std_, x_, y, options);
+    ceres::GradientProblem problem(objective);
+    ceres::GradientProblemSolver::Options solver;
+    solver.line_search_direction_type = ceres::LBFGS;
+    solver.max_num_iterations = options.max_iterations;
+    solver.gradient_tolerance = options.gradient_tolerance;
+    solver.function_tolerance = options.function_tolerance;
+    solver.logging_type = ceres::SILENT;
+    VectorXd theta(kernel_->num_params() + 1);
+    theta << kernel_->params(), std::log(noise_std_);
+    const VectorXd theta0 = theta;
+    ceres::GradientProblemSolver::Summary summary;
+    ceres::Solve(solver, problem, theta.data(), &summary);
+    report.status = summary.termination_type == ceres::CONVERGENCE      ? "CONVERGENCE"
+                    : summary.termination_type == ceres::NO_CONVERGENCE ? "NO_CONVERGENCE"
+                                                                        : "FAILURE";
+    report.message = summary.message;
+    report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+    report.evaluations = objective->evaluations();
+    report.initial_lml = -summary.initial_cost;
+    if (!theta.allFinite()) theta = theta0;
+    kernel_->set_params(theta.head(kernel_->num_params()));
+    noise_std_ = std::exp(theta(kernel_->num_params()));
+  } else {
+    report.status = "FIXED";
+  }
+  posterior_ = regression_posterior(*kernel_, noise_std_, x_, y, false);
+  report.final_lml = posterior_.log_marginal_likelihood;
+  if (!options.optimise) report.initial_lml = report.final_lml;
+  return report;
+}
+
+RegressionPrediction GpRegressor::predict(const MatrixXd& x_star) const {
+  return regression_predict(*kernel_, x_, posterior_, x_star);
+}
+
+}  // namespace tabletop::gp
