@@ -56,6 +56,10 @@ Kinds (keys required unless marked optional):
     with the training points, (c) GP probability of occupancy, (d) the chosen
     row: latent mean +/- 2 std, ground truth (+1 occupied / -1 free) and the
     training points on that row.  Cells without a value are drawn orange.
+``height_example``: ``table`` (columns ``w``, ``v``, ``truth``, ``fused``,
+    ``fused_variance`` and one ``pred_<method>`` per predictor; empty =
+    unknown or not predicted), ``title``.  One panel per map, heights on a
+    shared colour scale from 0 to the tallest true object.
 ``scatter``: ``table``, ``x``, ``y``, ``title``, ``xlabel``, ``ylabel``;
     optional ``series``, ``filter``, ``label_format``, ``logx``, ``logy``
     (booleans).  Rows missing x or y are skipped.
@@ -505,6 +509,44 @@ def draw_occupancy_example(run, spec):
     return fig
 
 
+def draw_height_example(run, spec):
+    """Truth, fused map, fused variance and every predictor's map (columns pred_<method>)."""
+    table = run.table(spec)
+    table.check_columns(("w", "v", "truth", "fused", "fused_variance"))
+    if not table.rows:
+        raise SpecError(table.path, "no data rows")
+    cells = [(table.index(r, "w"), table.index(r, "v"), r) for r in table.rows]
+    height = max(v for _, v, _ in cells) + 1
+    width = max(w for w, _, _ in cells) + 1
+    names = ["truth", "fused", "fused_variance"] + [
+        c for c in table.columns if c.startswith("pred_")]
+    grids = {name: np.full((height, width), np.nan) for name in names}
+    for w, v, row in cells:
+        for name in names:
+            value = table.number(row, name)
+            grids[name][v, w] = np.nan if value is None else value
+    top = np.nanmax(grids["truth"]) if np.isfinite(grids["truth"]).any() else 1.0
+    top = top if top > 0 else 1.0
+    columns = 4
+    rows = (len(names) + columns - 1) // columns
+    fig = Figure(figsize=(3.4 * columns, 3.2 * rows), layout="constrained")
+    for k, name in enumerate(names):
+        ax = fig.add_subplot(rows, columns, k + 1)
+        if name == "fused_variance":
+            image = ax.imshow(grids[name], origin="lower", cmap="magma",
+                              interpolation="nearest")
+            fig.colorbar(image, ax=ax, shrink=0.8, label="variance [m^2]")
+        else:
+            image = ax.imshow(grids[name], origin="lower", cmap="viridis",
+                              vmin=0.0, vmax=top, interpolation="nearest")
+            if k == 0:
+                fig.colorbar(image, ax=ax, shrink=0.8, label="height [m]")
+        label = name[5:] if name.startswith("pred_") else name.replace("_", " ")
+        ax.set(title=label, xticks=[], yticks=[])
+    fig.suptitle(spec["title"] + " (blank: unknown or not predicted)")
+    return fig
+
+
 def draw_scatter(run, spec):
     """Scatter plot of y against x, optionally one colour per series."""
     series = spec.get("series")
@@ -537,6 +579,7 @@ KINDS = {
                {"hue", "filter"}),
     "occupancy_example": (draw_occupancy_example, {"table", "row", "title"},
                           set()),
+    "height_example": (draw_height_example, {"table", "title"}, set()),
     "scatter": (draw_scatter, {"table", "x", "y", "title", "xlabel", "ylabel"},
                 {"series", "filter", "label_format", "logx", "logy"}),
 }

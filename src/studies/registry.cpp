@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/occupancy_kernels.hpp"
 #include "tabletop/studies/study.hpp"
 
@@ -10,6 +11,7 @@ const std::vector<std::unique_ptr<Study>>& registry() {
   static const std::vector<std::unique_ptr<Study>> studies = [] {
     std::vector<std::unique_ptr<Study>> s;
     s.push_back(make_occupancy_kernels_study());
+    s.push_back(make_height_maps_study());
     return s;
   }();
   return studies;

@@ -193,28 +193,48 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
 
   const auto keys = plan.key_columns();
   TrialTables tables;
-  tables.trials = make_table(keys, {"status", "error"}, plan.result_columns());
+  std::vector<std::string> outer = keys;
+  const auto inner = plan.inner_key_columns();
+  outer.insert(outer.end(), inner.begin(), inner.end());
+  tables.trials = make_table(outer, {"status", "error"}, plan.result_columns());
   tables.curves = make_table(keys, plan.curve_columns());
   tables.timings = make_table(keys, plan.timing_columns());
+  const std::size_t n_results = plan.result_columns().size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::vector<Cell> key = plan.trial_key(i);
-    auto row = [&](const std::vector<Cell>& rest, std::size_t width, bool with_status) {
+    // [trial, key..., extra..., rest padded to `width`]: a failed trial's missing cells stay empty.
+    auto row = [&](const std::vector<Cell>& extra, std::vector<Cell> rest, std::size_t width) {
       std::vector<Cell> r{static_cast<std::int64_t>(i)};
       r.insert(r.end(), key.begin(), key.end());
-      if (with_status) {
-        r.emplace_back(outputs[i].status);
-        r.emplace_back(outputs[i].error);
-      }
-      std::vector<Cell> padded = rest;
-      padded.resize(width);  // a failed trial has no results: missing cells
-      r.insert(r.end(), padded.begin(), padded.end());
+      r.insert(r.end(), extra.begin(), extra.end());
+      rest.resize(width);
+      r.insert(r.end(), rest.begin(), rest.end());
       return r;
     };
-    tables.trials.add_row(row(outputs[i].results, plan.result_columns().size(), true));
-    for (const auto& c : outputs[i].curves)
-      tables.curves.add_row(row(c, plan.curve_columns().size(), false));
-    if (!outputs[i].timings.empty())
-      tables.timings.add_row(row(outputs[i].timings, plan.timing_columns().size(), false));
+    const TrialOutput& out = outputs[i];
+    if (out.rows.empty()) {
+      std::vector<Cell> extra(inner.size());
+      extra.emplace_back(out.status);
+      extra.emplace_back(out.error);
+      tables.trials.add_row(row(extra, out.results, n_results));
+    }
+    for (const auto& cells : out.rows) {
+      if (cells.size() < inner.size())
+        throw std::logic_error("a trial row is shorter than the inner key columns");
+      std::vector<Cell> extra(cells.begin(),
+                              cells.begin() + static_cast<std::ptrdiff_t>(inner.size()));
+      extra.emplace_back(out.status);
+      extra.emplace_back(out.error);
+      tables.trials.add_row(row(
+          extra,
+          std::vector<Cell>(cells.begin() + static_cast<std::ptrdiff_t>(inner.size()), cells.end()),
+          n_results));
+    }
+    for (const auto& c : out.curves) tables.curves.add_row(row({}, c, plan.curve_columns().size()));
+    if (!out.timings.empty())
+      tables.timings.add_row(row({}, out.timings, plan.timing_columns().size()));
+    for (const auto& t : out.timing_rows)
+      tables.timings.add_row(row({}, t, plan.timing_columns().size()));
   }
   if (log) log(std::to_string(n - failures) + " of " + std::to_string(n) + " trials ok");
   if (outputs_out) *outputs_out = std::move(outputs);

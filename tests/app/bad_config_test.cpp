@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"unknown_study",
                   "study: occupancy\nseed: 1\n",
                   {},
-                  "FILE: study: 'occupancy' is not one of occupancy-kernels"},
+                  "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -266,7 +266,9 @@ TEST(Cli, UnknownStudyForDescribe) {
   const fs::path dir = fresh_dir("cli_describe_bad");
   const CliResult r = run_tabletop({"describe", "kernels"}, dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels\n");
+  EXPECT_EQ(
+      r.err,
+      "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, height-maps\n");
 }
 
 }  // namespace

@@ -55,5 +55,36 @@ TEST(RunTrials, OrderDoesNotDependOnJobs) {
   EXPECT_EQ(one.curves.to_csv(), four.curves.to_csv());
 }
 
+// Each trial evaluates two methods on the same data: one row per method.
+class TwoMethodPlan final : public StudyPlan {
+ public:
+  std::size_t num_trials() const override { return 3; }
+  std::vector<std::string> key_columns() const override { return {"scene"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    return {static_cast<std::int64_t>(i)};
+  }
+  std::vector<std::string> inner_key_columns() const override { return {"method"}; }
+  std::vector<std::string> result_columns() const override { return {"error_m"}; }
+  TrialOutput run_trial(std::size_t i) const override {
+    if (i == 1) throw std::runtime_error("no table plane");
+    TrialOutput out;
+    out.rows = {{std::string("nearest"), 0.5 * static_cast<double>(i)},
+                {std::string("gp"), 0.25 * static_cast<double>(i)}};
+    return out;
+  }
+};
+
+TEST(RunTrials, ATrialMayReturnOneRowPerMethod) {
+  TwoMethodPlan plan;
+  const TrialTables t = run_trials(plan, 2, true, "two", nullptr);
+  EXPECT_EQ(t.trials.to_csv(),
+            "trial,scene,method,status,error,error_m\n"
+            "0,0,nearest,ok,,0\n"
+            "0,0,gp,ok,,0\n"
+            "1,1,,error,no table plane,\n"
+            "2,2,nearest,ok,,1\n"
+            "2,2,gp,ok,,0.5\n");
+}
+
 }  // namespace
 }  // namespace tabletop::studies

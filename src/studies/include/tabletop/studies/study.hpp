@@ -23,8 +23,13 @@ struct RunEnv {
 /// by the harness); `curves` and `timings` rows follow the plan's curve and timing columns.
 struct TrialOutput {
   std::vector<Cell> results;
+  // A trial that evaluates several methods on the same data returns one row per method here
+  // instead: each row is the plan's inner key cells followed by its result cells. Every row
+  // shares the trial's status and error.
+  std::vector<std::vector<Cell>> rows;
   std::vector<std::vector<Cell>> curves;
   std::vector<Cell> timings;
+  std::vector<std::vector<Cell>> timing_rows;  // several timing rows (e.g. one per method)
   std::string status = "ok";  // "ok", or a short word for a recorded algorithm outcome
   std::string error;          // why, when status is not ok
   std::map<std::string, std::string> artifacts;  // extra files: relative path -> content
@@ -38,6 +43,8 @@ class StudyPlan {
   /// Columns identifying a trial (scene, method, setting) and their values for trial i.
   virtual std::vector<std::string> key_columns() const = 0;
   virtual std::vector<Cell> trial_key(std::size_t i) const = 0;
+  /// Columns that tell apart the rows of one trial (e.g. "method"), after the key columns.
+  virtual std::vector<std::string> inner_key_columns() const { return {}; }
   virtual std::vector<std::string> result_columns() const = 0;
   virtual std::vector<std::string> curve_columns() const { return {}; }
   virtual std::vector<std::string> timing_columns() const { return {}; }

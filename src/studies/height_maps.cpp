@@ -1,0 +1,555 @@
+// Study 3 (thesis ch. 4.2): a table-top height map from stereo (and recognition), fused per cell,
+// predicted by GP regression (subset of data by confidence or uniformly, subset of regressors,
+// FITC, a compact-support GP on a sparse Cholesky) against nearest, natural-neighbour and
+// trivial interpolation.
+#include "tabletop/studies/height_maps.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tabletop/core/regression_metrics.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+#include "tabletop/gp/compact_kernel.hpp"
+#include "tabletop/gp/regression.hpp"
+#include "tabletop/gp/sparse_regression.hpp"
+#include "tabletop/maps/height_map.hpp"
+#include "tabletop/maps/interpolation.hpp"
+#include "tabletop/maps/kalman_height.hpp"
+#include "tabletop/maps/training_samples.hpp"
+#include "tabletop/synth/scene3d.hpp"
+#include "tabletop/synth/stereo_camera.hpp"
+
+namespace tabletop::studies {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+const std::vector<std::string> kMethods{"sod_confidence", "sod_uniform", "sr",      "fitc",
+                                        "compact",        "nearest",     "natural", "trivial"};
+
+ParamSchema height_schema() {
+  ParamSchema s;
+  s.add_int("scenes", 50, 1, 100000, "Number of synthetic scenes.");
+  s.add_double("scene.table_size_m", 1.0, 0.1, 10.0, "Side of the square table [m].");
+  s.add_int("scene.objects", 10, 0, 100,
+            "Objects per scene (boxes and cylinders, overlaps allowed).");
+  s.add_double("scene.p_cylinder", 0.5, 0.0, 1.0, "Probability that an object is a cylinder.");
+  s.add_int_list("grid.resolutions", {250, 500}, 8, 2000, "Cells per side of the height map.");
+  s.add_int("camera.observations", 3, 1, 20,
+            "Stereo observations per scene, each fixating a random object.");
+  s.add_double("camera.baseline_m", 0.09, 0.01, 1.0, "Stereo baseline [m].");
+  s.add_double("camera.disparity_noise_px", 0.3, 0.0, 10.0,
+               "Std of the Gaussian disparity noise [px].");
+  s.add_int("camera.cloud_stride", 4, 1, 64,
+            "Use every k-th pixel of each depth image (in both directions).");
+  s.add_double("votes.l_free", -0.4, -10.0, 0.0, "Voxel log-odds below this vote free (-1).");
+  s.add_double("votes.l_occ", 0.85, 0.0, 10.0, "Voxel log-odds above this vote occupied (+1).");
+  s.add_double("votes.max_height_m", 0.4, 0.05, 5.0, "Top of the voxel columns [m].");
+  s.add_double("fusion.sigma1_m", 0.01, 1e-4, 1.0,
+               "Stereo height std at cost 1 (R1 = c sigma1^2) [m].");
+  s.add_double("fusion.occupied_height_m", 0.01, 0.0, 1.0,
+               "A fused height above this counts as occupied for sampling [m].");
+  s.add_choice_list("gp.methods", kMethods, kMethods, "Predictors to compare.");
+  s.add_int("gp.free_samples", 600, 1, 100000, "Free (table) cells in the training subset.");
+  s.add_int("gp.occupied_samples", 400, 1, 100000, "Occupied cells in the training subset.");
+  s.add_double("gp.init.length_scale_m", 0.05, 1e-4, 10.0, "Initial SE length scale [m].");
+  s.add_double("gp.init.signal_std_m", 0.1, 1e-4, 10.0, "Initial SE signal std [m].");
+  s.add_double("gp.init.noise_std_m", 0.01, 1e-5, 1.0, "Initial noise std [m].");
+  s.add_int("gp.max_iterations", 50, 1, 10000, "L-BFGS iterations of the hyperparameter fit.");
+  s.add_double("gp.compact_support_factor", 3.0, 0.5, 20.0,
+               "Support radius of the compact kernel in learned SE length scales.");
+  s.add_bool("gp.compact_variance", true,
+             "Compute the compact GP's predictive variance (slow on large maps).");
+  s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure.");
+  return s;
+}
+
+// ---- One scene: render, fuse, and the observed set.
+struct FusedMap {
+  int cols = 0, rows = 0;
+  double cell_m = 0;
+  std::vector<double> truth, mean, variance;
+  std::vector<std::uint8_t> known;
+};
+
+FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_index,
+                        int resolution) {
+  Rng rng = Rng::derive(seed, "height-maps/scene", scene_index);
+  synth::Scene3DParams sp;
+  sp.table_size_x_m = sp.table_size_y_m = p.get_double("scene.table_size_m");
+  sp.objects = static_cast<int>(p.get_int("scene.objects"));
+  sp.p_cylinder = p.get_double("scene.p_cylinder");
+  const synth::Scene3D scene = synth::generate_scene3d(sp, rng);
+  synth::StereoParams stereo;
+  stereo.baseline_m = p.get_double("camera.baseline_m");
+  stereo.disparity_noise_px = p.get_double("camera.disparity_noise_px");
+  const Eigen::Vector3d head = synth::default_head_position(sp);
+  std::vector<maps::Cloud> clouds;
+  for (std::int64_t o = 0; o < p.get_int("camera.observations"); ++o) {
+    Eigen::Vector3d target(0.5 * sp.table_size_x_m, 0.5 * sp.table_size_y_m, 0.0);
+    if (!scene.objects.empty()) {
+      const auto& obj = scene.objects[rng.uniform_index(scene.objects.size())];
+      const Eigen::Vector2d c =
+          obj.kind == synth::Object3D::Kind::kBox ? obj.box.center_xy : obj.cylinder.center_xy;
+      target = Eigen::Vector3d(c.x(), c.y(), 0.5 * obj.top_height_m());
+    }
+    const synth::CameraPose pose = synth::head_pose_fixating(head, target);
+    const synth::DepthImage depth = synth::render_depth(scene, pose, stereo, &rng);
+    const synth::Cloud3D cloud = synth::to_table_cloud(
+        depth, pose, stereo.intrinsics, static_cast<int>(p.get_int("camera.cloud_stride")));
+    clouds.push_back({cloud.points, cloud.sensor_origin});
+  }
+  maps::HeightGridSpec spec;
+  spec.cols = spec.rows = resolution;
+  spec.size_x_m = spec.size_y_m = sp.table_size_x_m;
+  maps::VoxelVoteParams vp;
+  vp.resolution_m = sp.table_size_x_m / resolution;
+  vp.l_free = p.get_double("votes.l_free");
+  vp.l_occ = p.get_double("votes.l_occ");
+  vp.max_height_m = p.get_double("votes.max_height_m");
+  const maps::HeightMeasurement hm = maps::heights_from_clouds(clouds, spec, vp);
+  maps::HeightFusion fusion(resolution, resolution);
+  const double sigma1 = p.get_double("fusion.sigma1_m");
+  const double floor = 0.25 * vp.resolution_m * vp.resolution_m;
+  for (std::size_t c = 0; c < hm.measured.size(); ++c)
+    if (hm.measured[c])
+      fusion.update(c, hm.height_m[c], maps::stereo_variance(hm.cost[c], sigma1, floor));
+  FusedMap m;
+  m.cols = m.rows = resolution;
+  m.cell_m = vp.resolution_m;
+  m.truth = synth::height_map(scene, resolution, resolution);
+  m.known = fusion.known_mask();
+  m.mean.assign(m.truth.size(), NAN);
+  m.variance.assign(m.truth.size(), NAN);
+  for (std::size_t c = 0; c < m.truth.size(); ++c)
+    if (m.known[c]) m.mean[c] = fusion.mean(c), m.variance[c] = fusion.variance(c);
+  return m;
+}
+
+Eigen::MatrixXd cell_centres(const FusedMap& m, const std::vector<std::size_t>& cells) {
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(cells.size()), 2);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    x.row(static_cast<Eigen::Index>(k))
+        << (static_cast<double>(cells[k] % m.cols) + 0.5) * m.cell_m,
+        (static_cast<double>(cells[k] / m.cols) + 0.5) * m.cell_m;
+  return x;
+}
+
+// Training subset: free and occupied cells drawn separately, by confidence (weight 1 / P_i) or
+// uniformly.
+std::vector<std::size_t> draw_subset(const Params& p, const FusedMap& m,
+                                     const std::vector<std::size_t>& observed, bool by_confidence,
+                                     Rng& rng) {
+  const double occ_h = p.get_double("fusion.occupied_height_m");
+  std::vector<double> w_free(observed.size(), 0.0), w_occ(observed.size(), 0.0);
+  for (std::size_t k = 0; k < observed.size(); ++k) {
+    const std::size_t c = observed[k];
+    (m.mean[c] > occ_h ? w_occ : w_free)[k] = 1.0 / m.variance[c];
+  }
+  auto free = maps::sample_without_replacement(
+      w_free, static_cast<std::size_t>(p.get_int("gp.free_samples")), rng, by_confidence);
+  auto occ = maps::sample_without_replacement(
+      w_occ, static_cast<std::size_t>(p.get_int("gp.occupied_samples")), rng, by_confidence);
+  std::vector<std::size_t> out;
+  for (auto k : occ) out.push_back(observed[k]);
+  for (auto k : free) out.push_back(observed[k]);
+  return out;
+}
+
+struct MethodResult {
+  std::vector<double> mean, variance;  // over all cells (NaN where not predicted)
+  std::string status = "ok", message;
+  double seconds = 0;
+  std::vector<Cell> extra;  // learned hyperparameters etc.
+};
+
+class HeightPlan final : public StudyPlan {
+ public:
+  HeightPlan(const Params& p, const RunEnv& env)
+      : p_(p),
+        seed_(env.seed),
+        res_(p.get_int_list("grid.resolutions")),
+        methods_(p.get_string_list("gp.methods")) {}
+  std::size_t num_trials() const override {
+    return static_cast<std::size_t>(p_.get_int("scenes")) * res_.size();
+  }
+  std::vector<std::string> key_columns() const override { return {"scene", "resolution"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    return {static_cast<std::int64_t>(i / res_.size()), res_[i % res_.size()]};
+  }
+  std::vector<std::string> inner_key_columns() const override { return {"method"}; }
+  std::vector<std::string> result_columns() const override {
+    return {"method_status",
+            "n_cells",
+            "n_observed",
+            "n_train",
+            "coverage",
+            "smse_obs_truth",
+            "smse_pred_obs",
+            "smse_pred_truth_observed",
+            "smse_pred_truth_all",
+            "msll_all",
+            "msll_observed",
+            "log_ell",
+            "log_sf",
+            "log_noise"};
+  }
+  std::vector<std::string> timing_columns() const override { return {"method", "predict_s"}; }
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const std::size_t s = i / res_.size();
+    const int res = static_cast<int>(res_[i % res_.size()]);
+    const FusedMap m = sense_and_fuse(p_, seed_, s, res);
+    std::vector<std::size_t> observed;
+    for (std::size_t c = 0; c < m.known.size(); ++c)
+      if (m.known[c]) observed.push_back(c);
+    std::vector<std::size_t> all(m.truth.size());
+    for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
+    const Eigen::MatrixXd x_all = cell_centres(m, all);
+    const Eigen::MatrixXd x_obs = cell_centres(m, observed);
+    Eigen::VectorXd y_obs(static_cast<Eigen::Index>(observed.size()));
+    for (std::size_t k = 0; k < observed.size(); ++k)
+      y_obs(static_cast<Eigen::Index>(k)) = m.mean[observed[k]];
+
+    Rng rng_c = Rng::derive(seed_, "height-maps/confidence", s, static_cast<std::uint64_t>(res));
+    Rng rng_u = Rng::derive(seed_, "height-maps/uniform", s, static_cast<std::uint64_t>(res));
+    const std::vector<std::size_t> sub_c = draw_subset(p_, m, observed, true, rng_c);
+    const std::vector<std::size_t> sub_u = draw_subset(p_, m, observed, false, rng_u);
+
+    // Hyperparameters: learned by exact GP on each subset; SR, FITC and the compact GP reuse
+    // those of the confidence subset.
+    auto learn = [&](const std::vector<std::size_t>& cells, std::unique_ptr<gp::GpRegressor>& out,
+                     Eigen::MatrixXd& xs, gp::HyperFitReport& rep) {
+      gp::KernelInit init;
+      init.length_scale = p_.get_double("gp.init.length_scale_m");
+      init.signal_std = p_.get_double("gp.init.signal_std_m");
+      out = std::make_unique<gp::GpRegressor>(gp::make_kernel("SE", 2, init),
+                                              p_.get_double("gp.init.noise_std_m"));
+      xs = cell_centres(m, cells);
+      Eigen::VectorXd ys(static_cast<Eigen::Index>(cells.size()));
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        ys(static_cast<Eigen::Index>(k)) = m.mean[cells[k]];
+      gp::HyperFitOptions o;
+      o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
+      rep = out->fit(xs, ys, o);
+    };
+    std::unique_ptr<gp::GpRegressor> gp_c, gp_u;
+    Eigen::MatrixXd xs_c, xs_u;
+    gp::HyperFitReport rep_c, rep_u;
+    const bool any_gp = std::any_of(methods_.begin(), methods_.end(), [](const std::string& mm) {
+      return mm != "nearest" && mm != "natural" && mm != "trivial";
+    });
+    if (any_gp && !sub_c.empty()) learn(sub_c, gp_c, xs_c, rep_c);
+
+    TrialOutput out;
+    const MeanVariance train =
+        mean_and_variance(std::vector<double>(y_obs.data(), y_obs.data() + y_obs.size()));
+    std::vector<std::uint8_t> obs_mask(m.truth.size(), 0);
+    for (auto c : observed) obs_mask[c] = 1;
+    const double smse_obs_truth = smse(m.truth, m.mean, obs_mask);
+    std::vector<std::pair<std::string, std::vector<double>>> example;
+    for (const auto& method : methods_) {
+      MethodResult r;
+      const auto t0 = Clock::now();
+      try {
+        r = predict(method, m, x_all, x_obs, y_obs, sub_c, sub_u, gp_c.get(), xs_c, gp_u, xs_u,
+                    rep_u);
+      } catch (const std::exception& e) {
+        r.status = "error";
+        r.message = e.what();
+      }
+      r.seconds = seconds_since(t0);
+      const gp::GpRegressor* hyp = method == "sod_uniform" ? gp_u.get() : gp_c.get();
+      const bool is_gp = method != "nearest" && method != "natural" && method != "trivial";
+      std::size_t predicted = 0;
+      std::vector<double> var_noisy(m.truth.size(), NAN);
+      for (std::size_t c = 0; c < r.mean.size(); ++c) {
+        predicted += std::isfinite(r.mean[c]);
+        if (is_gp && hyp && c < r.variance.size() && std::isfinite(r.variance[c]))
+          var_noisy[c] = r.variance[c] + hyp->noise_std() * hyp->noise_std();
+      }
+      const bool ok = r.status == "ok" && r.mean.size() == m.truth.size();
+      const bool has_var = ok && is_gp && hyp && r.variance.size() == m.truth.size();
+      auto msll_or_empty = [&](const std::vector<std::uint8_t>& mask) -> Cell {
+        if (!has_var || !(train.variance > 0)) return {};
+        return number_cell(msll(m.truth, r.mean, var_noisy, train.mean, train.variance, mask));
+      };
+      std::vector<Cell> row{
+          method,
+          r.status + (r.message.empty() ? "" : ": " + r.message),
+          static_cast<std::int64_t>(m.truth.size()),
+          static_cast<std::int64_t>(observed.size()),
+          static_cast<std::int64_t>(method == "sod_uniform" ? sub_u.size() : sub_c.size()),
+          ok ? number_cell(static_cast<double>(predicted) / m.truth.size()) : Cell{},
+          number_cell(smse_obs_truth),
+          ok ? number_cell(smse(m.mean, r.mean, obs_mask)) : Cell{},
+          ok ? number_cell(smse(m.truth, r.mean, obs_mask)) : Cell{},
+          ok ? number_cell(smse(m.truth, r.mean)) : Cell{},
+          msll_or_empty({}),
+          msll_or_empty(obs_mask)};
+      if (is_gp && hyp) {
+        row.push_back(number_cell(hyp->kernel().params()(0)));
+        row.push_back(number_cell(hyp->kernel().params()(1)));
+        row.push_back(number_cell(std::log(hyp->noise_std())));
+      } else {
+        row.resize(row.size() + 3);
+      }
+      out.rows.push_back(std::move(row));
+      out.timing_rows.push_back({method, r.seconds});
+      if (ok) example.emplace_back(method, std::move(r.mean));
+    }
+    if (static_cast<std::int64_t>(s) == p_.get_int("eval.example_scene") && res == res_.front())
+      out.artifacts["example/example_map.csv"] = example_table(m, example).to_csv();
+    return out;
+  }
+
+ private:
+  // Every cell of the example scene: truth, fused map, its variance, and each method's mean.
+  static Table example_table(
+      const FusedMap& m, const std::vector<std::pair<std::string, std::vector<double>>>& preds) {
+    std::vector<std::string> cols{"w", "v", "truth", "fused", "fused_variance", "known"};
+    for (const auto& [name, v] : preds) cols.push_back("pred_" + name);
+    Table t(cols);
+    for (std::size_t c = 0; c < m.truth.size(); ++c) {
+      std::vector<Cell> row{static_cast<std::int64_t>(c % m.cols),
+                            static_cast<std::int64_t>(c / m.cols),
+                            m.truth[c],
+                            number_cell(m.mean[c]),
+                            number_cell(m.variance[c]),
+                            static_cast<std::int64_t>(m.known[c])};
+      for (const auto& [name, v] : preds) row.push_back(number_cell(v[c]));
+      t.add_row(std::move(row));
+    }
+    return t;
+  }
+
+  MethodResult predict(const std::string& method, const FusedMap& m, const Eigen::MatrixXd& x_all,
+                       const Eigen::MatrixXd& x_obs, const Eigen::VectorXd& y_obs,
+                       const std::vector<std::size_t>& sub_c, const std::vector<std::size_t>& sub_u,
+                       const gp::GpRegressor* gp_c, const Eigen::MatrixXd& xs_c,
+                       std::unique_ptr<gp::GpRegressor>& gp_u, Eigen::MatrixXd& xs_u,
+                       gp::HyperFitReport& rep_u) const {
+    MethodResult r;
+    auto from = [&](const gp::RegressionPrediction& pr) {
+      r.mean.assign(pr.mean.data(), pr.mean.data() + pr.mean.size());
+      r.variance.assign(pr.variance.data(), pr.variance.data() + pr.variance.size());
+    };
+    if (method == "nearest" || method == "natural" || method == "trivial") {
+      const maps::Interpolated in =
+          method == "nearest"   ? maps::interpolate_nearest(x_obs, y_obs, x_all)
+          : method == "natural" ? maps::interpolate_natural_neighbor(x_obs, y_obs, x_all)
+                                : maps::interpolate_trivial(x_obs, y_obs, x_all);
+      r.mean = in.value;
+      return r;
+    }
+    if (!gp_c) {
+      r.status = "no_data";
+      r.message = "no observed cells to train on";
+      return r;
+    }
+    if (method == "sod_confidence") {
+      from(gp_c->predict(x_all));
+    } else if (method == "sod_uniform") {
+      (void)sub_u;
+      gp::KernelInit init;
+      init.length_scale = p_.get_double("gp.init.length_scale_m");
+      init.signal_std = p_.get_double("gp.init.signal_std_m");
+      gp_u = std::make_unique<gp::GpRegressor>(gp::make_kernel("SE", 2, init),
+                                               p_.get_double("gp.init.noise_std_m"));
+      xs_u = cell_centres(m, sub_u);
+      Eigen::VectorXd ys(static_cast<Eigen::Index>(sub_u.size()));
+      for (std::size_t k = 0; k < sub_u.size(); ++k)
+        ys(static_cast<Eigen::Index>(k)) = m.mean[sub_u[k]];
+      gp::HyperFitOptions o;
+      o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
+      rep_u = gp_u->fit(xs_u, ys, o);
+      from(gp_u->predict(x_all));
+    } else if (method == "sr") {
+      const gp::SrPosterior post =
+          gp::sr_posterior(gp_c->kernel(), gp_c->noise_std(), xs_c, x_obs, y_obs);
+      if (!post.ok) return MethodResult{{}, {}, "not_pd", "SR system not positive definite", 0, {}};
+      from(gp::sr_predict(gp_c->kernel(), xs_c, post, x_all));
+    } else if (method == "fitc") {
+      const gp::FitcPosterior post =
+          gp::fitc_posterior(gp_c->kernel(), gp_c->noise_std(), xs_c, x_obs, y_obs);
+      if (!post.ok)
+        return MethodResult{{}, {}, "not_pd", "FITC system not positive definite", 0, {}};
+      from(gp::fitc_predict(gp_c->kernel(), xs_c, post, x_all));
+    } else if (method == "compact") {
+      gp::KernelInit init;
+      init.length_scale =
+          p_.get_double("gp.compact_support_factor") * std::exp(gp_c->kernel().params()(0));
+      init.signal_std = std::exp(gp_c->kernel().params()(1));
+      const auto kernel = gp::make_compact_kernel(2, 2, init);
+      gp::CompactGpOptions o;
+      o.with_variance = p_.get_bool("gp.compact_variance");
+      const gp::CompactGpResult res =
+          gp::compact_gp_regression(*kernel, gp_c->noise_std(), x_obs, y_obs, x_all, o);
+      if (res.status != gp::SparseSolveStatus::kOk)
+        return MethodResult{{}, {}, gp::to_string(res.status), res.message, 0, {}};
+      r.mean.assign(res.mean.data(), res.mean.data() + res.mean.size());
+      if (o.with_variance)
+        r.variance.assign(res.variance.data(), res.variance.data() + res.variance.size());
+    }
+    return r;
+  }
+
+  Params p_;
+  std::uint64_t seed_;
+  std::vector<std::int64_t> res_;
+  std::vector<std::string> methods_;
+};
+
+std::vector<std::string> distinct_values(const Table& t, const std::string& col) {
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::string v = t.text(r, col);
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+  return out;
+}
+
+Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
+  const Table& t = tt.trials;
+  Aggregation agg;
+  const auto methods = distinct_values(t, "method");
+  const auto resolutions = distinct_values(t, "resolution");
+  const std::vector<std::string> metrics{"smse_pred_truth_all",
+                                         "smse_pred_truth_observed",
+                                         "smse_pred_obs",
+                                         "smse_obs_truth",
+                                         "msll_all",
+                                         "msll_observed",
+                                         "coverage"};
+  Table summary(std::vector<std::string>{"resolution", "method", "metric", "n", "mean", "std",
+                                         "ci95_low", "ci95_high", "median"});
+  for (const auto& res : resolutions)
+    for (const auto& m : methods)
+      for (const auto& metric : metrics) {
+        std::vector<double> v;
+        for (std::size_t r = 0; r < t.size(); ++r)
+          if (t.text(r, "resolution") == res && t.text(r, "method") == m &&
+              t.text(r, "status") == "ok")
+            if (auto x = t.number(r, metric)) v.push_back(*x);
+        const Summary sm = summarize(v);
+        if (sm.n == 0) continue;
+        summary.add_row({res, m, metric, static_cast<std::int64_t>(sm.n), number_cell(sm.mean),
+                         number_cell(sm.stddev), number_cell(sm.ci95_low),
+                         number_cell(sm.ci95_high), number_cell(sm.median)});
+      }
+  agg.tables.push_back(
+      {"summary",
+       "Every metric per resolution and method across scenes (mean, sample std, 95% Student-t "
+       "interval, median). SMSE is the mean squared error over the variance of the targets (thesis "
+       "eq. 4.39); MSLL the mean standardised log loss (R&W eq. 2.34, against a Gaussian of the "
+       "observed heights' mean and variance); coverage the fraction of cells predicted",
+       summary});
+
+  std::vector<std::string> cols{"method"};
+  for (const auto& res : resolutions)
+    cols.push_back("smse_all_" + res), cols.push_back("msll_all_" + res);
+  Table layout(cols);
+  for (const auto& m : methods) {
+    std::vector<Cell> row{m};
+    for (const auto& res : resolutions)
+      for (const char* metric : {"smse_pred_truth_all", "msll_all"}) {
+        std::vector<double> v;
+        for (std::size_t r = 0; r < t.size(); ++r)
+          if (t.text(r, "resolution") == res && t.text(r, "method") == m &&
+              t.text(r, "status") == "ok")
+            if (auto x = t.number(r, metric)) v.push_back(*x);
+        const Summary sm = summarize(v);
+        char buf[64] = "";
+        if (sm.n > 0)
+          std::snprintf(buf, sizeof buf, "%.4f ± %.4f", sm.mean,
+                        std::isnan(sm.stddev) ? 0.0 : sm.stddev);
+        row.emplace_back(std::string(buf));
+      }
+    layout.add_row(row);
+  }
+  agg.tables.push_back({"method_table",
+                        "Prediction of every cell against the ground truth: mean ± std across "
+                        "scenes of SMSE and MSLL per method and resolution (lower is better)",
+                        layout});
+
+  Table timing(
+      std::vector<std::string>{"resolution", "method", "n", "predict_s_mean", "predict_s_median"});
+  const Table& tm = tt.timings;
+  for (const auto& res : resolutions)
+    for (const auto& m : methods) {
+      std::vector<double> v;
+      for (std::size_t r = 0; r < tm.size(); ++r)
+        if (tm.text(r, "resolution") == res && tm.text(r, "method") == m)
+          if (auto x = tm.number(r, "predict_s")) v.push_back(*x);
+      const Summary sm = summarize(v);
+      timing.add_row(
+          {res, m, static_cast<std::int64_t>(sm.n), number_cell(sm.mean), number_cell(sm.median)});
+    }
+  agg.tables.push_back({"timing",
+                        "Wall time per prediction of the whole map (including the method's fit) "
+                        "[s], one BLAS thread",
+                        timing, false});
+
+  using Json = nlohmann::ordered_json;
+  for (const auto& [name, metric, label] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"smse_all", "smse_pred_truth_all", "SMSE, prediction vs truth, all cells"},
+           {"smse_observed", "smse_pred_truth_observed",
+            "SMSE, prediction vs truth, observed cells"},
+           {"smse_pred_obs", "smse_pred_obs", "SMSE, prediction vs observation, observed cells"},
+           {"msll_all", "msll_all", "MSLL, all cells"}}) {
+    Json f{{"kind", "box"},       {"table", "trials.csv"}, {"value", metric}, {"group", "method"},
+           {"hue", "resolution"}, {"title", label},        {"ylabel", metric}};
+    agg.figures.push_back(
+        {name, "Per-scene " + label + " per method (boxes per resolution).", f.dump()});
+  }
+  Json ex{{"kind", "height_example"},
+          {"table", "example/example_map.csv"},
+          {"title", "Scene " + std::to_string(p.get_int("eval.example_scene")) + ", " +
+                        resolutions.front() + " x " + resolutions.front()}};
+  agg.figures.push_back({"example",
+                         "Ground truth, the fused height map, its variance (unknown cells blank), "
+                         "and each predictor's map.",
+                         ex.dump()});
+  agg.notes_markdown =
+      "Synthetic table tops with boxes and cylinders seen by a stereo head from beside the table; "
+      "heights from OctoMap voxel votes fused per cell by Kalman filters. Recognition as a "
+      "virtual sensor is not part of this version (see README). `smse_obs_truth` is the noise "
+      "floor of the observations; `smse_pred_obs` and `smse_pred_truth_observed` are on the "
+      "observed cells, `smse_pred_truth_all` and `msll_all` on every cell.";
+  return agg;
+}
+
+class HeightMapsStudy final : public Study {
+ public:
+  std::string name() const override { return "height-maps"; }
+  std::string title() const override {
+    return "Table-top height maps from stereo, predicted by GP regression (thesis ch. 4.2)";
+  }
+  ParamSchema schema() const override { return height_schema(); }
+  void validate(const Params& p) const override {
+    if (p.get_int("eval.example_scene") >= p.get_int("scenes"))
+      p.fail("eval.example_scene",
+             std::to_string(p.get_int("eval.example_scene")) +
+                 " is not a scene (scenes: " + std::to_string(p.get_int("scenes")) + ")");
+  }
+  std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
+    return std::make_unique<HeightPlan>(p, env);
+  }
+  Aggregation aggregate(const Params& p, const TrialTables& t) const override {
+    return height_aggregate(p, t);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_height_maps_study() { return std::make_unique<HeightMapsStudy>(); }
+
+}  // namespace tabletop::studies

@@ -1,0 +1,53 @@
+// The height-maps study through the `tabletop` command: the CI config runs, every method yields
+// a row per scene with finite scores, and the results do not depend on --jobs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "../cli_util.hpp"
+#include "tabletop/core/table.hpp"
+
+namespace tabletop::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path run_ci(int jobs) {
+  static const fs::path root = fresh_dir("height_ci_" + std::to_string(::getpid()));
+  const fs::path out = root / ("jobs" + std::to_string(jobs));
+  const fs::path dir = out / "height-maps" / "ci";
+  if (!fs::exists(dir / "trials.csv")) {
+    const CliResult r = run_tabletop(
+        {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/height-maps/ci.yaml").string(),
+         "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
+        root / "io");
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+  return dir;
+}
+
+TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
+  const fs::path dir = run_ci(1);
+  const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 2u * 8u);  // 2 scenes x 8 methods
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.text(r, "status"), "ok");
+    EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
+    const auto smse_all = t.number(r, "smse_pred_truth_all");
+    ASSERT_TRUE(smse_all) << t.text(r, "method");
+    EXPECT_GE(*smse_all, 0.0);
+    // The trivial model predicts the observed mean everywhere: SMSE against the truth is ~1.
+    if (t.text(r, "method") == "trivial") EXPECT_NEAR(*smse_all, 1.0, 0.05);
+    // Interpolation reproduces the observations exactly on the observed cells.
+    if (t.text(r, "method") == "nearest") EXPECT_EQ(*t.number(r, "smse_pred_obs"), 0.0);
+  }
+  EXPECT_TRUE(fs::exists(dir / "tables/summary.csv"));
+  EXPECT_TRUE(fs::exists(dir / "example/example_map.csv"));
+}
+
+TEST(HeightMapsCi, IsByteIdenticalAtOneAndTwoJobs) {
+  EXPECT_EQ(slurp(run_ci(1) / "trials.csv"), slurp(run_ci(2) / "trials.csv"));
+  EXPECT_EQ(slurp(run_ci(1) / "tables/summary.csv"), slurp(run_ci(2) / "tables/summary.csv"));
+}
+
+}  // namespace
+}  // namespace tabletop::testing
