@@ -19,6 +19,7 @@
 #include "tabletop/maps/height_map.hpp"
 #include "tabletop/maps/interpolation.hpp"
 #include "tabletop/maps/kalman_height.hpp"
+#include "tabletop/maps/recognition_sensor.hpp"
 #include "tabletop/maps/training_samples.hpp"
 #include "tabletop/synth/scene3d.hpp"
 #include "tabletop/synth/stereo_camera.hpp"
@@ -54,6 +55,13 @@ ParamSchema height_schema() {
   s.add_double("votes.max_height_m", 0.4, 0.05, 5.0, "Top of the voxel columns [m].");
   s.add_double("fusion.sigma1_m", 0.01, 1e-4, 1.0,
                "Stereo height std at cost 1 (R1 = c sigma1^2) [m].");
+  s.add_choice_list("fusion.recognition", {"without", "with"}, {"without", "with"},
+                    "Fuse the recognition virtual sensor (RANSAC pose of each fixated object, "
+                    "known shape) or not.");
+  s.add_double("fusion.sigma2_m", 0.01, 1e-4, 1.0,
+               "Recognition height std scale (R2 = sqrt(p (1 - p)) sigma2^2) [m].");
+  s.add_double("fusion.footprint_sigma_m", 0.005, 1e-4, 0.1,
+               "Std of the recognition footprint's blur (point and pose errors) [m].");
   s.add_double("fusion.occupied_height_m", 0.01, 0.0, 1.0,
                "A fused height above this counts as occupied for sampling [m].");
   s.add_choice_list("gp.methods", kMethods, kMethods, "Predictors to compare.");
@@ -80,7 +88,7 @@ struct FusedMap {
 };
 
 FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_index,
-                        int resolution) {
+                        int resolution, bool recognition) {
   Rng rng = Rng::derive(seed, "height-maps/scene", scene_index);
   synth::Scene3DParams sp;
   sp.table_size_x_m = sp.table_size_y_m = p.get_double("scene.table_size_m");
@@ -92,10 +100,13 @@ FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_i
   stereo.disparity_noise_px = p.get_double("camera.disparity_noise_px");
   const Eigen::Vector3d head = synth::default_head_position(sp);
   std::vector<maps::Cloud> clouds;
+  std::vector<std::pair<const synth::Object3D*, std::vector<Eigen::Vector2d>>> fixated;
   for (std::int64_t o = 0; o < p.get_int("camera.observations"); ++o) {
     Eigen::Vector3d target(0.5 * sp.table_size_x_m, 0.5 * sp.table_size_y_m, 0.0);
+    const synth::Object3D* looked_at = nullptr;
     if (!scene.objects.empty()) {
       const auto& obj = scene.objects[rng.uniform_index(scene.objects.size())];
+      looked_at = &obj;
       const Eigen::Vector2d c =
           obj.kind == synth::Object3D::Kind::kBox ? obj.box.center_xy : obj.cylinder.center_xy;
       target = Eigen::Vector3d(c.x(), c.y(), 0.5 * obj.top_height_m());
@@ -105,6 +116,16 @@ FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_i
     const synth::Cloud3D cloud = synth::to_table_cloud(
         depth, pose, stereo.intrinsics, static_cast<int>(p.get_int("camera.cloud_stride")));
     clouds.push_back({cloud.points, cloud.sensor_origin});
+    if (looked_at) {
+      // Segmentation and recognition are taken as given (the renderer's object ids and the
+      // scene's dimensions stand for the thesis's database); the pose is estimated from the
+      // object's points projected onto the table.
+      std::vector<Eigen::Vector2d> pts;
+      for (std::size_t k = 0; k < cloud.points.size(); ++k)
+        if (cloud.object_id[k] == looked_at->id)
+          pts.emplace_back(cloud.points[k].x(), cloud.points[k].y());
+      fixated.emplace_back(looked_at, std::move(pts));
+    }
   }
   maps::HeightGridSpec spec;
   spec.cols = spec.rows = resolution;
@@ -121,6 +142,25 @@ FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_i
   for (std::size_t c = 0; c < hm.measured.size(); ++c)
     if (hm.measured[c])
       fusion.update(c, hm.height_m[c], maps::stereo_variance(hm.cost[c], sigma1, floor));
+  if (recognition) {
+    maps::FootprintParams fp;
+    fp.sigma_along_m = fp.sigma_across_m = p.get_double("fusion.footprint_sigma_m");
+    for (std::size_t k = 0; k < fixated.size(); ++k) {
+      const synth::Object3D& obj = *fixated[k].first;
+      const maps::KnownShape shape =
+          obj.kind == synth::Object3D::Kind::kBox
+              ? maps::KnownShape::box(obj.box.size_m.x(), obj.box.size_m.y(), obj.box.size_m.z())
+              : maps::KnownShape::cylinder(obj.cylinder.radius_m, obj.cylinder.height_m);
+      maps::RansacParams rp;
+      rp.seed = mix64(seed ^ mix64(scene_index * 131 + k));
+      const maps::PoseEstimate2D pose = maps::fit_shape(fixated[k].second, shape, rp);
+      if (!pose.ok) continue;  // too few of the object's points in view: no measurement
+      const maps::RecognitionMeasurement rm =
+          maps::recognition_heights(pose, shape, spec, fp, p.get_double("fusion.sigma2_m"), floor);
+      for (std::size_t j = 0; j < rm.cells.size(); ++j)
+        fusion.update(rm.cells[j], rm.height_m[j], rm.variance_m2[j]);
+    }
+  }
   FusedMap m;
   m.cols = m.rows = resolution;
   m.cell_m = vp.resolution_m;
@@ -176,13 +216,17 @@ class HeightPlan final : public StudyPlan {
       : p_(p),
         seed_(env.seed),
         res_(p.get_int_list("grid.resolutions")),
-        methods_(p.get_string_list("gp.methods")) {}
+        methods_(p.get_string_list("gp.methods")),
+        recog_(p.get_string_list("fusion.recognition")) {}
   std::size_t num_trials() const override {
-    return static_cast<std::size_t>(p_.get_int("scenes")) * res_.size();
+    return static_cast<std::size_t>(p_.get_int("scenes")) * res_.size() * recog_.size();
   }
-  std::vector<std::string> key_columns() const override { return {"scene", "resolution"}; }
+  std::vector<std::string> key_columns() const override {
+    return {"scene", "resolution", "recognition"};
+  }
   std::vector<Cell> trial_key(std::size_t i) const override {
-    return {static_cast<std::int64_t>(i / res_.size()), res_[i % res_.size()]};
+    const auto [s, r, g] = split(i);
+    return {static_cast<std::int64_t>(s), res_[r], recog_[g]};
   }
   std::vector<std::string> inner_key_columns() const override { return {"method"}; }
   std::vector<std::string> result_columns() const override {
@@ -204,9 +248,9 @@ class HeightPlan final : public StudyPlan {
   std::vector<std::string> timing_columns() const override { return {"method", "predict_s"}; }
 
   TrialOutput run_trial(std::size_t i) const override {
-    const std::size_t s = i / res_.size();
-    const int res = static_cast<int>(res_[i % res_.size()]);
-    const FusedMap m = sense_and_fuse(p_, seed_, s, res);
+    const auto [s, r_index, g] = split(i);
+    const int res = static_cast<int>(res_[r_index]);
+    const FusedMap m = sense_and_fuse(p_, seed_, s, res, recog_[g] == "with");
     std::vector<std::size_t> observed;
     for (std::size_t c = 0; c < m.known.size(); ++c)
       if (m.known[c]) observed.push_back(c);
@@ -305,7 +349,8 @@ class HeightPlan final : public StudyPlan {
       out.timing_rows.push_back({method, r.seconds});
       if (ok) example.emplace_back(method, std::move(r.mean));
     }
-    if (static_cast<std::int64_t>(s) == p_.get_int("eval.example_scene") && res == res_.front())
+    if (static_cast<std::int64_t>(s) == p_.get_int("eval.example_scene") && res == res_.front() &&
+        recog_[g] == recog_.back())
       out.artifacts["example/example_map.csv"] = example_table(m, example).to_csv();
     return out;
   }
@@ -401,10 +446,17 @@ class HeightPlan final : public StudyPlan {
     return r;
   }
 
+  std::tuple<std::size_t, std::size_t, std::size_t> split(std::size_t i) const {
+    const std::size_t g = i % recog_.size();
+    const std::size_t r = (i / recog_.size()) % res_.size();
+    return {i / (recog_.size() * res_.size()), r, g};
+  }
+
   Params p_;
   std::uint64_t seed_;
   std::vector<std::int64_t> res_;
   std::vector<std::string> methods_;
+  std::vector<std::string> recog_;
 };
 
 std::vector<std::string> distinct_values(const Table& t, const std::string& col) {
@@ -416,11 +468,26 @@ std::vector<std::string> distinct_values(const Table& t, const std::string& col)
   return out;
 }
 
+// Values of `metric` over the ok rows matching every (column, value) of `where`.
+std::vector<double> metric_values(const Table& t, const std::string& metric,
+                                  const std::vector<std::pair<std::string, std::string>>& where) {
+  std::vector<double> v;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t.has_column("status") && t.text(r, "status") != "ok") continue;
+    bool match = true;
+    for (const auto& [col, value] : where) match = match && t.text(r, col) == value;
+    if (!match) continue;
+    if (auto x = t.number(r, metric)) v.push_back(*x);
+  }
+  return v;
+}
+
 Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
   const auto methods = distinct_values(t, "method");
   const auto resolutions = distinct_values(t, "resolution");
+  const auto recogs = distinct_values(t, "recognition");
   const std::vector<std::string> metrics{"smse_pred_truth_all",
                                          "smse_pred_truth_observed",
                                          "smse_pred_obs",
@@ -428,70 +495,65 @@ Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
                                          "msll_all",
                                          "msll_observed",
                                          "coverage"};
-  Table summary(std::vector<std::string>{"resolution", "method", "metric", "n", "mean", "std",
-                                         "ci95_low", "ci95_high", "median"});
+  Table summary(std::vector<std::string>{"resolution", "recognition", "method", "metric", "n",
+                                         "mean", "std", "ci95_low", "ci95_high", "median"});
   for (const auto& res : resolutions)
-    for (const auto& m : methods)
-      for (const auto& metric : metrics) {
-        std::vector<double> v;
-        for (std::size_t r = 0; r < t.size(); ++r)
-          if (t.text(r, "resolution") == res && t.text(r, "method") == m &&
-              t.text(r, "status") == "ok")
-            if (auto x = t.number(r, metric)) v.push_back(*x);
-        const Summary sm = summarize(v);
-        if (sm.n == 0) continue;
-        summary.add_row({res, m, metric, static_cast<std::int64_t>(sm.n), number_cell(sm.mean),
-                         number_cell(sm.stddev), number_cell(sm.ci95_low),
-                         number_cell(sm.ci95_high), number_cell(sm.median)});
-      }
+    for (const auto& rec : recogs)
+      for (const auto& m : methods)
+        for (const auto& metric : metrics) {
+          const Summary sm = summarize(
+              metric_values(t, metric, {{"resolution", res}, {"recognition", rec}, {"method", m}}));
+          if (sm.n == 0) continue;
+          summary.add_row({res, rec, m, metric, static_cast<std::int64_t>(sm.n),
+                           number_cell(sm.mean), number_cell(sm.stddev), number_cell(sm.ci95_low),
+                           number_cell(sm.ci95_high), number_cell(sm.median)});
+        }
   agg.tables.push_back(
       {"summary",
-       "Every metric per resolution and method across scenes (mean, sample std, 95% Student-t "
-       "interval, median). SMSE is the mean squared error over the variance of the targets (thesis "
-       "eq. 4.39); MSLL the mean standardised log loss (R&W eq. 2.34, against a Gaussian of the "
-       "observed heights' mean and variance); coverage the fraction of cells predicted",
+       "Every metric per resolution, recognition and method across scenes (mean, sample std, 95% "
+       "Student-t interval, median). SMSE is the mean squared error over the variance of the "
+       "targets (thesis eq. 4.39); MSLL the mean standardised log loss (R&W eq. 2.34, against a "
+       "Gaussian of the observed heights' mean and variance); coverage the fraction of cells "
+       "predicted",
        summary});
 
   std::vector<std::string> cols{"method"};
   for (const auto& res : resolutions)
-    cols.push_back("smse_all_" + res), cols.push_back("msll_all_" + res);
+    for (const auto& rec : recogs)
+      for (const char* metric : {"smse_all", "msll_all"})
+        cols.push_back(std::string(metric) + "_" + res + "_" + rec);
   Table layout(cols);
   for (const auto& m : methods) {
     std::vector<Cell> row{m};
     for (const auto& res : resolutions)
-      for (const char* metric : {"smse_pred_truth_all", "msll_all"}) {
-        std::vector<double> v;
-        for (std::size_t r = 0; r < t.size(); ++r)
-          if (t.text(r, "resolution") == res && t.text(r, "method") == m &&
-              t.text(r, "status") == "ok")
-            if (auto x = t.number(r, metric)) v.push_back(*x);
-        const Summary sm = summarize(v);
-        char buf[64] = "";
-        if (sm.n > 0)
-          std::snprintf(buf, sizeof buf, "%.4f ± %.4f", sm.mean,
-                        std::isnan(sm.stddev) ? 0.0 : sm.stddev);
-        row.emplace_back(std::string(buf));
-      }
+      for (const auto& rec : recogs)
+        for (const char* metric : {"smse_pred_truth_all", "msll_all"}) {
+          const Summary sm = summarize(
+              metric_values(t, metric, {{"resolution", res}, {"recognition", rec}, {"method", m}}));
+          char buf[64] = "";
+          if (sm.n > 0)
+            std::snprintf(buf, sizeof buf, "%.4f ± %.4f", sm.mean,
+                          std::isnan(sm.stddev) ? 0.0 : sm.stddev);
+          row.emplace_back(std::string(buf));
+        }
     layout.add_row(row);
   }
   agg.tables.push_back({"method_table",
                         "Prediction of every cell against the ground truth: mean ± std across "
-                        "scenes of SMSE and MSLL per method and resolution (lower is better)",
+                        "scenes of SMSE and MSLL per method, resolution and recognition (lower "
+                        "is better)",
                         layout});
 
-  Table timing(
-      std::vector<std::string>{"resolution", "method", "n", "predict_s_mean", "predict_s_median"});
-  const Table& tm = tt.timings;
+  Table timing(std::vector<std::string>{"resolution", "recognition", "method", "n",
+                                        "predict_s_mean", "predict_s_median"});
   for (const auto& res : resolutions)
-    for (const auto& m : methods) {
-      std::vector<double> v;
-      for (std::size_t r = 0; r < tm.size(); ++r)
-        if (tm.text(r, "resolution") == res && tm.text(r, "method") == m)
-          if (auto x = tm.number(r, "predict_s")) v.push_back(*x);
-      const Summary sm = summarize(v);
-      timing.add_row(
-          {res, m, static_cast<std::int64_t>(sm.n), number_cell(sm.mean), number_cell(sm.median)});
-    }
+    for (const auto& rec : recogs)
+      for (const auto& m : methods) {
+        const Summary sm = summarize(metric_values(
+            tt.timings, "predict_s", {{"resolution", res}, {"recognition", rec}, {"method", m}}));
+        timing.add_row({res, rec, m, static_cast<std::int64_t>(sm.n), number_cell(sm.mean),
+                        number_cell(sm.median)});
+      }
   agg.tables.push_back({"timing",
                         "Wall time per prediction of the whole map (including the method's fit) "
                         "[s], one BLAS thread",
@@ -505,23 +567,37 @@ Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
             "SMSE, prediction vs truth, observed cells"},
            {"smse_pred_obs", "smse_pred_obs", "SMSE, prediction vs observation, observed cells"},
            {"msll_all", "msll_all", "MSLL, all cells"}}) {
-    Json f{{"kind", "box"},       {"table", "trials.csv"}, {"value", metric}, {"group", "method"},
-           {"hue", "resolution"}, {"title", label},        {"ylabel", metric}};
-    agg.figures.push_back(
-        {name, "Per-scene " + label + " per method (boxes per resolution).", f.dump()});
+    for (const auto& res : resolutions) {
+      Json f{{"kind", "box"},
+             {"table", "trials.csv"},
+             {"value", metric},
+             {"group", "method"},
+             {"hue", "recognition"},
+             {"filter", {{"resolution", res}}},
+             {"title", label + ", " + res + " x " + res},
+             {"ylabel", metric}};
+      agg.figures.push_back({name + "_" + res,
+                             "Per-scene " + label + " per method at " + res + " x " + res +
+                                 " (boxes with and without recognition).",
+                             f.dump()});
+    }
   }
-  Json ex{{"kind", "height_example"},
-          {"table", "example/example_map.csv"},
-          {"title", "Scene " + std::to_string(p.get_int("eval.example_scene")) + ", " +
-                        resolutions.front() + " x " + resolutions.front()}};
-  agg.figures.push_back({"example",
-                         "Ground truth, the fused height map, its variance (unknown cells blank), "
-                         "and each predictor's map.",
-                         ex.dump()});
+  if (!resolutions.empty()) {
+    Json ex{{"kind", "height_example"},
+            {"table", "example/example_map.csv"},
+            {"title", "Scene " + std::to_string(p.get_int("eval.example_scene")) + ", " +
+                          resolutions.front() + " x " + resolutions.front() + ", recognition " +
+                          (recogs.empty() ? std::string("?") : recogs.back())}};
+    agg.figures.push_back({"example",
+                           "Ground truth, the fused height map, its variance (unknown cells "
+                           "blank), and each predictor's map.",
+                           ex.dump()});
+  }
   agg.notes_markdown =
-      "Synthetic table tops with boxes and cylinders seen by a stereo head from beside the table; "
-      "heights from OctoMap voxel votes fused per cell by Kalman filters. Recognition as a "
-      "virtual sensor is not part of this version (see README). `smse_obs_truth` is the noise "
+      "Synthetic table tops with boxes and cylinders seen by a stereo head from beside the "
+      "table; heights from OctoMap voxel votes fused per cell by Kalman filters, with and "
+      "without the recognition virtual sensor (each fixated object's pose by RANSAC with its "
+      "known shape, its footprint's cells at its known height). `smse_obs_truth` is the noise "
       "floor of the observations; `smse_pred_obs` and `smse_pred_truth_observed` are on the "
       "observed cells, `smse_pred_truth_all` and `msll_all` on every cell.";
   return agg;

@@ -28,7 +28,7 @@ fs::path run_ci(int jobs) {
 TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
   const fs::path dir = run_ci(1);
   const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
-  ASSERT_EQ(t.size(), 2u * 8u);  // 2 scenes x 8 methods
+  ASSERT_EQ(t.size(), 2u * 2u * 8u);  // 2 scenes x without/with recognition x 8 methods
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_EQ(t.text(r, "status"), "ok");
     EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
