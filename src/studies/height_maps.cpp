@@ -10,17 +10,21 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/regression_metrics.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/gp/compact_kernel.hpp"
 #include "tabletop/gp/regression.hpp"
 #include "tabletop/gp/sparse_regression.hpp"
+#include "tabletop/io/pcd.hpp"
+#include "tabletop/maps/cloud_grid.hpp"
 #include "tabletop/maps/height_map.hpp"
 #include "tabletop/maps/interpolation.hpp"
 #include "tabletop/maps/kalman_height.hpp"
 #include "tabletop/maps/recognition_sensor.hpp"
 #include "tabletop/maps/training_samples.hpp"
+#include "tabletop/segment/support_plane.hpp"
 #include "tabletop/synth/scene3d.hpp"
 #include "tabletop/synth/stereo_camera.hpp"
 
@@ -37,19 +41,29 @@ const std::vector<std::string> kMethods{"sod_confidence", "sod_uniform", "sr",  
 
 ParamSchema height_schema() {
   ParamSchema s;
-  s.add_int("scenes", 50, 1, 100000, "Number of synthetic scenes.");
-  s.add_double("scene.table_size_m", 1.0, 0.1, 10.0, "Side of the square table [m].");
+  s.add_choice("source", "synthetic", {"synthetic", "recorded"},
+               "Synthetic table tops, or recorded clouds scored on held-out observed cells.");
+  s.add_int("scenes", 50, 1, 100000, "Number of synthetic scenes.").only_if("source", "synthetic");
+  s.add_double("scene.table_size_m", 1.0, 0.1, 10.0, "Side of the square table [m].")
+      .only_if("source", "synthetic");
   s.add_int("scene.objects", 10, 0, 100,
-            "Objects per scene (boxes and cylinders, overlaps allowed).");
-  s.add_double("scene.p_cylinder", 0.5, 0.0, 1.0, "Probability that an object is a cylinder.");
-  s.add_int_list("grid.resolutions", {250, 500}, 8, 2000, "Cells per side of the height map.");
+            "Objects per scene (boxes and cylinders, overlaps allowed).")
+      .only_if("source", "synthetic");
+  s.add_double("scene.p_cylinder", 0.5, 0.0, 1.0, "Probability that an object is a cylinder.")
+      .only_if("source", "synthetic");
+  s.add_int_list("grid.resolutions", {250, 500}, 8, 2000, "Cells per side of the height map.")
+      .only_if("source", "synthetic");
   s.add_int("camera.observations", 3, 1, 20,
-            "Stereo observations per scene, each fixating a random object.");
-  s.add_double("camera.baseline_m", 0.09, 0.01, 1.0, "Stereo baseline [m].");
+            "Stereo observations per scene, each fixating a random object.")
+      .only_if("source", "synthetic");
+  s.add_double("camera.baseline_m", 0.09, 0.01, 1.0, "Stereo baseline [m].")
+      .only_if("source", "synthetic");
   s.add_double("camera.disparity_noise_px", 0.3, 0.0, 10.0,
-               "Std of the Gaussian disparity noise [px].");
+               "Std of the Gaussian disparity noise [px].")
+      .only_if("source", "synthetic");
   s.add_int("camera.cloud_stride", 4, 1, 64,
-            "Use every k-th pixel of each depth image (in both directions).");
+            "Use every k-th pixel of each depth image (in both directions).")
+      .only_if("source", "synthetic");
   s.add_double("votes.l_free", -0.4, -10.0, 0.0, "Voxel log-odds below this vote free (-1).");
   s.add_double("votes.l_occ", 0.85, 0.0, 10.0, "Voxel log-odds above this vote occupied (+1).");
   s.add_double("votes.max_height_m", 0.4, 0.05, 5.0, "Top of the voxel columns [m].");
@@ -57,11 +71,14 @@ ParamSchema height_schema() {
                "Stereo height std at cost 1 (R1 = c sigma1^2) [m].");
   s.add_choice_list("fusion.recognition", {"without", "with"}, {"without", "with"},
                     "Fuse the recognition virtual sensor (RANSAC pose of each fixated object, "
-                    "known shape) or not.");
+                    "known shape) or not.")
+      .only_if("source", "synthetic");
   s.add_double("fusion.sigma2_m", 0.01, 1e-4, 1.0,
-               "Recognition height std scale (R2 = sqrt(p (1 - p)) sigma2^2) [m].");
+               "Recognition height std scale (R2 = sqrt(p (1 - p)) sigma2^2) [m].")
+      .only_if("source", "synthetic");
   s.add_double("fusion.footprint_sigma_m", 0.005, 1e-4, 0.1,
-               "Std of the recognition footprint's blur (point and pose errors) [m].");
+               "Std of the recognition footprint's blur (point and pose errors) [m].")
+      .only_if("source", "synthetic");
   s.add_double("fusion.occupied_height_m", 0.01, 0.0, 1.0,
                "A fused height above this counts as occupied for sampling [m].");
   s.add_choice_list("gp.methods", kMethods, kMethods, "Predictors to compare.");
@@ -75,7 +92,24 @@ ParamSchema height_schema() {
                "Support radius of the compact kernel in learned SE length scales.");
   s.add_bool("gp.compact_variance", true,
              "Compute the compact GP's predictive variance (slow on large maps).");
-  s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure.");
+  s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure.")
+      .only_if("source", "synthetic");
+  s.add_string("recorded.dir", "mosd/learn",
+               "Folder of PCD files (relative paths are under the data root).")
+      .only_if("source", "recorded");
+  s.add_int("recorded.max_scenes", 5, 0, 100000,
+            "Use only the first N files (natural order); 0: all.")
+      .only_if("source", "recorded");
+  s.add_string("recorded.file", "", "Use only this file of the folder (empty: every file).")
+      .only_if("source", "recorded");
+  s.add_double("recorded.cell_size_m", 0.005, 0.001, 0.1, "Height-map cell edge [m].")
+      .only_if("source", "recorded");
+  s.add_int("recorded.folds", 5, 2, 50, "k of the k-fold evaluation over the observed cells.")
+      .only_if("source", "recorded");
+  s.add_double("recorded.plane_inlier_distance_m", 0.01, 1e-4, 0.2,
+               "RANSAC inlier distance of the table plane [m].")
+      .only_if("source", "recorded");
+
   return s;
 }
 
@@ -603,6 +637,272 @@ Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
   return agg;
 }
 
+// ---- Recorded clouds: the height map of a real scene, scored on held-out observed cells.
+struct RecordedScene {
+  std::string name;
+  FusedMap map;  // truth left empty: there is no ground truth for a real scene
+};
+
+std::vector<RecordedScene> load_recorded_scenes(const Params& p, const RunEnv& env) {
+  std::filesystem::path dir = p.get_string("recorded.dir");
+  if (dir.is_relative()) {
+    if (env.data_root.empty())
+      p.fail("recorded.dir", "'" + dir.string() +
+                                 "' is relative, and there is no data root (pass --data-root or "
+                                 "set TABLETOP_DATA)");
+    dir = env.data_root / dir;
+  }
+  if (!std::filesystem::is_directory(dir))
+    p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
+  std::vector<std::filesystem::path> files;
+  const std::string only = p.get_string("recorded.file");
+  if (!only.empty()) {
+    if (!std::filesystem::exists(dir / only))
+      p.fail("recorded.file", "'" + only + "' is not in " + dir.string());
+    files.push_back(dir / only);
+  } else {
+    files = io::list_pcd_files(dir);
+    const auto max_scenes = static_cast<std::size_t>(p.get_int("recorded.max_scenes"));
+    if (max_scenes > 0 && files.size() > max_scenes) files.resize(max_scenes);
+  }
+  const double cell = p.get_double("recorded.cell_size_m");
+  std::vector<RecordedScene> scenes;
+  for (const auto& file : files) {
+    const io::PointCloud cloud = io::read_pcd(file);
+    segment::PlaneFitParams pf;
+    pf.inlier_distance_m = p.get_double("recorded.plane_inlier_distance_m");
+    pf.seed = mix64(env.seed ^ std::hash<std::string>{}(file.filename().string()));
+    const segment::PlaneFit plane =
+        segment::fit_support_plane(cloud.points, cloud.sensor_origin, pf);
+    if (!plane.ok) throw DataError(file.string() + ": no table plane found: " + plane.message);
+    maps::CloudGridParams gp;
+    gp.cell_size_m = cell;
+    gp.max_cells_per_side = 1000;
+    const maps::CloudGrid grid = maps::project_cloud_to_grid(
+        cloud.points, cloud.sensor_origin, plane.normal, plane.offset, plane.inliers, gp);
+    // The cloud in the table frame of that grid, then votes and fusion as for stereo.
+    maps::Cloud table_cloud;
+    table_cloud.sensor_origin = grid.table_from_sensor * cloud.sensor_origin.cast<double>();
+    for (const auto& q : cloud.points)
+      if (q.allFinite())
+        table_cloud.points.push_back((grid.table_from_sensor * q.cast<double>()).cast<float>());
+    maps::HeightGridSpec spec;
+    spec.cols = grid.cols;
+    spec.rows = grid.rows;
+    spec.size_x_m = grid.cols * cell;
+    spec.size_y_m = grid.rows * cell;
+    maps::VoxelVoteParams vp;
+    vp.resolution_m = cell;
+    vp.l_free = p.get_double("votes.l_free");
+    vp.l_occ = p.get_double("votes.l_occ");
+    vp.max_height_m = p.get_double("votes.max_height_m");
+    const maps::HeightMeasurement hm = maps::heights_from_clouds({table_cloud}, spec, vp);
+    maps::HeightFusion fusion(grid.cols, grid.rows);
+    const double floor = 0.25 * cell * cell;
+    for (std::size_t c = 0; c < hm.measured.size(); ++c)
+      if (hm.measured[c])
+        fusion.update(c, hm.height_m[c],
+                      maps::stereo_variance(hm.cost[c], p.get_double("fusion.sigma1_m"), floor));
+    RecordedScene rs;
+    rs.name = file.filename().string();
+    rs.map.cols = grid.cols;
+    rs.map.rows = grid.rows;
+    rs.map.cell_m = cell;
+    rs.map.known = fusion.known_mask();
+    rs.map.mean.assign(rs.map.known.size(), NAN);
+    rs.map.variance.assign(rs.map.known.size(), NAN);
+    for (std::size_t c = 0; c < rs.map.known.size(); ++c)
+      if (rs.map.known[c]) rs.map.mean[c] = fusion.mean(c), rs.map.variance[c] = fusion.variance(c);
+    scenes.push_back(std::move(rs));
+  }
+  return scenes;
+}
+
+class RecordedHeightPlan final : public StudyPlan {
+ public:
+  RecordedHeightPlan(const Params& p, const RunEnv& env, std::vector<RecordedScene> scenes)
+      : p_(p),
+        seed_(env.seed),
+        methods_(p.get_string_list("gp.methods")),
+        scenes_(std::move(scenes)) {}
+  std::size_t num_trials() const override { return scenes_.size(); }
+  std::vector<std::string> key_columns() const override { return {"scene"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override { return {scenes_[i].name}; }
+  std::vector<std::string> inner_key_columns() const override { return {"method"}; }
+  std::vector<std::string> result_columns() const override {
+    return {"method_status",    "n_cells",      "n_observed",  "folds",
+            "coverage_heldout", "smse_heldout", "msll_heldout"};
+  }
+  std::vector<std::string> timing_columns() const override { return {"method", "predict_s"}; }
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const FusedMap& m = scenes_[i].map;
+    std::vector<std::size_t> observed;
+    for (std::size_t c = 0; c < m.known.size(); ++c)
+      if (m.known[c]) observed.push_back(c);
+    const int folds = static_cast<int>(p_.get_int("recorded.folds"));
+    Rng fold_rng = Rng::derive(seed_, "height-maps/folds", i);
+    std::vector<std::size_t> order(observed.size());
+    for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+    for (std::size_t j = order.size(); j > 1; --j)
+      std::swap(order[j - 1], order[fold_rng.uniform_index(j)]);
+    std::vector<int> fold_of(observed.size());
+    for (std::size_t j = 0; j < order.size(); ++j) fold_of[order[j]] = static_cast<int>(j % folds);
+    TrialOutput out;
+    for (const auto& method : methods_) {
+      std::vector<double> truth, mean, var;
+      double seconds = 0, train_mean_acc = 0, train_var_acc = 0;
+      std::size_t predicted = 0, queried = 0;
+      std::string status = "ok";
+      for (int fold = 0; fold < folds && status == "ok"; ++fold) {
+        std::vector<std::size_t> train, held;
+        for (std::size_t j = 0; j < observed.size(); ++j)
+          (fold_of[j] == fold ? held : train).push_back(observed[j]);
+        FusedMap view = m;  // the held-out cells become unknown for training
+        for (auto c : held) view.known[c] = 0;
+        const auto t0 = Clock::now();
+        try {
+          const auto pred = fold_predict(method, view, train, held, i, fold);
+          for (std::size_t k = 0; k < held.size(); ++k) {
+            truth.push_back(m.mean[held[k]]);
+            mean.push_back(pred.first[k]);
+            var.push_back(pred.second.empty() ? NAN : pred.second[k]);
+            predicted += std::isfinite(pred.first[k]);
+          }
+          queried += held.size();
+          std::vector<double> ys;
+          for (auto c : train) ys.push_back(m.mean[c]);
+          const MeanVariance mv = mean_and_variance(ys);
+          train_mean_acc += mv.mean / folds;
+          train_var_acc += mv.variance / folds;
+        } catch (const std::exception& e) {
+          status = std::string("error: ") + e.what();
+        }
+        seconds += seconds_since(t0);
+      }
+      const bool ok = status == "ok";
+      const bool has_var =
+          ok && std::any_of(var.begin(), var.end(), [](double v) { return std::isfinite(v); });
+      out.rows.push_back(
+          {method, status, static_cast<std::int64_t>(m.known.size()),
+           static_cast<std::int64_t>(observed.size()), static_cast<std::int64_t>(folds),
+           ok && queried ? number_cell(static_cast<double>(predicted) / queried) : Cell{},
+           ok ? number_cell(smse(truth, mean)) : Cell{},
+           has_var && train_var_acc > 0
+               ? number_cell(msll(truth, mean, var, train_mean_acc, train_var_acc))
+               : Cell{}});
+      out.timing_rows.push_back({method, seconds / folds});
+    }
+    return out;
+  }
+
+ private:
+  // Predictive mean (and variance including noise, GP methods only) at the held-out cells.
+  std::pair<std::vector<double>, std::vector<double>> fold_predict(
+      const std::string& method, const FusedMap& view, const std::vector<std::size_t>& train,
+      const std::vector<std::size_t>& held, std::size_t scene, int fold) const {
+    const Eigen::MatrixXd x_tr = cell_centres(view, train), x_q = cell_centres(view, held);
+    Eigen::VectorXd y_tr(static_cast<Eigen::Index>(train.size()));
+    for (std::size_t k = 0; k < train.size(); ++k)
+      y_tr(static_cast<Eigen::Index>(k)) = view.mean[train[k]];
+    std::pair<std::vector<double>, std::vector<double>> out;
+    if (method == "nearest" || method == "natural" || method == "trivial") {
+      const maps::Interpolated in = method == "nearest" ? maps::interpolate_nearest(x_tr, y_tr, x_q)
+                                    : method == "natural"
+                                        ? maps::interpolate_natural_neighbor(x_tr, y_tr, x_q)
+                                        : maps::interpolate_trivial(x_tr, y_tr, x_q);
+      out.first = in.value;
+      return out;
+    }
+    const bool uniform = method == "sod_uniform";
+    Rng rng = Rng::derive(
+        seed_, uniform ? "height-maps/recorded-uniform" : "height-maps/recorded-confidence", scene,
+        static_cast<std::uint64_t>(fold));
+    const std::vector<std::size_t> sub = draw_subset(p_, view, train, !uniform, rng);
+    gp::KernelInit init;
+    init.length_scale = p_.get_double("gp.init.length_scale_m");
+    init.signal_std = p_.get_double("gp.init.signal_std_m");
+    gp::GpRegressor gpr(gp::make_kernel("SE", 2, init), p_.get_double("gp.init.noise_std_m"));
+    const Eigen::MatrixXd xs = cell_centres(view, sub);
+    Eigen::VectorXd ys(static_cast<Eigen::Index>(sub.size()));
+    for (std::size_t k = 0; k < sub.size(); ++k)
+      ys(static_cast<Eigen::Index>(k)) = view.mean[sub[k]];
+    gp::HyperFitOptions o;
+    o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
+    gpr.fit(xs, ys, o);
+    gp::RegressionPrediction pr;
+    if (method == "sod_confidence" || method == "sod_uniform") {
+      pr = gpr.predict(x_q);
+    } else if (method == "sr") {
+      const auto post = gp::sr_posterior(gpr.kernel(), gpr.noise_std(), xs, x_tr, y_tr);
+      if (!post.ok) throw std::runtime_error("SR system not positive definite");
+      pr = gp::sr_predict(gpr.kernel(), xs, post, x_q);
+    } else if (method == "fitc") {
+      const auto post = gp::fitc_posterior(gpr.kernel(), gpr.noise_std(), xs, x_tr, y_tr);
+      if (!post.ok) throw std::runtime_error("FITC system not positive definite");
+      pr = gp::fitc_predict(gpr.kernel(), xs, post, x_q);
+    } else {  // compact
+      gp::KernelInit ci;
+      ci.length_scale =
+          p_.get_double("gp.compact_support_factor") * std::exp(gpr.kernel().params()(0));
+      ci.signal_std = std::exp(gpr.kernel().params()(1));
+      const auto kernel = gp::make_compact_kernel(2, 2, ci);
+      gp::CompactGpOptions co;
+      co.with_variance = p_.get_bool("gp.compact_variance");
+      const auto res = gp::compact_gp_regression(*kernel, gpr.noise_std(), x_tr, y_tr, x_q, co);
+      if (res.status != gp::SparseSolveStatus::kOk) throw std::runtime_error(res.message);
+      pr.mean = res.mean;
+      pr.variance = res.variance;
+    }
+    out.first.assign(pr.mean.data(), pr.mean.data() + pr.mean.size());
+    const double noise2 = gpr.noise_std() * gpr.noise_std();
+    for (Eigen::Index k = 0; k < pr.variance.size(); ++k)
+      out.second.push_back(pr.variance(k) + noise2);
+    return out;
+  }
+
+  Params p_;
+  std::uint64_t seed_;
+  std::vector<std::string> methods_;
+  std::vector<RecordedScene> scenes_;
+};
+
+Aggregation recorded_aggregate(const TrialTables& tt) {
+  const Table& t = tt.trials;
+  Aggregation agg;
+  const auto methods = distinct_values(t, "method");
+  Table summary(std::vector<std::string>{"method", "metric", "n", "mean", "std", "ci95_low",
+                                         "ci95_high", "median"});
+  for (const auto& m : methods)
+    for (const char* metric : {"smse_heldout", "msll_heldout", "coverage_heldout"}) {
+      const Summary sm = summarize(metric_values(t, metric, {{"method", m}}));
+      if (sm.n == 0) continue;
+      summary.add_row({m, metric, static_cast<std::int64_t>(sm.n), number_cell(sm.mean),
+                       number_cell(sm.stddev), number_cell(sm.ci95_low), number_cell(sm.ci95_high),
+                       number_cell(sm.median)});
+    }
+  agg.tables.push_back({"summary",
+                        "Held-out observed cells of recorded scenes (k-fold): SMSE and MSLL of "
+                        "each method's prediction against the fused observation, and coverage",
+                        summary});
+  using Json = nlohmann::ordered_json;
+  Json f{{"kind", "box"},
+         {"table", "trials.csv"},
+         {"value", "smse_heldout"},
+         {"group", "method"},
+         {"title", "SMSE on held-out observed cells (recorded scenes)"},
+         {"ylabel", "SMSE"}};
+  agg.figures.push_back(
+      {"smse_heldout", "Per-scene SMSE on held-out observed cells per method.", f.dump()});
+  agg.notes_markdown =
+      "Recorded clouds: the table plane by RANSAC, the cloud in the table frame inserted into "
+      "an OctoMap from the sensor origin, voxel votes and Kalman fusion as for stereo. There is "
+      "no ground truth for a real scene, so what is measured is the prediction of held-out "
+      "observed cells (k-fold over the observed cells) against their fused observation; it "
+      "scores interpolation between observed cells, not prediction behind real occluders.";
+  return agg;
+}
+
 class HeightMapsStudy final : public Study {
  public:
   std::string name() const override { return "height-maps"; }
@@ -611,16 +911,19 @@ class HeightMapsStudy final : public Study {
   }
   ParamSchema schema() const override { return height_schema(); }
   void validate(const Params& p) const override {
-    if (p.get_int("eval.example_scene") >= p.get_int("scenes"))
+    if (p.get_string("source") == "synthetic" &&
+        p.get_int("eval.example_scene") >= p.get_int("scenes"))
       p.fail("eval.example_scene",
              std::to_string(p.get_int("eval.example_scene")) +
                  " is not a scene (scenes: " + std::to_string(p.get_int("scenes")) + ")");
   }
   std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
+    if (p.get_string("source") == "recorded")
+      return std::make_unique<RecordedHeightPlan>(p, env, load_recorded_scenes(p, env));
     return std::make_unique<HeightPlan>(p, env);
   }
   Aggregation aggregate(const Params& p, const TrialTables& t) const override {
-    return height_aggregate(p, t);
+    return p.get_string("source") == "recorded" ? recorded_aggregate(t) : height_aggregate(p, t);
   }
 };
 

@@ -49,5 +49,37 @@ TEST(HeightMapsCi, IsByteIdenticalAtOneAndTwoJobs) {
   EXPECT_EQ(slurp(run_ci(1) / "tables/summary.csv"), slurp(run_ci(2) / "tables/summary.csv"));
 }
 
+fs::path data_root() {
+  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
+  return TABLETOP_DEFAULT_DATA_ROOT;
+}
+
+TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
+  const fs::path mug = data_root() / "pcl/table_scene_mug_stereo_textured.pcd";
+  if (!fs::exists(mug)) GTEST_SKIP() << "recorded data absent (" << mug << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("height_recorded_" + std::to_string(::getpid()));
+  const CliResult r = run_tabletop(
+      {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/height-maps/recorded.yaml").string(),
+       "--out", (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
+       "recorded.dir=pcl", "--set", "recorded.file=table_scene_mug_stereo_textured.pcd", "--set",
+       "recorded.folds=2", "--set", "gp.methods=[sr, nearest, trivial]"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t =
+      Table::from_csv(slurp(root / "out/height-maps/recorded/trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 3u);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(t.text(k, "method_status"), "ok") << t.text(k, "method");
+    EXPECT_GT(*t.number(k, "n_observed"), 1000.0);
+    const double s = *t.number(k, "smse_heldout");
+    // The trivial model's SMSE against held-out targets is ~1 by definition (0.1 for the
+    // difference between fold and training means and variances).
+    if (t.text(k, "method") == "trivial")
+      EXPECT_NEAR(s, 1.0, 0.1);
+    else
+      EXPECT_LT(s, 1.0) << t.text(k, "method");
+  }
+}
+
 }  // namespace
 }  // namespace tabletop::testing
