@@ -4,6 +4,8 @@
 // trivial interpolation.
 #include "tabletop/studies/height_maps.hpp"
 
+#include "recorded_scenes.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -644,37 +646,14 @@ struct RecordedScene {
 };
 
 std::vector<RecordedScene> load_recorded_scenes(const Params& p, const RunEnv& env) {
-  std::filesystem::path dir = p.get_string("recorded.dir");
-  if (dir.is_relative()) {
-    if (env.data_root.empty())
-      p.fail("recorded.dir", "'" + dir.string() +
-                                 "' is relative, and there is no data root (pass --data-root or "
-                                 "set TABLETOP_DATA)");
-    dir = env.data_root / dir;
-  }
-  if (!std::filesystem::is_directory(dir))
-    p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
-  std::vector<std::filesystem::path> files;
-  const std::string only = p.get_string("recorded.file");
-  if (!only.empty()) {
-    if (!std::filesystem::exists(dir / only))
-      p.fail("recorded.file", "'" + only + "' is not in " + dir.string());
-    files.push_back(dir / only);
-  } else {
-    files = io::list_pcd_files(dir);
-    const auto max_scenes = static_cast<std::size_t>(p.get_int("recorded.max_scenes"));
-    if (max_scenes > 0 && files.size() > max_scenes) files.resize(max_scenes);
-  }
+  const auto files = recorded_files(p, env);
   const double cell = p.get_double("recorded.cell_size_m");
   std::vector<RecordedScene> scenes;
   for (const auto& file : files) {
-    const io::PointCloud cloud = io::read_pcd(file);
-    segment::PlaneFitParams pf;
-    pf.inlier_distance_m = p.get_double("recorded.plane_inlier_distance_m");
-    pf.seed = mix64(env.seed ^ std::hash<std::string>{}(file.filename().string()));
-    const segment::PlaneFit plane =
-        segment::fit_support_plane(cloud.points, cloud.sensor_origin, pf);
-    if (!plane.ok) throw DataError(file.string() + ": no table plane found: " + plane.message);
+    const TableScene ts =
+        load_table_scene(file, p.get_double("recorded.plane_inlier_distance_m"), env.seed);
+    const io::PointCloud& cloud = ts.cloud;
+    const segment::PlaneFit& plane = ts.plane;
     maps::CloudGridParams gp;
     gp.cell_size_m = cell;
     gp.max_cells_per_side = 1000;

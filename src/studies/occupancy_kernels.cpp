@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "occupancy_kernels_internal.hpp"
+#include "recorded_scenes.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
@@ -461,19 +462,7 @@ class RecordedPlan final : public StudyPlan {
 };
 
 std::vector<RecordedScene> load_recorded(const Params& p, const RunEnv& env) {
-  std::filesystem::path dir = p.get_string("recorded.dir");
-  if (dir.is_relative()) {
-    if (env.data_root.empty())
-      p.fail("recorded.dir", "'" + dir.string() +
-                                 "' is relative, and there is no data root (pass --data-root or "
-                                 "set TABLETOP_DATA)");
-    dir = env.data_root / dir;
-  }
-  if (!std::filesystem::is_directory(dir))
-    p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
-  auto files = io::list_pcd_files(dir);
-  const auto max_scenes = static_cast<std::size_t>(p.get_int("recorded.max_scenes"));
-  if (max_scenes > 0 && files.size() > max_scenes) files.resize(max_scenes);
+  const auto files = recorded_files(p, env);
   maps::CloudGridParams gp;
   gp.cell_size_m = p.get_double("recorded.cell_size_m");
   gp.min_height_m = p.get_double("recorded.min_height_m");
@@ -482,13 +471,10 @@ std::vector<RecordedScene> load_recorded(const Params& p, const RunEnv& env) {
   gp.max_cells_per_side = static_cast<int>(p.get_int("recorded.max_cells_per_side"));
   std::vector<RecordedScene> scenes;
   for (const auto& file : files) {
-    const io::PointCloud cloud = io::read_pcd(file);
-    segment::PlaneFitParams pf;
-    pf.inlier_distance_m = p.get_double("recorded.plane_inlier_distance_m");
-    pf.seed = mix64(env.seed ^ std::hash<std::string>{}(file.filename().string()));
-    const segment::PlaneFit plane =
-        segment::fit_support_plane(cloud.points, cloud.sensor_origin, pf);
-    if (!plane.ok) throw DataError(file.string() + ": no table plane found: " + plane.message);
+    const TableScene ts =
+        load_table_scene(file, p.get_double("recorded.plane_inlier_distance_m"), env.seed);
+    const io::PointCloud& cloud = ts.cloud;
+    const segment::PlaneFit& plane = ts.plane;
     RecordedScene rs;
     rs.name = file.filename().string();
     rs.grid = maps::project_cloud_to_grid(cloud.points, cloud.sensor_origin, plane.normal,

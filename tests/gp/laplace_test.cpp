@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../json_util.hpp"
+
 #include "tabletop/core/rng.hpp"
 #include "tabletop/gp/classifier.hpp"
 
@@ -19,24 +21,10 @@ constexpr double kFdStep = 1e-5;
 // converged to 1e-10 absolute: (1e-10 / h) / |grad| and O(h^2) truncation.
 constexpr double kFdTolerance = 1e-4;
 
-nlohmann::json load_fixture() {
-  std::ifstream in(std::string(TABLETOP_TEST_DATA_DIR) + "/gpc_fixture.json");
-  EXPECT_TRUE(in.good()) << "missing tests/data/gpc_fixture.json";
-  return nlohmann::json::parse(in);
-}
+using testing::matrix_of;
+using testing::vector_of;
 
-Eigen::MatrixXd matrix_of(const nlohmann::json& rows) {
-  Eigen::MatrixXd m(rows.size(), rows[0].size());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j].get<double>();
-  return m;
-}
-
-Eigen::VectorXd vector_of(const nlohmann::json& v) {
-  Eigen::VectorXd out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out(i) = v[i].get<double>();
-  return out;
-}
+nlohmann::json load_fixture() { return testing::load_fixture("gpc_fixture.json"); }
 
 std::unique_ptr<Kernel> fixture_kernel(const nlohmann::json& j) {
   KernelInit init;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../json_util.hpp"
+
 #include "tabletop/core/rng.hpp"
 
 namespace tabletop::gp {
@@ -19,24 +21,10 @@ constexpr double kFdStep = 1e-5;
 // Central differences of a smooth closed-form function: O(h^2) ~ 1e-10 plus rounding.
 constexpr double kFdTolerance = 1e-6;
 
-nlohmann::json fixture() {
-  std::ifstream in(std::string(TABLETOP_TEST_DATA_DIR) + "/gpr_fixture.json");
-  EXPECT_TRUE(in.good()) << "missing tests/data/gpr_fixture.json";
-  return nlohmann::json::parse(in);
-}
+using testing::matrix_of;
+using testing::vector_of;
 
-Eigen::MatrixXd matrix_of(const nlohmann::json& rows) {
-  Eigen::MatrixXd m(rows.size(), rows[0].size());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j].get<double>();
-  return m;
-}
-
-Eigen::VectorXd vector_of(const nlohmann::json& v) {
-  Eigen::VectorXd out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out(i) = v[i].get<double>();
-  return out;
-}
+nlohmann::json fixture() { return testing::load_fixture("gpr_fixture.json"); }
 
 TEST(RegressionAgainstSklearn, MarginalLikelihoodGradientAndPrediction) {
   const auto j = fixture();

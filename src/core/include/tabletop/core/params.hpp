@@ -78,6 +78,8 @@ class Params {
   const std::vector<double>& get_double_list(const std::string& key) const;
   const std::vector<std::string>& get_string_list(const std::string& key) const;
   const ParamValue& value(const std::string& key) const;
+  /// Whether the key is declared (and so resolved) at all.
+  bool has(const std::string& key) const { return values_.count(key) > 0; }
 
   /// "file:line" of the key's setting, "--set" for overrides, "default" otherwise.
   const std::string& origin(const std::string& key) const;
