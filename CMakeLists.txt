@@ -80,6 +80,8 @@ if(TABLETOP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(tabletop_bench_gpc bench/gpc_bench.cpp)
   target_link_libraries(tabletop_bench_gpc PRIVATE tabletop::gp tabletop::synth tabletop::maps benchmark::benchmark)
+  add_executable(tabletop_bench_height bench/height_bench.cpp)
+  target_link_libraries(tabletop_bench_height PRIVATE tabletop::gp tabletop::synth tabletop::maps benchmark::benchmark)
 endif()
 
 if(TABLETOP_BUILD_TESTS)

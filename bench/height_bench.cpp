@@ -1,0 +1,147 @@
+// Benchmarks of study 3 (height maps): the fused height map from three 640 x 480 stereo clouds,
+// and the prediction of the whole map (mean and variance) from all observed cells by the
+// scalable methods (SR and FITC with 1000 inducing cells, the compact-support GP on CHOLMOD).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "tabletop/core/rng.hpp"
+#include "tabletop/gp/compact_kernel.hpp"
+#include "tabletop/gp/kernels.hpp"
+#include "tabletop/gp/linalg.hpp"
+#include "tabletop/gp/sparse_regression.hpp"
+#include "tabletop/maps/height_map.hpp"
+#include "tabletop/maps/kalman_height.hpp"
+#include "tabletop/synth/scene3d.hpp"
+#include "tabletop/synth/stereo_camera.hpp"
+
+namespace {
+
+using namespace tabletop;
+
+struct Views {
+  synth::Scene3D scene;
+  std::vector<maps::Cloud> clouds;  // full resolution: every pixel
+};
+
+const Views& views() {
+  static const Views v = [] {
+    Views out;
+    Rng rng = Rng::derive(2011, "bench/height", 0);
+    synth::Scene3DParams sp;
+    out.scene = synth::generate_scene3d(sp, rng);
+    synth::StereoParams stereo;
+    const Eigen::Vector3d head = synth::default_head_position(sp);
+    for (int o = 0; o < 3; ++o) {
+      const auto& obj = out.scene.objects[o % out.scene.objects.size()];
+      const Eigen::Vector2d c =
+          obj.kind == synth::Object3D::Kind::kBox ? obj.box.center_xy : obj.cylinder.center_xy;
+      const auto pose = synth::head_pose_fixating(head, Eigen::Vector3d(c.x(), c.y(), 0.05));
+      const auto depth = synth::render_depth(out.scene, pose, stereo, &rng);
+      const auto cloud = synth::to_table_cloud(depth, pose, stereo.intrinsics, 1);
+      out.clouds.push_back({cloud.points, cloud.sensor_origin});
+    }
+    return out;
+  }();
+  return v;
+}
+
+maps::HeightMeasurement fuse(int cells) {
+  maps::HeightGridSpec spec;
+  spec.cols = spec.rows = cells;
+  maps::VoxelVoteParams vp;
+  vp.resolution_m = 1.0 / cells;
+  return maps::heights_from_clouds(views().clouds, spec, vp);
+}
+
+void BM_FusedHeightMapFromThreeClouds(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0));
+  std::size_t points = 0;
+  for (const auto& c : views().clouds) points += c.points.size();
+  for (auto _ : state) {
+    const maps::HeightMeasurement hm = fuse(cells);
+    maps::HeightFusion fusion(cells, cells);
+    for (std::size_t c = 0; c < hm.measured.size(); ++c)
+      if (hm.measured[c]) fusion.update(c, hm.height_m[c], maps::stereo_variance(hm.cost[c], 0.01));
+    benchmark::DoNotOptimize(fusion.size());
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_FusedHeightMapFromThreeClouds)
+    ->Arg(250)
+    ->Arg(500)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// Observed cells of the 500 x 500 map and every cell as queries.
+struct MapData {
+  Eigen::MatrixXd x_obs, x_all, u;
+  Eigen::VectorXd y_obs;
+};
+
+const MapData& map_data() {
+  static const MapData d = [] {
+    const int cells = 500;
+    const maps::HeightMeasurement hm = fuse(cells);
+    MapData out;
+    std::vector<std::size_t> obs;
+    for (std::size_t c = 0; c < hm.measured.size(); ++c)
+      if (hm.measured[c]) obs.push_back(c);
+    out.x_obs.resize(static_cast<Eigen::Index>(obs.size()), 2);
+    out.y_obs.resize(static_cast<Eigen::Index>(obs.size()));
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      out.x_obs.row(static_cast<Eigen::Index>(k)) << (obs[k] % cells + 0.5) / cells,
+          (obs[k] / cells + 0.5) / cells;
+      out.y_obs(static_cast<Eigen::Index>(k)) = hm.height_m[obs[k]];
+    }
+    out.x_all.resize(cells * cells, 2);
+    for (int c = 0; c < cells * cells; ++c)
+      out.x_all.row(c) << (c % cells + 0.5) / cells, (c / cells + 0.5) / cells;
+    Rng rng(5);
+    out.u.resize(1000, 2);
+    for (int k = 0; k < 1000; ++k)
+      out.u.row(k) = out.x_obs.row(static_cast<Eigen::Index>(rng.uniform_index(obs.size())));
+    return out;
+  }();
+  return d;
+}
+
+gp::KernelInit se_init() {
+  gp::KernelInit init;
+  init.length_scale = 0.03;  // [m], the order the fits learn on these scenes
+  init.signal_std = 0.08;
+  return init;
+}
+
+void BM_PredictWholeMap500(benchmark::State& state) {
+  const MapData& d = map_data();
+  const int method = static_cast<int>(state.range(0));  // 0 SR, 1 FITC, 2 compact
+  auto se = gp::make_kernel("SE", 2, se_init());
+  gp::KernelInit ci = se_init();
+  ci.length_scale = 3 * se_init().length_scale;
+  const auto compact = gp::make_compact_kernel(2, 2, ci);
+  for (auto _ : state) {
+    if (method == 0) {
+      const auto post = gp::sr_posterior(*se, 0.005, d.u, d.x_obs, d.y_obs);
+      benchmark::DoNotOptimize(gp::sr_predict(*se, d.u, post, d.x_all).variance.data());
+    } else if (method == 1) {
+      const auto post = gp::fitc_posterior(*se, 0.005, d.u, d.x_obs, d.y_obs);
+      benchmark::DoNotOptimize(gp::fitc_predict(*se, d.u, post, d.x_all).variance.data());
+    } else {
+      const auto r = gp::compact_gp_regression(*compact, 0.005, d.x_obs, d.y_obs, d.x_all);
+      benchmark::DoNotOptimize(r.variance.data());
+    }
+  }
+  state.counters["observed_cells"] = static_cast<double>(d.x_obs.rows());
+}
+BENCHMARK(BM_PredictWholeMap500)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gp::use_single_threaded_blas();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
