@@ -1,5 +1,7 @@
 #include "tabletop/synth/scene3d.hpp"
 
+#include "argument_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -12,21 +14,8 @@
 namespace tabletop::synth {
 namespace {
 
-std::string to_text(double value) {
-  std::ostringstream os;
-  os << value;
-  return os.str();
-}
-
-std::string to_text(const Eigen::Vector3d& v) {
-  return "(" + to_text(v.x()) + ", " + to_text(v.y()) + ", " + to_text(v.z()) + ")";
-}
-
-[[noreturn]] void fail(const char* function, const std::string& field, const std::string& value,
-                       const std::string& constraint) {
-  throw std::invalid_argument(std::string(function) + ": " + field + " = " + value + " (" +
-                              constraint + ")");
-}
+using detail::fail;
+using detail::to_text;
 
 void require_positive(const char* function, const char* field, double value) {
   if (!(value > 0) || !std::isfinite(value))

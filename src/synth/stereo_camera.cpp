@@ -1,5 +1,7 @@
 #include "tabletop/synth/stereo_camera.hpp"
 
+#include "argument_checks.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,21 +16,8 @@ constexpr double kRotationTolerance = 1e-6;
 // |forward x up| below this: up is parallel to the viewing direction.
 constexpr double kParallelTolerance = 1e-9;
 
-std::string to_text(double value) {
-  std::ostringstream os;
-  os << value;
-  return os.str();
-}
-
-std::string to_text(const Eigen::Vector3d& v) {
-  return "(" + to_text(v.x()) + ", " + to_text(v.y()) + ", " + to_text(v.z()) + ")";
-}
-
-[[noreturn]] void fail(const char* function, const std::string& field, const std::string& value,
-                       const std::string& constraint) {
-  throw std::invalid_argument(std::string(function) + ": " + field + " = " + value + " (" +
-                              constraint + ")");
-}
+using detail::fail;
+using detail::to_text;
 
 void validate_intrinsics(const char* function, const std::string& name,
                          const PinholeIntrinsics& in) {
