@@ -130,8 +130,11 @@ HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const He
     const octomap::point3d origin(static_cast<float>(cloud.sensor_origin.x()),
                                   static_cast<float>(cloud.sensor_origin.y()),
                                   static_cast<float>(cloud.sensor_origin.z()));
-    tree.insertPointCloud(scan, origin, params.max_range_m);
+    // Lazy evaluation defers the inner nodes' occupancy to one pass after all scans; the
+    // leaves, which the votes read, get the same updates.
+    tree.insertPointCloud(scan, origin, params.max_range_m, /*lazy_eval=*/true);
   }
+  tree.updateInnerOccupancy();
 
   HeightMeasurement out;
   out.cols = spec.cols;
