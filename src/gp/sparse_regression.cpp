@@ -108,6 +108,9 @@ Factored factor_with_jitter(const MatrixXd& base, double diag_factor, double sca
   return f;
 }
 
+// Rows of data or queries handled at a time: an m x 4096 block is 32 MB at m = 1000.
+constexpr Eigen::Index kRowBlock = 4096;
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -120,17 +123,23 @@ SrPosterior sr_posterior(const Kernel& kernel, double noise_std, const MatrixXd&
   post.noise_std = noise_std;
   const double noise_var = noise_std * noise_std;
   const MatrixXd kuu = kernel.matrix(u);
-  const MatrixXd kfu = kernel.cross(x, u);  // n x m
   // A = sigma^2 K_uu + K_uf K_fu; then Sigma = sigma^2 A^-1 and the mean weights are
-  // sigma^-2 Sigma K_uf y = A^-1 K_uf y.
+  // sigma^-2 Sigma K_uf y = A^-1 K_uf y. K_fu is built a block of data rows at a time, so
+  // memory stays O(block m) however many data there are.
   MatrixXd a = noise_var * kuu;
-  if (x.rows() > 0) a += gram(kfu);
+  VectorXd kuf_y = VectorXd::Zero(u.rows());
+  for (Eigen::Index start = 0; start < x.rows(); start += kRowBlock) {
+    const Eigen::Index rows = std::min(kRowBlock, x.rows() - start);
+    const MatrixXd kfu = kernel.cross(x.middleRows(start, rows), u);  // rows x m
+    a += gram(kfu);
+    kuf_y += kfu.transpose() * y.segment(start, rows);
+  }
   Factored f = factor_with_jitter(a, noise_var, jitter_scale(kuu), jitter);
   post.attempts = f.attempts;
   post.jitter = f.jitter;
   if (!f.ok) return post;
   post.chol = std::move(f.l);
-  MatrixXd w = kfu.transpose() * y;
+  MatrixXd w = kuf_y;
   solve_lower(post.chol, w);
   solve_lower_transposed(post.chol, w);
   post.weights = w.col(0);
@@ -142,11 +151,17 @@ RegressionPrediction sr_predict(const Kernel& kernel, const MatrixXd& u,
                                 const SrPosterior& posterior, const MatrixXd& x_star) {
   check_prediction_arguments("sr_predict", u, posterior.chol.rows(), x_star, posterior.ok);
   RegressionPrediction p;
-  MatrixXd kus = kernel.cross(u, x_star);  // m x s
-  p.mean = kus.transpose() * posterior.weights;
-  // var = K_*u Sigma K_u* = sigma^2 ||L_A^-1 K_u*||^2.
-  solve_lower(posterior.chol, kus);
-  p.variance = posterior.noise_std * posterior.noise_std * kus.colwise().squaredNorm().transpose();
+  p.mean.resize(x_star.rows());
+  p.variance.resize(x_star.rows());
+  for (Eigen::Index start = 0; start < x_star.rows(); start += kRowBlock) {
+    const Eigen::Index rows = std::min(kRowBlock, x_star.rows() - start);
+    MatrixXd kus = kernel.cross(u, x_star.middleRows(start, rows));  // m x rows
+    p.mean.segment(start, rows) = kus.transpose() * posterior.weights;
+    // var = K_*u Sigma K_u* = sigma^2 ||L_A^-1 K_u*||^2.
+    solve_lower(posterior.chol, kus);
+    p.variance.segment(start, rows) =
+        posterior.noise_std * posterior.noise_std * kus.colwise().squaredNorm().transpose();
+  }
   return p;
 }
 
@@ -164,23 +179,29 @@ FitcPosterior fitc_posterior(const Kernel& kernel, double noise_std, const Matri
   if (!f.ok) return post;
   post.chol_uu = std::move(f.l);
   const Eigen::Index n = x.rows(), m = u.rows();
-  // V = L_uu^-1 K_uf, so Q_ff = V' V.
-  MatrixXd v = kernel.cross(u, x);
-  solve_lower(post.chol_uu, v);
-  const VectorXd q_diag = v.colwise().squaredNorm().transpose();
-  post.lambda = (kernel.diag(x) - q_diag).cwiseMax(0.0).array() + noise_std * noise_std;
-  const VectorXd inv_sqrt_lambda = post.lambda.cwiseSqrt().cwiseInverse();
-  // B = I + V Lambda^-1 V' (eigenvalues >= 1).
-  const MatrixXd vs_t = (v * inv_sqrt_lambda.asDiagonal()).transpose();  // n x m
+  // V = L_uu^-1 K_uf, so Q_ff = V' V; built a block of data at a time: B = I + V Lambda^-1 V'
+  // (eigenvalues >= 1) and r = V Lambda^-1 y accumulate over the blocks.
+  post.lambda.resize(n);
   post.chol_b = MatrixXd::Identity(m, m);
-  if (n > 0) post.chol_b += gram(vs_t);
+  MatrixXd beta = MatrixXd::Zero(m, 1);
+  for (Eigen::Index start = 0; start < n; start += kRowBlock) {
+    const Eigen::Index rows = std::min(kRowBlock, n - start);
+    const MatrixXd xb = x.middleRows(start, rows);
+    MatrixXd v = kernel.cross(u, xb);  // m x rows
+    solve_lower(post.chol_uu, v);
+    const VectorXd q_diag = v.colwise().squaredNorm().transpose();
+    post.lambda.segment(start, rows) =
+        (kernel.diag(xb) - q_diag).cwiseMax(0.0).array() + noise_std * noise_std;
+    const VectorXd inv_sqrt_lambda = post.lambda.segment(start, rows).cwiseSqrt().cwiseInverse();
+    post.chol_b += gram((v * inv_sqrt_lambda.asDiagonal()).transpose());
+    beta += v * y.segment(start, rows).cwiseQuotient(post.lambda.segment(start, rows));
+  }
   if (!cholesky_lower(post.chol_b) || !post.chol_b.allFinite()) {
     post.chol_b.resize(0, 0);
     return post;
   }
-  // r = V Lambda^-1 y, beta = L_B^-1 r; weights = L_uu^-T L_B^-T beta.
+  // beta = L_B^-1 r; weights = L_uu^-T L_B^-T beta.
   const VectorXd y_over_lambda = y.cwiseQuotient(post.lambda);
-  MatrixXd beta = v * y_over_lambda;
   solve_lower(post.chol_b, beta);
   MatrixXd w = beta;
   solve_lower_transposed(post.chol_b, w);
@@ -200,14 +221,21 @@ RegressionPrediction fitc_predict(const Kernel& kernel, const MatrixXd& u,
                                   const FitcPosterior& posterior, const MatrixXd& x_star) {
   check_prediction_arguments("fitc_predict", u, posterior.chol_uu.rows(), x_star, posterior.ok);
   RegressionPrediction p;
-  MatrixXd a = kernel.cross(u, x_star);  // m x s
-  p.mean = a.transpose() * posterior.weights;
-  // var = K_** - Q_** + K_*u Sigma K_u*, Sigma = L_uu^-T B^-1 L_uu^-1: with a = L_uu^-1 K_u*,
-  // Q_** = |a|^2 and K_*u Sigma K_u* = |L_B^-1 a|^2.
-  solve_lower(posterior.chol_uu, a);
-  const VectorXd q_diag = a.colwise().squaredNorm().transpose();
-  solve_lower(posterior.chol_b, a);
-  p.variance = (kernel.diag(x_star) - q_diag + a.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  p.mean.resize(x_star.rows());
+  p.variance.resize(x_star.rows());
+  for (Eigen::Index start = 0; start < x_star.rows(); start += kRowBlock) {
+    const Eigen::Index rows = std::min(kRowBlock, x_star.rows() - start);
+    const MatrixXd xs = x_star.middleRows(start, rows);
+    MatrixXd a = kernel.cross(u, xs);  // m x rows
+    p.mean.segment(start, rows) = a.transpose() * posterior.weights;
+    // var = K_** - Q_** + K_*u Sigma K_u*, Sigma = L_uu^-T B^-1 L_uu^-1: with a = L_uu^-1 K_u*,
+    // Q_** = |a|^2 and K_*u Sigma K_u* = |L_B^-1 a|^2.
+    solve_lower(posterior.chol_uu, a);
+    const VectorXd q_diag = a.colwise().squaredNorm().transpose();
+    solve_lower(posterior.chol_b, a);
+    p.variance.segment(start, rows) =
+        (kernel.diag(xs) - q_diag + a.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  }
   return p;
 }
 
