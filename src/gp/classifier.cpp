@@ -1,5 +1,7 @@
 #include "tabletop/gp/classifier.hpp"
 
+#include "lbfgs.hpp"
+
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -12,8 +14,9 @@ namespace {
 class NegativeLogMarginal final : public ceres::FirstOrderFunction {
  public:
   NegativeLogMarginal(Kernel& kernel, const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                      Likelihood lik, const HyperFitOptions& options, WarmStart& warm)
-      : kernel_(kernel), x_(x), y_(y), lik_(lik), options_(options), warm_(warm) {}
+                      Likelihood lik, const HyperFitOptions& options, WarmStart& warm,
+                      HyperFitReport& counts)
+      : kernel_(kernel), x_(x), y_(y), lik_(lik), options_(options), warm_(warm), counts_(counts) {}
 
   bool Evaluate(const double* params, double* cost, double* gradient) const override {
     const Eigen::Map<const Eigen::VectorXd> theta(params, kernel_.num_params());
@@ -21,8 +24,8 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
     kernel_.set_params(theta);
     LaplaceFit fit =
         laplace_fit(kernel_, x_, y_, lik_, gradient != nullptr, &warm_, options_.laplace);
-    ++evaluations_;
-    newton_iterations_ += fit.newton_iterations;
+    ++counts_.evaluations;
+    counts_.newton_iterations += fit.newton_iterations;
     if (!std::isfinite(fit.log_marginal_likelihood)) return false;
     if (gradient && !fit.lml_gradient.allFinite()) return false;
     warm_.alpha = fit.alpha;
@@ -33,8 +36,6 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
     return true;
   }
   int NumParameters() const override { return kernel_.num_params(); }
-  int evaluations() const { return evaluations_; }
-  int newton_iterations() const { return newton_iterations_; }
 
  private:
   Kernel& kernel_;
@@ -42,26 +43,9 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
   const Eigen::VectorXd& y_;
   Likelihood lik_;
   const HyperFitOptions& options_;
-  WarmStart& warm_;  // the last mode, shared with the final fit
-  mutable int evaluations_ = 0;
-  mutable int newton_iterations_ = 0;
+  WarmStart& warm_;         // the last mode, shared with the final fit
+  HyperFitReport& counts_;  // evaluations and Newton steps, outliving the function
 };
-
-std::string termination_name(ceres::TerminationType t) {
-  switch (t) {
-    case ceres::CONVERGENCE:
-      return "CONVERGENCE";
-    case ceres::NO_CONVERGENCE:
-      return "NO_CONVERGENCE";
-    case ceres::FAILURE:
-      return "FAILURE";
-    case ceres::USER_SUCCESS:
-      return "USER_SUCCESS";
-    case ceres::USER_FAILURE:
-      return "USER_FAILURE";
-  }
-  return "UNKNOWN";
-}
 
 }  // namespace
 
@@ -79,27 +63,13 @@ HyperFitReport GpClassifier::fit(const Eigen::MatrixXd& x, const Eigen::VectorXd
   const Eigen::VectorXd theta0 = kernel_->params();
   WarmStart warm;
   if (options.optimise) {
-    // Ceres takes ownership of the function.
-    auto* objective = new NegativeLogMarginal(*kernel_, x_, y, likelihood_, options, warm);
-    ceres::GradientProblem problem(objective);
-    ceres::GradientProblemSolver::Options solver;
-    solver.line_search_direction_type = ceres::LBFGS;
-    solver.max_num_iterations = options.max_iterations;
-    solver.gradient_tolerance = options.gradient_tolerance;
-    solver.function_tolerance = options.function_tolerance;
-    solver.logging_type = ceres::SILENT;
-    solver.minimizer_progress_to_stdout = false;
+    // Ceres takes ownership of the function; it lives until minimise_lbfgs returns.
+    HyperFitReport counts;
+    auto* objective = new NegativeLogMarginal(*kernel_, x_, y, likelihood_, options, warm, counts);
     Eigen::VectorXd theta = theta0;
-    ceres::GradientProblemSolver::Summary summary;
-    ceres::Solve(solver, problem, theta.data(), &summary);
-    report.status = termination_name(summary.termination_type);
-    report.message = summary.message;
-    report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-    report.evaluations = objective->evaluations();
-    report.newton_iterations = objective->newton_iterations();
-    report.initial_lml = -summary.initial_cost;
-    // Ceres returns the best point it accepted.
-    if (!theta.allFinite()) theta = theta0;
+    report = detail::minimise_lbfgs(objective, theta, options);
+    report.evaluations = counts.evaluations;
+    report.newton_iterations = counts.newton_iterations;
     kernel_->set_params(theta);
   } else {
     report.status = "FIXED";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lbfgs.hpp"
 #include "tabletop/gp/linalg.hpp"
 
 namespace tabletop::gp {
@@ -18,8 +19,13 @@ constexpr double kLog2Pi = 1.8378770664093454836;
 class NegativeLogMarginal final : public ceres::FirstOrderFunction {
  public:
   NegativeLogMarginal(Kernel& kernel, double& noise_std, const MatrixXd& x, const VectorXd& y,
-                      const HyperFitOptions& options)
-      : kernel_(kernel), noise_std_(noise_std), x_(x), y_(y), options_(options) {}
+                      const HyperFitOptions& options, int& evaluations)
+      : kernel_(kernel),
+        noise_std_(noise_std),
+        x_(x),
+        y_(y),
+        options_(options),
+        evaluations_(evaluations) {}
   bool Evaluate(const double* params, double* cost, double* gradient) const override {
     const int p = kernel_.num_params();
     const Eigen::Map<const VectorXd> theta(params, p + 1);
@@ -35,7 +41,6 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
     return true;
   }
   int NumParameters() const override { return kernel_.num_params() + 1; }
-  int evaluations() const { return evaluations_; }
 
  private:
   Kernel& kernel_;
@@ -43,7 +48,7 @@ class NegativeLogMarginal final : public ceres::FirstOrderFunction {
   const MatrixXd& x_;
   const VectorXd& y_;
   const HyperFitOptions& options_;
-  mutable int evaluations_ = 0;
+  int& evaluations_;  // outlives the function (Ceres deletes it)
 };
 
 }  // namespace
@@ -106,27 +111,12 @@ HyperFitReport GpRegressor::fit(const MatrixXd& x, const VectorXd& y,
   x_ = x;
   HyperFitReport report;
   if (options.optimise) {
-    auto* objective = new NegativeLogMarginal(*kernel_, noise_std_, x_, y, options);
-    ceres::GradientProblem problem(objective);
-    ceres::GradientProblemSolver::Options solver;
-    solver.line_search_direction_type = ceres::LBFGS;
-    solver.max_num_iterations = options.max_iterations;
-    solver.gradient_tolerance = options.gradient_tolerance;
-    solver.function_tolerance = options.function_tolerance;
-    solver.logging_type = ceres::SILENT;
+    int evaluations = 0;
+    auto* objective = new NegativeLogMarginal(*kernel_, noise_std_, x_, y, options, evaluations);
     VectorXd theta(kernel_->num_params() + 1);
     theta << kernel_->params(), std::log(noise_std_);
-    const VectorXd theta0 = theta;
-    ceres::GradientProblemSolver::Summary summary;
-    ceres::Solve(solver, problem, theta.data(), &summary);
-    report.status = summary.termination_type == ceres::CONVERGENCE      ? "CONVERGENCE"
-                    : summary.termination_type == ceres::NO_CONVERGENCE ? "NO_CONVERGENCE"
-                                                                        : "FAILURE";
-    report.message = summary.message;
-    report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-    report.evaluations = objective->evaluations();
-    report.initial_lml = -summary.initial_cost;
-    if (!theta.allFinite()) theta = theta0;
+    report = detail::minimise_lbfgs(objective, theta, options);
+    report.evaluations = evaluations;
     kernel_->set_params(theta.head(kernel_->num_params()));
     noise_std_ = std::exp(theta(kernel_->num_params()));
   } else {
