@@ -239,6 +239,34 @@ std::vector<std::size_t> draw_subset(const Params& p, const FusedMap& m,
   return out;
 }
 
+// An SE GP regressor with hyperparameters learned (exact GP) on the fused heights of `cells`;
+// `x` receives the cells' centres.
+std::unique_ptr<gp::GpRegressor> fit_subset_gp(const Params& p, const FusedMap& m,
+                                               const std::vector<std::size_t>& cells,
+                                               Eigen::MatrixXd& x) {
+  gp::KernelInit init;
+  init.length_scale = p.get_double("gp.init.length_scale_m");
+  init.signal_std = p.get_double("gp.init.signal_std_m");
+  auto gpr = std::make_unique<gp::GpRegressor>(gp::make_kernel("SE", 2, init),
+                                               p.get_double("gp.init.noise_std_m"));
+  x = cell_centres(m, cells);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(cells.size()));
+  for (std::size_t k = 0; k < cells.size(); ++k) y(static_cast<Eigen::Index>(k)) = m.mean[cells[k]];
+  gp::HyperFitOptions o;
+  o.max_iterations = static_cast<int>(p.get_int("gp.max_iterations"));
+  gpr->fit(x, y, o);
+  return gpr;
+}
+
+// The compact kernel of the sparse exact GP: support a multiple of the learned SE length
+// scale, the SE fit's signal std.
+std::unique_ptr<gp::CompactKernel> compact_kernel_from(const Params& p, const gp::GpRegressor& se) {
+  gp::KernelInit init;
+  init.length_scale = p.get_double("gp.compact_support_factor") * std::exp(se.kernel().params()(0));
+  init.signal_std = std::exp(se.kernel().params()(1));
+  return gp::make_compact_kernel(2, 2, init);
+}
+
 struct MethodResult {
   std::vector<double> mean, variance;  // over all cells (NaN where not predicted)
   std::string status = "ok", message;
@@ -304,29 +332,13 @@ class HeightPlan final : public StudyPlan {
     const std::vector<std::size_t> sub_u = draw_subset(p_, m, observed, false, rng_u);
 
     // Hyperparameters: learned by exact GP on each subset; SR, FITC and the compact GP reuse
-    // those of the confidence subset.
-    auto learn = [&](const std::vector<std::size_t>& cells, std::unique_ptr<gp::GpRegressor>& out,
-                     Eigen::MatrixXd& xs, gp::HyperFitReport& rep) {
-      gp::KernelInit init;
-      init.length_scale = p_.get_double("gp.init.length_scale_m");
-      init.signal_std = p_.get_double("gp.init.signal_std_m");
-      out = std::make_unique<gp::GpRegressor>(gp::make_kernel("SE", 2, init),
-                                              p_.get_double("gp.init.noise_std_m"));
-      xs = cell_centres(m, cells);
-      Eigen::VectorXd ys(static_cast<Eigen::Index>(cells.size()));
-      for (std::size_t k = 0; k < cells.size(); ++k)
-        ys(static_cast<Eigen::Index>(k)) = m.mean[cells[k]];
-      gp::HyperFitOptions o;
-      o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
-      rep = out->fit(xs, ys, o);
-    };
+    // those of the confidence subset (the uniform subset's GP is fitted when asked for).
     std::unique_ptr<gp::GpRegressor> gp_c, gp_u;
-    Eigen::MatrixXd xs_c, xs_u;
-    gp::HyperFitReport rep_c, rep_u;
+    Eigen::MatrixXd xs_c;
     const bool any_gp = std::any_of(methods_.begin(), methods_.end(), [](const std::string& mm) {
       return mm != "nearest" && mm != "natural" && mm != "trivial";
     });
-    if (any_gp && !sub_c.empty()) learn(sub_c, gp_c, xs_c, rep_c);
+    if (any_gp && !sub_c.empty()) gp_c = fit_subset_gp(p_, m, sub_c, xs_c);
 
     TrialOutput out;
     const MeanVariance train =
@@ -339,8 +351,7 @@ class HeightPlan final : public StudyPlan {
       MethodResult r;
       const auto t0 = Clock::now();
       try {
-        r = predict(method, m, x_all, x_obs, y_obs, sub_c, sub_u, gp_c.get(), xs_c, gp_u, xs_u,
-                    rep_u);
+        r = predict(method, m, x_all, x_obs, y_obs, sub_u, gp_c.get(), xs_c, gp_u);
       } catch (const std::exception& e) {
         r.status = "error";
         r.message = e.what();
@@ -413,10 +424,8 @@ class HeightPlan final : public StudyPlan {
 
   MethodResult predict(const std::string& method, const FusedMap& m, const Eigen::MatrixXd& x_all,
                        const Eigen::MatrixXd& x_obs, const Eigen::VectorXd& y_obs,
-                       const std::vector<std::size_t>& sub_c, const std::vector<std::size_t>& sub_u,
-                       const gp::GpRegressor* gp_c, const Eigen::MatrixXd& xs_c,
-                       std::unique_ptr<gp::GpRegressor>& gp_u, Eigen::MatrixXd& xs_u,
-                       gp::HyperFitReport& rep_u) const {
+                       const std::vector<std::size_t>& sub_u, const gp::GpRegressor* gp_c,
+                       const Eigen::MatrixXd& xs_c, std::unique_ptr<gp::GpRegressor>& gp_u) const {
     MethodResult r;
     auto from = [&](const gp::RegressionPrediction& pr) {
       r.mean.assign(pr.mean.data(), pr.mean.data() + pr.mean.size());
@@ -438,19 +447,8 @@ class HeightPlan final : public StudyPlan {
     if (method == "sod_confidence") {
       from(gp_c->predict(x_all));
     } else if (method == "sod_uniform") {
-      (void)sub_u;
-      gp::KernelInit init;
-      init.length_scale = p_.get_double("gp.init.length_scale_m");
-      init.signal_std = p_.get_double("gp.init.signal_std_m");
-      gp_u = std::make_unique<gp::GpRegressor>(gp::make_kernel("SE", 2, init),
-                                               p_.get_double("gp.init.noise_std_m"));
-      xs_u = cell_centres(m, sub_u);
-      Eigen::VectorXd ys(static_cast<Eigen::Index>(sub_u.size()));
-      for (std::size_t k = 0; k < sub_u.size(); ++k)
-        ys(static_cast<Eigen::Index>(k)) = m.mean[sub_u[k]];
-      gp::HyperFitOptions o;
-      o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
-      rep_u = gp_u->fit(xs_u, ys, o);
+      Eigen::MatrixXd xs_u;
+      gp_u = fit_subset_gp(p_, m, sub_u, xs_u);
       from(gp_u->predict(x_all));
     } else if (method == "sr") {
       const gp::SrPosterior post =
@@ -464,11 +462,7 @@ class HeightPlan final : public StudyPlan {
         return MethodResult{{}, {}, "not_pd", "FITC system not positive definite", 0, {}};
       from(gp::fitc_predict(gp_c->kernel(), xs_c, post, x_all));
     } else if (method == "compact") {
-      gp::KernelInit init;
-      init.length_scale =
-          p_.get_double("gp.compact_support_factor") * std::exp(gp_c->kernel().params()(0));
-      init.signal_std = std::exp(gp_c->kernel().params()(1));
-      const auto kernel = gp::make_compact_kernel(2, 2, init);
+      const auto kernel = compact_kernel_from(p_, *gp_c);
       gp::CompactGpOptions o;
       o.with_variance = p_.get_bool("gp.compact_variance");
       const gp::CompactGpResult res =
@@ -798,17 +792,9 @@ class RecordedHeightPlan final : public StudyPlan {
         seed_, uniform ? "height-maps/recorded-uniform" : "height-maps/recorded-confidence", scene,
         static_cast<std::uint64_t>(fold));
     const std::vector<std::size_t> sub = draw_subset(p_, view, train, !uniform, rng);
-    gp::KernelInit init;
-    init.length_scale = p_.get_double("gp.init.length_scale_m");
-    init.signal_std = p_.get_double("gp.init.signal_std_m");
-    gp::GpRegressor gpr(gp::make_kernel("SE", 2, init), p_.get_double("gp.init.noise_std_m"));
-    const Eigen::MatrixXd xs = cell_centres(view, sub);
-    Eigen::VectorXd ys(static_cast<Eigen::Index>(sub.size()));
-    for (std::size_t k = 0; k < sub.size(); ++k)
-      ys(static_cast<Eigen::Index>(k)) = view.mean[sub[k]];
-    gp::HyperFitOptions o;
-    o.max_iterations = static_cast<int>(p_.get_int("gp.max_iterations"));
-    gpr.fit(xs, ys, o);
+    Eigen::MatrixXd xs;
+    const std::unique_ptr<gp::GpRegressor> fitted = fit_subset_gp(p_, view, sub, xs);
+    const gp::GpRegressor& gpr = *fitted;
     gp::RegressionPrediction pr;
     if (method == "sod_confidence" || method == "sod_uniform") {
       pr = gpr.predict(x_q);
@@ -821,11 +807,7 @@ class RecordedHeightPlan final : public StudyPlan {
       if (!post.ok) throw std::runtime_error("FITC system not positive definite");
       pr = gp::fitc_predict(gpr.kernel(), xs, post, x_q);
     } else {  // compact
-      gp::KernelInit ci;
-      ci.length_scale =
-          p_.get_double("gp.compact_support_factor") * std::exp(gpr.kernel().params()(0));
-      ci.signal_std = std::exp(gpr.kernel().params()(1));
-      const auto kernel = gp::make_compact_kernel(2, 2, ci);
+      const auto kernel = compact_kernel_from(p_, gpr);
       gp::CompactGpOptions co;
       co.with_variance = p_.get_bool("gp.compact_variance");
       const auto res = gp::compact_gp_regression(*kernel, gpr.noise_std(), x_tr, y_tr, x_q, co);
