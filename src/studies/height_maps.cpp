@@ -338,7 +338,12 @@ class HeightPlan final : public StudyPlan {
     const bool any_gp = std::any_of(methods_.begin(), methods_.end(), [](const std::string& mm) {
       return mm != "nearest" && mm != "natural" && mm != "trivial";
     });
-    if (any_gp && !sub_c.empty()) gp_c = fit_subset_gp(p_, m, sub_c, xs_c);
+    double fit_s_c = 0;  // the shared fit counts in the time of every method that uses it
+    if (any_gp && !sub_c.empty()) {
+      const auto t_fit = Clock::now();
+      gp_c = fit_subset_gp(p_, m, sub_c, xs_c);
+      fit_s_c = seconds_since(t_fit);
+    }
 
     TrialOutput out;
     const MeanVariance train =
@@ -357,6 +362,8 @@ class HeightPlan final : public StudyPlan {
         r.message = e.what();
       }
       r.seconds = seconds_since(t0);
+      if (method == "sod_confidence" || method == "sr" || method == "fitc" || method == "compact")
+        r.seconds += fit_s_c;
       const gp::GpRegressor* hyp = method == "sod_uniform" ? gp_u.get() : gp_c.get();
       const bool is_gp = method != "nearest" && method != "natural" && method != "trivial";
       std::size_t predicted = 0;
@@ -721,96 +728,132 @@ class RecordedHeightPlan final : public StudyPlan {
       std::swap(order[j - 1], order[fold_rng.uniform_index(j)]);
     std::vector<int> fold_of(observed.size());
     for (std::size_t j = 0; j < order.size(); ++j) fold_of[order[j]] = static_cast<int>(j % folds);
-    TrialOutput out;
-    for (const auto& method : methods_) {
+    // Per method, pooled over the folds.
+    struct Pool {
       std::vector<double> truth, mean, var;
-      double seconds = 0, train_mean_acc = 0, train_var_acc = 0;
+      double seconds = 0;
       std::size_t predicted = 0, queried = 0;
       std::string status = "ok";
-      for (int fold = 0; fold < folds && status == "ok"; ++fold) {
-        std::vector<std::size_t> train, held;
-        for (std::size_t j = 0; j < observed.size(); ++j)
-          (fold_of[j] == fold ? held : train).push_back(observed[j]);
-        FusedMap view = m;  // the held-out cells become unknown for training
-        for (auto c : held) view.known[c] = 0;
+    };
+    std::vector<Pool> pools(methods_.size());
+    double train_mean_acc = 0, train_var_acc = 0;
+    for (int fold = 0; fold < folds; ++fold) {
+      Fold f;
+      for (std::size_t j = 0; j < observed.size(); ++j)
+        (fold_of[j] == fold ? f.held : f.train).push_back(observed[j]);
+      f.view = m;  // the held-out cells become unknown for training
+      for (auto c : f.held) f.view.known[c] = 0;
+      f.x_tr = cell_centres(f.view, f.train);
+      f.x_q = cell_centres(f.view, f.held);
+      f.y_tr.resize(static_cast<Eigen::Index>(f.train.size()));
+      for (std::size_t k = 0; k < f.train.size(); ++k)
+        f.y_tr(static_cast<Eigen::Index>(k)) = m.mean[f.train[k]];
+      const MeanVariance mv =
+          mean_and_variance(std::vector<double>(f.y_tr.data(), f.y_tr.data() + f.y_tr.size()));
+      train_mean_acc += mv.mean / folds;
+      train_var_acc += mv.variance / folds;
+      for (std::size_t k = 0; k < methods_.size(); ++k) {
+        Pool& pool = pools[k];
+        if (pool.status != "ok") continue;
         const auto t0 = Clock::now();
+        double reused_fit_s = 0;
         try {
-          const auto pred = fold_predict(method, view, train, held, i, fold);
-          for (std::size_t k = 0; k < held.size(); ++k) {
-            truth.push_back(m.mean[held[k]]);
-            mean.push_back(pred.first[k]);
-            var.push_back(pred.second.empty() ? NAN : pred.second[k]);
-            predicted += std::isfinite(pred.first[k]);
+          const auto pred = fold_predict(methods_[k], f, i, fold, reused_fit_s);
+          for (std::size_t q = 0; q < f.held.size(); ++q) {
+            pool.truth.push_back(m.mean[f.held[q]]);
+            pool.mean.push_back(pred.first[q]);
+            pool.var.push_back(pred.second.empty() ? NAN : pred.second[q]);
+            pool.predicted += std::isfinite(pred.first[q]);
           }
-          queried += held.size();
-          std::vector<double> ys;
-          for (auto c : train) ys.push_back(m.mean[c]);
-          const MeanVariance mv = mean_and_variance(ys);
-          train_mean_acc += mv.mean / folds;
-          train_var_acc += mv.variance / folds;
+          pool.queried += f.held.size();
         } catch (const std::exception& e) {
-          status = std::string("error: ") + e.what();
+          pool.status = std::string("error: ") + e.what();
         }
-        seconds += seconds_since(t0);
+        pool.seconds += seconds_since(t0) + reused_fit_s;
       }
-      const bool ok = status == "ok";
-      const bool has_var =
-          ok && std::any_of(var.begin(), var.end(), [](double v) { return std::isfinite(v); });
+    }
+    TrialOutput out;
+    for (std::size_t k = 0; k < methods_.size(); ++k) {
+      const Pool& pool = pools[k];
+      const bool ok = pool.status == "ok";
+      const bool has_var = ok && std::any_of(pool.var.begin(), pool.var.end(),
+                                             [](double v) { return std::isfinite(v); });
       out.rows.push_back(
-          {method, status, static_cast<std::int64_t>(m.known.size()),
+          {methods_[k], pool.status, static_cast<std::int64_t>(m.known.size()),
            static_cast<std::int64_t>(observed.size()), static_cast<std::int64_t>(folds),
-           ok && queried ? number_cell(static_cast<double>(predicted) / queried) : Cell{},
-           ok ? number_cell(smse(truth, mean)) : Cell{},
+           ok && pool.queried ? number_cell(static_cast<double>(pool.predicted) / pool.queried)
+                              : Cell{},
+           ok ? number_cell(smse(pool.truth, pool.mean)) : Cell{},
            has_var && train_var_acc > 0
-               ? number_cell(msll(truth, mean, var, train_mean_acc, train_var_acc))
+               ? number_cell(msll(pool.truth, pool.mean, pool.var, train_mean_acc, train_var_acc))
                : Cell{}});
-      out.timing_rows.push_back({method, seconds / folds});
+      out.timing_rows.push_back({methods_[k], pool.seconds / folds});
     }
     return out;
   }
 
  private:
+  // One fold: training and held-out cells, and the subset GPs, fitted once and shared by the
+  // methods that use them (their fit time is added to each such method's time).
+  struct Fold {
+    std::vector<std::size_t> train, held;
+    FusedMap view;
+    Eigen::MatrixXd x_tr, x_q;
+    Eigen::VectorXd y_tr;
+    std::unique_ptr<gp::GpRegressor> gp_confidence, gp_uniform;
+    Eigen::MatrixXd xs_confidence, xs_uniform;
+    double fit_s_confidence = 0, fit_s_uniform = 0;
+  };
+
   // Predictive mean (and variance including noise, GP methods only) at the held-out cells.
-  std::pair<std::vector<double>, std::vector<double>> fold_predict(
-      const std::string& method, const FusedMap& view, const std::vector<std::size_t>& train,
-      const std::vector<std::size_t>& held, std::size_t scene, int fold) const {
-    const Eigen::MatrixXd x_tr = cell_centres(view, train), x_q = cell_centres(view, held);
-    Eigen::VectorXd y_tr(static_cast<Eigen::Index>(train.size()));
-    for (std::size_t k = 0; k < train.size(); ++k)
-      y_tr(static_cast<Eigen::Index>(k)) = view.mean[train[k]];
+  // `reused_fit_s` receives the time of a subset-GP fit made earlier for another method.
+  std::pair<std::vector<double>, std::vector<double>> fold_predict(const std::string& method,
+                                                                   Fold& f, std::size_t scene,
+                                                                   int fold,
+                                                                   double& reused_fit_s) const {
+    reused_fit_s = 0;
     std::pair<std::vector<double>, std::vector<double>> out;
     if (method == "nearest" || method == "natural" || method == "trivial") {
-      const maps::Interpolated in = method == "nearest" ? maps::interpolate_nearest(x_tr, y_tr, x_q)
-                                    : method == "natural"
-                                        ? maps::interpolate_natural_neighbor(x_tr, y_tr, x_q)
-                                        : maps::interpolate_trivial(x_tr, y_tr, x_q);
+      const maps::Interpolated in =
+          method == "nearest"   ? maps::interpolate_nearest(f.x_tr, f.y_tr, f.x_q)
+          : method == "natural" ? maps::interpolate_natural_neighbor(f.x_tr, f.y_tr, f.x_q)
+                                : maps::interpolate_trivial(f.x_tr, f.y_tr, f.x_q);
       out.first = in.value;
       return out;
     }
     const bool uniform = method == "sod_uniform";
-    Rng rng = Rng::derive(
-        seed_, uniform ? "height-maps/recorded-uniform" : "height-maps/recorded-confidence", scene,
-        static_cast<std::uint64_t>(fold));
-    const std::vector<std::size_t> sub = draw_subset(p_, view, train, !uniform, rng);
-    Eigen::MatrixXd xs;
-    const std::unique_ptr<gp::GpRegressor> fitted = fit_subset_gp(p_, view, sub, xs);
+    std::unique_ptr<gp::GpRegressor>& fitted = uniform ? f.gp_uniform : f.gp_confidence;
+    Eigen::MatrixXd& xs = uniform ? f.xs_uniform : f.xs_confidence;
+    double& fit_s = uniform ? f.fit_s_uniform : f.fit_s_confidence;
+    if (!fitted) {
+      const auto t0 = Clock::now();
+      Rng rng = Rng::derive(
+          seed_, uniform ? "height-maps/recorded-uniform" : "height-maps/recorded-confidence",
+          scene, static_cast<std::uint64_t>(fold));
+      const std::vector<std::size_t> sub = draw_subset(p_, f.view, f.train, !uniform, rng);
+      fitted = fit_subset_gp(p_, f.view, sub, xs);
+      fit_s = seconds_since(t0);
+    } else {
+      reused_fit_s = fit_s;  // a shared fit counts in every method that uses it
+    }
     const gp::GpRegressor& gpr = *fitted;
     gp::RegressionPrediction pr;
     if (method == "sod_confidence" || method == "sod_uniform") {
-      pr = gpr.predict(x_q);
+      pr = gpr.predict(f.x_q);
     } else if (method == "sr") {
-      const auto post = gp::sr_posterior(gpr.kernel(), gpr.noise_std(), xs, x_tr, y_tr);
+      const auto post = gp::sr_posterior(gpr.kernel(), gpr.noise_std(), xs, f.x_tr, f.y_tr);
       if (!post.ok) throw std::runtime_error("SR system not positive definite");
-      pr = gp::sr_predict(gpr.kernel(), xs, post, x_q);
+      pr = gp::sr_predict(gpr.kernel(), xs, post, f.x_q);
     } else if (method == "fitc") {
-      const auto post = gp::fitc_posterior(gpr.kernel(), gpr.noise_std(), xs, x_tr, y_tr);
+      const auto post = gp::fitc_posterior(gpr.kernel(), gpr.noise_std(), xs, f.x_tr, f.y_tr);
       if (!post.ok) throw std::runtime_error("FITC system not positive definite");
-      pr = gp::fitc_predict(gpr.kernel(), xs, post, x_q);
+      pr = gp::fitc_predict(gpr.kernel(), xs, post, f.x_q);
     } else {  // compact
       const auto kernel = compact_kernel_from(p_, gpr);
       gp::CompactGpOptions co;
       co.with_variance = p_.get_bool("gp.compact_variance");
-      const auto res = gp::compact_gp_regression(*kernel, gpr.noise_std(), x_tr, y_tr, x_q, co);
+      const auto res =
+          gp::compact_gp_regression(*kernel, gpr.noise_std(), f.x_tr, f.y_tr, f.x_q, co);
       if (res.status != gp::SparseSolveStatus::kOk) throw std::runtime_error(res.message);
       pr.mean = res.mean;
       pr.variance = res.variance;
