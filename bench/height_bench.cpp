@@ -46,20 +46,24 @@ const Views& views() {
   return v;
 }
 
-maps::HeightMeasurement fuse(int cells) {
+// backend: 0 dense on 2 threads, 1 OctoMap's octree.
+maps::HeightMeasurement fuse(int cells, int backend = 0) {
   maps::HeightGridSpec spec;
   spec.cols = spec.rows = cells;
   maps::VoxelVoteParams vp;
   vp.resolution_m = 1.0 / cells;
+  vp.backend = backend == 0 ? maps::VoxelBackend::kDense : maps::VoxelBackend::kOctoMap;
+  vp.threads = 2;
   return maps::heights_from_clouds(views().clouds, spec, vp);
 }
 
 void BM_FusedHeightMapFromThreeClouds(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
+  const int backend = static_cast<int>(state.range(1));
   std::size_t points = 0;
   for (const auto& c : views().clouds) points += c.points.size();
   for (auto _ : state) {
-    const maps::HeightMeasurement hm = fuse(cells);
+    const maps::HeightMeasurement hm = fuse(cells, backend);
     maps::HeightFusion fusion(cells, cells);
     for (std::size_t c = 0; c < hm.measured.size(); ++c)
       if (hm.measured[c]) fusion.update(c, hm.height_m[c], maps::stereo_variance(hm.cost[c], 0.01));
@@ -68,8 +72,10 @@ void BM_FusedHeightMapFromThreeClouds(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_FusedHeightMapFromThreeClouds)
-    ->Arg(250)
-    ->Arg(500)
+    ->ArgNames({"cells", "octomap"})
+    ->Args({250, 0})
+    ->Args({500, 0})
+    ->Args({250, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

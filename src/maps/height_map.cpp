@@ -1,6 +1,8 @@
 #include "tabletop/maps/height_map.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,10 +11,15 @@
 
 #include <octomap/OcTree.h>
 
+#include "tabletop/core/parallel.hpp"
+
 namespace tabletop::maps {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+// Voxels of the dense backend's block (4 + 2 bytes each): 6 GB at most.
+constexpr std::size_t kMaxDenseVoxels = std::size_t{1} << 30;
 // A column of max_height_m / resolution_m voxels within this many voxels of an integer has that
 // integer count: 0.5 / 0.004 is 125 up to rounding, not 126.
 constexpr double kVoxelCountTolerance = 1e-9;
@@ -57,6 +64,175 @@ void validate(const HeightGridSpec& spec, const VoxelVoteParams& p) {
   if (!(p.prob_miss > 0.0 && p.prob_miss < 0.5))
     bad(kFn, "params.prob_miss", "must be in (0, 0.5)", p.prob_miss);
   if (!(p.max_range_m > 0.0)) bad(kFn, "params.max_range_m", "must be > 0", p.max_range_m);
+  if (p.threads < 1) bad(kFn, "params.threads", "must be >= 1", p.threads);
+}
+
+// ---- The voxel log-odds over the voted columns.
+//
+// Both backends produce the log-odds of every voxel of the key box that the columns read (NaN for
+// a voxel no ray touched, i.e. an OctoMap node that does not exist).
+struct KeyBox {
+  int lo[3] = {0, 0, 0};  // inclusive OctoMap keys
+  int hi[3] = {-1, -1, -1};
+  std::size_t n(int axis) const { return static_cast<std::size_t>(hi[axis] - lo[axis] + 1); }
+  std::size_t size() const { return n(0) * n(1) * n(2); }
+  bool contains(const octomap::OcTreeKey& k) const {
+    for (int a = 0; a < 3; ++a)
+      if (k[a] < lo[a] || k[a] > hi[a]) return false;
+    return true;
+  }
+  // z fastest, so a column is contiguous.
+  std::size_t index(int kx, int ky, int kz) const {
+    return (static_cast<std::size_t>(ky - lo[1]) * n(0) + static_cast<std::size_t>(kx - lo[0])) *
+               n(2) +
+           static_cast<std::size_t>(kz - lo[2]);
+  }
+  std::size_t index(const octomap::OcTreeKey& k) const { return index(k[0], k[1], k[2]); }
+};
+
+// The keys of the voted voxels: the cell centres' x and y keys and the column's z keys.
+struct ColumnKeys {
+  std::vector<int> x, y, z;
+  KeyBox box;
+};
+
+ColumnKeys column_keys(const octomap::OcTree& tree, const HeightGridSpec& spec,
+                       const VoxelVoteParams& p, int column_voxels) {
+  constexpr const char* kFn = "heights_from_clouds";
+  ColumnKeys out;
+  const auto key_of = [&](double coord, const char* what) {
+    octomap::key_type key = 0;
+    if (!tree.coordToKeyChecked(coord, key)) bad(kFn, what, "is outside OctoMap's key range", coord);
+    return static_cast<int>(key);
+  };
+  const double dx = spec.size_x_m / spec.cols;
+  const double dy = spec.size_y_m / spec.rows;
+  for (int w = 0; w < spec.cols; ++w) out.x.push_back(key_of((w + 0.5) * dx, "spec.size_x_m"));
+  for (int v = 0; v < spec.rows; ++v) out.y.push_back(key_of((v + 0.5) * dy, "spec.size_y_m"));
+  // The voxel centre, so rounding cannot pick the neighbour across a boundary.
+  for (int k = 0; k < column_voxels; ++k) out.z.push_back(key_of((k + 0.5) * p.resolution_m, "params.max_height_m"));
+  const std::vector<int>* axes[3] = {&out.x, &out.y, &out.z};
+  for (int a = 0; a < 3; ++a) {
+    const auto [lo, hi] = std::minmax_element(axes[a]->begin(), axes[a]->end());
+    out.box.lo[a] = *lo;
+    out.box.hi[a] = *hi;
+  }
+  return out;
+}
+
+octomap::point3d to_point3d(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+// OctoMap's own backend: insertPointCloud into the octree, then the leaves of the key box.
+std::vector<float> log_odds_octomap(octomap::OcTree& tree, const std::vector<Cloud>& clouds,
+                                    const VoxelVoteParams& p, const KeyBox& box) {
+  for (const Cloud& cloud : clouds) {
+    octomap::Pointcloud scan;
+    scan.reserve(cloud.points.size());
+    for (const Eigen::Vector3f& q : cloud.points) {
+      if (q.allFinite()) scan.push_back(q.x(), q.y(), q.z());
+    }
+    // Lazy evaluation defers the inner nodes' occupancy to one pass after all scans; the
+    // leaves, which the votes read, get the same updates.
+    tree.insertPointCloud(scan, to_point3d(cloud.sensor_origin), p.max_range_m,
+                          /*lazy_eval=*/true);
+  }
+  tree.updateInnerOccupancy();
+  std::vector<float> out(box.size(), kNaNf);
+  for (int ky = box.lo[1]; ky <= box.hi[1]; ++ky)
+    for (int kx = box.lo[0]; kx <= box.hi[0]; ++kx)
+      for (int kz = box.lo[2]; kz <= box.hi[2]; ++kz) {
+        const octomap::OcTreeKey key(static_cast<octomap::key_type>(kx),
+                                     static_cast<octomap::key_type>(ky),
+                                     static_cast<octomap::key_type>(kz));
+        if (const octomap::OcTreeNode* node = tree.search(key))
+          out[box.index(kx, ky, kz)] = node->getLogOdds();
+      }
+  return out;
+}
+
+// A key is at most this many voxels past the ray's end key: OctoMap's walk stops in the voxel
+// holding the end point up to the rounding of its accumulated step distances.
+constexpr int kRayEndSlack = 2;
+
+// Whether no key of OctoMap's ray from a to b can fall in the box: along every axis the walk's
+// keys are monotone from a's key to (within the slack) b's key, so if both lie beyond the same
+// face of the box, every key does.
+bool ray_misses(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b, const KeyBox& box) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (a[axis] > box.hi[axis] && b[axis] > box.hi[axis] + kRayEndSlack) return true;
+    if (a[axis] < box.lo[axis] && b[axis] + kRayEndSlack < box.lo[axis]) return true;
+  }
+  return false;
+}
+
+// The dense backend: OctoMap's update of insertPointCloud (computeUpdate without a bounding box,
+// then updateNode per key) on the voxels of the key box only. The free keys of a point are
+// OctoMap's own computeRayKeys; within one cloud a voxel is updated at most once, as a hit if it
+// holds an end point, else as a miss; an update adds prob_hit_log or prob_miss_log to the log-odds
+// (0 for a new node) and clamps to OctoMap's thresholds (updateNodeLogOdds). Voxels outside the
+// box never influence a vote, so the result equals log_odds_octomap's on every voxel.
+std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector<Cloud>& clouds,
+                                  const VoxelVoteParams& p, const KeyBox& box) {
+  const float hit = tree.getProbHitLog();
+  const float miss = tree.getProbMissLog();
+  const float lo = tree.getClampingThresMinLog();
+  const float hi = tree.getClampingThresMaxLog();
+  const std::size_t n = box.size();
+  std::vector<float> log_odds(n, kNaNf);
+  std::vector<std::uint8_t> free_flag(n), occ_flag(n);
+  const int threads = std::max(1, p.threads);
+  std::vector<octomap::KeyRay> rays(static_cast<std::size_t>(threads));
+  for (const Cloud& cloud : clouds) {
+    std::fill(free_flag.begin(), free_flag.end(), 0);
+    std::fill(occ_flag.begin(), occ_flag.end(), 0);
+    const octomap::point3d origin = to_point3d(cloud.sensor_origin);
+    octomap::OcTreeKey origin_key;
+    const bool origin_ok = tree.coordToKeyChecked(origin, origin_key);
+    const std::size_t points = cloud.points.size();
+    const std::size_t chunk = (points + threads - 1) / threads;
+    parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t t) {
+      octomap::KeyRay& ray = rays[t];
+      const std::size_t end = std::min(points, (t + 1) * chunk);
+      for (std::size_t i = t * chunk; i < end; ++i) {
+        const Eigen::Vector3f& q = cloud.points[i];
+        if (!q.allFinite()) continue;
+        const octomap::point3d point(q.x(), q.y(), q.z());
+        octomap::point3d ray_end = point;
+        const bool in_range = (point - origin).norm() <= p.max_range_m;
+        if (in_range) {
+          octomap::OcTreeKey key;
+          if (tree.coordToKeyChecked(point, key) && box.contains(key)) {
+            std::atomic_ref<std::uint8_t>(occ_flag[box.index(key)]).store(1, std::memory_order_relaxed);
+          }
+        } else {
+          ray_end = origin + (point - origin).normalized() * static_cast<float>(p.max_range_m);
+        }
+        octomap::OcTreeKey end_key;
+        if (!origin_ok || !tree.coordToKeyChecked(ray_end, end_key)) continue;  // no free keys
+        if (ray_misses(origin_key, end_key, box)) continue;
+        if (!tree.computeRayKeys(origin, ray_end, ray)) continue;
+        for (const octomap::OcTreeKey& key : ray) {
+          if (box.contains(key)) {
+            std::atomic_ref<std::uint8_t>(free_flag[box.index(key)]).store(1, std::memory_order_relaxed);
+          }
+        }
+      }
+    });
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!occ_flag[v] && !free_flag[v]) continue;
+      float& l = log_odds[v];
+      if (std::isnan(l)) l = 0.0f;
+      l += occ_flag[v] ? hit : miss;
+      if (l < lo) {
+        l = lo;
+      } else if (l > hi) {
+        l = hi;
+      }
+    }
+  }
+  return log_odds;
 }
 
 }  // namespace
@@ -100,8 +276,8 @@ ColumnHeight column_height(const std::vector<int>& votes_bottom_up, double voxel
   return out;
 }
 
-HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
-                                      const VoxelVoteParams& params) {
+ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
+                              const VoxelVoteParams& params) {
   constexpr const char* kFn = "heights_from_clouds";
   validate(spec, params);
   const double voxel_count =
@@ -121,21 +297,34 @@ HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const He
   octomap::OcTree tree(params.resolution_m);
   tree.setProbHit(params.prob_hit);
   tree.setProbMiss(params.prob_miss);
-  for (const Cloud& cloud : clouds) {
-    octomap::Pointcloud scan;
-    scan.reserve(cloud.points.size());
-    for (const Eigen::Vector3f& p : cloud.points) {
-      if (p.allFinite()) scan.push_back(p.x(), p.y(), p.z());
-    }
-    const octomap::point3d origin(static_cast<float>(cloud.sensor_origin.x()),
-                                  static_cast<float>(cloud.sensor_origin.y()),
-                                  static_cast<float>(cloud.sensor_origin.z()));
-    // Lazy evaluation defers the inner nodes' occupancy to one pass after all scans; the
-    // leaves, which the votes read, get the same updates.
-    tree.insertPointCloud(scan, origin, params.max_range_m, /*lazy_eval=*/true);
+  const ColumnKeys keys = column_keys(tree, spec, params, column_voxels);
+  if (params.backend == VoxelBackend::kDense && keys.box.size() > kMaxDenseVoxels) {
+    bad(kFn, "the dense voxel block (cols x rows x column voxels)",
+        "must have at most " + std::to_string(kMaxDenseVoxels) +
+            " voxels (use VoxelBackend::kOctoMap)",
+        keys.box.size());
   }
-  tree.updateInnerOccupancy();
+  const std::vector<float> log_odds = params.backend == VoxelBackend::kDense
+                                          ? log_odds_dense(tree, clouds, params, keys.box)
+                                          : log_odds_octomap(tree, clouds, params, keys.box);
 
+  ColumnLogOdds out;
+  out.cols = spec.cols;
+  out.rows = spec.rows;
+  out.voxels = column_voxels;
+  out.log_odds.resize(static_cast<std::size_t>(spec.cols) * spec.rows * column_voxels);
+  std::size_t i = 0;
+  for (int v = 0; v < spec.rows; ++v)
+    for (int w = 0; w < spec.cols; ++w)
+      for (int k = 0; k < column_voxels; ++k)
+        out.log_odds[i++] = log_odds[keys.box.index(keys.x[w], keys.y[v], keys.z[k])];
+  return out;
+}
+
+HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
+                                      const VoxelVoteParams& params) {
+  const ColumnLogOdds columns = column_log_odds(clouds, spec, params);
+  const int column_voxels = columns.voxels;
   HeightMeasurement out;
   out.cols = spec.cols;
   out.rows = spec.rows;
@@ -145,28 +334,13 @@ HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const He
   out.voters.assign(cells, 0);
   out.measured.assign(cells, 0);
 
-  const double dx = spec.size_x_m / spec.cols;
-  const double dy = spec.size_y_m / spec.rows;
   std::vector<int> votes(static_cast<std::size_t>(column_voxels), 0);
   for (int v = 0; v < spec.rows; ++v) {
     for (int w = 0; w < spec.cols; ++w) {
-      const double x = (w + 0.5) * dx;
-      const double y = (v + 0.5) * dy;
       for (int k = 0; k < column_voxels; ++k) {
-        int vote = 0;
-        octomap::OcTreeKey key;
-        // The voxel centre, so rounding cannot pick the neighbour across a boundary.
-        if (tree.coordToKeyChecked(x, y, (k + 0.5) * params.resolution_m, key)) {
-          if (const octomap::OcTreeNode* node = tree.search(key)) {
-            const double log_odds = node->getLogOdds();
-            if (log_odds < params.l_free) {
-              vote = -1;
-            } else if (log_odds > params.l_occ) {
-              vote = 1;
-            }
-          }
-        }
-        votes[static_cast<std::size_t>(k)] = vote;
+        // NaN (no node) compares false both ways: vote 0.
+        const float l = columns.at(w, v, k);
+        votes[static_cast<std::size_t>(k)] = l < params.l_free ? -1 : (l > params.l_occ ? 1 : 0);
       }
       const ColumnHeight column = column_height(votes, params.resolution_m);
       if (!column.measured()) continue;

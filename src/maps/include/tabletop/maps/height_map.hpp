@@ -24,6 +24,13 @@ struct HeightGridSpec {
   double size_y_m = 1.0;  // extent of the grid along y
 };
 
+/// Where the voxel log-odds live. Both give the same log-odds on every voted voxel (tested): kDense
+/// applies OctoMap's insertPointCloud update (its own ray keys, one update per voxel and cloud, hits
+/// over misses, the hit/miss log-odds and clamping of the octree) to a dense block holding only the
+/// voted columns, and so skips the hash sets of computeUpdate and the updates of the octree nodes
+/// outside the columns; kOctoMap inserts into an octomap::OcTree and reads its leaves.
+enum class VoxelBackend { kDense, kOctoMap };
+
 struct VoxelVoteParams {
   double resolution_m = 0.004;  // voxel edge; the default is the cell of 250 x 250 cells over 1 m
   double l_free = -0.4;         // a voxel with log-odds below this votes free (-1)
@@ -32,6 +39,8 @@ struct VoxelVoteParams {
   double prob_hit = 0.7;        // OctoMap sensor model: p(occ) of a voxel holding a ray's endpoint
   double prob_miss = 0.4;       // OctoMap sensor model: p(occ) of a voxel a ray passes through
   double max_range_m = 3.0;     // points farther than this from the origin only clear free space
+  VoxelBackend backend = VoxelBackend::kDense;
+  int threads = 1;  // kDense: threads tracing the rays of a cloud (the result does not depend on it)
 };
 
 /// One stereo cloud: points and the sensor origin, both in the table frame [m].
@@ -81,10 +90,24 @@ struct ColumnHeight {
 /// Throws std::invalid_argument for a vote outside {-1, 0, +1} or voxel_m not finite and > 0.
 ColumnHeight column_height(const std::vector<int>& votes_bottom_up, double voxel_m);
 
+/// Log-odds of the voxels of every cell's column, after inserting the clouds as heights_from_clouds
+/// does (same arguments, same errors). NaN marks a voxel no ray touched (no OctoMap node).
+struct ColumnLogOdds {
+  int cols = 0, rows = 0, voxels = 0;  // voxels: per column, bottom up
+  std::vector<float> log_odds;         // index ((v * cols) + w) * voxels + k
+  float at(int w, int v, int k) const {
+    return log_odds[(static_cast<std::size_t>(v) * cols + w) * voxels + k];
+  }
+};
+ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
+                              const VoxelVoteParams& params);
+
 /// Heights of the cells of `spec` from the clouds (eq. 4.28-4.31). Every cloud is inserted into one
 /// octomap::OcTree of edge resolution_m with ray insertion from its sensor origin (prob_hit,
 /// prob_miss, max_range_m; OctoMap's default clamping); within one cloud a voxel gets at most one
 /// update, and a voxel holding an endpoint is updated as a hit only. Non-finite points are skipped.
+/// params.backend chooses the octree itself or the dense block with the same update (see
+/// VoxelBackend); the dense block needs 6 bytes per voxel of the box spanned by the columns.
 /// The column of a cell is the voxels over the cell centre from z = 0 up, ceil(max_height_m /
 /// resolution_m) of them (so its top can overshoot max_height_m by less than one voxel); a voxel
 /// votes -1 if its log-odds is < l_free, +1 if > l_occ, else 0 (unknown voxels also vote 0). The
@@ -96,7 +119,8 @@ ColumnHeight column_height(const std::vector<int>& votes_bottom_up, double voxel
 /// naming the field and value for: cols or rows < 1; size_x_m, size_y_m, resolution_m, max_height_m
 /// not finite and > 0; l_free, l_occ not finite or l_free >= l_occ; prob_hit not in (0.5, 1);
 /// prob_miss not in (0, 0.5); max_range_m not > 0 (it may be infinite); a column of more than 32768
-/// voxels (OctoMap's key range); a non-finite sensor_origin.
+/// voxels (OctoMap's key range); a cell centre outside OctoMap's key range; a dense block of more
+/// than 2^30 voxels; a non-finite sensor_origin.
 HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
                                       const VoxelVoteParams& params);
 
