@@ -2,6 +2,8 @@
 
 #include <malloc.h>
 
+#include <algorithm>
+
 extern "C" {
 void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
@@ -12,6 +14,9 @@ void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, con
 void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
 void openblas_set_num_threads(int num_threads);
 char* openblas_get_config(void);
 }
@@ -61,6 +66,21 @@ Eigen::MatrixXd gram(const Eigen::MatrixXd& a) {
   const int lda = std::max(1, k);
   dsyrk_("L", "T", &n, &k, &one, a.data(), &lda, &zero, c.data(), &n);
   c.triangularView<Eigen::StrictlyUpper>() = c.transpose();
+  return c;
+}
+
+Eigen::MatrixXd multiply(const Eigen::MatrixXd& a, bool transpose_a, const Eigen::MatrixXd& b,
+                         bool transpose_b) {
+  const int m = static_cast<int>(transpose_a ? a.cols() : a.rows());
+  const int k = static_cast<int>(transpose_a ? a.rows() : a.cols());
+  const int n = static_cast<int>(transpose_b ? b.rows() : b.cols());
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(m, n);
+  if (m == 0 || n == 0 || k == 0) return c;
+  const double one = 1.0, zero = 0.0;
+  const int lda = std::max<int>(1, static_cast<int>(a.rows()));
+  const int ldb = std::max<int>(1, static_cast<int>(b.rows()));
+  dgemm_(transpose_a ? "T" : "N", transpose_b ? "T" : "N", &m, &n, &k, &one, a.data(), &lda,
+         b.data(), &ldb, &zero, c.data(), &m);
   return c;
 }
 

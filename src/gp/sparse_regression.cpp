@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "jitter.hpp"
 #include "tabletop/gp/linalg.hpp"
 
 namespace tabletop::gp {
@@ -20,6 +21,9 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using detail::factor_with_jitter;
+using detail::Factored;
+using detail::jitter_scale;
 
 constexpr double kLog2Pi = 1.8378770664093454836;
 
@@ -68,44 +72,6 @@ void check_prediction_arguments(const std::string& who, const MatrixXd& u, Eigen
     throw std::invalid_argument(who + ": x_star has " + std::to_string(x_star.cols()) +
                                 " columns, u has " + std::to_string(u.cols()));
   check_finite(x_star, who, "x_star");
-}
-
-// Mean of diag(K_uu): the scale of the jitter ladder.
-double jitter_scale(const MatrixXd& kuu) {
-  const double s = kuu.diagonal().mean();
-  return s > 0 && std::isfinite(s) ? s : 1.0;
-}
-
-struct Factored {
-  MatrixXd l;
-  double jitter = 0;
-  int attempts = 0;
-  bool ok = false;
-};
-
-// Cholesky of base + diag_factor * jitter * I along the ladder of JitterOptions, where jitter is
-// the absolute amount on diag(K_uu).
-Factored factor_with_jitter(const MatrixXd& base, double diag_factor, double scale,
-                            const JitterOptions& options) {
-  Factored f;
-  auto attempt = [&](double jitter) {
-    ++f.attempts;
-    f.l = base;
-    f.l.diagonal().array() += diag_factor * jitter;
-    const double max_diag = f.l.diagonal().maxCoeff();
-    if (!cholesky_lower(f.l) || !f.l.allFinite()) return false;
-    const double min_pivot = f.l.diagonal().minCoeff();
-    if (min_pivot * min_pivot < options.min_pivot_relative * max_diag) return false;
-    f.jitter = jitter;
-    f.ok = true;
-    return true;
-  };
-  if (attempt(0.0)) return f;
-  // The small slack lets max_relative = first_relative * 10^k be reached despite rounding.
-  for (double rel = options.first_relative; rel <= options.max_relative * (1 + 1e-9); rel *= 10)
-    if (attempt(rel * scale)) return f;
-  f.l.resize(0, 0);
-  return f;
 }
 
 // Rows of data or queries handled at a time: an m x 4096 block is 32 MB at m = 1000.

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -102,7 +102,8 @@ ColumnKeys column_keys(const octomap::OcTree& tree, const HeightGridSpec& spec,
   ColumnKeys out;
   const auto key_of = [&](double coord, const char* what) {
     octomap::key_type key = 0;
-    if (!tree.coordToKeyChecked(coord, key)) bad(kFn, what, "is outside OctoMap's key range", coord);
+    if (!tree.coordToKeyChecked(coord, key))
+      bad(kFn, what, "is outside OctoMap's key range", coord);
     return static_cast<int>(key);
   };
   const double dx = spec.size_x_m / spec.cols;
@@ -110,7 +111,8 @@ ColumnKeys column_keys(const octomap::OcTree& tree, const HeightGridSpec& spec,
   for (int w = 0; w < spec.cols; ++w) out.x.push_back(key_of((w + 0.5) * dx, "spec.size_x_m"));
   for (int v = 0; v < spec.rows; ++v) out.y.push_back(key_of((v + 0.5) * dy, "spec.size_y_m"));
   // The voxel centre, so rounding cannot pick the neighbour across a boundary.
-  for (int k = 0; k < column_voxels; ++k) out.z.push_back(key_of((k + 0.5) * p.resolution_m, "params.max_height_m"));
+  for (int k = 0; k < column_voxels; ++k)
+    out.z.push_back(key_of((k + 0.5) * p.resolution_m, "params.max_height_m"));
   const std::vector<int>* axes[3] = {&out.x, &out.y, &out.z};
   for (int a = 0; a < 3; ++a) {
     const auto [lo, hi] = std::minmax_element(axes[a]->begin(), axes[a]->end());
@@ -204,7 +206,8 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
         if (in_range) {
           octomap::OcTreeKey key;
           if (tree.coordToKeyChecked(point, key) && box.contains(key)) {
-            std::atomic_ref<std::uint8_t>(occ_flag[box.index(key)]).store(1, std::memory_order_relaxed);
+            std::atomic_ref<std::uint8_t>(occ_flag[box.index(key)])
+                .store(1, std::memory_order_relaxed);
           }
         } else {
           ray_end = origin + (point - origin).normalized() * static_cast<float>(p.max_range_m);
@@ -215,7 +218,8 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
         if (!tree.computeRayKeys(origin, ray_end, ray)) continue;
         for (const octomap::OcTreeKey& key : ray) {
           if (box.contains(key)) {
-            std::atomic_ref<std::uint8_t>(free_flag[box.index(key)]).store(1, std::memory_order_relaxed);
+            std::atomic_ref<std::uint8_t>(free_flag[box.index(key)])
+                .store(1, std::memory_order_relaxed);
           }
         }
       }

@@ -34,10 +34,10 @@ std::vector<Cloud> clouds() {
       if (x > 0.18f && x < 0.22f && y > 0.12f && y < 0.17f) z = 0.15f;  // box 2 top
       c.points.emplace_back(x + noise(gen), y + noise(gen), z + noise(gen));
     }
-    c.points.emplace_back(5.0f, 0.1f, 0.0f);     // beyond the 3 m range
-    c.points.emplace_back(0.1f, 0.1f, -0.2f);    // under the table
-    c.points.emplace_back(0.1f, 0.1f, 0.9f);     // above the columns
-    c.points.emplace_back(-1.0f, -1.0f, 0.0f);   // off the table
+    c.points.emplace_back(5.0f, 0.1f, 0.0f);    // beyond the 3 m range
+    c.points.emplace_back(0.1f, 0.1f, -0.2f);   // under the table
+    c.points.emplace_back(0.1f, 0.1f, 0.9f);    // above the columns
+    c.points.emplace_back(-1.0f, -1.0f, 0.0f);  // off the table
     c.points.emplace_back(std::numeric_limits<float>::quiet_NaN(), 0.1f, 0.1f);
     c.points.emplace_back(0.1f, std::numeric_limits<float>::infinity(), 0.1f);
     out.push_back(std::move(c));

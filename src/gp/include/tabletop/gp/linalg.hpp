@@ -15,6 +15,9 @@ void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l);
 /// A x for symmetric A, reading its lower triangle (BLAS symv).
 Eigen::VectorXd symmetric_times(const Eigen::MatrixXd& a, const Eigen::VectorXd& x);
+/// op(A) op(B), op transposing when asked (BLAS gemm); inner dimensions must agree.
+Eigen::MatrixXd multiply(const Eigen::MatrixXd& a, bool transpose_a, const Eigen::MatrixXd& b,
+                         bool transpose_b);
 /// A^T A (symmetric, both triangles filled).
 Eigen::MatrixXd gram(const Eigen::MatrixXd& a);
 /// One BLAS thread per caller: trials run in parallel, each single-threaded, so results do not

@@ -25,10 +25,10 @@ struct HeightGridSpec {
 };
 
 /// Where the voxel log-odds live. Both give the same log-odds on every voted voxel (tested): kDense
-/// applies OctoMap's insertPointCloud update (its own ray keys, one update per voxel and cloud, hits
-/// over misses, the hit/miss log-odds and clamping of the octree) to a dense block holding only the
-/// voted columns, and so skips the hash sets of computeUpdate and the updates of the octree nodes
-/// outside the columns; kOctoMap inserts into an octomap::OcTree and reads its leaves.
+/// applies OctoMap's insertPointCloud update (its own ray keys, one update per voxel and cloud,
+/// hits over misses, the hit/miss log-odds and clamping of the octree) to a dense block holding
+/// only the voted columns, and so skips the hash sets of computeUpdate and the updates of the
+/// octree nodes outside the columns; kOctoMap inserts into an octomap::OcTree and reads its leaves.
 enum class VoxelBackend { kDense, kOctoMap };
 
 struct VoxelVoteParams {
@@ -40,7 +40,8 @@ struct VoxelVoteParams {
   double prob_miss = 0.4;       // OctoMap sensor model: p(occ) of a voxel a ray passes through
   double max_range_m = 3.0;     // points farther than this from the origin only clear free space
   VoxelBackend backend = VoxelBackend::kDense;
-  int threads = 1;  // kDense: threads tracing the rays of a cloud (the result does not depend on it)
+  int threads =
+      1;  // kDense: threads tracing the rays of a cloud (the result does not depend on it)
 };
 
 /// One stereo cloud: points and the sensor origin, both in the table frame [m].
