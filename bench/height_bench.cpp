@@ -7,6 +7,7 @@
 
 #include "tabletop/core/rng.hpp"
 #include "tabletop/gp/compact_kernel.hpp"
+#include "tabletop/gp/grid_regression.hpp"
 #include "tabletop/gp/kernels.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/gp/sparse_regression.hpp"
@@ -83,6 +84,7 @@ BENCHMARK(BM_FusedHeightMapFromThreeClouds)
 struct MapData {
   Eigen::MatrixXd x_obs, x_all, u;
   Eigen::VectorXd y_obs;
+  std::vector<std::size_t> cells_obs;
 };
 
 const MapData& map_data() {
@@ -95,6 +97,7 @@ const MapData& map_data() {
       if (hm.measured[c]) obs.push_back(c);
     out.x_obs.resize(static_cast<Eigen::Index>(obs.size()), 2);
     out.y_obs.resize(static_cast<Eigen::Index>(obs.size()));
+    out.cells_obs = obs;
     for (std::size_t k = 0; k < obs.size(); ++k) {
       out.x_obs.row(static_cast<Eigen::Index>(k)) << (obs[k] % cells + 0.5) / cells,
           (obs[k] / cells + 0.5) / cells;
@@ -142,10 +145,36 @@ void BM_PredictWholeMap500(benchmark::State& state) {
 }
 BENCHMARK(BM_PredictWholeMap500)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
+// FITC with inducing inputs on a g x g grid (Kronecker structure), mean and variance of every
+// cell; g = 34 is one inducing input per learned length scale (0.03 m) over the 1 m table.
+void BM_PredictWholeMap500GridFitc(benchmark::State& state) {
+  const MapData& d = map_data();
+  const int g = static_cast<int>(state.range(0));
+  const Eigen::VectorXd lattice = gp::inducing_axis(0.0, 1.0, 500);
+  const Eigen::VectorXd u = gp::inducing_axis(0.0, 1.0, g);
+  const gp::GridSeParams params{.length_scale_x = se_init().length_scale,
+                                .length_scale_y = se_init().length_scale,
+                                .signal_std = se_init().signal_std,
+                                .noise_std = 0.005};
+  for (auto _ : state) {
+    const auto r = gp::grid_gp_regression(params, gp::GridApproximation::kFitc, lattice, lattice,
+                                          d.cells_obs, d.y_obs, u, u);
+    benchmark::DoNotOptimize(r.variance.data());
+  }
+  state.counters["observed_cells"] = static_cast<double>(d.cells_obs.size());
+  state.counters["inducing"] = static_cast<double>(g * g);
+}
+BENCHMARK(BM_PredictWholeMap500GridFitc)
+    ->Arg(34)
+    ->Arg(50)
+    ->Arg(64)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
 }  // namespace
 
+// BLAS runs on the two cores here (the study's trials are single-threaded, in parallel).
 int main(int argc, char** argv) {
-  gp::use_single_threaded_blas();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

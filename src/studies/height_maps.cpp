@@ -17,6 +17,7 @@
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/gp/compact_kernel.hpp"
+#include "tabletop/gp/grid_regression.hpp"
 #include "tabletop/gp/regression.hpp"
 #include "tabletop/gp/sparse_regression.hpp"
 #include "tabletop/io/pcd.hpp"
@@ -38,8 +39,9 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-const std::vector<std::string> kMethods{"sod_confidence", "sod_uniform", "sr",      "fitc",
-                                        "compact",        "nearest",     "natural", "trivial"};
+const std::vector<std::string> kMethods{"sod_confidence", "sod_uniform", "sr",
+                                        "fitc",           "fitc_grid",   "compact",
+                                        "nearest",        "natural",     "trivial"};
 
 ParamSchema height_schema() {
   ParamSchema s;
@@ -69,6 +71,9 @@ ParamSchema height_schema() {
   s.add_double("votes.l_free", -0.4, -10.0, 0.0, "Voxel log-odds below this vote free (-1).");
   s.add_double("votes.l_occ", 0.85, 0.0, 10.0, "Voxel log-odds above this vote occupied (+1).");
   s.add_double("votes.max_height_m", 0.4, 0.05, 5.0, "Top of the voxel columns [m].");
+  s.add_choice("votes.backend", "dense", {"dense", "octomap"},
+               "Voxel log-odds: OctoMap's insertPointCloud update applied to a dense block over "
+               "the voted columns (identical leaves, much faster), or the OctoMap octree itself.");
   s.add_double("fusion.sigma1_m", 0.01, 1e-4, 1.0,
                "Stereo height std at cost 1 (R1 = c sigma1^2) [m].");
   s.add_choice_list("fusion.recognition", {"without", "with"}, {"without", "with"},
@@ -92,6 +97,10 @@ ParamSchema height_schema() {
   s.add_int("gp.max_iterations", 50, 1, 10000, "L-BFGS iterations of the hyperparameter fit.");
   s.add_double("gp.compact_support_factor", 3.0, 0.5, 20.0,
                "Support radius of the compact kernel in learned SE length scales.");
+  s.add_double("gp.grid_spacing", 1.0, 0.1, 10.0,
+               "fitc_grid: spacing of the inducing grid in learned SE length scales.");
+  s.add_int("gp.grid_max_per_axis", 50, 2, 128,
+            "fitc_grid: at most this many inducing inputs per axis (the grid has its square).");
   s.add_bool("gp.compact_variance", true,
              "Compute the compact GP's predictive variance (slow on large maps).");
   s.add_int("eval.example_scene", 0, 0, 100000, "Scene of the example figure.")
@@ -171,6 +180,8 @@ FusedMap sense_and_fuse(const Params& p, std::uint64_t seed, std::size_t scene_i
   vp.l_free = p.get_double("votes.l_free");
   vp.l_occ = p.get_double("votes.l_occ");
   vp.max_height_m = p.get_double("votes.max_height_m");
+  vp.backend = p.get_string("votes.backend") == "octomap" ? maps::VoxelBackend::kOctoMap
+                                                          : maps::VoxelBackend::kDense;
   const maps::HeightMeasurement hm = maps::heights_from_clouds(clouds, spec, vp);
   maps::HeightFusion fusion(resolution, resolution);
   const double sigma1 = p.get_double("fusion.sigma1_m");
@@ -256,6 +267,31 @@ std::unique_ptr<gp::GpRegressor> fit_subset_gp(const Params& p, const FusedMap& 
   o.max_iterations = static_cast<int>(p.get_int("gp.max_iterations"));
   gpr->fit(x, y, o);
   return gpr;
+}
+
+// FITC with inducing inputs on a regular grid over the whole map (Kronecker structure) and the SE
+// hyperparameters of `se`: mean and variance of f at every cell of the map.
+gp::GridGpResult grid_fitc(const Params& p, const FusedMap& m, const gp::GpRegressor& se,
+                           const std::vector<std::size_t>& cells, const Eigen::VectorXd& y) {
+  const double ell = std::exp(se.kernel().params()(0));
+  const auto axis = [&](int n) {
+    Eigen::VectorXd a(n);
+    for (int i = 0; i < n; ++i) a(i) = (i + 0.5) * m.cell_m;
+    return a;
+  };
+  const auto inducing = [&](int n) {
+    const double extent = n * m.cell_m;
+    const double wanted = std::ceil(extent / (p.get_double("gp.grid_spacing") * ell));
+    const int g = static_cast<int>(
+        std::clamp(wanted, 2.0, static_cast<double>(p.get_int("gp.grid_max_per_axis"))));
+    return gp::inducing_axis(0.0, extent, g);
+  };
+  const gp::GridSeParams params{.length_scale_x = ell,
+                                .length_scale_y = ell,
+                                .signal_std = std::exp(se.kernel().params()(1)),
+                                .noise_std = se.noise_std()};
+  return gp::grid_gp_regression(params, gp::GridApproximation::kFitc, axis(m.cols), axis(m.rows),
+                                cells, y, inducing(m.cols), inducing(m.rows));
 }
 
 // The compact kernel of the sparse exact GP: support a multiple of the learned SE length
@@ -356,16 +392,15 @@ class HeightPlan final : public StudyPlan {
       MethodResult r;
       const auto t0 = Clock::now();
       try {
-        r = predict(method, m, x_all, x_obs, y_obs, sub_u, gp_c.get(), xs_c, gp_u);
+        r = predict(method, m, x_all, observed, x_obs, y_obs, sub_u, gp_c.get(), xs_c, gp_u);
       } catch (const std::exception& e) {
         r.status = "error";
         r.message = e.what();
       }
       r.seconds = seconds_since(t0);
-      if (method == "sod_confidence" || method == "sr" || method == "fitc" || method == "compact")
-        r.seconds += fit_s_c;
-      const gp::GpRegressor* hyp = method == "sod_uniform" ? gp_u.get() : gp_c.get();
       const bool is_gp = method != "nearest" && method != "natural" && method != "trivial";
+      if (is_gp && method != "sod_uniform") r.seconds += fit_s_c;
+      const gp::GpRegressor* hyp = method == "sod_uniform" ? gp_u.get() : gp_c.get();
       std::size_t predicted = 0;
       std::vector<double> var_noisy(m.truth.size(), NAN);
       for (std::size_t c = 0; c < r.mean.size(); ++c) {
@@ -430,9 +465,10 @@ class HeightPlan final : public StudyPlan {
   }
 
   MethodResult predict(const std::string& method, const FusedMap& m, const Eigen::MatrixXd& x_all,
-                       const Eigen::MatrixXd& x_obs, const Eigen::VectorXd& y_obs,
-                       const std::vector<std::size_t>& sub_u, const gp::GpRegressor* gp_c,
-                       const Eigen::MatrixXd& xs_c, std::unique_ptr<gp::GpRegressor>& gp_u) const {
+                       const std::vector<std::size_t>& observed, const Eigen::MatrixXd& x_obs,
+                       const Eigen::VectorXd& y_obs, const std::vector<std::size_t>& sub_u,
+                       const gp::GpRegressor* gp_c, const Eigen::MatrixXd& xs_c,
+                       std::unique_ptr<gp::GpRegressor>& gp_u) const {
     MethodResult r;
     auto from = [&](const gp::RegressionPrediction& pr) {
       r.mean.assign(pr.mean.data(), pr.mean.data() + pr.mean.size());
@@ -468,6 +504,11 @@ class HeightPlan final : public StudyPlan {
       if (!post.ok)
         return MethodResult{{}, {}, "not_pd", "FITC system not positive definite", 0, {}};
       from(gp::fitc_predict(gp_c->kernel(), xs_c, post, x_all));
+    } else if (method == "fitc_grid") {
+      const gp::GridGpResult res = grid_fitc(p_, m, *gp_c, observed, y_obs);
+      if (!res.ok) return MethodResult{{}, {}, "not_pd", res.message, 0, {}};
+      r.mean.assign(res.mean.data(), res.mean.data() + res.mean.size());
+      r.variance.assign(res.variance.data(), res.variance.data() + res.variance.size());
     } else if (method == "compact") {
       const auto kernel = compact_kernel_from(p_, *gp_c);
       gp::CompactGpOptions o;
@@ -676,6 +717,8 @@ std::vector<RecordedScene> load_recorded_scenes(const Params& p, const RunEnv& e
     vp.l_free = p.get_double("votes.l_free");
     vp.l_occ = p.get_double("votes.l_occ");
     vp.max_height_m = p.get_double("votes.max_height_m");
+    vp.backend = p.get_string("votes.backend") == "octomap" ? maps::VoxelBackend::kOctoMap
+                                                            : maps::VoxelBackend::kDense;
     const maps::HeightMeasurement hm = maps::heights_from_clouds({table_cloud}, spec, vp);
     maps::HeightFusion fusion(grid.cols, grid.rows);
     const double floor = 0.25 * cell * cell;
@@ -848,6 +891,16 @@ class RecordedHeightPlan final : public StudyPlan {
       const auto post = gp::fitc_posterior(gpr.kernel(), gpr.noise_std(), xs, f.x_tr, f.y_tr);
       if (!post.ok) throw std::runtime_error("FITC system not positive definite");
       pr = gp::fitc_predict(gpr.kernel(), xs, post, f.x_q);
+    } else if (method == "fitc_grid") {
+      const gp::GridGpResult res = grid_fitc(p_, f.view, gpr, f.train, f.y_tr);
+      if (!res.ok) throw std::runtime_error(res.message);
+      pr.mean.resize(static_cast<Eigen::Index>(f.held.size()));
+      pr.variance.resize(pr.mean.size());
+      for (std::size_t q = 0; q < f.held.size(); ++q) {
+        pr.mean(static_cast<Eigen::Index>(q)) = res.mean(static_cast<Eigen::Index>(f.held[q]));
+        pr.variance(static_cast<Eigen::Index>(q)) =
+            res.variance(static_cast<Eigen::Index>(f.held[q]));
+      }
     } else {  // compact
       const auto kernel = compact_kernel_from(p_, gpr);
       gp::CompactGpOptions co;

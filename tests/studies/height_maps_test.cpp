@@ -28,7 +28,7 @@ fs::path run_ci(int jobs) {
 TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
   const fs::path dir = run_ci(1);
   const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
-  ASSERT_EQ(t.size(), 2u * 2u * 8u);  // 2 scenes x without/with recognition x 8 methods
+  ASSERT_EQ(t.size(), 2u * 2u * 9u);  // 2 scenes x without/with recognition x 9 methods
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_EQ(t.text(r, "status"), "ok");
     EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
@@ -39,6 +39,10 @@ TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
     if (t.text(r, "method") == "trivial") EXPECT_NEAR(*smse_all, 1.0, 0.05);
     // Interpolation reproduces the observations exactly on the observed cells.
     if (t.text(r, "method") == "nearest") EXPECT_EQ(*t.number(r, "smse_pred_obs"), 0.0);
+    // Every GP method has a predictive variance, so an MSLL; the interpolators have none.
+    const std::string m = t.text(r, "method");
+    const bool gp = m != "nearest" && m != "natural" && m != "trivial";
+    EXPECT_EQ(t.number(r, "msll_all").has_value(), gp) << m;
   }
   EXPECT_TRUE(fs::exists(dir / "tables/summary.csv"));
   EXPECT_TRUE(fs::exists(dir / "example/example_map.csv"));
