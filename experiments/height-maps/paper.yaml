@@ -1,7 +1,12 @@
 # The thesis's protocol (ch. 4.2): 50 scenes of a 1 x 1 m table with 10 boxes and cylinders,
-# 250 x 250 and 500 x 500 cells, every predictor.
+# 250 x 250 and 500 x 500 cells, every predictor but the compact-support GP: its support is three
+# learned length scales (about 45 cells at 500 x 500), so its kernel matrix has thousands of
+# entries per observed cell and one scene takes longer than all the other methods together (see
+# the README; quick.yaml runs it at 100 x 100). About 3.4 min of wall time per scene on 2 cores.
 study: height-maps
 seed: 2011
 scenes: 50
 grid:
   resolutions: [250, 500]
+gp:
+  methods: [sod_confidence, sod_uniform, sr, fitc, fitc_grid, nearest, natural, trivial]
