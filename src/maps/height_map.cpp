@@ -169,12 +169,65 @@ bool ray_misses(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b, const 
   return false;
 }
 
+// OctoMap's computeRayKeys (OcTreeBaseImpl.hxx: Amanatides & Woo's walk), step for step with the
+// same float and double arithmetic, calling visit(kx, ky, kz) only for the keys inside the box,
+// and stopping once the walk has passed the box along the axis it moves on (keys are monotone
+// along every axis, so no later key can be inside). The keys visited are therefore exactly those
+// of OctoMap's ray that lie in the box (tested against the octree). Both keys must be valid.
+template <class Visit>
+void walk_ray_in_box(const octomap::OcTree& tree, const octomap::point3d& origin,
+                     const octomap::point3d& end, const octomap::OcTreeKey& key_origin,
+                     const octomap::OcTreeKey& key_end, const KeyBox& box, Visit&& visit) {
+  if (key_origin == key_end) return;
+  int key[3] = {key_origin[0], key_origin[1], key_origin[2]};
+  const int last[3] = {key_end[0], key_end[1], key_end[2]};
+  const auto inside = [&] {
+    return key[0] >= box.lo[0] && key[0] <= box.hi[0] && key[1] >= box.lo[1] &&
+           key[1] <= box.hi[1] && key[2] >= box.lo[2] && key[2] <= box.hi[2];
+  };
+  if (inside()) visit(key[0], key[1], key[2]);
+  octomap::point3d direction = end - origin;
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  const double resolution = tree.getResolution();
+  int step[3];
+  double t_max[3], t_delta[3];
+  for (int i = 0; i < 3; ++i) {
+    step[i] = direction(i) > 0.0 ? 1 : (direction(i) < 0.0 ? -1 : 0);
+    if (step[i] != 0) {
+      double border = tree.keyToCoord(key_origin[i]);
+      border += static_cast<float>(step[i] * resolution * 0.5);
+      t_max[i] = (border - origin(i)) / direction(i);
+      t_delta[i] = resolution / std::fabs(direction(i));
+    } else {
+      t_max[i] = std::numeric_limits<double>::max();
+      t_delta[i] = std::numeric_limits<double>::max();
+    }
+  }
+  while (true) {
+    int dim;
+    if (t_max[0] < t_max[1]) {
+      dim = t_max[0] < t_max[2] ? 0 : 2;
+    } else {
+      dim = t_max[1] < t_max[2] ? 1 : 2;
+    }
+    key[dim] += step[dim];
+    t_max[dim] += t_delta[dim];
+    if (key[0] == last[0] && key[1] == last[1] && key[2] == last[2]) return;
+    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return;
+    if ((step[dim] > 0 && key[dim] > box.hi[dim]) || (step[dim] < 0 && key[dim] < box.lo[dim]))
+      return;
+    if (inside()) visit(key[0], key[1], key[2]);
+  }
+}
+
 // The dense backend: OctoMap's update of insertPointCloud (computeUpdate without a bounding box,
 // then updateNode per key) on the voxels of the key box only. The free keys of a point are
-// OctoMap's own computeRayKeys; within one cloud a voxel is updated at most once, as a hit if it
-// holds an end point, else as a miss; an update adds prob_hit_log or prob_miss_log to the log-odds
-// (0 for a new node) and clamps to OctoMap's thresholds (updateNodeLogOdds). Voxels outside the
-// box never influence a vote, so the result equals log_odds_octomap's on every voxel.
+// the in-box keys of OctoMap's computeRayKeys (walk_ray_in_box); within one cloud a voxel is
+// updated at most once, as a hit if it holds an end point, else as a miss; an update adds
+// prob_hit_log or prob_miss_log to the log-odds (0 for a new node) and clamps to OctoMap's
+// thresholds (updateNodeLogOdds). Voxels outside the box never influence a vote, so the result
+// equals log_odds_octomap's on every voxel.
 std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector<Cloud>& clouds,
                                   const VoxelVoteParams& p, const KeyBox& box) {
   const float hit = tree.getProbHitLog();
@@ -185,7 +238,6 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
   std::vector<float> log_odds(n, kNaNf);
   std::vector<std::uint8_t> free_flag(n), occ_flag(n);
   const int threads = std::max(1, p.threads);
-  std::vector<octomap::KeyRay> rays(static_cast<std::size_t>(threads));
   for (const Cloud& cloud : clouds) {
     std::fill(free_flag.begin(), free_flag.end(), 0);
     std::fill(occ_flag.begin(), occ_flag.end(), 0);
@@ -195,7 +247,6 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
     const std::size_t points = cloud.points.size();
     const std::size_t chunk = (points + threads - 1) / threads;
     parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t t) {
-      octomap::KeyRay& ray = rays[t];
       const std::size_t end = std::min(points, (t + 1) * chunk);
       for (std::size_t i = t * chunk; i < end; ++i) {
         const Eigen::Vector3f& q = cloud.points[i];
@@ -215,13 +266,11 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
         octomap::OcTreeKey end_key;
         if (!origin_ok || !tree.coordToKeyChecked(ray_end, end_key)) continue;  // no free keys
         if (ray_misses(origin_key, end_key, box)) continue;
-        if (!tree.computeRayKeys(origin, ray_end, ray)) continue;
-        for (const octomap::OcTreeKey& key : ray) {
-          if (box.contains(key)) {
-            std::atomic_ref<std::uint8_t>(free_flag[box.index(key)])
-                .store(1, std::memory_order_relaxed);
-          }
-        }
+        walk_ray_in_box(tree, origin, ray_end, origin_key, end_key, box,
+                        [&](int kx, int ky, int kz) {
+                          std::atomic_ref<std::uint8_t>(free_flag[box.index(kx, ky, kz)])
+                              .store(1, std::memory_order_relaxed);
+                        });
       }
     });
     for (std::size_t v = 0; v < n; ++v) {
