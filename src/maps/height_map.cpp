@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <octomap/OcTree.h>
 
@@ -205,12 +206,10 @@ void walk_ray_in_box(const octomap::OcTree& tree, const octomap::point3d& origin
     }
   }
   while (true) {
-    int dim;
-    if (t_max[0] < t_max[1]) {
-      dim = t_max[0] < t_max[2] ? 0 : 2;
-    } else {
-      dim = t_max[1] < t_max[2] ? 1 : 2;
-    }
+    // OctoMap's choice, ties included: t0 < t1 ? (t0 < t2 ? 0 : 2) : (t1 < t2 ? 1 : 2), written
+    // without branches (the choice is unpredictable, so branches would mostly mispredict).
+    const int a = t_max[0] < t_max[1] ? 0 : 1;
+    const int dim = t_max[a] < t_max[2] ? a : 2;
     key[dim] += step[dim];
     t_max[dim] += t_delta[dim];
     if (key[0] == last[0] && key[1] == last[1] && key[2] == last[2]) return;
@@ -239,51 +238,57 @@ std::vector<float> log_odds_dense(const octomap::OcTree& tree, const std::vector
   std::vector<std::uint8_t> free_flag(n), occ_flag(n);
   const int threads = std::max(1, p.threads);
   for (const Cloud& cloud : clouds) {
-    std::fill(free_flag.begin(), free_flag.end(), 0);
-    std::fill(occ_flag.begin(), occ_flag.end(), 0);
     const octomap::point3d origin = to_point3d(cloud.sensor_origin);
     octomap::OcTreeKey origin_key;
     const bool origin_ok = tree.coordToKeyChecked(origin, origin_key);
     const std::size_t points = cloud.points.size();
-    const std::size_t chunk = (points + threads - 1) / threads;
+    // Blocks of points dealt round-robin: ray lengths vary across the image, so contiguous
+    // halves would leave one thread idle.
+    const std::size_t block = 256, blocks = (points + block - 1) / block;
     parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t t) {
-      const std::size_t end = std::min(points, (t + 1) * chunk);
-      for (std::size_t i = t * chunk; i < end; ++i) {
-        const Eigen::Vector3f& q = cloud.points[i];
-        if (!q.allFinite()) continue;
-        const octomap::point3d point(q.x(), q.y(), q.z());
-        octomap::point3d ray_end = point;
-        const bool in_range = (point - origin).norm() <= p.max_range_m;
-        if (in_range) {
-          octomap::OcTreeKey key;
-          if (tree.coordToKeyChecked(point, key) && box.contains(key)) {
-            std::atomic_ref<std::uint8_t>(occ_flag[box.index(key)])
-                .store(1, std::memory_order_relaxed);
+      for (std::size_t b = t; b < blocks; b += static_cast<std::size_t>(threads))
+        for (std::size_t i = b * block; i < std::min(points, (b + 1) * block); ++i) {
+          const Eigen::Vector3f& q = cloud.points[i];
+          if (!q.allFinite()) continue;
+          const octomap::point3d point(q.x(), q.y(), q.z());
+          octomap::point3d ray_end = point;
+          const bool in_range = (point - origin).norm() <= p.max_range_m;
+          if (in_range) {
+            octomap::OcTreeKey key;
+            if (tree.coordToKeyChecked(point, key) && box.contains(key)) {
+              std::atomic_ref<std::uint8_t>(occ_flag[box.index(key)])
+                  .store(1, std::memory_order_relaxed);
+            }
+          } else {
+            ray_end = origin + (point - origin).normalized() * static_cast<float>(p.max_range_m);
           }
-        } else {
-          ray_end = origin + (point - origin).normalized() * static_cast<float>(p.max_range_m);
+          octomap::OcTreeKey end_key;
+          if (!origin_ok || !tree.coordToKeyChecked(ray_end, end_key)) continue;  // no free keys
+          if (ray_misses(origin_key, end_key, box)) continue;
+          walk_ray_in_box(tree, origin, ray_end, origin_key, end_key, box,
+                          [&](int kx, int ky, int kz) {
+                            std::atomic_ref<std::uint8_t>(free_flag[box.index(kx, ky, kz)])
+                                .store(1, std::memory_order_relaxed);
+                          });
         }
-        octomap::OcTreeKey end_key;
-        if (!origin_ok || !tree.coordToKeyChecked(ray_end, end_key)) continue;  // no free keys
-        if (ray_misses(origin_key, end_key, box)) continue;
-        walk_ray_in_box(tree, origin, ray_end, origin_key, end_key, box,
-                        [&](int kx, int ky, int kz) {
-                          std::atomic_ref<std::uint8_t>(free_flag[box.index(kx, ky, kz)])
-                              .store(1, std::memory_order_relaxed);
-                        });
+    });
+    // Apply this cloud's updates and clear its flags, a slice of the block per thread.
+    const std::size_t slice = (n + threads - 1) / threads;
+    parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t t) {
+      for (std::size_t v = t * slice; v < std::min(n, (t + 1) * slice); ++v) {
+        if (!occ_flag[v] && !free_flag[v]) continue;
+        float& l = log_odds[v];
+        if (std::isnan(l)) l = 0.0f;
+        l += occ_flag[v] ? hit : miss;
+        if (l < lo) {
+          l = lo;
+        } else if (l > hi) {
+          l = hi;
+        }
+        occ_flag[v] = 0;
+        free_flag[v] = 0;
       }
     });
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!occ_flag[v] && !free_flag[v]) continue;
-      float& l = log_odds[v];
-      if (std::isnan(l)) l = 0.0f;
-      l += occ_flag[v] ? hit : miss;
-      if (l < lo) {
-        l = lo;
-      } else if (l > hi) {
-        l = hi;
-      }
-    }
   }
   return log_odds;
 }
@@ -329,8 +334,20 @@ ColumnHeight column_height(const std::vector<int>& votes_bottom_up, double voxel
   return out;
 }
 
-ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
-                              const VoxelVoteParams& params) {
+namespace {
+
+// The log-odds of the voted voxels in the key box (column_log_odds without the reordering).
+struct BlockLogOdds {
+  ColumnKeys keys;
+  int column_voxels = 0;
+  std::vector<float> log_odds;
+  float at(int w, int v, int k) const {
+    return log_odds[keys.box.index(keys.x[w], keys.y[v], keys.z[k])];
+  }
+};
+
+BlockLogOdds block_log_odds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
+                            const VoxelVoteParams& params) {
   constexpr const char* kFn = "heights_from_clouds";
   validate(spec, params);
   const double voxel_count =
@@ -357,10 +374,19 @@ ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGrid
             " voxels (use VoxelBackend::kOctoMap)",
         keys.box.size());
   }
-  const std::vector<float> log_odds = params.backend == VoxelBackend::kDense
-                                          ? log_odds_dense(tree, clouds, params, keys.box)
-                                          : log_odds_octomap(tree, clouds, params, keys.box);
+  std::vector<float> log_odds = params.backend == VoxelBackend::kDense
+                                    ? log_odds_dense(tree, clouds, params, keys.box)
+                                    : log_odds_octomap(tree, clouds, params, keys.box);
 
+  return {keys, column_voxels, std::move(log_odds)};
+}
+
+}  // namespace
+
+ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
+                              const VoxelVoteParams& params) {
+  const BlockLogOdds block = block_log_odds(clouds, spec, params);
+  const int column_voxels = block.column_voxels;
   ColumnLogOdds out;
   out.cols = spec.cols;
   out.rows = spec.rows;
@@ -369,15 +395,14 @@ ColumnLogOdds column_log_odds(const std::vector<Cloud>& clouds, const HeightGrid
   std::size_t i = 0;
   for (int v = 0; v < spec.rows; ++v)
     for (int w = 0; w < spec.cols; ++w)
-      for (int k = 0; k < column_voxels; ++k)
-        out.log_odds[i++] = log_odds[keys.box.index(keys.x[w], keys.y[v], keys.z[k])];
+      for (int k = 0; k < column_voxels; ++k) out.log_odds[i++] = block.at(w, v, k);
   return out;
 }
 
 HeightMeasurement heights_from_clouds(const std::vector<Cloud>& clouds, const HeightGridSpec& spec,
                                       const VoxelVoteParams& params) {
-  const ColumnLogOdds columns = column_log_odds(clouds, spec, params);
-  const int column_voxels = columns.voxels;
+  const BlockLogOdds columns = block_log_odds(clouds, spec, params);
+  const int column_voxels = columns.column_voxels;
   HeightMeasurement out;
   out.cols = spec.cols;
   out.rows = spec.rows;
