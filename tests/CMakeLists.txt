@@ -24,6 +24,7 @@ tabletop_tests(maps tabletop::maps)
 tabletop_tests(synth tabletop::synth)
 tabletop_tests(io tabletop::io)
 tabletop_tests(segment tabletop::segment tabletop::io)
+tabletop_tests(shape tabletop::shape tabletop::synth)
 tabletop_tests(studies tabletop::studies)
 tabletop_tests(app tabletop::core)
 # These drive the `tabletop` command itself.
