@@ -63,7 +63,7 @@ target_compile_definitions(tabletop_core PRIVATE
   TABLETOP_VERSION="${PROJECT_VERSION}")
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
-tabletop_module(synth DEPS tabletop::core tabletop::maps)
+tabletop_module(synth DEPS tabletop::core tabletop::maps PRIVATE_DEPS CGAL::CGAL)
 tabletop_module(maps DEPS tabletop::core PRIVATE_DEPS ${OCTOMAP_LIBRARIES} CGAL::CGAL)
 target_include_directories(tabletop_maps PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES} assimp::assimp)

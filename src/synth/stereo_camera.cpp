@@ -84,6 +84,13 @@ Eigen::Vector3d pixel_direction(const PinholeIntrinsics& in, double u, double v)
 
 DepthImage render_depth(const Scene3D& scene, const CameraPose& pose, const StereoParams& params,
                         Rng* noise) {
+  return render_depth(
+      [&scene](const Ray& ray, double max_range_m) { return cast_ray(scene, ray, max_range_m); },
+      pose, params, noise);
+}
+
+DepthImage render_depth(const RayCaster& cast, const CameraPose& pose, const StereoParams& params,
+                        Rng* noise) {
   constexpr const char* kFn = "render_depth";
   validate_intrinsics(kFn, "StereoParams.intrinsics", params.intrinsics);
   if (!(params.baseline_m > 0) || !std::isfinite(params.baseline_m))
@@ -113,7 +120,7 @@ DepthImage render_depth(const Scene3D& scene, const CameraPose& pose, const Ster
       // Range along the ray per metre of depth: cast_ray measures range, the image holds depth.
       const double range_per_depth = direction.norm();
       ray.direction = rotation * direction;
-      const RayHit hit = cast_ray(scene, ray, params.max_range_m * range_per_depth);
+      const RayHit hit = cast(ray, params.max_range_m * range_per_depth);
       if (!hit.hit) continue;
       double depth_m = hit.t / range_per_depth;
       if (noise != nullptr) {

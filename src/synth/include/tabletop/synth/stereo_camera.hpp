@@ -8,6 +8,7 @@
 // The camera is the stereo pair's reference (left) camera; the baseline enters only the noise
 // model (the second view's occlusions are not simulated).
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -79,6 +80,14 @@ struct DepthImage {
 /// to max_range_m. Throws std::invalid_argument for invalid intrinsics or parameters, or a pose
 /// whose rotation is not orthonormal.
 DepthImage render_depth(const Scene3D& scene, const CameraPose& pose, const StereoParams& params,
+                        Rng* noise);
+
+/// Any scene a ray can be cast into: the nearest hit within max_range_m along the ray, as
+/// cast_ray gives for a Scene3D (e.g. MeshRayCaster for a mesh on the table).
+using RayCaster = std::function<RayHit(const Ray& ray, double max_range_m)>;
+
+/// render_depth for any RayCaster: the same rays, noise and errors.
+DepthImage render_depth(const RayCaster& cast, const CameraPose& pose, const StereoParams& params,
                         Rng* noise);
 
 struct Cloud3D {
