@@ -152,6 +152,20 @@ TEST(SearchSymmetryTest, FindsTheTruePlaneOfABoxSeenFromOneSide) {
   EXPECT_LT(std::abs(best.point.dot(best.normal)), 0.0051);  // within two shift steps of x = 0
 }
 
+TEST(SearchSymmetryTest, FollowsTheBoxWhenItIsTurned) {
+  // Turned by 15 degrees about z: the plane through the box's centre with normal (cos 15, sin 15).
+  const double yaw = 15 * kPi / 180;
+  const BoxView bv = box_view(yaw);
+  SymmetryParams p;
+  p.shifts = 41;
+  const SymmetryResult r = search_symmetry(bv.cloud, bv.view, p);
+  ASSERT_EQ(r.status, "ok");
+  const SymmetryPlane& best = r.hypotheses[r.best].plane;
+  const Eigen::Vector2d truth(std::cos(yaw), std::sin(yaw));
+  EXPECT_GT(std::abs(best.normal.dot(truth)), std::cos(5 * kPi / 180));
+  EXPECT_LT(std::abs(best.point.dot(best.normal)), 0.0051);
+}
+
 TEST(SearchSymmetryTest, DegenerateInputs) {
   const ViewGeometry view = square_view();
   EXPECT_EQ(search_symmetry({}, view, {}).status, "too_few_points");
