@@ -59,6 +59,25 @@ MatrixXd outer_rows(const MatrixXd& v) {
   return out;
 }
 
+// The same fourth-order array in two layouts: pairs (a + gx a', b + gy b') of x and y factor
+// indices, and inducing pairs (b + gy a, b' + gy a'). to_inducing maps the first to the second,
+// else the second to the first.
+MatrixXd regrouped(const MatrixXd& m, Index gx, Index gy, bool to_inducing) {
+  MatrixXd out = to_inducing ? MatrixXd(gx * gy, gx * gy) : MatrixXd(gx * gx, gy * gy);
+  for (Index a2 = 0; a2 < gx; ++a2)
+    for (Index b2 = 0; b2 < gy; ++b2)
+      for (Index a = 0; a < gx; ++a)
+        for (Index bb = 0; bb < gy; ++bb) {
+          const Index pr = a + gx * a2, pc = bb + gy * b2, ir = bb + gy * a, ic = b2 + gy * a2;
+          if (to_inducing) {
+            out(ir, ic) = m(pr, pc);
+          } else {
+            out(pr, pc) = m(ir, ic);
+          }
+        }
+  return out;
+}
+
 }  // namespace
 
 Eigen::VectorXd inducing_axis(double lo, double hi, int count) {
@@ -165,11 +184,7 @@ GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation ap
   // B = I + sum_w (vx_w vx_w') (x) G_w, inducing index b + gy a (a over x, b over y).
   const MatrixXd s = multiply(outer_rows(vx_data), true, g_rows, false);  // (a + gx a', b + gy b')
   MatrixXd b = MatrixXd::Identity(m, m);
-  for (Index a2 = 0; a2 < gx; ++a2)
-    for (Index b2 = 0; b2 < gy; ++b2)
-      for (Index a = 0; a < gx; ++a)
-        for (Index bb = 0; bb < gy; ++bb)
-          b(bb + gy * a, b2 + gy * a2) += s(a + gx * a2, bb + gy * b2);
+  b += regrouped(s, gx, gy, /*to_inducing=*/true);
   // r = V Lambda^-1 y = sum_w vx_w (x) h_w: as a gy x gx matrix, vec index b + gy a.
   const MatrixXd r_mat = multiply(h, false, vx_data, true);
   MatrixXd beta = Eigen::Map<const VectorXd>(r_mat.data(), m);
@@ -191,12 +206,7 @@ GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation ap
 
   // quad(w, v) = sum vx_w[a] vx_w[a'] vy_v[b] vy_v[b'] B^-1[b + gy a, b' + gy a'].
   const MatrixXd b_inv = inverse_from_cholesky(chol_b);
-  MatrixXd t(gx * gx, gy * gy);
-  for (Index a2 = 0; a2 < gx; ++a2)
-    for (Index b2 = 0; b2 < gy; ++b2)
-      for (Index a = 0; a < gx; ++a)
-        for (Index bb = 0; bb < gy; ++bb)
-          t(a + gx * a2, bb + gy * b2) = b_inv(bb + gy * a, b2 + gy * a2);
+  const MatrixXd t = regrouped(b_inv, gx, gy, /*to_inducing=*/false);
   const MatrixXd quad =
       multiply(multiply(outer_rows(vx), false, t, false), false, outer_rows(vy), true);  // nx x ny
   out.variance.resize(static_cast<Index>(lattice_cells));

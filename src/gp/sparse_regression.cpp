@@ -19,11 +19,11 @@
 namespace tabletop::gp {
 namespace {
 
-using Eigen::MatrixXd;
-using Eigen::VectorXd;
 using detail::factor_with_jitter;
 using detail::Factored;
 using detail::jitter_scale;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
 
 constexpr double kLog2Pi = 1.8378770664093454836;
 
