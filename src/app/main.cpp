@@ -36,7 +36,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Results root (default: results)");
   run_cmd->add_option("--name", run.name, "Run name (default: the config file's stem)");
   run_cmd->add_option("--jobs,-j", run.jobs, "Trials run in parallel (default: 1)");
-  run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
+  run_cmd->add_flag("--force", run.force,
+                    "Replace an existing run directory (and an interrupted run's trials)");
+  run_cmd->add_flag("--resume", run.resume,
+                    "Continue an interrupted run of the same config: reuse its finished trials");
   run_cmd->add_option("--data-root", data_root,
                       "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or log lines on stderr");

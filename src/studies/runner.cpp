@@ -1,5 +1,7 @@
 #include "tabletop/studies/runner.hpp"
 
+#include "checkpoint.hpp"
+
 #include <sys/wait.h>
 
 #include <boost/version.hpp>
@@ -167,14 +169,30 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
 
 TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
                        const std::function<void(const std::string&)>& log,
-                       std::vector<TrialOutput>* outputs_out) {
+                       std::vector<TrialOutput>* outputs_out, const TrialStore* store) {
   const std::size_t n = plan.num_trials();
   std::vector<TrialOutput> outputs(n);
+  std::vector<char> done(n, 0);
+  std::size_t reused = 0;
+  if (store)
+    for (std::size_t i = 0; i < n; ++i)
+      if (auto saved = store->load(i)) {
+        outputs[i] = std::move(*saved);
+        done[i] = 1;
+        ++reused;
+      }
+  if (reused && log)
+    log("resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
+        " trials taken from the interrupted run");
   Progress progress = Progress::on_stderr(label, n, quiet);
   std::atomic<std::size_t> failures{0};
   parallel_for(
       n, jobs,
       [&](std::size_t i) {
+        if (done[i]) {
+          failures += outputs[i].status != "ok";
+          return;
+        }
         try {
           outputs[i] = plan.run_trial(i);
         } catch (const std::exception& e) {
@@ -182,6 +200,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
           outputs[i].status = "error";
           outputs[i].error = one_line(e.what());
         }
+        if (store) store->save(i, outputs[i]);
         if (outputs[i].status != "ok") {
           ++failures;
           if (log)
@@ -303,8 +322,26 @@ fs::path run_config(const RunRequest& req) {
   const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
   stage("plan", tp);
 
+  // The finished trials of this run, kept until the run directory is committed (--resume).
+  const std::string resolved_yaml = params.to_yaml(schema);
+  const detail::CheckpointStore store(req.out_dir / study.name() / ("." + name + ".trials"),
+                                      "study: " + study.name() + "\n" + resolved_yaml, req.resume,
+                                      req.force);
+  const GitState git = git_state(build_info().source_dir);
+  const std::string code =
+      git.commit.empty() ? build_info().version : git.commit + (git.dirty ? " (dirty)" : "");
+  if (store.found()) {
+    const std::string earlier = store.code();
+    manifest.notes.emplace_back("resumed", std::to_string(store.found()) +
+                                               " trial(s) from an interrupted run of " + earlier);
+    if (earlier != code && earlier.find(code) == std::string::npos)
+      log.line("warning: the interrupted run was built from " + earlier + ", this one from " +
+               code + "; manifest.json records both");
+  }
+  store.set_code(code);
+
   RunDirectory run(final_dir, req.force);
-  run.write("config.resolved.yaml", params.to_yaml(schema));
+  run.write("config.resolved.yaml", resolved_yaml);
   const std::size_t n = plan->num_trials();
   log.line("study " + study.name() + ", run " + name + ": " + std::to_string(n) + " trials on " +
            std::to_string(req.jobs) + " job(s)");
@@ -313,7 +350,7 @@ fs::path run_config(const RunRequest& req) {
   std::vector<TrialOutput> outputs;
   const TrialTables tables = run_trials(
       *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
-      &outputs);
+      &outputs, &store);
   stage("trials", tp);
   for (const auto& o : outputs)
     for (const auto& [path, content] : o.artifacts) run.write(path, content);
@@ -334,6 +371,7 @@ fs::path run_config(const RunRequest& req) {
   log.line("results in " + final_dir.string());
   run.write("log.txt", log.text());
   run.commit();
+  store.remove();
   return final_dir;
 }
 

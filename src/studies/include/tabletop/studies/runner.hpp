@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,8 @@ struct RunRequest {
   std::filesystem::path out_dir = "results";
   std::string name;  // default: the config file's stem
   int jobs = 1;
-  bool force = false;
+  bool force = false;   // replace an existing run directory; discard an interrupted run's trials
+  bool resume = false;  // continue an interrupted run: reuse the trials it finished
   std::filesystem::path data_root;  // empty: $TABLETOP_DATA, else the default when it exists
   std::string command_line;
   bool quiet = false;  // no progress lines
@@ -26,13 +28,23 @@ struct RunRequest {
 /// anything is written.
 std::filesystem::path run_config(const RunRequest& request);
 
+/// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
+class TrialStore {
+ public:
+  virtual ~TrialStore() = default;
+  virtual std::optional<TrialOutput> load(std::size_t trial) const = 0;
+  virtual void save(std::size_t trial, const TrialOutput& out) const = 0;
+};
+
 /// Runs every trial of `plan` on `jobs` threads (progress on stderr unless quiet) and assembles
 /// trials.csv, curves.csv and timings.csv in trial order. A trial that throws is recorded with
 /// status "error" and its message; the others go on. `outputs` (optional) receives each trial's
-/// output (for its artifacts).
+/// output (for its artifacts). With a `store`, a trial it holds is taken from it instead of run,
+/// and every trial run is saved to it as soon as it finishes.
 TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
                        const std::function<void(const std::string&)>& log,
-                       std::vector<TrialOutput>* outputs = nullptr);
+                       std::vector<TrialOutput>* outputs = nullptr,
+                       const TrialStore* store = nullptr);
 
 /// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
 void report_run(const std::filesystem::path& run_dir, bool quiet = false);

@@ -1,0 +1,171 @@
+#include "checkpoint.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/run_dir.hpp"
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace tabletop::studies::detail {
+namespace {
+
+// Cells as tagged values: {"i": int}, {"d": "%a"} (exact, and NaN/inf survive), {"s": text},
+// null for an empty cell.
+Json cell_json(const Cell& c) {
+  if (const auto* i = std::get_if<std::int64_t>(&c)) return Json{{"i", *i}};
+  if (const auto* d = std::get_if<double>(&c)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%a", *d);
+    return Json{{"d", buf}};
+  }
+  if (const auto* s = std::get_if<std::string>(&c)) return Json{{"s", *s}};
+  return nullptr;
+}
+
+Cell json_cell(const Json& j) {
+  if (j.is_null()) return Cell{};
+  if (!j.is_object() || j.size() != 1) throw std::runtime_error("a cell is not a tagged value");
+  if (j.contains("i")) return Cell{j.at("i").get<std::int64_t>()};
+  if (j.contains("s")) return Cell{j.at("s").get<std::string>()};
+  if (j.contains("d")) {
+    const std::string text = j.at("d").get<std::string>();
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0') throw std::runtime_error("bad number '" + text + "'");
+    return Cell{v};
+  }
+  throw std::runtime_error("a cell has an unknown tag");
+}
+
+Json row_json(const std::vector<Cell>& row) {
+  Json a = Json::array();
+  for (const auto& c : row) a.push_back(cell_json(c));
+  return a;
+}
+
+std::vector<Cell> json_row(const Json& j) {
+  std::vector<Cell> row;
+  for (const auto& c : j.at("_")) row.push_back(json_cell(c));
+  return row;
+}
+
+Json rows_json(const std::vector<std::vector<Cell>>& rows) {
+  Json a = Json::array();
+  for (const auto& r : rows) a.push_back(Json{{"_", row_json(r)}});
+  return a;
+}
+
+std::vector<std::vector<Cell>> json_rows(const Json& j) {
+  std::vector<std::vector<Cell>> rows;
+  for (const auto& r : j) rows.push_back(json_row(r));
+  return rows;
+}
+
+}  // namespace
+
+std::string trial_to_json(const TrialOutput& out) {
+  Json j;
+  j["status"] = out.status;
+  j["error"] = out.error;
+  j["results"] = Json{{"_", row_json(out.results)}};
+  j["rows"] = rows_json(out.rows);
+  j["curves"] = rows_json(out.curves);
+  j["timings"] = Json{{"_", row_json(out.timings)}};
+  j["timing_rows"] = rows_json(out.timing_rows);
+  j["artifacts"] = out.artifacts;
+  return j.dump() + "\n";
+}
+
+TrialOutput trial_from_json(const std::string& text, const std::string& where) {
+  try {
+    const Json j = Json::parse(text);
+    TrialOutput out;
+    out.status = j.at("status").get<std::string>();
+    out.error = j.at("error").get<std::string>();
+    out.results = json_row(j.at("results"));
+    out.rows = json_rows(j.at("rows"));
+    out.curves = json_rows(j.at("curves"));
+    out.timings = json_row(j.at("timings"));
+    out.timing_rows = json_rows(j.at("timing_rows"));
+    out.artifacts = j.at("artifacts").get<std::map<std::string, std::string>>();
+    return out;
+  } catch (const std::exception& e) {
+    throw DataError(where + ": not a saved trial (" + std::string(e.what()) +
+                    "); delete the file to rerun that trial");
+  }
+}
+
+CheckpointStore::CheckpointStore(fs::path dir, std::string identity, bool resume, bool discard)
+    : dir_(std::move(dir)) {
+  const fs::path id_file = dir_ / "identity.txt";
+  if (fs::exists(dir_)) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_))
+      n += e.path().extension() == ".json" && e.path().filename().string().rfind("trial-", 0) == 0;
+    if (!resume) {
+      if (!discard && n > 0)
+        throw IoError(dir_.string() + ": an interrupted run left " + std::to_string(n) +
+                      " finished trial(s) here; pass --resume to continue it or --force to start "
+                      "over");
+      fs::remove_all(dir_);
+    } else {
+      const std::string old = fs::exists(id_file) ? read_file(id_file) : std::string();
+      if (old != identity)
+        throw ConfigError(id_file.string() +
+                          ": the interrupted run had another study or config than this one; "
+                          "rerun without --resume (and with --force) to start over");
+      found_ = n;
+      return;
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw IoError(dir_.string() + ": cannot create the trial store: " + ec.message());
+  write_file_atomic(id_file, identity);
+}
+
+fs::path CheckpointStore::file(std::size_t trial) const {
+  char name[40];
+  std::snprintf(name, sizeof name, "trial-%06zu.json", trial);
+  return dir_ / name;
+}
+
+std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
+  const fs::path f = file(trial);
+  if (!fs::exists(f)) return std::nullopt;
+  return trial_from_json(read_file(f), f.string());
+}
+
+void CheckpointStore::save(std::size_t trial, const TrialOutput& out) const {
+  if (out.status == "error") return;
+  write_file_atomic(file(trial), trial_to_json(out));
+}
+
+std::string CheckpointStore::code() const {
+  const fs::path f = dir_ / "code.txt";
+  std::string text = fs::exists(f) ? read_file(f) : std::string();
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  for (auto& c : text)
+    if (c == '\n') c = ',';
+  return text.empty() ? std::string("unknown") : text;
+}
+
+void CheckpointStore::set_code(const std::string& code) const {
+  const fs::path f = dir_ / "code.txt";
+  std::string text = fs::exists(f) ? read_file(f) : std::string();
+  if (text.find(code + "\n") == std::string::npos) text += code + "\n";
+  write_file_atomic(f, text);
+}
+
+void CheckpointStore::remove() const {
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+}
+
+}  // namespace tabletop::studies::detail
