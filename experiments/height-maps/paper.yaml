@@ -2,7 +2,8 @@
 # 250 x 250 and 500 x 500 cells, every predictor but the compact-support GP: its support is three
 # learned length scales (about 45 cells at 500 x 500), so its kernel matrix has thousands of
 # entries per observed cell and one scene takes longer than all the other methods together (see
-# the README; quick.yaml runs it at 100 x 100). About 3.4 min of wall time per scene on 2 cores.
+# the README; quick.yaml runs it at 100 x 100). Full-resolution clouds (camera.cloud_stride
+# defaults to 1, the protocol's dense stereo). About 3.7 min of wall time per scene on 2 cores.
 study: height-maps
 seed: 2011
 scenes: 50

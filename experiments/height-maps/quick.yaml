@@ -4,6 +4,8 @@ seed: 2011
 scenes: 5
 grid:
   resolutions: [100]
+camera:
+  cloud_stride: 4  # every 4th pixel, for speed (the default, 1, is the protocol's dense stereo)
 gp:
   free_samples: 400
   occupied_samples: 300

@@ -65,8 +65,10 @@ ParamSchema height_schema() {
   s.add_double("camera.disparity_noise_px", 0.3, 0.0, 10.0,
                "Std of the Gaussian disparity noise [px].")
       .only_if("source", "synthetic");
-  s.add_int("camera.cloud_stride", 4, 1, 64,
-            "Use every k-th pixel of each depth image (in both directions).")
+  s.add_int("camera.cloud_stride", 1, 1, 64,
+            "Use every k-th pixel of each depth image (in both directions). 1 is the protocol's "
+            "dense stereo; larger strides are for speed, and leave most surface voxels hit once "
+            "(one hit, log-odds 0.85, does not pass l_occ = 0.85).")
       .only_if("source", "synthetic");
   s.add_double("votes.l_free", -0.4, -10.0, 0.0, "Voxel log-odds below this vote free (-1).");
   s.add_double("votes.l_occ", 0.85, 0.0, 10.0, "Voxel log-odds above this vote occupied (+1).");
