@@ -23,7 +23,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(MPI COMPONENTS C)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters surface)
 # OpenBLAS is linked directly (not the libblas alternative) so the dense GP algebra always gets its
 # runtime-dispatched kernels; the trials run one BLAS thread each.
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
@@ -69,7 +69,8 @@ target_include_directories(tabletop_maps PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES} assimp::assimp)
 target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS})
 tabletop_module(segment DEPS tabletop::core)
-tabletop_module(shape DEPS tabletop::core PRIVATE_DEPS CGAL::CGAL)
+tabletop_module(shape DEPS tabletop::core PRIVATE_DEPS CGAL::CGAL ${PCL_LIBRARIES})
+target_include_directories(tabletop_shape PRIVATE ${PCL_INCLUDE_DIRS})
 tabletop_module(studies DEPS tabletop::core tabletop::gp tabletop::maps tabletop::synth tabletop::io
   tabletop::segment tabletop::shape PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(tabletop_studies PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
