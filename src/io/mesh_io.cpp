@@ -119,8 +119,8 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
-void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh) {
-  check_mesh(mesh, "write_ply");
+std::string ply_bytes(const TriangleMesh& mesh) {
+  check_mesh(mesh, "ply_bytes");
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by tabletop\n";
   out += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
   out += "property float x\nproperty float y\nproperty float z\n";
@@ -137,7 +137,12 @@ void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh) {
     put(std::uint8_t{3});
     for (int k = 0; k < 3; ++k) put(static_cast<std::int32_t>(f[k]));
   }
-  write_file_atomic(path, out);
+  return out;
+}
+
+void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh) {
+  check_mesh(mesh, "write_ply");
+  write_file_atomic(path, ply_bytes(mesh));
 }
 
 }  // namespace tabletop::io

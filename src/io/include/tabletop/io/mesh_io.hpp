@@ -2,6 +2,7 @@
 // Reading triangle meshes from OBJ, PLY, STL, OFF (and whatever else assimp reads) and writing
 // them as PLY for inspection in MeshLab. The mesh is returned as a plain TriangleMesh.
 #include <filesystem>
+#include <string>
 
 #include "tabletop/core/mesh.hpp"
 
@@ -17,5 +18,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path);
 /// name, then rename). Throws IoError naming the file when it cannot be written, and
 /// std::invalid_argument for a mesh failing check_mesh.
 void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh);
+/// The bytes write_ply writes (for a run directory's artifacts).
+std::string ply_bytes(const TriangleMesh& mesh);
 
 }  // namespace tabletop::io
