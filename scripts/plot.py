@@ -62,7 +62,14 @@ Kinds (keys required unless marked optional):
     shared colour scale from 0 to the tallest true object.
 ``scatter``: ``table``, ``x``, ``y``, ``title``, ``xlabel``, ``ylabel``;
     optional ``series``, ``filter``, ``label_format``, ``logx``, ``logy``
-    (booleans).  Rows missing x or y are skipped.
+    (booleans), ``fit`` (a table with columns ``x``, ``mean``, ``low``,
+    ``high``, and the ``series`` column when there is one: a fitted line and
+    its band drawn over each series).  Rows missing x or y are skipped.
+``completion_example``: ``points`` (CSV, columns ``x``, ``y``, ``z``,
+    ``kind`` = original or mirrored, ``plausibility``), ``meshes`` (JSON
+    ``{"meshes": {name: {"vertices": [[x, y, z], ...], "faces": [[i, j, k],
+    ...]}}}``), ``title``.  Panels: the original points, the original and the
+    mirrored points (grey, dark = plausible), one panel per mesh.
 """
 import csv
 import json
@@ -559,6 +566,8 @@ def draw_scatter(run, spec):
         label = run.label(spec, table, members[0], value) if series else None
         ax.scatter([p[0] for p in points], [p[1] for p in points], s=16,
                    color=color(i), label=label)
+        if "fit" in spec:
+            draw_fit(run, spec, ax, series, value, color(i))
     if spec.get("logx"):
         ax.set_xscale("log")
     if spec.get("logy"):
@@ -566,6 +575,94 @@ def draw_scatter(run, spec):
     ax.set(title=spec["title"], xlabel=spec["xlabel"], ylabel=spec["ylabel"])
     if series:
         ax.legend(fontsize="small")
+    return fig
+
+
+def draw_fit(run, spec, ax, series, value, colour):
+    """The fitted mean line and band of ``fit`` (columns x, mean, low, high)
+    for one series (rows whose ``series`` cell is ``value``, when the fit
+    table has that column)."""
+    fit = run.table({"table": spec["fit"]})
+    fit.check_columns(("x", "mean", "low", "high"))
+    rows = [r for r in fit.rows
+            if not series or series not in fit.columns or r.cells[series] == value]
+    points = sorted((fit.number(r, "x"), fit.number(r, "mean"),
+                     fit.number(r, "low"), fit.number(r, "high")) for r in rows)
+    points = [p for p in points if None not in p]
+    if not points:
+        return
+    xs = [p[0] for p in points]
+    ax.plot(xs, [p[1] for p in points], color=colour, linewidth=1.5)
+    ax.fill_between(xs, [p[2] for p in points], [p[3] for p in points],
+                    color=colour, alpha=0.15, linewidth=0)
+
+
+def draw_completion_example(run, spec):
+    """Original and mirrored points (mirrored grey by plausibility) and each
+    mesh of ``meshes`` (JSON: {"meshes": {name: {"vertices", "faces"}}})."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: F401
+
+    points = run.table({"table": spec["points"]})
+    points.check_columns(("x", "y", "z", "kind", "plausibility"))
+    path = os.path.join(run.run_dir, spec["meshes"])
+    try:
+        with open(path, encoding="utf-8") as stream:
+            meshes = json.load(stream).get("meshes", {})
+    except OSError as error:
+        raise SpecError(path, error.strerror or str(error)) from None
+    except ValueError as error:
+        raise SpecError(path, f"malformed JSON: {error}") from None
+    if not isinstance(meshes, dict):
+        raise SpecError(path, "'meshes' is not an object")
+    xyz = {"original": [], "mirrored": []}
+    plaus = []
+    for row in points.rows:
+        kind = row.cells["kind"]
+        if kind not in xyz:
+            raise SpecError(points.path, f"line {row.line}: kind '{kind}' is not "
+                            "original or mirrored")
+        p = tuple(points.number(row, c) for c in ("x", "y", "z"))
+        xyz[kind].append(p)
+        if kind == "mirrored":
+            plaus.append(points.number(row, "plausibility"))
+    panels = 2 + len(meshes)
+    fig = Figure(figsize=(3.2 * panels, 3.6), layout="constrained")
+    every = [p for v in xyz.values() for p in v]
+    lo = [min(p[k] for p in every) if every else 0 for k in range(3)]
+    hi = [max(p[k] for p in every) if every else 1 for k in range(3)]
+
+    def axes(index, title):
+        ax = fig.add_subplot(1, panels, index, projection="3d")
+        ax.set_title(title, fontsize="small")
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_zlim(0, hi[2])
+        ax.view_init(elev=25, azim=-150)
+        ax.tick_params(labelsize=5)
+        return ax
+
+    def scatter(ax, pts, **kw):
+        if pts:
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts],
+                       s=1, depthshade=False, **kw)
+
+    scatter(axes(1, "original points"), xyz["original"], color="C0")
+    ax = axes(2, "mirrored (grey: plausibility)")
+    scatter(ax, xyz["original"], color="C0")
+    if xyz["mirrored"]:
+        scatter(ax, xyz["mirrored"], c=[1 - v for v in plaus], cmap="gray",
+                vmin=0, vmax=1)
+    for i, (name, mesh) in enumerate(meshes.items()):
+        try:
+            verts, faces = mesh["vertices"], mesh["faces"]
+            tris = [[verts[a], verts[b], verts[c]] for a, b, c in faces]
+        except (KeyError, TypeError, IndexError, ValueError):
+            raise SpecError(path, f"mesh '{name}': not vertices and faces") from None
+        ax = axes(3 + i, f"{name} ({len(faces)} faces)")
+        if tris:
+            ax.add_collection3d(Poly3DCollection(
+                tris, facecolor="C1", edgecolor="none", alpha=0.9))
+    fig.suptitle(spec["title"])
     return fig
 
 
@@ -581,7 +678,9 @@ KINDS = {
                           set()),
     "height_example": (draw_height_example, {"table", "title"}, set()),
     "scatter": (draw_scatter, {"table", "x", "y", "title", "xlabel", "ylabel"},
-                {"series", "filter", "label_format", "logx", "logy"}),
+                {"series", "filter", "label_format", "logx", "logy", "fit"}),
+    "completion_example": (draw_completion_example,
+                           {"points", "meshes", "title"}, set()),
 }
 KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool}
 TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",

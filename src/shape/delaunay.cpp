@@ -1,6 +1,8 @@
 // The CGAL half of surface.hpp: the thesis's Delaunay baseline, closed into a watertight mesh.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
@@ -19,6 +21,75 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb>;
 using Delaunay = CGAL::Delaunay_triangulation_2<K, Tds>;
+
+// The cap of one contour loop: a constrained Delaunay triangulation whose faces carry their
+// nesting depth (odd = inside the loop).
+using CVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using CFb =
+    CGAL::Constrained_triangulation_face_base_2<K,
+                                                CGAL::Triangulation_face_base_with_info_2<int, K>>;
+using CTds = CGAL::Triangulation_data_structure_2<CVb, CFb>;
+using Cdt =
+    CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::No_constraint_intersection_tag>;
+
+// Faces of the region enclosed by `loop` (vertex indices into pts, in order), oriented against
+// the loop's own direction, so that each loop edge a -> b gets a cap edge b -> a.
+std::vector<Eigen::Vector3i> cap_loop(const std::vector<int>& loop,
+                                      const std::vector<Eigen::Vector3d>& pts) {
+  std::vector<Eigen::Vector3i> faces;
+  if (loop.size() < 3) return faces;
+  double area2 = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const auto& p = pts[static_cast<std::size_t>(loop[k])];
+    const auto& q = pts[static_cast<std::size_t>(loop[(k + 1) % loop.size()])];
+    area2 += p.x() * q.y() - q.x() * p.y();
+  }
+  if (area2 == 0) return faces;
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh;
+  for (const int i : loop) {
+    const auto& p = pts[static_cast<std::size_t>(i)];
+    vh.push_back(cdt.insert(K::Point_2(p.x(), p.y())));
+    vh.back()->info() = i;
+  }
+  try {
+    for (std::size_t k = 0; k < vh.size(); ++k)
+      if (vh[k] != vh[(k + 1) % vh.size()]) cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
+  } catch (const std::exception&) {
+    return faces;  // a self-crossing contour (cannot come from a planar triangulation's rim)
+  }
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  // Nesting depth by flood fill from the infinite face, crossing a constraint adds one.
+  std::vector<Cdt::Face_handle> frontier{cdt.infinite_face()};
+  cdt.infinite_face()->info() = 0;
+  for (int depth = 0; !frontier.empty(); ++depth) {
+    std::vector<Cdt::Face_handle> next;
+    while (!frontier.empty()) {
+      const Cdt::Face_handle f = frontier.back();
+      frontier.pop_back();
+      for (int e = 0; e < 3; ++e) {
+        const Cdt::Face_handle n = f->neighbor(e);
+        if (n->info() != -1) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, e))) {
+          n->info() = depth + 1;
+          next.push_back(n);
+        } else {
+          n->info() = depth;
+          frontier.push_back(n);
+        }
+      }
+    }
+    frontier = std::move(next);
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info() % 2 != 1) continue;
+    const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+    // CGAL's faces are counter-clockwise; a counter-clockwise loop (the outer contour) needs
+    // clockwise cap faces, a clockwise one (a hole's rim) counter-clockwise ones.
+    faces.push_back(area2 > 0 ? Eigen::Vector3i(a, c, b) : Eigen::Vector3i(a, b, c));
+  }
+  return faces;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -82,23 +153,45 @@ TriangleMesh delaunay_mesh(const std::vector<Eigen::Vector3d>& points, const Del
   }
   if (kept.empty()) return mesh;
 
-  // Front: the samples; back: their projections on the table (index + m).
+  std::map<std::pair<int, int>, int> directed;  // directed edge -> uses
+  for (const auto& t : kept)
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  // The contour (outer outline and holes' rims): directed edges a -> b whose reverse is unused,
+  // with the front on their left.
+  std::multimap<int, int> rim;
+  for (const auto& [edge, uses] : directed)
+    if (!directed.count({edge.second, edge.first})) rim.emplace(edge.first, edge.second);
+
   const int m = static_cast<int>(sample.size());
   mesh.vertices = sample;
-  for (const auto& p : sample) mesh.vertices.emplace_back(p.x(), p.y(), 0.0);
-  std::map<std::pair<int, int>, int> directed;  // directed edge -> uses
-  for (const auto& t : kept) {
-    mesh.faces.push_back(t);
-    mesh.faces.emplace_back(t[0] + m, t[2] + m, t[1] + m);
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
-  }
-  // The outer contour (and the rim of any hole): a directed edge a -> b whose reverse is unused,
-  // with the front on its left. The wall (a, a', b'), (a, b', b) faces outwards (to the right).
-  for (const auto& [edge, uses] : directed) {
-    const auto [a, b] = edge;
-    if (directed.count({b, a})) continue;
-    mesh.faces.emplace_back(a, a + m, b + m);
-    mesh.faces.emplace_back(a, b + m, b);
+  mesh.faces = kept;
+  if (params.back == DelaunayBack::kTable) {
+    // Back: the samples projected on the table (index + m), facing down; walls (a, a', b'),
+    // (a, b', b) between the contour and its projection face outwards (to the right of a -> b).
+    for (const auto& p : sample) mesh.vertices.emplace_back(p.x(), p.y(), 0.0);
+    for (const auto& t : kept) mesh.faces.emplace_back(t[0] + m, t[2] + m, t[1] + m);
+    for (const auto& [a, b] : rim) {
+      mesh.faces.emplace_back(a, a + m, b + m);
+      mesh.faces.emplace_back(a, b + m, b);
+    }
+  } else {
+    // Back: each contour loop triangulated again (its own constrained Delaunay triangulation of
+    // the loop's vertices), lifted to their heights and facing the other way.
+    while (!rim.empty()) {
+      std::vector<int> loop;
+      auto it = rim.begin();
+      const int start = it->first;
+      int at = start;
+      while (true) {
+        it = rim.find(at);
+        if (it == rim.end()) break;  // an open chain (cannot happen for a triangulation's rim)
+        loop.push_back(at);
+        at = it->second;
+        rim.erase(it);
+        if (at == start) break;
+      }
+      for (const auto& f : cap_loop(loop, sample)) mesh.faces.push_back(f);
+    }
   }
   // Drop unused vertices (samples in no kept triangle), keeping the order.
   std::vector<int> remap(mesh.vertices.size(), -1);

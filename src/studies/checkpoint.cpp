@@ -67,6 +67,28 @@ std::vector<std::vector<Cell>> json_rows(const Json& j) {
   return rows;
 }
 
+// Artifacts may be binary (PLY meshes), which JSON strings cannot hold: stored as hex.
+std::string to_hex(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * bytes.size());
+  for (const unsigned char c : bytes) out += digits[c >> 4], out += digits[c & 15];
+  return out;
+}
+
+std::string from_hex(const std::string& hex) {
+  auto value = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    throw std::runtime_error("an artifact is not hex");
+  };
+  if (hex.size() % 2) throw std::runtime_error("an artifact has odd length");
+  std::string out(hex.size() / 2, '\0');
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<char>(value(hex[2 * i]) * 16 + value(hex[2 * i + 1]));
+  return out;
+}
+
 }  // namespace
 
 std::string trial_to_json(const TrialOutput& out) {
@@ -78,8 +100,10 @@ std::string trial_to_json(const TrialOutput& out) {
   j["curves"] = rows_json(out.curves);
   j["timings"] = Json{{"_", row_json(out.timings)}};
   j["timing_rows"] = rows_json(out.timing_rows);
-  j["artifacts"] = out.artifacts;
-  return j.dump() + "\n";
+  Json artifacts = Json::object();
+  for (const auto& [path, content] : out.artifacts) artifacts[path] = to_hex(content);
+  j["artifacts"] = artifacts;
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 TrialOutput trial_from_json(const std::string& text, const std::string& where) {
@@ -93,7 +117,8 @@ TrialOutput trial_from_json(const std::string& text, const std::string& where) {
     out.curves = json_rows(j.at("curves"));
     out.timings = json_row(j.at("timings"));
     out.timing_rows = json_rows(j.at("timing_rows"));
-    out.artifacts = j.at("artifacts").get<std::map<std::string, std::string>>();
+    for (const auto& [path, hex] : j.at("artifacts").items())
+      out.artifacts[path] = from_hex(hex.get<std::string>());
     return out;
   } catch (const std::exception& e) {
     throw DataError(where + ": not a saved trial (" + std::string(e.what()) +

@@ -5,6 +5,7 @@
 #include "tabletop/studies/height_maps.hpp"
 
 #include "recorded_scenes.hpp"
+#include "table_query.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -33,6 +34,9 @@
 
 namespace tabletop::studies {
 namespace {
+
+using detail::distinct_values;
+using detail::metric_values;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
@@ -538,29 +542,6 @@ class HeightPlan final : public StudyPlan {
   std::vector<std::string> methods_;
   std::vector<std::string> recog_;
 };
-
-std::vector<std::string> distinct_values(const Table& t, const std::string& col) {
-  std::vector<std::string> out;
-  for (std::size_t r = 0; r < t.size(); ++r) {
-    const std::string v = t.text(r, col);
-    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
-  }
-  return out;
-}
-
-// Values of `metric` over the ok rows matching every (column, value) of `where`.
-std::vector<double> metric_values(const Table& t, const std::string& metric,
-                                  const std::vector<std::pair<std::string, std::string>>& where) {
-  std::vector<double> v;
-  for (std::size_t r = 0; r < t.size(); ++r) {
-    if (t.has_column("status") && t.text(r, "status") != "ok") continue;
-    bool match = true;
-    for (const auto& [col, value] : where) match = match && t.text(r, col) == value;
-    if (!match) continue;
-    if (auto x = t.number(r, metric)) v.push_back(*x);
-  }
-  return v;
-}
 
 Aggregation height_aggregate(const Params& p, const TrialTables& tt) {
   const Table& t = tt.trials;

@@ -8,22 +8,14 @@
 #include <sstream>
 
 #include "occupancy_kernels_internal.hpp"
+#include "table_query.hpp"
 #include "tabletop/core/stats.hpp"
 
 namespace tabletop::studies::occupancy {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::vector<std::string> distinct(const Table& t, const std::string& col) {
-  std::vector<std::string> out;
-  if (!t.has_column(col)) return out;
-  for (std::size_t r = 0; r < t.size(); ++r) {
-    const std::string v = t.text(r, col);
-    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
-  }
-  return out;
-}
+const auto& distinct = detail::distinct_values;
 
 bool ok_row(const Table& t, std::size_t r) { return t.text(r, "status") == "ok"; }
 

@@ -3,6 +3,7 @@
 #include "tabletop/core/error.hpp"
 #include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/occupancy_kernels.hpp"
+#include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/study.hpp"
 
 namespace tabletop::studies {
@@ -12,6 +13,7 @@ const std::vector<std::unique_ptr<Study>>& registry() {
     std::vector<std::unique_ptr<Study>> s;
     s.push_back(make_occupancy_kernels_study());
     s.push_back(make_height_maps_study());
+    s.push_back(make_shape_completion_study());
     return s;
   }();
   return studies;

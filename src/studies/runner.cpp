@@ -1,6 +1,7 @@
 #include "tabletop/studies/runner.hpp"
 
 #include "checkpoint.hpp"
+#include "worker_processes.hpp"
 
 #include <sys/wait.h>
 
@@ -185,29 +186,39 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
     log("resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
         " trials taken from the interrupted run");
   Progress progress = Progress::on_stderr(label, n, quiet);
-  std::atomic<std::size_t> failures{0};
-  parallel_for(
-      n, jobs,
-      [&](std::size_t i) {
-        if (done[i]) {
-          failures += outputs[i].status != "ok";
-          return;
-        }
-        try {
-          outputs[i] = plan.run_trial(i);
-        } catch (const std::exception& e) {
-          outputs[i] = TrialOutput{};
-          outputs[i].status = "error";
-          outputs[i].error = one_line(e.what());
-        }
-        if (store) store->save(i, outputs[i]);
-        if (outputs[i].status != "ok") {
-          ++failures;
-          if (log)
-            log("trial " + std::to_string(i) + ": " + outputs[i].status + ": " + outputs[i].error);
-        }
-      },
-      &progress);
+  if (reused) progress.advance(reused);
+  auto run_one = [&](std::size_t i) {
+    TrialOutput out;
+    try {
+      out = plan.run_trial(i);
+    } catch (const std::exception& e) {
+      out = TrialOutput{};
+      out.status = "error";
+      out.error = one_line(e.what());
+    }
+    return out;
+  };
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!done[i]) todo.push_back(i);
+  if (plan.thread_safe()) {
+    parallel_for(
+        todo.size(), jobs,
+        [&](std::size_t k) {
+          outputs[todo[k]] = run_one(todo[k]);
+          if (store) store->save(todo[k], outputs[todo[k]]);
+        },
+        &progress);
+  } else {
+    detail::run_in_worker_processes(todo, jobs, run_one, outputs, store, progress);
+  }
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (outputs[i].status == "ok") continue;
+    ++failures;
+    if (log && !done[i])
+      log("trial " + std::to_string(i) + ": " + outputs[i].status + ": " + outputs[i].error);
+  }
   progress.finish();
 
   const auto keys = plan.key_columns();

@@ -123,15 +123,15 @@ TEST(PoissonMesh, DegenerateInputsGiveAnEmptyMeshOrAClearError) {
   EXPECT_THROW(poisson_mesh(three, up, {}, PoissonParams{.depth = 0}), std::invalid_argument);
 }
 
-TEST(DelaunayMesh, ClosesAHeightFieldIntoAWatertightSolid) {
-  // The top of a 6 x 4 cm block 3 cm high, seen from above: the baseline extrudes it to the
-  // table, so the result is the block itself.
+TEST(DelaunayMesh, TheTableBackExtrudesAHeightFieldIntoASolid) {
+  // The top of a 6 x 4 cm block 3 cm high, seen from above: extruded to the table, it is the
+  // block itself.
   std::vector<Eigen::Vector3d> top;
   Rng gen(5);
   for (int i = 0; i < 2000; ++i)
     top.emplace_back(gen.uniform(0, 0.06), gen.uniform(0, 0.04), 0.03 + gen.normal(0, 1e-4));
   Rng rng(9);
-  const TriangleMesh m = delaunay_mesh(top, {}, rng);
+  const TriangleMesh m = delaunay_mesh(top, {.back = DelaunayBack::kTable}, rng);
   ASSERT_GT(m.faces.size(), 500u);
   check_mesh(m, "delaunay");
   EXPECT_EQ(unmatched_directed_edges(m), 0u);
@@ -143,6 +143,27 @@ TEST(DelaunayMesh, ClosesAHeightFieldIntoAWatertightSolid) {
   for (int i = 0; i < 200; ++i)
     probe.emplace_back(s.uniform(0.01, 0.05), s.uniform(0.01, 0.03), 0.03);
   for (double d : distances_to_mesh(probe, m)) EXPECT_LT(d, 5e-4);
+}
+
+TEST(DelaunayMesh, TheContourCapClosesADomeAcrossItsRim) {
+  // z = h (1 - (x/a)^2) (1 - (y/b)^2) on a regular grid over [-a, a] x [-b, b], every point
+  // used: the contour is the rectangle's edge at z = 0, so the cap is the flat rectangle and the
+  // volume is h (4a/3) (4b/3) (up to the piecewise-linear interpolation, O(spacing^2)).
+  const double a = 0.04, b = 0.03, h = 0.05;
+  std::vector<Eigen::Vector3d> dome;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 30; ++j) {
+      const double x = -a + 2 * a * i / 40, y = -b + 2 * b * j / 30;
+      dome.emplace_back(x, y, h * (1 - x * x / (a * a)) * (1 - y * y / (b * b)));
+    }
+  Rng rng(3);
+  const TriangleMesh m = delaunay_mesh(dome, {.samples = dome.size()}, rng);
+  // Front: two triangles per grid cell; cap: a polygon of 2 (40 + 30) contour vertices, so
+  // that many minus 2 triangles.
+  EXPECT_EQ(m.faces.size(), 2u * 40 * 30 + 2 * (40 + 30) - 2);
+  EXPECT_EQ(unmatched_directed_edges(m), 0u);
+  const double volume = h * (4 * a / 3) * (4 * b / 3);
+  EXPECT_NEAR(signed_volume(m), volume, 0.01 * volume);  // positive: the faces point outwards
 }
 
 TEST(DelaunayMesh, DegenerateInputsGiveAnEmptyMesh) {

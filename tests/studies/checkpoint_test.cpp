@@ -61,7 +61,8 @@ TEST(Checkpoint, ATrialRoundTripsBitForBit) {
   out.timing_rows = {{std::string("nearest"), 8.3e-3}};
   out.status = "no_convergence";
   out.error = "stopped at the iteration limit";
-  out.artifacts = {{"example/map.csv", "x,y\n1,2\n"}};
+  out.artifacts = {{"example/map.csv", "x,y\n1,2\n"},
+                   {"meshes/a.ply", std::string("ply\n\0\xff\x80\x01", 8)}};
   const TrialOutput back = detail::trial_from_json(detail::trial_to_json(out), "t.json");
   EXPECT_TRUE(same_rows({back.results}, {out.results}));
   EXPECT_TRUE(same_rows(back.rows, out.rows));

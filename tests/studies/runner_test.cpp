@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstdio>
 #include <stdexcept>
 
 namespace tabletop::studies {
@@ -84,6 +86,53 @@ TEST(RunTrials, ATrialMayReturnOneRowPerMethod) {
             "1,1,,error,no table plane,\n"
             "2,2,nearest,ok,,1\n"
             "2,2,gp,ok,,0.5\n");
+}
+
+// FakePlan's trials in worker processes; trial 5 kills its worker (a crash in a library).
+class ProcessPlan final : public StudyPlan {
+ public:
+  explicit ProcessPlan(bool crash) : crash_(crash) {}
+  std::size_t num_trials() const override { return 6; }
+  std::vector<std::string> key_columns() const override { return inner_.key_columns(); }
+  std::vector<Cell> trial_key(std::size_t i) const override { return inner_.trial_key(i); }
+  std::vector<std::string> result_columns() const override { return inner_.result_columns(); }
+  std::vector<std::string> curve_columns() const override { return inner_.curve_columns(); }
+  TrialOutput run_trial(std::size_t i) const override {
+    if (crash_ && i == 5) std::raise(SIGSEGV);
+    std::printf("noise on stdout from trial %zu\n", i);  // must not reach the harness's stdout
+    return inner_.run_trial(i);
+  }
+  bool thread_safe() const override { return false; }
+
+ private:
+  FakePlan inner_;
+  bool crash_;
+};
+
+TEST(RunTrials, WorkerProcessesGiveTheSameTablesAsThreads) {
+  FakePlan threads;
+  const TrialTables ref = run_trials(threads, 2, true, "threads", nullptr);
+  for (int jobs : {1, 2, 3}) {
+    ProcessPlan procs(false);
+    testing::internal::CaptureStdout();
+    const TrialTables t = run_trials(procs, jobs, true, "procs", nullptr);
+    EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+    EXPECT_EQ(t.trials.to_csv(), ref.trials.to_csv()) << jobs;
+    EXPECT_EQ(t.curves.to_csv(), ref.curves.to_csv()) << jobs;
+  }
+}
+
+TEST(RunTrials, AWorkerThatDiesCostsOnlyItsTrial) {
+  ProcessPlan procs(true);
+  const TrialTables t = run_trials(procs, 2, true, "procs", nullptr);
+  ASSERT_EQ(t.trials.size(), 6u);
+  EXPECT_EQ(t.trials.text(5, "status"), "error");
+  EXPECT_EQ(
+      t.trials.text(5, "error").rfind("the worker process running this trial died (signal 11", 0),
+      0u)
+      << t.trials.text(5, "error");
+  EXPECT_EQ(t.trials.text(3, "status"), "ok");
+  EXPECT_EQ(t.trials.text(3, "value"), "9");
 }
 
 }  // namespace

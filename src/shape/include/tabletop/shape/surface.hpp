@@ -41,17 +41,24 @@ inline constexpr std::size_t kMinPoissonPoints = 16;
 
 /// PCL's Poisson reconstruction (Kazhdan et al. 2006), one thread (so the output is the same on
 /// every run), triangles only, manifold. `normals` are the oriented normals; with `confidence`
-/// (one value in (0, 1] per point, or empty for none) each normal is scaled by it and PCL's
+/// (one value in [0, 1] per point, or empty for none) each normal is scaled by it and PCL's
 /// confidence mode is on, so a point's weight in the indicator function is its confidence
-/// (eq. 6.16-6.18). Points with a non-finite or zero normal are dropped first; fewer than
-/// kMinPoissonPoints left give an empty mesh (a documented result, not an error). Throws
-/// std::invalid_argument for size mismatches, depth outside [1, 12], or a confidence outside
-/// (0, 1].
+/// (eq. 6.16-6.18); a point of confidence 0 has no weight and is dropped. Points with a
+/// non-finite or zero normal are dropped too; fewer than kMinPoissonPoints left give an empty
+/// mesh (a documented result, not an error). Throws std::invalid_argument for size mismatches,
+/// depth outside [1, 12], or a confidence outside [0, 1].
 TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<Eigen::Vector3d>& normals,
                           const std::vector<double>& confidence, const PoissonParams& params);
 
+/// How the Delaunay baseline is closed behind the seen surface.
+enum class DelaunayBack {
+  kContourCap,  // each contour loop triangulated again, at its points' heights (the thesis)
+  kTable,       // the seen surface extruded down to the table plane (a stronger prior)
+};
+
 struct DelaunayParams {
+  DelaunayBack back = DelaunayBack::kContourCap;
   std::size_t samples = 500;  // original points drawn uniformly without replacement
   // Edges longer than edge_factor times the median edge of the triangulation (in 2D for the
   // table projection, in 3D for the lifted triangle) are spurious (they bridge gaps, the
@@ -61,12 +68,14 @@ struct DelaunayParams {
 
 /// The thesis's baseline: a 2D Delaunay triangulation of the table projection (x, y) of the
 /// sampled points, triangles with a spurious edge removed, lifted to the points' heights (the
-/// front), the same triangles on the table plane z = 0 facing down (the back), and the outer
-/// contour (and any hole's rim) closed by vertical walls between the two: every directed edge is
-/// matched by its reverse (closed and consistently oriented; where the outline touches itself at
-/// a vertex the mesh is pinched there, not 2-manifold). Fewer than 3
-/// samples, or samples whose projection is collinear, give an empty mesh (documented, not an
-/// error). Throws std::invalid_argument for a non-finite point or edge_factor not > 0.
+/// front), closed behind by `back`: kContourCap triangulates each loop of the front's contour
+/// (the outline and any hole's rim) again as a back side through the contour points; kTable
+/// extrudes the front down to the table (its copy on z = 0 facing down, vertical walls along
+/// the contour). Either way every directed edge is matched by its reverse (closed and
+/// consistently oriented; where the outline touches itself at a vertex the mesh is pinched
+/// there, not 2-manifold). Fewer than 3 samples, or samples whose projection is collinear, give
+/// an empty mesh (documented, not an error). Throws std::invalid_argument for a non-finite point
+/// or edge_factor not > 0.
 TriangleMesh delaunay_mesh(const std::vector<Eigen::Vector3d>& points, const DelaunayParams& params,
                            Rng& rng);
 

@@ -51,6 +51,10 @@ class StudyPlan {
   /// Runs trial i. It must depend only on the parameters, the seed and i (not on other trials,
   /// threads or time), and may throw: the harness records the error and goes on.
   virtual TrialOutput run_trial(std::size_t i) const = 0;
+  /// Whether trials may run on threads of one process. A plan whose trials call a library with
+  /// process-wide mutable state (PCL's Poisson) says no: its trials then run in worker
+  /// processes (see --jobs), and a crash inside one costs only that trial.
+  virtual bool thread_safe() const { return true; }
 };
 
 /// The per-trial tables a run wrote, as read back by `tabletop report`.

@@ -1,0 +1,171 @@
+#include "worker_processes.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <system_error>
+#include <thread>
+
+#include "checkpoint.hpp"
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/run_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tabletop::studies::detail {
+namespace {
+
+std::string trial_file(const fs::path& dir, std::size_t i, const char* suffix) {
+  char name[48];
+  std::snprintf(name, sizeof name, "trial-%06zu%s", i, suffix);
+  return (dir / name).string();
+}
+
+// A scratch directory unique to this call.
+fs::path make_scratch() {
+  std::string tmpl = (fs::temp_directory_path() / "tabletop-workers-XXXXXX").string();
+  if (!mkdtemp(tmpl.data()))
+    throw IoError(tmpl + ": cannot create the workers' scratch directory: " + std::strerror(errno));
+  return tmpl;
+}
+
+[[noreturn]] void worker(const std::vector<std::size_t>& todo, std::atomic<std::size_t>* next,
+                         const fs::path& scratch,
+                         const std::function<TrialOutput(std::size_t)>& run_one,
+                         const TrialStore* store) {
+  const int devnull = open("/dev/null", O_WRONLY);
+  if (devnull >= 0) {
+    std::fflush(stdout);
+    dup2(devnull, STDOUT_FILENO);
+    close(devnull);
+  }
+  try {
+    for (std::size_t k = next->fetch_add(1); k < todo.size(); k = next->fetch_add(1)) {
+      const std::size_t i = todo[k];
+      write_file_atomic(trial_file(scratch, i, ".started"), "");
+      const TrialOutput out = run_one(i);
+      if (store) store->save(i, out);
+      write_file_atomic(trial_file(scratch, i, ".json"), trial_to_json(out));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tabletop: worker process: %s\n", e.what());
+    std::fflush(stderr);
+    _exit(3);
+  }
+  std::fflush(stderr);
+  _exit(0);
+}
+
+std::size_t count_results(const fs::path& scratch) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(scratch, ec)) n += e.path().extension() == ".json";
+  return n;
+}
+
+std::string describe_status(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "signal " + std::to_string(sig) + ", " + strsignal(sig);
+  }
+  return "exit status " + std::to_string(WEXITSTATUS(status));
+}
+
+}  // namespace
+
+void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
+                             const std::function<TrialOutput(std::size_t)>& run_one,
+                             std::vector<TrialOutput>& outputs, const TrialStore* store,
+                             Progress& progress) {
+  if (all.empty()) return;
+  const fs::path scratch = make_scratch();
+  void* shared = mmap(nullptr, sizeof(std::atomic<std::size_t>), PROT_READ | PROT_WRITE,
+                      MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED) {
+    fs::remove_all(scratch);
+    throw IoError(std::string("cannot map memory shared with the worker processes: ") +
+                  std::strerror(errno));
+  }
+  auto* next = new (shared) std::atomic<std::size_t>(0);
+  std::set<std::size_t> finished;
+  std::vector<std::size_t> todo = all;
+  std::string last_death;
+  std::size_t reported = 0;
+  // Rounds: a worker that dies takes its trial with it; trials no worker started yet get new
+  // workers, until every trial has been started once.
+  while (!todo.empty()) {
+    next->store(0);
+    const int workers =
+        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), todo.size()));
+    std::set<pid_t> alive;
+    for (int w = 0; w < workers; ++w) {
+      std::fflush(stdout);
+      std::fflush(stderr);
+      const pid_t pid = fork();
+      if (pid < 0) {
+        if (alive.empty()) {
+          munmap(shared, sizeof(std::atomic<std::size_t>));
+          fs::remove_all(scratch);
+          throw IoError(std::string("cannot start a worker process: ") + std::strerror(errno));
+        }
+        break;
+      }
+      if (pid == 0) worker(todo, next, scratch, run_one, store);
+      alive.insert(pid);
+    }
+    while (!alive.empty()) {
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      if (pid > 0) {
+        alive.erase(pid);
+        if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) last_death = describe_status(status);
+      } else if (pid < 0 && errno != EINTR) {
+        break;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+      const std::size_t done = count_results(scratch);
+      if (done > reported) progress.advance(done - reported), reported = done;
+    }
+    std::vector<std::size_t> unstarted;
+    for (const auto i : todo) {
+      const fs::path result = trial_file(scratch, i, ".json");
+      if (fs::exists(result)) {
+        outputs[i] = trial_from_json(read_file(result), result.string());
+        finished.insert(i);
+      } else if (fs::exists(trial_file(scratch, i, ".started"))) {
+        outputs[i] = TrialOutput{};
+        outputs[i].status = "error";
+        outputs[i].error = "the worker process running this trial died (" +
+                           (last_death.empty() ? std::string("unknown cause") : last_death) + ")";
+        progress.advance(1);
+      } else {
+        unstarted.push_back(i);
+      }
+    }
+    if (unstarted.size() == todo.size()) {  // no progress at all: give up on them
+      for (const auto i : unstarted) {
+        outputs[i] = TrialOutput{};
+        outputs[i].status = "error";
+        outputs[i].error = "no worker process could run this trial (" + last_death + ")";
+      }
+      break;
+    }
+    todo = std::move(unstarted);
+  }
+  munmap(shared, sizeof(std::atomic<std::size_t>));
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+}
+
+}  // namespace tabletop::studies::detail
