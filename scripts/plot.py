@@ -597,6 +597,23 @@ def draw_fit(run, spec, ax, series, value, colour):
                     color=colour, alpha=0.15, linewidth=0)
 
 
+def shade(triangles):
+    """Lambert shading of triangles (orange) under a light from the viewer's
+    side above; faces turned away get the ambient part only."""
+    light = (-0.5, 0.6, 0.62)
+    colours = []
+    for a, b, c in triangles:
+        u = [b[k] - a[k] for k in range(3)]
+        v = [c[k] - a[k] for k in range(3)]
+        n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+             u[0] * v[1] - u[1] * v[0])
+        length = math.sqrt(sum(x * x for x in n)) or 1.0
+        lit = max(0.0, sum(n[k] * light[k] for k in range(3)) / length)
+        k = 0.35 + 0.65 * lit
+        colours.append((1.0 * k, 0.5 * k, 0.05 * k))
+    return colours
+
+
 def draw_completion_example(run, spec):
     """Original and mirrored points (mirrored grey by plausibility) and each
     mesh of ``meshes`` (JSON: {"meshes": {name: {"vertices", "faces"}}})."""
@@ -661,7 +678,7 @@ def draw_completion_example(run, spec):
         ax = axes(3 + i, f"{name} ({len(faces)} faces)")
         if tris:
             ax.add_collection3d(Poly3DCollection(
-                tris, facecolor="C1", edgecolor="none", alpha=0.9))
+                tris, facecolors=shade(tris), edgecolor="none"))
     fig.suptitle(spec["title"])
     return fig
 

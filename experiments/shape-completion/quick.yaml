@@ -1,4 +1,5 @@
-# A few minutes on 2 cores: three procedural objects and one YCB scan in four orientations.
+# A few minutes on 2 cores: three procedural objects and one YCB scan (needs the data root) in
+# four orientations.
 study: shape-completion
 seed: 2011
 objects: [box_tea, bottle, mug, YcbMustardBottle]

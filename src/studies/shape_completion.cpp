@@ -156,6 +156,9 @@ ParamSchema shape_schema() {
   s.add_double("mesh.poisson_samples_per_node", 1.0, 1.0, 50.0,
                "Poisson: minimum samples per octree node (PCL's default 1).");
   s.add_int("delaunay.samples", 500, 3, 1000000, "Original points sampled for the baseline.");
+  s.add_choice("delaunay.back", "contour_cap", {"contour_cap", "table"},
+               "Baseline's back side: the contour triangulated again through its points (the "
+               "thesis), or the seen surface extruded down to the table (a stronger prior).");
   s.add_double("delaunay.edge_factor", 3.0, 0.1, 100.0,
                "Baseline: triangles with an edge over this times the median edge are dropped.");
   s.add_int("eval.samples", 20000, 100, 10000000,
@@ -354,6 +357,8 @@ class ShapePlan final : public StudyPlan {
       shape::DelaunayParams dp;
       dp.samples = static_cast<std::size_t>(p_.get_int("delaunay.samples"));
       dp.edge_factor = p_.get_double("delaunay.edge_factor");
+      dp.back = p_.get_string("delaunay.back") == "table" ? shape::DelaunayBack::kTable
+                                                          : shape::DelaunayBack::kContourCap;
       Rng drng = Rng::derive(seed_, "shape-completion/delaunay", i);
       const TriangleMesh mesh = shape::delaunay_mesh(original, dp, drng);
       lap("delaunay");
@@ -400,7 +405,7 @@ class ShapePlan final : public StudyPlan {
           lap("deviation");
           keep_mesh(search, method, mesh);
           if (example && search == searches_.back() &&
-              d == *std::max_element(depths_.begin(), depths_.end()))
+              d == *std::min_element(depths_.begin(), depths_.end()))
             example_meshes[method] = mesh_json(mesh);
         }
       }

@@ -43,7 +43,7 @@ TEST_P(BadConfigTest, FailsWithOneExactLineAndStatus2) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.err, "tabletop: error: " + replace_all(c.message, "FILE", cfg.string()) + "\n");
   EXPECT_EQ(r.out, "");
-  EXPECT_FALSE(fs::exists(dir / "results" / "occupancy-kernels")) << "a run directory was created";
+  EXPECT_FALSE(fs::exists(dir / "results")) << "a run directory was created";
 }
 
 const std::string kHead = "study: occupancy-kernels\nseed: 1\nscenes: 2\n";
@@ -130,7 +130,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"unknown_study",
                   "study: occupancy\nseed: 1\n",
                   {},
-                  "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps"},
+                  "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps, "
+                  "shape-completion"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -165,6 +166,36 @@ INSTANTIATE_TEST_SUITE_P(
                   {"--set", "scenes"},
                   "--set scenes: expected key=value"},
         BadConfig{"jobs_zero", kHead, {"--jobs", "0"}, "--jobs 0: must be >= 1"},
+        BadConfig{"shape_unknown_object",
+                  "study: shape-completion\nobjects: [box_tea, teapot]\n",
+                  {},
+                  "FILE:2: objects: 'teapot' is not a known object (box_cereal, "
+                  "box_cereal_lying, box_tea, can, can_lying, bottle, bottle_lying, cup, mug, "
+                  "YcbBanana, YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, "
+                  "YcbMustardBottle, YcbPottedMeatCan, YcbPowerDrill, YcbScissors, "
+                  "YcbTomatoSoupCan) or a mesh file (.obj, .ply, .stl, .off)"},
+        BadConfig{"shape_object_twice",
+                  "study: shape-completion\nobjects: [box_tea, box_tea]\n",
+                  {},
+                  "FILE:2: objects: 'box_tea' is listed twice"},
+        BadConfig{"shape_example_object_missing",
+                  "study: shape-completion\nobjects: [box_tea]\neval:\n  example_object: 3\n",
+                  {},
+                  "FILE:4: eval.example_object: 3 is not an index of objects (1 listed)"},
+        BadConfig{"shape_mesh_file_missing",
+                  "study: shape-completion\nobjects: [/nonexistent/teapot.obj]\n",
+                  {},
+                  "/nonexistent/teapot.obj: no such mesh file"},
+        BadConfig{"shape_mesh_without_faces",
+                  "study: shape-completion\nobjects: [" TABLETOP_TEST_DATA_DIR
+                  "/mesh_no_faces.off]\n",
+                  {},
+                  TABLETOP_TEST_DATA_DIR "/mesh_no_faces.off: cannot read mesh: OFF: There are no "
+                                         "valid faces"},
+        BadConfig{"shape_poisson_depth_out_of_range",
+                  "study: shape-completion\nmesh:\n  poisson_depths: [5, 11]\n",
+                  {},
+                  "FILE:3: mesh.poisson_depths: 11 is out of range [1, 10]"},
         BadConfig{
             "recorded_dir_missing",
             "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: /nonexistent/clouds\n",
@@ -246,11 +277,13 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
 
 TEST(Cli, ConfigDocsAreUpToDate) {
   const fs::path dir = fresh_dir("cli_docs");
-  const CliResult r = run_tabletop({"describe", "occupancy-kernels", "--markdown"}, dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config/occupancy-kernels.md";
-  EXPECT_EQ(r.out, slurp(doc))
-      << "regenerate with: tabletop describe occupancy-kernels --markdown > " << doc;
+  for (const std::string study : {"occupancy-kernels", "height-maps", "shape-completion"}) {
+    const CliResult r = run_tabletop({"describe", study, "--markdown"}, dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config" / (study + ".md");
+    EXPECT_EQ(r.out, slurp(doc)) << "regenerate with: tabletop describe " << study
+                                 << " --markdown > " << doc;
+  }
 }
 
 TEST(Cli, ListNamesTheStudyAndItsConfigs) {
@@ -266,9 +299,9 @@ TEST(Cli, UnknownStudyForDescribe) {
   const fs::path dir = fresh_dir("cli_describe_bad");
   const CliResult r = run_tabletop({"describe", "kernels"}, dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(
-      r.err,
-      "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, height-maps\n");
+  EXPECT_EQ(r.err,
+            "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
+            "height-maps, shape-completion\n");
 }
 
 }  // namespace
