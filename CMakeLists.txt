@@ -85,6 +85,8 @@ if(TABLETOP_BUILD_BENCHMARKS)
   target_link_libraries(tabletop_bench_gpc PRIVATE tabletop::gp tabletop::synth tabletop::maps benchmark::benchmark)
   add_executable(tabletop_bench_height bench/height_bench.cpp)
   target_link_libraries(tabletop_bench_height PRIVATE tabletop::gp tabletop::synth tabletop::maps benchmark::benchmark)
+  add_executable(tabletop_bench_shape bench/shape_bench.cpp)
+  target_link_libraries(tabletop_bench_shape PRIVATE tabletop::shape tabletop::synth benchmark::benchmark)
 endif()
 
 if(TABLETOP_BUILD_TESTS)
