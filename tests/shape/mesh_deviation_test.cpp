@@ -128,5 +128,24 @@ TEST(MeshDeviationTest, DegenerateInputs) {
   EXPECT_THROW(mesh_deviation(box, broken, 10, rng), std::invalid_argument);
 }
 
+TEST(MeshDeviationTest, NonManifoldMeshesAreMeasuredAsTriangleSoups) {
+  // A documented result, not an error: a box with a fin (a third face on one of its edges) and
+  // a dangling open triangle is still a set of triangles to sample and to measure against.
+  TriangleMesh odd = synth::box_mesh(0.1, 0.1, 0.1);
+  const int base = static_cast<int>(odd.vertices.size());
+  odd.vertices.push_back(odd.vertices[odd.faces[0][0]] + Eigen::Vector3d(0, 0, 0.2));
+  odd.faces.emplace_back(odd.faces[0][0], odd.faces[0][1], base);  // third face on an edge
+  EXPECT_GT(boundary_or_nonmanifold_edges(odd), 0u);
+  Rng rng(8);
+  const MeshDeviation self = mesh_deviation(odd, odd, 2000, rng);
+  EXPECT_EQ(self.status, "ok");
+  EXPECT_LT(self.stats.max, 1e-12);
+  // Against the plain box, only the fin's samples are off (the box's own faces match exactly).
+  const MeshDeviation vs_box = mesh_deviation(odd, synth::box_mesh(0.1, 0.1, 0.1), 4000, rng);
+  EXPECT_EQ(vs_box.status, "ok");
+  EXPECT_LT(vs_box.stats.median, 1e-12);
+  EXPECT_GT(vs_box.stats.max, 0.01);
+}
+
 }  // namespace
 }  // namespace tabletop::shape
