@@ -256,6 +256,15 @@ def offsets(count, width=0.8):
     return step, [(j - (count - 1) / 2) * step for j in range(count)]
 
 
+def tick_style(labels):
+    """Category labels turned by 30 degrees when they would overlap (many or
+    long labels), else level."""
+    total = sum(len(str(label)) for label in labels)
+    if len(labels) > 8 or total > 60:
+        return {"rotation": 30, "ha": "right", "rotation_mode": "anchor"}
+    return {}
+
+
 def color(index):
     """The index-th colour of matplotlib's default cycle."""
     return f"C{index % 10}"
@@ -340,7 +349,7 @@ def draw_box(run, spec):
             box.set(facecolor=color(j), alpha=0.6)
     ax.set_xticks(range(len(groups)))
     if hue:
-        ax.set_xticklabels(list(groups))
+        ax.set_xticklabels(list(groups), **tick_style(groups))
         handles = [Patch(facecolor=color(j), alpha=0.6) for j in range(len(hues))]
         ax.legend(handles, hues, title=hue, fontsize="small")
     else:
@@ -398,7 +407,7 @@ def draw_bar_ci(run, spec):
             label=hue_value,
         )
     ax.set_xticks(range(len(groups)))
-    ax.set_xticklabels(list(groups))
+    ax.set_xticklabels(list(groups), **tick_style(groups))
     if hue:
         ax.legend(title=hue, fontsize="small")
     return fig
