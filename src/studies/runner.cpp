@@ -116,14 +116,19 @@ void write_report(const Study& study, const Params& params, const TrialTables& t
   const Aggregation agg = study.aggregate(params, tables);
   std::ostringstream md;
   md << "# " << study.title() << "\n\n" << run_title << "\n\n";
-  const std::size_t ok = [&] {
-    std::size_t n = 0;
+  // Trials, not rows: a trial that scores several methods has one row per method.
+  std::set<std::string> all, ok;
+  {
     const std::size_t c = tables.trials.column("status");
-    for (const auto& r : tables.trials.rows()) n += format_cell(r[c]) == "ok";
-    return n;
-  }();
-  md << "Trials: " << tables.trials.size() << " (" << ok << " ok, " << tables.trials.size() - ok
-     << " not ok; see `trials.csv`, columns `status` and `error`).\n\n";
+    const std::size_t id = tables.trials.column("trial");
+    for (const auto& r : tables.trials.rows()) {
+      all.insert(format_cell(r[id]));
+      if (format_cell(r[c]) == "ok") ok.insert(format_cell(r[id]));
+    }
+  }
+  md << "Trials: " << all.size() << " (" << ok.size() << " ok, " << all.size() - ok.size()
+     << " not ok; see `trials.csv`, columns `status` and `error`; " << tables.trials.size()
+     << " rows).\n\n";
   if (!agg.notes_markdown.empty()) md << agg.notes_markdown << "\n\n";
   for (const auto& t : agg.tables) {
     const std::string folder = t.deterministic ? "tables/" : "timing/";

@@ -672,7 +672,9 @@ Aggregation shape_aggregate(const Params& p, const TrialTables& tt) {
       "looks down at it (ray-cast depth, Gaussian disparity noise, a few mismatches); the "
       "segmentation mask is known. The symmetry plane is searched over shifts (and "
       "orientations), the cloud mirrored, and meshed by Poisson reconstruction; the baseline "
-      "is the Delaunay triangulation of the table projection closed down to the table. "
+      "is the Delaunay triangulation of the table projection of the seen points, closed by "
+      "its contour triangulated again as the back side (or, with `delaunay.back: table`, "
+      "extruded down to the table). "
       "Deviation is the exact distance of uniform samples of the true surface to each mesh "
       "(MeshDev), so a mesh that misses part of the object is penalised there.";
   return agg;
