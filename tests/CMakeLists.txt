@@ -25,6 +25,7 @@ tabletop_tests(synth tabletop::synth)
 tabletop_tests(io tabletop::io)
 tabletop_tests(segment tabletop::segment tabletop::io)
 tabletop_tests(shape tabletop::shape tabletop::synth)
+tabletop_tests(grasp tabletop::grasp)
 tabletop_tests(studies tabletop::studies)
 tabletop_tests(app tabletop::core)
 # These drive the `tabletop` command itself.
