@@ -1,0 +1,72 @@
+#pragma once
+// RBF support vector machines through libsvm (Chang & Lin), as the thesis used them: C-SVC with
+// k(x, y) = exp(-gamma |x - y|^2) (gamma = 1 / (2 sigma^2)), Platt-scaled probabilities, and a
+// grid search over C and gamma by k-fold cross-validation (the libsvm guide's procedure).
+//
+// libsvm draws its random numbers (the folds of the cross-validation, and those inside Platt
+// scaling) from the C library's rand(): every call here seeds it first with srand(seed), so
+// results are reproducible, but two calls must not run at once in one process (a study using
+// these says it is not thread-safe, and its trials run in worker processes).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tabletop::grasp {
+
+struct SvmParams {
+  double c = 1.0;
+  double gamma = 0.5;
+  bool probability = true;  // fit Platt's sigmoid (libsvm's internal 5-fold cross-validation)
+  double eps = 1e-3;        // libsvm's stopping tolerance
+  double cache_mb = 100;
+  std::uint64_t seed = 1;
+};
+
+class SvmModel {
+ public:
+  SvmModel();
+  ~SvmModel();
+  SvmModel(SvmModel&&) noexcept;
+  SvmModel& operator=(SvmModel&&) noexcept;
+  /// Signed distance-like decision value, positive for class 1.
+  double decision(const Eigen::VectorXd& x) const;
+  /// Platt probability of class 1 (requires SvmParams::probability); NaN otherwise.
+  double probability(const Eigen::VectorXd& x) const;
+  int support_vectors() const;
+
+ private:
+  friend SvmModel train_svm(const Eigen::MatrixXd&, const std::vector<int>&, const SvmParams&);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Trains on the rows of x with labels 0 / 1 (both present). Throws std::invalid_argument for
+/// size mismatches, other labels, a single class, non-finite features, or parameters libsvm
+/// rejects (its message).
+SvmModel train_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                   const SvmParams& params);
+
+struct SvmGridParams {
+  std::vector<double> log2_c = {-5, -3, -1, 1, 3, 5, 7, 9, 11, 13, 15};  // the libsvm guide's
+  std::vector<double> log2_gamma = {-15, -13, -11, -9, -7, -5, -3, -1, 1, 3};
+  int folds = 5;
+  std::uint64_t seed = 1;
+};
+
+struct SvmGridPoint {
+  double c = 0, gamma = 0, accuracy = 0;  // cross-validated accuracy
+};
+
+struct SvmGridResult {
+  double c = 0, gamma = 0, accuracy = 0;  // the best point (first in grid order on ties)
+  std::vector<SvmGridPoint> grid;         // every point, C outer, gamma inner
+};
+
+/// k-fold cross-validation (libsvm's svm_cross_validation, seeded) at every grid point.
+/// Throws std::invalid_argument as train_svm, and for folds < 2 or more folds than samples.
+SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                              const SvmGridParams& params);
+
+}  // namespace tabletop::grasp

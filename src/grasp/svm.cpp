@@ -1,0 +1,160 @@
+#include "tabletop/grasp/svm.hpp"
+
+#include <libsvm/svm.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace tabletop::grasp {
+namespace {
+
+void quiet(const char*) {}
+
+// A libsvm problem over the rows of x: dense nodes (index 1..d, then -1), kept alive with it.
+struct Problem {
+  std::vector<std::vector<svm_node>> rows;
+  std::vector<svm_node*> pointers;
+  std::vector<double> y;
+  svm_problem prob{};
+};
+
+std::vector<svm_node> nodes(const Eigen::VectorXd& x) {
+  std::vector<svm_node> v(static_cast<std::size_t>(x.size()) + 1);
+  for (Eigen::Index j = 0; j < x.size(); ++j)
+    v[static_cast<std::size_t>(j)] = {static_cast<int>(j) + 1, x(j)};
+  v.back() = {-1, 0.0};
+  return v;
+}
+
+std::unique_ptr<Problem> make_problem(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                                      const char* who) {
+  if (x.rows() == 0) throw std::invalid_argument(std::string(who) + ": no samples");
+  if (static_cast<std::size_t>(x.rows()) != labels.size())
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(labels.size()) +
+                                " labels for " + std::to_string(x.rows()) + " samples");
+  if (!x.allFinite()) throw std::invalid_argument(std::string(who) + ": non-finite feature");
+  bool zero = false, one = false;
+  auto p = std::make_unique<Problem>();
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    const int l = labels[static_cast<std::size_t>(i)];
+    if (l != 0 && l != 1)
+      throw std::invalid_argument(std::string(who) + ": label " + std::to_string(i) + " = " +
+                                  std::to_string(l) + " (must be 0 or 1)");
+    zero |= l == 0, one |= l == 1;
+    p->rows.push_back(nodes(x.row(i).transpose()));
+    p->y.push_back(l);
+  }
+  if (!zero || !one)
+    throw std::invalid_argument(std::string(who) + ": needs samples of both classes");
+  for (auto& r : p->rows) p->pointers.push_back(r.data());
+  p->prob.l = static_cast<int>(x.rows());
+  p->prob.y = p->y.data();
+  p->prob.x = p->pointers.data();
+  return p;
+}
+
+svm_parameter make_param(double c, double gamma, bool probability, double eps, double cache_mb) {
+  svm_parameter s{};
+  s.svm_type = C_SVC;
+  s.kernel_type = RBF;
+  s.gamma = gamma;
+  s.C = c;
+  s.eps = eps;
+  s.cache_size = cache_mb;
+  s.shrinking = 1;
+  s.probability = probability ? 1 : 0;
+  s.nr_weight = 0;
+  return s;
+}
+
+void check(const svm_problem& prob, const svm_parameter& param, const char* who) {
+  if (const char* e = svm_check_parameter(&prob, &param))
+    throw std::invalid_argument(std::string(who) + ": " + e);
+}
+
+}  // namespace
+
+struct SvmModel::Impl {
+  std::unique_ptr<Problem> problem;  // libsvm's model points into the training vectors
+  svm_model* model = nullptr;
+  double sign = 1;    // +1 when libsvm's first label is 1
+  int one_index = 0;  // position of label 1 in libsvm's probability output
+  bool probability = false;
+  ~Impl() {
+    if (model) svm_free_and_destroy_model(&model);
+  }
+};
+
+SvmModel::SvmModel() = default;
+SvmModel::~SvmModel() = default;
+SvmModel::SvmModel(SvmModel&&) noexcept = default;
+SvmModel& SvmModel::operator=(SvmModel&&) noexcept = default;
+
+double SvmModel::decision(const Eigen::VectorXd& x) const {
+  if (!impl_) throw std::logic_error("SvmModel::decision on an untrained model");
+  const auto v = nodes(x);
+  double dec = 0;
+  svm_predict_values(impl_->model, v.data(), &dec);
+  return impl_->sign * dec;
+}
+
+double SvmModel::probability(const Eigen::VectorXd& x) const {
+  if (!impl_) throw std::logic_error("SvmModel::probability on an untrained model");
+  if (!impl_->probability) return NAN;
+  const auto v = nodes(x);
+  double p[2] = {0, 0};
+  svm_predict_probability(impl_->model, v.data(), p);
+  return p[impl_->one_index];
+}
+
+int SvmModel::support_vectors() const { return impl_ ? impl_->model->l : 0; }
+
+SvmModel train_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                   const SvmParams& params) {
+  svm_set_print_string_function(&quiet);
+  auto impl = std::make_unique<SvmModel::Impl>();
+  impl->problem = make_problem(x, labels, "train_svm");
+  const svm_parameter param =
+      make_param(params.c, params.gamma, params.probability, params.eps, params.cache_mb);
+  check(impl->problem->prob, param, "train_svm");
+  std::srand(static_cast<unsigned>(params.seed));
+  impl->model = svm_train(&impl->problem->prob, &param);
+  int order[2] = {0, 0};
+  svm_get_labels(impl->model, order);
+  impl->sign = order[0] == 1 ? 1.0 : -1.0;
+  impl->one_index = order[0] == 1 ? 0 : 1;
+  impl->probability = params.probability;
+  SvmModel m;
+  m.impl_ = std::move(impl);
+  return m;
+}
+
+SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                              const SvmGridParams& params) {
+  svm_set_print_string_function(&quiet);
+  const auto problem = make_problem(x, labels, "grid_search_svm");
+  if (params.folds < 2 || params.folds > problem->prob.l)
+    throw std::invalid_argument("grid_search_svm: folds = " + std::to_string(params.folds) +
+                                " (must be in [2, samples = " + std::to_string(problem->prob.l) +
+                                "])");
+  SvmGridResult out;
+  std::vector<double> target(static_cast<std::size_t>(problem->prob.l));
+  for (double lc : params.log2_c)
+    for (double lg : params.log2_gamma) {
+      const svm_parameter param = make_param(std::exp2(lc), std::exp2(lg), false, 1e-3, 100);
+      check(problem->prob, param, "grid_search_svm");
+      std::srand(static_cast<unsigned>(params.seed));
+      svm_cross_validation(&problem->prob, &param, params.folds, target.data());
+      int right = 0;
+      for (std::size_t i = 0; i < target.size(); ++i) right += target[i] == problem->y[i];
+      const SvmGridPoint g{param.C, param.gamma, static_cast<double>(right) / target.size()};
+      out.grid.push_back(g);
+      if (out.grid.size() == 1 || g.accuracy > out.accuracy)
+        out.c = g.c, out.gamma = g.gamma, out.accuracy = g.accuracy;
+    }
+  return out;
+}
+
+}  // namespace tabletop::grasp

@@ -1,0 +1,88 @@
+// The libsvm pipeline: a separable toy set is separated perfectly, decisions and Platt
+// probabilities rank alike, the grid search is reproducible and picks a perfect point.
+#include "tabletop/grasp/svm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+
+namespace tabletop::grasp {
+namespace {
+
+// Two Gaussian blobs in 2D, `gap` apart, n each.
+void blobs(int n, double gap, std::uint64_t seed, Eigen::MatrixXd* x, std::vector<int>* y) {
+  Rng rng(seed);
+  x->resize(2 * n, 2);
+  y->clear();
+  for (int i = 0; i < 2 * n; ++i) {
+    const int l = i % 2;
+    (*x)(i, 0) = rng.normal(l ? gap : 0.0, 1.0);
+    (*x)(i, 1) = rng.normal(0.0, 1.0);
+    y->push_back(l);
+  }
+}
+
+TEST(Svm, SeparatesASeparableSetPerfectly) {
+  Eigen::MatrixXd x, xt;
+  std::vector<int> y, yt;
+  blobs(40, 12.0, 1, &x, &y);
+  blobs(40, 12.0, 2, &xt, &yt);
+  const SvmModel m = train_svm(x, y, {.c = 10, .gamma = 0.1});
+  for (Eigen::Index i = 0; i < xt.rows(); ++i) {
+    EXPECT_EQ(m.decision(xt.row(i).transpose()) > 0, yt[static_cast<std::size_t>(i)] == 1) << i;
+    const double p = m.probability(xt.row(i).transpose());
+    EXPECT_EQ(p > 0.5, yt[static_cast<std::size_t>(i)] == 1) << i;
+  }
+  EXPECT_GT(m.support_vectors(), 0);
+}
+
+TEST(Svm, DecisionsAndProbabilitiesRankAlike) {
+  Eigen::MatrixXd x, xt;
+  std::vector<int> y, yt;
+  blobs(60, 1.5, 3, &x, &y);  // overlapping
+  blobs(100, 1.5, 4, &xt, &yt);
+  const SvmModel m = train_svm(x, y, {.c = 1, .gamma = 0.5, .seed = 7});
+  std::vector<double> dec, prob;
+  for (Eigen::Index i = 0; i < xt.rows(); ++i) {
+    dec.push_back(m.decision(xt.row(i).transpose()));
+    prob.push_back(m.probability(xt.row(i).transpose()));
+  }
+  const double a = auc(dec, yt), b = auc(prob, yt);
+  EXPECT_GT(a, 0.7);
+  EXPECT_NEAR(a, b, 1e-12);  // Platt's sigmoid is monotone in the decision value
+  // The same seed gives the same probabilities.
+  const SvmModel again = train_svm(x, y, {.c = 1, .gamma = 0.5, .seed = 7});
+  for (Eigen::Index i = 0; i < 10; ++i)
+    EXPECT_EQ(again.probability(xt.row(i).transpose()), prob[static_cast<std::size_t>(i)]);
+}
+
+TEST(Svm, GridSearchIsReproducibleAndFindsAPerfectPoint) {
+  Eigen::MatrixXd x;
+  std::vector<int> y;
+  blobs(30, 10.0, 5, &x, &y);
+  const SvmGridParams gp{{-1, 1, 3}, {-5, -3, -1}, 5, 11};
+  const SvmGridResult a = grid_search_svm(x, y, gp);
+  const SvmGridResult b = grid_search_svm(x, y, gp);
+  ASSERT_EQ(a.grid.size(), 9u);
+  EXPECT_EQ(a.accuracy, 1.0);
+  for (std::size_t k = 0; k < a.grid.size(); ++k) EXPECT_EQ(a.grid[k].accuracy, b.grid[k].accuracy);
+  EXPECT_EQ(a.grid[0].c, 0.5);
+  EXPECT_EQ(a.grid[0].gamma, 1.0 / 32);
+}
+
+TEST(Svm, RejectsBadInput) {
+  Eigen::MatrixXd x(3, 1);
+  x << 0, 1, 2;
+  EXPECT_THROW(train_svm(x, {0, 0, 0}, {}), std::invalid_argument);  // one class
+  EXPECT_THROW(train_svm(x, {0, 1}, {}), std::invalid_argument);
+  EXPECT_THROW(train_svm(x, {0, 1, 3}, {}), std::invalid_argument);
+  EXPECT_THROW(train_svm(x, {0, 1, 1}, {.c = -1}), std::invalid_argument);  // libsvm's check
+  EXPECT_THROW(grid_search_svm(x, {0, 1, 1}, {.folds = 5}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tabletop::grasp
