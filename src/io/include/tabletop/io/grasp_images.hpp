@@ -1,0 +1,55 @@
+#pragma once
+// Labelled grasp images from disk: PNG images and masks, and the grasp rectangles of the Jacquard
+// and Cornell datasets (../shared/data/grasp_images/). A grasp point is a rectangle's centre.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tabletop/core/image.hpp"
+
+namespace tabletop::io {
+
+/// An oriented grasp rectangle in image pixels (x right, y down).
+struct GraspRectangle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double angle_rad = 0;   // of the opening direction, counter-clockwise as displayed
+  double opening_px = 0;  // along the opening direction (the gripper's stroke)
+  double jaw_px = 0;      // across it (the jaws' size)
+  std::array<Eigen::Vector2d, 4> corners{};  // in order around the rectangle
+};
+
+struct LabelledImage {
+  std::string name;  // file stem without the _RGB / r suffix
+  RgbImage image;
+  Mask mask;  // 1 = object; empty (0 x 0) when the dataset has none (Cornell)
+  std::vector<GraspRectangle> grasps;
+};
+
+/// An 8-bit PNG (or any format OpenCV reads) as RGB. DataError naming the file when missing or
+/// unreadable.
+RgbImage read_rgb_image(const std::filesystem::path& path);
+/// A grey or colour image as a mask: 1 where any channel is non-zero. DataError as above.
+Mask read_mask_image(const std::filesystem::path& path);
+
+/// Jacquard's `*_grasps.txt`: one grasp per line, `x;y;theta_deg;opening;jaw_size` in pixels
+/// (theta counter-clockwise as displayed). DataError naming the file and line for a line that is
+/// not five finite numbers, a negative size, or a file without grasps.
+std::vector<GraspRectangle> read_jacquard_grasps(const std::filesystem::path& path);
+
+/// Cornell's `pcdNNNNcpos.txt`: four `x y` corner lines per rectangle. A rectangle with a NaN
+/// corner is skipped (the dataset marks unusable ones so). DataError naming the file and line for
+/// a line that is not two numbers or a count of lines not a multiple of four.
+std::vector<GraspRectangle> read_cornell_grasps(const std::filesystem::path& path);
+
+/// Every view `<k>_<id>_RGB.png` under `dir` (recursively), with its `_mask.png` and
+/// `_grasps.txt`, sorted by path. DataError naming the file for a missing companion, a mask of
+/// another size than its image, or a mask without an object pixel; and for a folder without views.
+std::vector<LabelledImage> load_jacquard(const std::filesystem::path& dir);
+
+/// Cornell's `pcdNNNNr.png` with its `pcdNNNNcpos.txt` (no mask).
+LabelledImage load_cornell(const std::filesystem::path& rgb_png);
+
+}  // namespace tabletop::io
