@@ -4,6 +4,7 @@
 #include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/occupancy_kernels.hpp"
 #include "tabletop/studies/shape_completion.hpp"
+#include "tabletop/studies/shape_context.hpp"
 #include "tabletop/studies/study.hpp"
 
 namespace tabletop::studies {
@@ -14,6 +15,7 @@ const std::vector<std::unique_ptr<Study>>& registry() {
     s.push_back(make_occupancy_kernels_study());
     s.push_back(make_height_maps_study());
     s.push_back(make_shape_completion_study());
+    s.push_back(make_shape_context_study());
     return s;
   }();
   return studies;

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: occupancy\nseed: 1\n",
                   {},
                   "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps, "
-                  "shape-completion"},
+                  "shape-completion, shape-context"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -196,6 +196,15 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: shape-completion\nmesh:\n  poisson_depths: [5, 11]\n",
                   {},
                   "FILE:3: mesh.poisson_depths: 11 is out of range [1, 10]"},
+        BadConfig{"grasp_unknown_training_set",
+                  "study: shape-context\ntraining_sets: [pencils, teapots]\n",
+                  {},
+                  "FILE:2: training_sets: 'teapots' is not one of pencils, mugs_cups, "
+                  "pencils_erasers_martini, pencils_mugs"},
+        BadConfig{"grasp_unknown_model",
+                  "study: shape-context\nmodels: [SCSVM, SCLog]\n",
+                  {},
+                  "FILE:2: models: 'SCLog' is not one of SCOrigSVM, SCSVM, OrigSVM, OrigLog"},
         BadConfig{
             "recorded_dir_missing",
             "study: occupancy-kernels\nsource: recorded\nrecorded:\n  dir: /nonexistent/clouds\n",
@@ -277,7 +286,8 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
 
 TEST(Cli, ConfigDocsAreUpToDate) {
   const fs::path dir = fresh_dir("cli_docs");
-  for (const std::string study : {"occupancy-kernels", "height-maps", "shape-completion"}) {
+  for (const std::string study :
+       {"occupancy-kernels", "height-maps", "shape-completion", "shape-context"}) {
     const CliResult r = run_tabletop({"describe", study, "--markdown"}, dir);
     ASSERT_EQ(r.status, 0) << r.err;
     const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config" / (study + ".md");
@@ -301,7 +311,7 @@ TEST(Cli, UnknownStudyForDescribe) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
-            "height-maps, shape-completion\n");
+            "height-maps, shape-completion, shape-context\n");
 }
 
 }  // namespace

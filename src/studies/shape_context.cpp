@@ -1,0 +1,357 @@
+// Study 7 (thesis sec. 7.4): grasping points from global shape against local appearance. A trial
+// is one training set: synthetic labelled images of its classes (training and test images drawn
+// separately), per-patch shape-context and filter-bank descriptors, the four models (SCOrigSVM,
+// SCSVM, OrigSVM, OrigLog) trained on balanced patch samples, and each scored on every test
+// patch that shows the object: ROC, AUC and the best accuracy over thresholds.
+//
+// Not yet here (labelled as such in the README): the repeatability score on 80 images, the
+// robustness to degraded masks, the Jacquard evaluation and the probability-map figure.
+#include "tabletop/studies/shape_context.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "table_query.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+#include "tabletop/grasp/filter_bank.hpp"
+#include "tabletop/grasp/logistic.hpp"
+#include "tabletop/grasp/shape_context.hpp"
+#include "tabletop/grasp/svm.hpp"
+#include "tabletop/synth/grasp_images.hpp"
+
+namespace tabletop::studies {
+namespace {
+
+using detail::distinct_values;
+using detail::metric_values;
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The thesis's four training sets.
+const std::vector<std::pair<std::string, std::vector<std::string>>> kTrainingSets{
+    {"pencils", {"pencil"}},
+    {"mugs_cups", {"mug", "cup"}},
+    {"pencils_erasers_martini", {"pencil", "eraser", "martini_glass"}},
+    {"pencils_mugs", {"pencil", "mug"}}};
+const std::vector<std::string> kModels{"SCOrigSVM", "SCSVM", "OrigSVM", "OrigLog"};
+
+ParamSchema sc_schema() {
+  ParamSchema s;
+  std::vector<std::string> sets;
+  for (const auto& [name, classes] : kTrainingSets) sets.push_back(name);
+  s.add_choice_list("training_sets", sets, sets,
+                    "The thesis's training sets: pencils; mugs and cups; pencils, erasers and "
+                    "martini glasses; pencils and mugs.");
+  s.add_choice_list("models", kModels, kModels,
+                    "SCOrigSVM (both features, SVM), SCSVM (shape context, SVM), OrigSVM (filter "
+                    "bank, SVM), OrigLog (filter bank, logistic regression).");
+  s.add_int("images.train_per_class", 20, 1, 100000, "Synthetic training images per class.");
+  s.add_int("images.test_per_class", 10, 1, 100000, "Synthetic test images per class.");
+  s.add_double("patches.positive_fraction", 0.3, 0.01, 1.0,
+               "A patch is positive when at least this fraction of its pixels is grasp region.");
+  s.add_double("patches.object_fraction", 0.1, 0.0, 1.0,
+               "Patches with at least this fraction of object pixels are scored (and sampled).");
+  s.add_int("patches.negatives_per_positive", 1, 1, 100,
+            "Training negatives sampled per positive (balanced training sets).");
+  s.add_int("patches.max_positives_per_image", 30, 1, 10000,
+            "At most this many positive training patches per image (uniformly sampled).");
+  s.add_int("shape_context.samples", 300, 10, 5000, "Contour points N.");
+  s.add_int("shape_context.angle_bins", 12, 1, 72, "Angle bins of the log-polar histogram.");
+  s.add_int("shape_context.radius_bins", 5, 1, 20, "Log-radius bins.");
+  s.add_int("patch_px", 10, 2, 100, "Patch edge [px].");
+  s.add_int_list("window_radii", {0, 1, 2}, 0, 20,
+                 "The three scales: windows of (2k+1) x (2k+1) patches around each patch.");
+  s.add_double_list("svm.log2_c", {-3, -1, 1, 3, 5, 7}, -20, 20,
+                    "Grid of log2 C for the SVMs' cross-validated search.");
+  s.add_double_list("svm.log2_gamma", {-11, -9, -7, -5, -3}, -30, 10,
+                    "Grid of log2 gamma (gamma = 1 / (2 sigma^2), standardised features).");
+  s.add_int("svm.folds", 5, 2, 20, "Cross-validation folds of the grid search.");
+  s.add_double("logistic.c", 1.0, 1e-6, 1e6, "Inverse L2 strength of the logistic regression.");
+  return s;
+}
+
+struct ImageFeatures {
+  grasp::PatchFeatures sc, fb;
+  std::vector<int> label;  // per patch: 1 positive, 0 negative, -1 not scored
+};
+
+ImageFeatures features_of(const synth::Rendering& r, const Params& p, Rng& rng) {
+  grasp::ShapeContextParams scp;
+  scp.samples = static_cast<int>(p.get_int("shape_context.samples"));
+  scp.angle_bins = static_cast<int>(p.get_int("shape_context.angle_bins"));
+  scp.radius_bins = static_cast<int>(p.get_int("shape_context.radius_bins"));
+  scp.patch_px = static_cast<int>(p.get_int("patch_px"));
+  scp.window_radii.clear();
+  for (auto k : p.get_int_list("window_radii")) scp.window_radii.push_back(static_cast<int>(k));
+  grasp::FilterBankParams fbp;
+  fbp.patch_px = scp.patch_px;
+  fbp.window_radii = scp.window_radii;
+  ImageFeatures f;
+  const auto pts = grasp::object_contour(r.image, r.object, scp, rng);
+  const auto hist = grasp::shape_context_histograms(pts, scp);
+  f.sc = grasp::shape_context_patches(pts, hist, r.image.width, r.image.height, scp);
+  f.fb = grasp::filter_bank_patches(r.image, fbp);
+  const double pos = p.get_double("patches.positive_fraction");
+  const double obj = p.get_double("patches.object_fraction");
+  const int pp = scp.patch_px;
+  f.label.assign(static_cast<std::size_t>(f.sc.cols) * f.sc.rows, -1);
+  for (int pr = 0; pr < f.sc.rows; ++pr)
+    for (int pc = 0; pc < f.sc.cols; ++pc) {
+      int o = 0, g = 0;
+      for (int y = pr * pp; y < (pr + 1) * pp; ++y)
+        for (int x = pc * pp; x < (pc + 1) * pp; ++x) o += r.object.at(x, y), g += r.grasp.at(x, y);
+      const double n = pp * pp;
+      if (o / n < obj && g == 0) continue;
+      f.label[static_cast<std::size_t>(pr) * f.sc.cols + pc] = g / n >= pos ? 1 : 0;
+    }
+  return f;
+}
+
+// Feature row of a patch for a model: shape context, filter bank, or both.
+void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
+                std::vector<double>* out) {
+  if (sc)
+    for (int k = 0; k < f.sc.dim; ++k)
+      out->push_back(f.sc.data[patch * static_cast<std::size_t>(f.sc.dim) + k]);
+  if (fb)
+    for (int k = 0; k < f.fb.dim; ++k)
+      out->push_back(f.fb.data[patch * static_cast<std::size_t>(f.fb.dim) + k]);
+}
+
+class ScPlan final : public StudyPlan {
+ public:
+  ScPlan(const Params& p, const RunEnv& env)
+      : p_(p),
+        seed_(env.seed),
+        sets_(p.get_string_list("training_sets")),
+        models_(p.get_string_list("models")) {}
+  std::size_t num_trials() const override { return sets_.size(); }
+  std::vector<std::string> key_columns() const override { return {"training_set"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override { return {sets_[i]}; }
+  std::vector<std::string> inner_key_columns() const override { return {"model"}; }
+  std::vector<std::string> result_columns() const override {
+    return {"dim",           "train_patches",  "test_patches", "test_positives", "auc",
+            "best_accuracy", "best_threshold", "svm_c",        "svm_gamma",      "svm_cv_accuracy"};
+  }
+  std::vector<std::string> curve_columns() const override { return {"model", "fpr", "tpr"}; }
+  std::vector<std::string> timing_columns() const override { return {"stage", "seconds"}; }
+  // libsvm draws from the C library's rand() (seeded per call): one trial per process.
+  bool thread_safe() const override { return false; }
+
+  TrialOutput run_trial(std::size_t i) const override {
+    TrialOutput out;
+    auto t = Clock::now();
+    auto lap = [&](const std::string& s) {
+      out.timing_rows.push_back({s, seconds_since(t)});
+      t = Clock::now();
+    };
+    const auto& classes =
+        std::find_if(kTrainingSets.begin(), kTrainingSets.end(), [&](const auto& s) {
+          return s.first == sets_[i];
+        })->second;
+    const synth::GraspImageParams gp;
+    // Image k of a class is the same in every training set (its own seed); test images come
+    // from a separate stream.
+    auto images = [&](const std::string& split, int per_class) {
+      std::vector<ImageFeatures> v;
+      for (const auto& c : classes)
+        for (int k = 0; k < per_class; ++k) {
+          Rng rng =
+              Rng::derive(seed_, "shape-context/" + split + "/" + c, static_cast<std::uint64_t>(k));
+          const synth::Rendering r = synth::random_grasp_image(synth::grasp_class(c), gp, rng);
+          v.push_back(features_of(r, p_, rng));
+        }
+      return v;
+    };
+    const auto train = images("train", static_cast<int>(p_.get_int("images.train_per_class")));
+    const auto test = images("test", static_cast<int>(p_.get_int("images.test_per_class")));
+    lap("render_and_describe");
+
+    // Balanced training sample: up to max positives per image, negatives_per_positive as many
+    // negatives (uniformly among the image's scored negatives).
+    Rng srng = Rng::derive(seed_, "shape-context/sample", i);
+    std::vector<std::pair<std::size_t, std::size_t>> picks;  // (image, patch)
+    std::vector<int> y;
+    const auto max_pos = static_cast<std::size_t>(p_.get_int("patches.max_positives_per_image"));
+    const auto neg_per = static_cast<std::size_t>(p_.get_int("patches.negatives_per_positive"));
+    for (std::size_t m = 0; m < train.size(); ++m) {
+      std::vector<std::size_t> pos, neg;
+      for (std::size_t q = 0; q < train[m].label.size(); ++q)
+        (train[m].label[q] == 1 ? pos : neg).push_back(q), (void)0;
+      neg.erase(std::remove_if(neg.begin(), neg.end(),
+                               [&](std::size_t q) { return train[m].label[q] != 0; }),
+                neg.end());
+      auto take = [&](std::vector<std::size_t> v, std::size_t n, int l) {
+        for (std::size_t k = 0; k < std::min(n, v.size()); ++k) {
+          std::swap(v[k], v[k + srng.uniform_index(v.size() - k)]);
+          picks.emplace_back(m, v[k]);
+          y.push_back(l);
+        }
+      };
+      const std::size_t np = std::min(max_pos, pos.size());
+      take(pos, np, 1);
+      take(neg, np * neg_per, 0);
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> tests;
+    std::vector<int> yt;
+    for (std::size_t m = 0; m < test.size(); ++m)
+      for (std::size_t q = 0; q < test[m].label.size(); ++q)
+        if (test[m].label[q] >= 0) tests.emplace_back(m, q), yt.push_back(test[m].label[q]);
+    std::int64_t test_pos = 0;
+    for (int l : yt) test_pos += l;
+
+    for (const auto& model : models_) {
+      const bool sc = model == "SCOrigSVM" || model == "SCSVM";
+      const bool fb = model != "SCSVM";
+      auto matrix = [&](const std::vector<ImageFeatures>& imgs,
+                        const std::vector<std::pair<std::size_t, std::size_t>>& at) {
+        std::vector<double> flat;
+        for (const auto& [m, q] : at) append_row(imgs[m], q, sc, fb, &flat);
+        const Eigen::Index d = at.empty() ? 0 : static_cast<Eigen::Index>(flat.size() / at.size());
+        Eigen::MatrixXd x(static_cast<Eigen::Index>(at.size()), d);
+        for (Eigen::Index r = 0; r < x.rows(); ++r)
+          for (Eigen::Index c = 0; c < d; ++c) x(r, c) = flat[static_cast<std::size_t>(r * d + c)];
+        return x;
+      };
+      Eigen::MatrixXd x = matrix(train, picks), xt = matrix(test, tests);
+      // Standardise with the training statistics (constant features left at 0).
+      const Eigen::RowVectorXd mean = x.colwise().mean();
+      Eigen::RowVectorXd sd = ((x.rowwise() - mean).array().square().colwise().sum() /
+                               std::max<Eigen::Index>(1, x.rows() - 1))
+                                  .sqrt();
+      for (Eigen::Index c = 0; c < sd.size(); ++c)
+        if (!(sd(c) > 0)) sd(c) = 1;
+      x = (x.rowwise() - mean).array().rowwise() / sd.array();
+      xt = (xt.rowwise() - mean).array().rowwise() / sd.array();
+      std::vector<double> score(static_cast<std::size_t>(xt.rows()));
+      Cell c_cell, g_cell, cv_cell;
+      if (model == "OrigLog") {
+        grasp::LogisticParams lp;
+        lp.c = p_.get_double("logistic.c");
+        const grasp::LogisticModel m = grasp::fit_logistic(x, y, lp);
+        for (Eigen::Index r = 0; r < xt.rows(); ++r)
+          score[static_cast<std::size_t>(r)] = m.probability(xt.row(r).transpose());
+      } else {
+        grasp::SvmGridParams g;
+        g.log2_c = p_.get_double_list("svm.log2_c");
+        g.log2_gamma = p_.get_double_list("svm.log2_gamma");
+        g.folds = static_cast<int>(p_.get_int("svm.folds"));
+        g.seed = seed_ + i;
+        const grasp::SvmGridResult best = grasp::grid_search_svm(x, y, g);
+        const grasp::SvmModel m =
+            grasp::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
+        for (Eigen::Index r = 0; r < xt.rows(); ++r)
+          score[static_cast<std::size_t>(r)] = m.probability(xt.row(r).transpose());
+        c_cell = number_cell(best.c), g_cell = number_cell(best.gamma),
+        cv_cell = number_cell(best.accuracy);
+      }
+      lap("fit_" + model);
+      const auto roc = roc_curve(score, yt);
+      // Best accuracy over thresholds: sweep the sorted scores.
+      std::vector<std::size_t> order(score.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return score[a] > score[b]; });
+      const double n = static_cast<double>(score.size());
+      double tp = 0, fp = 0, best_acc = (n - test_pos) / n, best_thr = INFINITY;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        (yt[order[k]] ? tp : fp) += 1;
+        if (k + 1 < order.size() && score[order[k + 1]] == score[order[k]]) continue;
+        const double acc = (tp + (n - test_pos - fp)) / n;
+        if (acc > best_acc) best_acc = acc, best_thr = score[order[k]];
+      }
+      out.rows.push_back({model, static_cast<std::int64_t>(x.cols()),
+                          static_cast<std::int64_t>(x.rows()), static_cast<std::int64_t>(xt.rows()),
+                          test_pos, number_cell(auc(score, yt)), number_cell(best_acc),
+                          number_cell(best_thr), c_cell, g_cell, cv_cell});
+      for (const auto& pt : roc)
+        out.curves.push_back({model, number_cell(pt.fpr), number_cell(pt.tpr)});
+    }
+    return out;
+  }
+
+ private:
+  Params p_;
+  std::uint64_t seed_;
+  std::vector<std::string> sets_, models_;
+};
+
+Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
+  const Table& t = tt.trials;
+  Aggregation agg;
+  const auto sets = distinct_values(t, "training_set");
+  const auto models = distinct_values(t, "model");
+  std::vector<std::string> cols{"training_set"};
+  for (const auto& m : models) cols.push_back(m);
+  Table acc(cols), aucs(cols);
+  for (const auto& s : sets) {
+    std::vector<Cell> ra{s}, rb{s};
+    for (const auto& m : models) {
+      const auto a = metric_values(t, "best_accuracy", {{"training_set", s}, {"model", m}});
+      const auto b = metric_values(t, "auc", {{"training_set", s}, {"model", m}});
+      ra.push_back(a.empty() ? Cell{} : number_cell(a[0]));
+      rb.push_back(b.empty() ? Cell{} : number_cell(b[0]));
+    }
+    acc.add_row(ra);
+    aucs.add_row(rb);
+  }
+  agg.tables.push_back({"best_accuracy",
+                        "Best accuracy over thresholds on the test patches (thesis table 7.2 "
+                        "layout: rows training sets, columns models)",
+                        acc});
+  agg.tables.push_back({"auc", "Area under the ROC curve on the test patches", aucs});
+  Table timing(std::vector<std::string>{"stage", "n", "mean_s", "max_s"});
+  for (const auto& st : distinct_values(tt.timings, "stage")) {
+    const Summary sm = summarize(metric_values(tt.timings, "seconds", {{"stage", st}}));
+    timing.add_row(
+        {st, static_cast<std::int64_t>(sm.n), number_cell(sm.mean), number_cell(sm.max)});
+  }
+  agg.tables.push_back({"timing", "Wall time per stage and training set [s]", timing, false});
+  for (const auto& s : sets) {
+    Json f{{"kind", "roc"},
+           {"table", "curves.csv"},
+           {"series", "model"},
+           {"filter", {{"training_set", s}}},
+           {"title", "ROC of the grasping-point models, training set " + s}};
+    agg.figures.push_back({"roc_" + s,
+                           "ROC over the test patches that show the object, one curve per model "
+                           "(training set " +
+                               s + ").",
+                           f.dump()});
+  }
+  agg.notes_markdown =
+      "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`), "
+      "per-patch shape-context and filter-bank descriptors standardised with the training "
+      "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
+      "regression; the test set is images drawn separately. A patch is positive when enough of "
+      "it is grasp region; every patch that shows the object is scored. The repeatability, "
+      "robustness and Jacquard evaluations of the protocol are not in this version.";
+  return agg;
+}
+
+class ShapeContextStudy final : public Study {
+ public:
+  std::string name() const override { return "shape-context"; }
+  std::string title() const override {
+    return "Grasping points from global shape (shape context) against local appearance";
+  }
+  ParamSchema schema() const override { return sc_schema(); }
+  std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
+    return std::make_unique<ScPlan>(p, env);
+  }
+  Aggregation aggregate(const Params& p, const TrialTables& t) const override {
+    return sc_aggregate(p, t);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_shape_context_study() { return std::make_unique<ShapeContextStudy>(); }
+
+}  // namespace tabletop::studies

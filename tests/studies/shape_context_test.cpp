@@ -1,0 +1,57 @@
+// The shape-context study through the `tabletop` command: the CI config runs, every training
+// set has a row per model with a valid ROC, and the results do not depend on --jobs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "../cli_util.hpp"
+#include "tabletop/core/table.hpp"
+
+namespace tabletop::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path run_ci(int jobs) {
+  static const fs::path root = fresh_dir("sc_ci_" + std::to_string(::getpid()));
+  const fs::path out = root / ("jobs" + std::to_string(jobs));
+  const fs::path dir = out / "shape-context" / "ci";
+  if (!fs::exists(dir / "trials.csv")) {
+    const CliResult r = run_tabletop(
+        {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/ci.yaml").string(),
+         "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
+        root / "io");
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+  return dir;
+}
+
+TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
+  const fs::path dir = run_ci(1);
+  const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 4u * 4u);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.text(r, "status"), "ok");
+    const double auc = *t.number(r, "auc"), acc = *t.number(r, "best_accuracy");
+    EXPECT_GE(auc, 0.0);
+    EXPECT_LE(auc, 1.0);
+    // The best threshold is at least as good as calling every patch negative.
+    const double n = *t.number(r, "test_patches"), pos = *t.number(r, "test_positives");
+    EXPECT_GE(acc + 1e-12, (n - pos) / n);
+    EXPECT_GT(pos, 0.0);
+    const std::string m = t.text(r, "model");
+    EXPECT_EQ(*t.number(r, "dim"), m == "SCSVM" ? 180.0 : m == "SCOrigSVM" ? 282.0 : 102.0);
+    EXPECT_EQ(t.number(r, "svm_c").has_value(), m != "OrigLog");
+  }
+  const Table curves = Table::from_csv(slurp(dir / "curves.csv"), "curves.csv");
+  EXPECT_GT(curves.size(), 16u * 3);
+  EXPECT_TRUE(fs::exists(dir / "tables/best_accuracy.csv"));
+  EXPECT_TRUE(fs::exists(dir / "figures/roc_mugs_cups.png"));
+}
+
+TEST(ShapeContextCi, IsByteIdenticalAtOneAndTwoJobs) {
+  EXPECT_EQ(slurp(run_ci(1) / "trials.csv"), slurp(run_ci(2) / "trials.csv"));
+  EXPECT_EQ(slurp(run_ci(1) / "curves.csv"), slurp(run_ci(2) / "curves.csv"));
+}
+
+}  // namespace
+}  // namespace tabletop::testing
