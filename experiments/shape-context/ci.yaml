@@ -9,3 +9,5 @@ svm:
   log2_c: [-1, 3]
   log2_gamma: [-9, -5]
   folds: 3
+repeat:
+  images_per_class: 2

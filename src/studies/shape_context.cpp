@@ -4,8 +4,9 @@
 // SCSVM, OrigSVM, OrigLog) trained on balanced patch samples, and each scored on every test
 // patch that shows the object: ROC, AUC and the best accuracy over thresholds.
 //
-// Not yet here (labelled as such in the README): the repeatability score on 80 images, the
-// robustness to degraded masks, the Jacquard evaluation and the probability-map figure.
+// Also the repeatability score (the best local maxima of each model's probability map on images
+// of all 8 classes). Not yet here (labelled as such in the README): the robustness to degraded
+// masks, the Jacquard evaluation and the probability-map figure.
 #include "tabletop/studies/shape_context.hpp"
 
 #include <algorithm>
@@ -74,6 +75,9 @@ ParamSchema sc_schema() {
                     "Grid of log2 gamma (gamma = 1 / (2 sigma^2), standardised features).");
   s.add_int("svm.folds", 5, 2, 20, "Cross-validation folds of the grid search.");
   s.add_double("logistic.c", 1.0, 1e-6, 1e6, "Inverse L2 strength of the logistic regression.");
+  s.add_int("repeat.images_per_class", 10, 0, 10000,
+            "Repeatability images per class, all 8 classes (trained or not); 0: skip.");
+  s.add_int("repeat.points", 10, 1, 1000, "Best grasping points (local maxima) per image.");
   return s;
 }
 
@@ -125,6 +129,93 @@ void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
       out->push_back(f.fb.data[patch * static_cast<std::size_t>(f.fb.dim) + k]);
 }
 
+// A grasp label: one connected region of the grasp mask, its pixels and its major-axis length
+// (4 sqrt of the largest eigenvalue of its pixels' covariance: the full length of an ellipse).
+struct GraspLabel {
+  std::vector<Eigen::Vector2d> pixels;
+  double major_px = 0;
+};
+
+std::vector<GraspLabel> grasp_labels(const Mask& grasp) {
+  std::vector<GraspLabel> out;
+  std::vector<char> seen(grasp.data.size(), 0);
+  for (int y0 = 0; y0 < grasp.height; ++y0)
+    for (int x0 = 0; x0 < grasp.width; ++x0) {
+      const std::size_t i0 = static_cast<std::size_t>(y0) * grasp.width + x0;
+      if (!grasp.data[i0] || seen[i0]) continue;
+      GraspLabel l;
+      std::vector<std::pair<int, int>> stack{{x0, y0}};
+      seen[i0] = 1;
+      while (!stack.empty()) {
+        const auto [x, y] = stack.back();
+        stack.pop_back();
+        l.pixels.emplace_back(x, y);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u < 0 || v < 0 || u >= grasp.width || v >= grasp.height) continue;
+            const std::size_t j = static_cast<std::size_t>(v) * grasp.width + u;
+            if (grasp.data[j] && !seen[j]) seen[j] = 1, stack.emplace_back(u, v);
+          }
+      }
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const auto& q : l.pixels) mean += q;
+      mean /= static_cast<double>(l.pixels.size());
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for (const auto& q : l.pixels) cov += (q - mean) * (q - mean).transpose();
+      cov /= static_cast<double>(l.pixels.size());
+      const double lmax =
+          0.5 *
+          (cov.trace() + std::sqrt(std::pow(cov(0, 0) - cov(1, 1), 2) + 4 * cov(0, 1) * cov(0, 1)));
+      l.major_px = std::max(1.0, 4 * std::sqrt(lmax));
+      out.push_back(std::move(l));
+    }
+  return out;
+}
+
+// The repeatability term of one point: exp(-d^2 / 2) with d its distance to the nearest label's
+// border over twice that label's major axis (0 inside a label); 0 beyond 3 (3 sigma) or
+// without labels.
+double repeat_term(const Eigen::Vector2d& q, const Mask& grasp,
+                   const std::vector<GraspLabel>& labels) {
+  const int x = static_cast<int>(q.x()), y = static_cast<int>(q.y());
+  if (x >= 0 && y >= 0 && x < grasp.width && y < grasp.height && grasp.at(x, y)) return 1.0;
+  double d = INFINITY;
+  for (const auto& l : labels) {
+    double best = INFINITY;
+    for (const auto& pxl : l.pixels) best = std::min(best, (pxl - q).squaredNorm());
+    d = std::min(d, std::sqrt(best) / (2 * l.major_px));
+  }
+  return d > 3 ? 0.0 : std::exp(-d * d / 2);
+}
+
+// The `count` best local maxima (8-neighbourhood, ties to the earlier patch) of a patch map;
+// unscored patches are NaN. Returns patch indices, best first.
+std::vector<std::size_t> best_maxima(const std::vector<double>& map, int cols, int rows,
+                                     std::size_t count) {
+  std::vector<std::size_t> maxima;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * cols + c;
+      if (std::isnan(map[i])) continue;
+      bool is_max = true;
+      for (int dr = -1; dr <= 1 && is_max; ++dr)
+        for (int dc = -1; dc <= 1 && is_max; ++dc) {
+          if (!dr && !dc) continue;
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+          const std::size_t j = static_cast<std::size_t>(rr) * cols + cc;
+          if (std::isnan(map[j])) continue;
+          if (map[j] > map[i] || (map[j] == map[i] && j < i)) is_max = false;
+        }
+      if (is_max) maxima.push_back(i);
+    }
+  std::stable_sort(maxima.begin(), maxima.end(),
+                   [&](std::size_t a, std::size_t b) { return map[a] > map[b]; });
+  if (maxima.size() > count) maxima.resize(count);
+  return maxima;
+}
+
 class ScPlan final : public StudyPlan {
  public:
   ScPlan(const Params& p, const RunEnv& env)
@@ -137,8 +228,21 @@ class ScPlan final : public StudyPlan {
   std::vector<Cell> trial_key(std::size_t i) const override { return {sets_[i]}; }
   std::vector<std::string> inner_key_columns() const override { return {"model"}; }
   std::vector<std::string> result_columns() const override {
-    return {"dim",           "train_patches",  "test_patches", "test_positives", "auc",
-            "best_accuracy", "best_threshold", "svm_c",        "svm_gamma",      "svm_cv_accuracy"};
+    return {"dim",
+            "train_patches",
+            "test_patches",
+            "test_positives",
+            "auc",
+            "best_accuracy",
+            "best_threshold",
+            "svm_c",
+            "svm_gamma",
+            "svm_cv_accuracy",
+            "repeat_h",
+            "repeat_h_trained",
+            "repeat_h_untrained",
+            "repeat_points",
+            "repeat_h_per_point"};
   }
   std::vector<std::string> curve_columns() const override { return {"model", "fpr", "tpr"}; }
   std::vector<std::string> timing_columns() const override { return {"stage", "seconds"}; }
@@ -172,6 +276,25 @@ class ScPlan final : public StudyPlan {
     };
     const auto train = images("train", static_cast<int>(p_.get_int("images.train_per_class")));
     const auto test = images("test", static_cast<int>(p_.get_int("images.test_per_class")));
+    // Repeatability: images of every class, trained or not, with their grasp labels.
+    struct RepeatImage {
+      ImageFeatures f;
+      Mask grasp;
+      std::vector<GraspLabel> labels;
+      bool trained = false;
+    };
+    std::vector<RepeatImage> repeat;
+    for (const auto& c : synth::grasp_class_names())
+      for (std::int64_t k = 0; k < p_.get_int("repeat.images_per_class"); ++k) {
+        Rng rng = Rng::derive(seed_, "shape-context/repeat/" + c, static_cast<std::uint64_t>(k));
+        const synth::Rendering r = synth::random_grasp_image(synth::grasp_class(c), gp, rng);
+        RepeatImage ri;
+        ri.f = features_of(r, p_, rng);
+        ri.grasp = r.grasp;
+        ri.labels = grasp_labels(r.grasp);
+        ri.trained = std::find(classes.begin(), classes.end(), c) != classes.end();
+        repeat.push_back(std::move(ri));
+      }
     lap("render_and_describe");
 
     // Balanced training sample: up to max positives per image, negatives_per_positive as many
@@ -232,12 +355,16 @@ class ScPlan final : public StudyPlan {
       xt = (xt.rowwise() - mean).array().rowwise() / sd.array();
       std::vector<double> score(static_cast<std::size_t>(xt.rows()));
       Cell c_cell, g_cell, cv_cell;
-      if (model == "OrigLog") {
+      grasp::LogisticModel logistic;
+      grasp::SvmModel svm;
+      const bool use_svm = model != "OrigLog";
+      auto probability = [&](const Eigen::VectorXd& row) {
+        return use_svm ? svm.probability(row) : logistic.probability(row);
+      };
+      if (!use_svm) {
         grasp::LogisticParams lp;
         lp.c = p_.get_double("logistic.c");
-        const grasp::LogisticModel m = grasp::fit_logistic(x, y, lp);
-        for (Eigen::Index r = 0; r < xt.rows(); ++r)
-          score[static_cast<std::size_t>(r)] = m.probability(xt.row(r).transpose());
+        logistic = grasp::fit_logistic(x, y, lp);
       } else {
         grasp::SvmGridParams g;
         g.log2_c = p_.get_double_list("svm.log2_c");
@@ -245,13 +372,12 @@ class ScPlan final : public StudyPlan {
         g.folds = static_cast<int>(p_.get_int("svm.folds"));
         g.seed = seed_ + i;
         const grasp::SvmGridResult best = grasp::grid_search_svm(x, y, g);
-        const grasp::SvmModel m =
-            grasp::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
-        for (Eigen::Index r = 0; r < xt.rows(); ++r)
-          score[static_cast<std::size_t>(r)] = m.probability(xt.row(r).transpose());
+        svm = grasp::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
         c_cell = number_cell(best.c), g_cell = number_cell(best.gamma),
         cv_cell = number_cell(best.accuracy);
       }
+      for (Eigen::Index r = 0; r < xt.rows(); ++r)
+        score[static_cast<std::size_t>(r)] = probability(xt.row(r).transpose());
       lap("fit_" + model);
       const auto roc = roc_curve(score, yt);
       // Best accuracy over thresholds: sweep the sorted scores.
@@ -266,10 +392,42 @@ class ScPlan final : public StudyPlan {
         const double acc = (tp + (n - test_pos - fp)) / n;
         if (acc > best_acc) best_acc = acc, best_thr = score[order[k]];
       }
+      // Repeatability: the best local maxima of each image's probability map, scored against
+      // its grasp labels (thesis sec. 7.4.4).
+      double h = 0, h_trained = 0, h_untrained = 0;
+      std::int64_t points = 0;
+      const int pp = static_cast<int>(p_.get_int("patch_px"));
+      for (const auto& ri : repeat) {
+        std::vector<double> map(ri.f.label.size(), NAN);
+        std::vector<double> row;
+        for (std::size_t q = 0; q < map.size(); ++q) {
+          if (ri.f.label[q] < 0) continue;
+          row.clear();
+          append_row(ri.f, q, sc, fb, &row);
+          Eigen::VectorXd v =
+              Eigen::Map<const Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size()));
+          v = (v.transpose() - mean).array() / sd.array();
+          map[q] = probability(v);
+        }
+        for (const auto q : best_maxima(map, ri.f.sc.cols, ri.f.sc.rows,
+                                        static_cast<std::size_t>(p_.get_int("repeat.points")))) {
+          const Eigen::Vector2d centre(
+              (static_cast<double>(q % static_cast<std::size_t>(ri.f.sc.cols)) + 0.5) * pp,
+              (static_cast<double>(q / static_cast<std::size_t>(ri.f.sc.cols)) + 0.5) * pp);
+          const double term = repeat_term(centre, ri.grasp, ri.labels);
+          h += term;
+          (ri.trained ? h_trained : h_untrained) += term;
+          ++points;
+        }
+      }
+      const bool have_repeat = !repeat.empty();
+      auto rc = [&](double v) { return have_repeat ? number_cell(v) : Cell{}; };
       out.rows.push_back({model, static_cast<std::int64_t>(x.cols()),
                           static_cast<std::int64_t>(x.rows()), static_cast<std::int64_t>(xt.rows()),
                           test_pos, number_cell(auc(score, yt)), number_cell(best_acc),
-                          number_cell(best_thr), c_cell, g_cell, cv_cell});
+                          number_cell(best_thr), c_cell, g_cell, cv_cell, rc(h), rc(h_trained),
+                          rc(h_untrained), points,
+                          points ? number_cell(h / static_cast<double>(points)) : Cell{}});
       for (const auto& pt : roc)
         out.curves.push_back({model, number_cell(pt.fpr), number_cell(pt.tpr)});
     }
@@ -306,6 +464,22 @@ Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
                         "layout: rows training sets, columns models)",
                         acc});
   agg.tables.push_back({"auc", "Area under the ROC curve on the test patches", aucs});
+  Table rep(std::vector<std::string>{"training_set", "model", "h", "h_trained", "h_untrained",
+                                     "points", "h_per_point"});
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t.text(r, "status") != "ok" || t.text(r, "repeat_h").empty()) continue;
+    rep.add_row(
+        {t.text(r, "training_set"), t.text(r, "model"), number_cell(*t.number(r, "repeat_h")),
+         number_cell(*t.number(r, "repeat_h_trained")),
+         number_cell(*t.number(r, "repeat_h_untrained")), t.rows()[r][t.column("repeat_points")],
+         number_cell(*t.number(r, "repeat_h_per_point"))});
+  }
+  agg.tables.push_back({"repeatability",
+                        "Repeatability h = sum over images and best points of exp(-d^2 / 2), d the "
+                        "distance to the nearest grasp label's border over twice its major axis "
+                        "(0 inside; points beyond 3 sigma count 0), split into the training set's "
+                        "classes and the others; higher is better",
+                        rep});
   Table timing(std::vector<std::string>{"stage", "n", "mean_s", "max_s"});
   for (const auto& st : distinct_values(tt.timings, "stage")) {
     const Summary sm = summarize(metric_values(tt.timings, "seconds", {{"stage", st}}));
@@ -330,8 +504,9 @@ Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
       "per-patch shape-context and filter-bank descriptors standardised with the training "
       "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
       "regression; the test set is images drawn separately. A patch is positive when enough of "
-      "it is grasp region; every patch that shows the object is scored. The repeatability, "
-      "robustness and Jacquard evaluations of the protocol are not in this version.";
+      "it is grasp region; every patch that shows the object is scored. Repeatability: the best "
+      "local maxima of each model's probability map on images of all 8 classes. The robustness "
+      "and Jacquard evaluations of the protocol are not in this version.";
   return agg;
 }
 

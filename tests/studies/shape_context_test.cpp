@@ -41,6 +41,13 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
     const std::string m = t.text(r, "model");
     EXPECT_EQ(*t.number(r, "dim"), m == "SCSVM" ? 180.0 : m == "SCOrigSVM" ? 282.0 : 102.0);
     EXPECT_EQ(t.number(r, "svm_c").has_value(), m != "OrigLog");
+    // Repeatability: 2 images x 8 classes, at most 10 points each, each term in [0, 1].
+    const double h = *t.number(r, "repeat_h"), points = *t.number(r, "repeat_points");
+    EXPECT_GT(points, 0.0);
+    EXPECT_LE(points, 160.0);
+    EXPECT_GE(h, 0.0);
+    EXPECT_LE(h, points);
+    EXPECT_NEAR(h, *t.number(r, "repeat_h_trained") + *t.number(r, "repeat_h_untrained"), 1e-9);
   }
   const Table curves = Table::from_csv(slurp(dir / "curves.csv"), "curves.csv");
   EXPECT_GT(curves.size(), 16u * 3);
