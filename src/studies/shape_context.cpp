@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "table_query.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/grasp/filter_bank.hpp"
@@ -22,6 +23,7 @@
 #include "tabletop/grasp/repeatability.hpp"
 #include "tabletop/grasp/shape_context.hpp"
 #include "tabletop/grasp/svm.hpp"
+#include "tabletop/io/grasp_images.hpp"
 #include "tabletop/synth/grasp_images.hpp"
 
 namespace tabletop::studies {
@@ -59,7 +61,16 @@ ParamSchema sc_schema() {
                     "SCOrigSVM (both features, SVM), SCSVM (shape context, SVM), OrigSVM (filter "
                     "bank, SVM), OrigLog (filter bank, logistic regression).");
   s.add_int("images.train_per_class", 20, 1, 100000, "Synthetic training images per class.");
-  s.add_int("images.test_per_class", 10, 1, 100000, "Synthetic test images per class.");
+  s.add_choice("test_images", "synthetic", {"synthetic", "jacquard"},
+               "Test on synthetic images of the training set's classes, or on the Jacquard "
+               "sample (other objects: generalisation).");
+  s.add_int("images.test_per_class", 10, 1, 100000, "Synthetic test images per class.")
+      .only_if("test_images", "synthetic");
+  s.add_string("jacquard.dir", "grasp_images/jacquard",
+               "Jacquard views (*_RGB.png, *_mask.png, *_grasps.txt); relative paths are under "
+               "the data root. A patch is positive when enough of it lies in a grasp rectangle "
+               "on the object.")
+      .only_if("test_images", "jacquard");
   s.add_double("patches.positive_fraction", 0.3, 0.01, 1.0,
                "A patch is positive when at least this fraction of its pixels is grasp region.");
   s.add_double("patches.object_fraction", 0.1, 0.0, 1.0,
@@ -134,13 +145,39 @@ void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
       out->push_back(f.fb.data[patch * static_cast<std::size_t>(f.fb.dim) + k]);
 }
 
+// A Jacquard view as a rendering: its image and mask, the grasp region the union of its grasp
+// rectangles on the object.
+synth::Rendering jacquard_rendering(const io::LabelledImage& li) {
+  synth::Rendering r;
+  r.image = li.image;
+  r.object = li.mask;
+  r.grasp = Mask(li.mask.width, li.mask.height, 0);
+  for (const auto& g : li.grasps) {
+    const Eigen::Vector2d u(std::cos(g.angle_rad), -std::sin(g.angle_rad)), v(-u.y(), u.x());
+    const double reach = 0.5 * std::hypot(g.opening_px, g.jaw_px) + 1;
+    const int x0 = std::max(0, static_cast<int>(g.centre.x() - reach));
+    const int x1 = std::min(r.grasp.width - 1, static_cast<int>(g.centre.x() + reach));
+    const int y0 = std::max(0, static_cast<int>(g.centre.y() - reach));
+    const int y1 = std::min(r.grasp.height - 1, static_cast<int>(g.centre.y() + reach));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d d = Eigen::Vector2d(x, y) - g.centre;
+        if (std::abs(d.dot(u)) <= 0.5 * g.opening_px && std::abs(d.dot(v)) <= 0.5 * g.jaw_px &&
+            r.object.at(x, y))
+          r.grasp.at(x, y) = 1;
+      }
+  }
+  return r;
+}
+
 class ScPlan final : public StudyPlan {
  public:
-  ScPlan(const Params& p, const RunEnv& env)
+  ScPlan(const Params& p, const RunEnv& env, std::vector<io::LabelledImage> jacquard)
       : p_(p),
         seed_(env.seed),
         sets_(p.get_string_list("training_sets")),
-        models_(p.get_string_list("models")) {}
+        models_(p.get_string_list("models")),
+        jacquard_(std::move(jacquard)) {}
   std::size_t num_trials() const override { return sets_.size(); }
   std::vector<std::string> key_columns() const override { return {"training_set"}; }
   std::vector<Cell> trial_key(std::size_t i) const override { return {sets_[i]}; }
@@ -193,7 +230,15 @@ class ScPlan final : public StudyPlan {
       return v;
     };
     const auto train = images("train", static_cast<int>(p_.get_int("images.train_per_class")));
-    const auto test = images("test", static_cast<int>(p_.get_int("images.test_per_class")));
+    std::vector<ImageFeatures> test;
+    if (jacquard_.empty()) {
+      test = images("test", static_cast<int>(p_.get_int("images.test_per_class")));
+    } else {
+      for (std::size_t k = 0; k < jacquard_.size(); ++k) {
+        Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
+        test.push_back(features_of(jacquard_rendering(jacquard_[k]), p_, rng));
+      }
+    }
     // Repeatability: images of every class, trained or not, with their grasp labels.
     struct RepeatImage {
       ImageFeatures f;
@@ -356,6 +401,7 @@ class ScPlan final : public StudyPlan {
   Params p_;
   std::uint64_t seed_;
   std::vector<std::string> sets_, models_;
+  std::vector<io::LabelledImage> jacquard_;  // test images in jacquard mode
 };
 
 Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
@@ -436,7 +482,19 @@ class ShapeContextStudy final : public Study {
   }
   ParamSchema schema() const override { return sc_schema(); }
   std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
-    return std::make_unique<ScPlan>(p, env);
+    std::vector<io::LabelledImage> jacquard;
+    if (p.get_string("test_images") == "jacquard") {
+      std::filesystem::path dir = p.get_string("jacquard.dir");
+      if (dir.is_relative()) {
+        if (env.data_root.empty())
+          throw DataError("jacquard.dir: " + dir.string() +
+                          " is relative and there is no data root (pass --data-root or set "
+                          "TABLETOP_DATA)");
+        dir = env.data_root / dir;
+      }
+      jacquard = io::load_jacquard(dir);
+    }
+    return std::make_unique<ScPlan>(p, env, std::move(jacquard));
   }
   Aggregation aggregate(const Params& p, const TrialTables& t) const override {
     return sc_aggregate(p, t);

@@ -60,5 +60,39 @@ TEST(ShapeContextCi, IsByteIdenticalAtOneAndTwoJobs) {
   EXPECT_EQ(slurp(run_ci(1) / "curves.csv"), slurp(run_ci(2) / "curves.csv"));
 }
 
+fs::path data_root() {
+  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
+  return TABLETOP_DEFAULT_DATA_ROOT;
+}
+
+TEST(ShapeContextJacquard, ModelsTrainedOnSyntheticImagesScoreTheJacquardViews) {
+  const fs::path dir = data_root() / "grasp_images/jacquard";
+  if (!fs::exists(dir)) GTEST_SKIP() << "recorded data absent (" << dir << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("sc_jacquard_" + std::to_string(::getpid()));
+  const CliResult r = run_tabletop(
+      {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/jacquard.yaml").string(),
+       "--out", (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
+       "training_sets=[mugs_cups]", "--set", "images.train_per_class=3", "--set", "svm.log2_c=[1]",
+       "--set", "svm.log2_gamma=[-7]", "--set", "repeat.images_per_class=0"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t =
+      Table::from_csv(slurp(root / "out/shape-context/jacquard/trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 4u);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_GT(*t.number(k, "test_patches"), 1000.0);  // every object patch of ~30 views
+    EXPECT_GT(*t.number(k, "test_positives"), 0.0);
+    EXPECT_GE(*t.number(k, "auc"), 0.0);
+  }
+  // A missing folder is a one-line error before anything runs.
+  const CliResult bad = run_tabletop(
+      {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/jacquard.yaml").string(),
+       "--out", (root / "out2").string(), "-q", "--set", "jacquard.dir=/nonexistent/jacquard"},
+      root / "io2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "tabletop: error: /nonexistent/jacquard: not a directory\n");
+  EXPECT_FALSE(fs::exists(root / "out2"));
+}
+
 }  // namespace
 }  // namespace tabletop::testing

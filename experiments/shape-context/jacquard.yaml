@@ -1,0 +1,6 @@
+# The quick-scale models (20 synthetic training images per class) tested on the Jacquard sample
+# (rendered ShapeNet objects of other kinds; needs the data root): does a model of where these
+# 8 classes are grasped transfer? Positives: patches inside a grasp rectangle on the object.
+study: shape-context
+seed: 2011
+test_images: jacquard
