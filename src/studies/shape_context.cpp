@@ -5,8 +5,9 @@
 // patch that shows the object: ROC, AUC and the best accuracy over thresholds.
 //
 // Also the repeatability score (the best local maxima of each model's probability map on images
-// of all 8 classes). Not yet here (labelled as such in the README): the robustness to degraded
-// masks, the Jacquard evaluation and the probability-map figure.
+// of all 8 classes) and, with `test_images: jacquard`, the test on the Jacquard sample. Not yet
+// here (labelled as such in the README): the robustness to degraded masks and the
+// probability-map figure.
 #include "tabletop/studies/shape_context.hpp"
 
 #include <algorithm>
@@ -470,7 +471,7 @@ Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
       "regression; the test set is images drawn separately. A patch is positive when enough of "
       "it is grasp region; every patch that shows the object is scored. Repeatability: the best "
       "local maxima of each model's probability map on images of all 8 classes. The robustness "
-      "and Jacquard evaluations of the protocol are not in this version.";
+      "evaluation of the protocol is not in this version.";
   return agg;
 }
 
