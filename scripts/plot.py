@@ -70,6 +70,11 @@ Kinds (keys required unless marked optional):
     ``{"meshes": {name: {"vertices": [[x, y, z], ...], "faces": [[i, j, k],
     ...]}}}``), ``title``.  Panels: the original points, the original and the
     mirrored points (grey, dark = plausible), one panel per mesh.
+``grasp_maps``: ``maps`` (JSON ``{"images": {name: {"class", "image" (a
+    binary PPM path), "cols", "rows", "patch_px", "models": {model: {"p":
+    [cols x rows values, null = not scored], "top": [[x, y], ...]}}}}}``),
+    ``title``.  One row per image, one column per model: the image, the
+    probabilities as a translucent colour map, the best points as crosses.
 """
 import csv
 import json
@@ -692,6 +697,99 @@ def draw_completion_example(run, spec):
     return fig
 
 
+def read_ppm(path):
+    """A binary PPM (P6, 8-bit) as an H x W x 3 uint8 array."""
+    import numpy as np
+    try:
+        with open(path, "rb") as stream:
+            data = stream.read()
+    except OSError as error:
+        raise SpecError(path, error.strerror or str(error)) from None
+    fields, pos = [], 0
+    while len(fields) < 4:
+        while pos < len(data) and data[pos:pos + 1].isspace():
+            pos += 1
+        end = pos
+        while end < len(data) and not data[end:end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    if fields[0] != b"P6" or fields[3] != b"255":
+        raise SpecError(path, "not an 8-bit binary PPM (P6)")
+    width, height = int(fields[1]), int(fields[2])
+    pixels = data[pos + 1:pos + 1 + 3 * width * height]
+    if len(pixels) != 3 * width * height:
+        raise SpecError(path, "truncated PPM")
+    return np.frombuffer(pixels, dtype=np.uint8).reshape(height, width, 3)
+
+
+def draw_grasp_maps(run, spec):
+    """Rows: images; columns: models. Each panel: the image, the model's
+    patch probabilities as a translucent colour map, its best points."""
+    import numpy as np
+    path = os.path.join(run.run_dir, spec["maps"])
+    try:
+        with open(path, encoding="utf-8") as stream:
+            images = json.load(stream).get("images", {})
+    except OSError as error:
+        raise SpecError(path, error.strerror or str(error)) from None
+    except ValueError as error:
+        raise SpecError(path, f"malformed JSON: {error}") from None
+    if not isinstance(images, dict) or not images:
+        raise SpecError(path, "no images")
+    names = list(images)
+    models = list(images[names[0]].get("models", {}))
+    fig = Figure(figsize=(2.6 * max(1, len(models)), 2.1 * len(names)),
+                 layout="constrained")
+    for i, name in enumerate(names):
+        entry = images[name]
+        try:
+            picture = read_ppm(os.path.join(run.run_dir, entry["image"]))
+            cols, rows, patch = entry["cols"], entry["rows"], entry["patch_px"]
+        except (KeyError, TypeError):
+            raise SpecError(path, f"image '{name}': missing image, cols, rows or "
+                            "patch_px") from None
+        scale = picture.shape[1] * 1.0 / (cols * patch)
+        # Crop every panel of the row to the scored patches (the object) and 3 patches more.
+        scored = np.zeros((rows, cols), dtype=bool)
+        for m in entry["models"].values():
+            scored |= np.array([v is not None for v in m["p"]]).reshape(rows, cols)
+        if scored.any():
+            r_idx, c_idx = np.nonzero(scored)
+            r0, r1 = max(0, r_idx.min() - 3), min(rows, r_idx.max() + 4)
+            c0, c1 = max(0, c_idx.min() - 3), min(cols, c_idx.max() + 4)
+        else:
+            r0, r1, c0, c1 = 0, rows, 0, cols
+        px = patch * scale
+        y0, y1 = int(r0 * px), min(picture.shape[0], int(r1 * px))
+        x0, x1 = int(c0 * px), min(picture.shape[1], int(c1 * px))
+        crop = picture[y0:y1, x0:x1]
+        for j, model in enumerate(models):
+            ax = fig.add_subplot(len(names), len(models), i * len(models) + j + 1)
+            ax.imshow(crop, extent=(x0, x0 + crop.shape[1], y0 + crop.shape[0], y0))
+            m = entry["models"].get(model)
+            if m is not None:
+                grid = np.array([np.nan if v is None else v for v in m["p"]],
+                                dtype=float).reshape(rows, cols)[r0:r1, c0:c1]
+                ax.imshow(np.ma.masked_invalid(grid), cmap="jet", vmin=0, vmax=1,
+                          alpha=0.45, interpolation="nearest",
+                          extent=(c0 * px, c1 * px, r1 * px, r0 * px))
+                top = m.get("top", [])
+                if top:
+                    ax.scatter([t[0] * scale for t in top], [t[1] * scale for t in top],
+                               marker="x", s=18, color="white", linewidths=1.2)
+            ax.set_xlim(x0, x0 + crop.shape[1])
+            ax.set_ylim(y0 + crop.shape[0], y0)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if i == 0:
+                ax.set_title(model, fontsize="small")
+            if j == 0:
+                ax.set_ylabel(entry.get("class", name), fontsize="small")
+    fig.suptitle(spec["title"])
+    return fig
+
+
 # kind -> (drawing function, required keys, optional keys)
 KINDS = {
     "roc": (draw_roc, {"table", "series", "title"},
@@ -707,6 +805,7 @@ KINDS = {
                 {"series", "filter", "label_format", "logx", "logy", "fit"}),
     "completion_example": (draw_completion_example,
                            {"points", "meshes", "title"}, set()),
+    "grasp_maps": (draw_grasp_maps, {"maps", "title"}, set()),
 }
 KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool}
 TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",

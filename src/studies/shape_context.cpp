@@ -6,8 +6,7 @@
 //
 // Also the repeatability score (the best local maxima of each model's probability map on images
 // of all 8 classes) and, with `test_images: jacquard`, the test on the Jacquard sample. Not yet
-// here (labelled as such in the README): the robustness to degraded masks and the
-// probability-map figure.
+// here (labelled as such in the README): the robustness to degraded masks.
 #include "tabletop/studies/shape_context.hpp"
 
 #include <algorithm>
@@ -95,6 +94,8 @@ ParamSchema sc_schema() {
   s.add_int("repeat.images_per_class", 10, 0, 10000,
             "Repeatability images per class, all 8 classes (trained or not); 0: skip.");
   s.add_int("repeat.points", 10, 1, 1000, "Best grasping points (local maxima) per image.");
+  s.add_int("eval.map_images_per_class", 1, 0, 100,
+            "Repeatability images per class shown in the probability-map figures (0: none).");
   return s;
 }
 
@@ -144,6 +145,22 @@ void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
   if (fb)
     for (int k = 0; k < f.fb.dim; ++k)
       out->push_back(f.fb.data[patch * static_cast<std::size_t>(f.fb.dim) + k]);
+}
+
+// The image at half size as binary PPM (for the probability-map figure), the grasp region
+// tinted magenta so the labels show.
+std::string half_size_ppm(const RgbImage& im, const Mask& grasp) {
+  const int w = im.width / 2, h = im.height / 2;
+  std::string out = "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool g = grasp.at(2 * x, 2 * y) != 0;
+      for (int k = 0; k < 3; ++k) {
+        const int v = im.rgb[im.index(2 * x, 2 * y) + static_cast<std::size_t>(k)];
+        out += static_cast<char>(g ? (k == 1 ? v / 3 : (v + 255) / 2) : v);
+      }
+    }
+  return out;
 }
 
 // A Jacquard view as a rendering: its image and mask, the grasp region the union of its grasp
@@ -246,6 +263,8 @@ class ScPlan final : public StudyPlan {
       Mask grasp;
       std::vector<GraspLabel> labels;
       bool trained = false;
+      std::string cls;
+      std::int64_t index = 0;
     };
     std::vector<RepeatImage> repeat;
     for (const auto& c : synth::grasp_class_names())
@@ -257,6 +276,11 @@ class ScPlan final : public StudyPlan {
         ri.grasp = r.grasp;
         ri.labels = grasp_labels(r.grasp);
         ri.trained = std::find(classes.begin(), classes.end(), c) != classes.end();
+        ri.cls = c;
+        ri.index = k;
+        if (k < p_.get_int("eval.map_images_per_class"))
+          out.artifacts["example/images/" + c + "_" + std::to_string(k) + ".ppm"] =
+              half_size_ppm(r.image, r.grasp);
         repeat.push_back(std::move(ri));
       }
     lap("render_and_describe");
@@ -294,6 +318,7 @@ class ScPlan final : public StudyPlan {
     std::int64_t test_pos = 0;
     for (int l : yt) test_pos += l;
 
+    Json maps = Json::object();
     for (const auto& model : models_) {
       const bool sc = model == "SCOrigSVM" || model == "SCSVM";
       const bool fb = model != "SCSVM";
@@ -373,15 +398,29 @@ class ScPlan final : public StudyPlan {
           v = (v.transpose() - mean).array() / sd.array();
           map[q] = probability(v);
         }
+        const bool shown = ri.index < p_.get_int("eval.map_images_per_class");
+        Json top = Json::array();
         for (const auto q : best_maxima(map, ri.f.sc.cols, ri.f.sc.rows,
                                         static_cast<std::size_t>(p_.get_int("repeat.points")))) {
           const Eigen::Vector2d centre(
               (static_cast<double>(q % static_cast<std::size_t>(ri.f.sc.cols)) + 0.5) * pp,
               (static_cast<double>(q / static_cast<std::size_t>(ri.f.sc.cols)) + 0.5) * pp);
+          if (shown) top.push_back({centre.x(), centre.y()});
           const double term = repeat_term(centre, ri.grasp, ri.labels);
           h += term;
           (ri.trained ? h_trained : h_untrained) += term;
           ++points;
+        }
+        if (shown) {
+          Json pm = Json::array();
+          for (double v : map) pm.push_back(std::isnan(v) ? Json(nullptr) : Json(v));
+          Json& entry = maps[ri.cls + "_" + std::to_string(ri.index)];
+          entry["class"] = ri.cls;
+          entry["image"] = "example/images/" + ri.cls + "_" + std::to_string(ri.index) + ".ppm";
+          entry["cols"] = ri.f.sc.cols;
+          entry["rows"] = ri.f.sc.rows;
+          entry["patch_px"] = pp;
+          entry["models"][model] = {{"p", pm}, {"top", top}};
         }
       }
       const bool have_repeat = !repeat.empty();
@@ -395,6 +434,9 @@ class ScPlan final : public StudyPlan {
       for (const auto& pt : roc)
         out.curves.push_back({model, number_cell(pt.fpr), number_cell(pt.tpr)});
     }
+    if (!maps.empty())
+      out.artifacts["example/maps_" + sets_[i] + ".json"] =
+          Json{{"training_set", sets_[i]}, {"images", maps}}.dump() + "\n";
     return out;
   }
 
@@ -405,7 +447,7 @@ class ScPlan final : public StudyPlan {
   std::vector<io::LabelledImage> jacquard_;  // test images in jacquard mode
 };
 
-Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
+Aggregation sc_aggregate(const Params& p, const TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
   const auto sets = distinct_values(t, "training_set");
@@ -462,6 +504,19 @@ Aggregation sc_aggregate(const Params&, const TrialTables& tt) {
                            "ROC over the test patches that show the object, one curve per model "
                            "(training set " +
                                s + ").",
+                           f.dump()});
+  }
+  const bool maps = p.get_int("eval.map_images_per_class") > 0 &&
+                    p.get_int("repeat.images_per_class") > 0;
+  for (const auto& st : maps ? sets : std::vector<std::string>{}) {
+    Json f{{"kind", "grasp_maps"},
+           {"maps", "example/maps_" + st + ".json"},
+           {"title", "Grasp probability and the best points, training set " + st}};
+    agg.figures.push_back({"maps_" + st,
+                           "Each model's grasp probability per patch (colour) and its best "
+                           "points (crosses) on one image per class; the true grasp region is "
+                           "tinted magenta (training set " +
+                               st + ").",
                            f.dump()});
   }
   agg.notes_markdown =

@@ -53,6 +53,9 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
   EXPECT_GT(curves.size(), 16u * 3);
   EXPECT_TRUE(fs::exists(dir / "tables/best_accuracy.csv"));
   EXPECT_TRUE(fs::exists(dir / "figures/roc_mugs_cups.png"));
+  EXPECT_TRUE(fs::exists(dir / "figures/maps_mugs_cups.png"));
+  EXPECT_TRUE(fs::exists(dir / "example/maps_pencils.json"));
+  EXPECT_TRUE(fs::exists(dir / "example/images/mug_0.ppm"));
 }
 
 TEST(ShapeContextCi, IsByteIdenticalAtOneAndTwoJobs) {
