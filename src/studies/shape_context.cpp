@@ -294,11 +294,10 @@ class ScPlan final : public StudyPlan {
     const auto neg_per = static_cast<std::size_t>(p_.get_int("patches.negatives_per_positive"));
     for (std::size_t m = 0; m < train.size(); ++m) {
       std::vector<std::size_t> pos, neg;
-      for (std::size_t q = 0; q < train[m].label.size(); ++q)
-        (train[m].label[q] == 1 ? pos : neg).push_back(q), (void)0;
-      neg.erase(std::remove_if(neg.begin(), neg.end(),
-                               [&](std::size_t q) { return train[m].label[q] != 0; }),
-                neg.end());
+      for (std::size_t q = 0; q < train[m].label.size(); ++q) {
+        if (train[m].label[q] == 1) pos.push_back(q);
+        if (train[m].label[q] == 0) neg.push_back(q);
+      }
       auto take = [&](std::vector<std::size_t> v, std::size_t n, int l) {
         for (std::size_t k = 0; k < std::min(n, v.size()); ++k) {
           std::swap(v[k], v[k + srng.uniform_index(v.size() - k)]);

@@ -17,7 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 // squares (so that grasp regions can be smaller than a side), faces outward.
 TriangleMesh tessellated_box(double sx, double sy, double sz, double z0, double cell_m) {
   TriangleMesh m;
-  const Eigen::Vector3d lo(-sx / 2, -sy / 2, z0), size(sx, sy, sz);
+  const Eigen::Vector3d lo(-sx / 2, -sy / 2, z0);
   // Each side: origin corner o, edge vectors u, v with u x v pointing outwards.
   struct Side {
     Eigen::Vector3d o, u, v;
@@ -40,7 +40,6 @@ TriangleMesh tessellated_box(double sx, double sy, double sz, double z0, double 
         m.faces.emplace_back(a, c, d);
       }
   }
-  (void)size;
   return m;
 }
 
