@@ -97,7 +97,9 @@ TEST(RenderLabelled, ABoxMaskIsItsProjectedHull) {
   EXPECT_GT(checked, 50);
   // The labelled face's pixels are a subset of the object's.
   for (std::size_t i = 0; i < r.grasp.data.size(); ++i)
-    if (r.grasp.data[i]) ASSERT_EQ(r.object.data[i], 1);
+    if (r.grasp.data[i]) {
+      ASSERT_EQ(r.object.data[i], 1);
+    }
 }
 
 TEST(RandomGraspImage, EveryClassHasItsGraspRegionOnTheObject) {
@@ -110,7 +112,9 @@ TEST(RandomGraspImage, EveryClassHasItsGraspRegionOnTheObject) {
       for (std::size_t i = 0; i < r.object.data.size(); ++i) {
         obj += r.object.data[i];
         grasp += r.grasp.data[i];
-        if (r.grasp.data[i]) ASSERT_EQ(r.object.data[i], 1) << name;
+        if (r.grasp.data[i]) {
+          ASSERT_EQ(r.object.data[i], 1) << name;
+        }
       }
       EXPECT_GT(obj, 500u) << name;   // the object is in view
       EXPECT_LT(grasp, obj) << name;  // the region is part of it
