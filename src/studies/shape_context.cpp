@@ -5,8 +5,8 @@
 // patch that shows the object: ROC, AUC and the best accuracy over thresholds.
 //
 // Also the repeatability score (the best local maxima of each model's probability map on images
-// of all 8 classes) and, with `test_images: jacquard`, the test on the Jacquard sample. Not yet
-// here (labelled as such in the README): the robustness to degraded masks.
+// of all 8 classes), the robustness of those points to degraded masks, and, with
+// `test_images: jacquard`, the test on the Jacquard sample.
 #include "tabletop/studies/shape_context.hpp"
 
 #include <algorithm>
@@ -94,6 +94,11 @@ ParamSchema sc_schema() {
   s.add_int("repeat.images_per_class", 10, 0, 10000,
             "Repeatability images per class, all 8 classes (trained or not); 0: skip.");
   s.add_int("repeat.points", 10, 1, 1000, "Best grasping points (local maxima) per image.");
+  s.add_choice_list("robust.levels", {"dilated", "ragged", "box"}, {"dilated", "ragged", "box"},
+                    "Degraded segmentations for the robustness test, in decreasing quality (at "
+                    "most 3; results in robust_1..3): the mask dilated, eroded with a ragged "
+                    "outline, the bounding box.");
+  s.add_int("robust.dilate_px", 8, 1, 100, "Dilation of the `dilated` mask [px].");
   s.add_int("eval.map_images_per_class", 1, 0, 100,
             "Repeatability images per class shown in the probability-map figures (0: none).");
   return s;
@@ -145,6 +150,67 @@ void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
   if (fb)
     for (int k = 0; k < f.fb.dim; ++k)
       out->push_back(f.fb.data[patch * static_cast<std::size_t>(f.fb.dim) + k]);
+}
+
+// Square (Chebyshev) dilation of a mask by r pixels: separable running maxima.
+Mask dilated(const Mask& m, int r) {
+  Mask tmp(m.width, m.height, 0), out(m.width, m.height, 0);
+  for (int y = 0; y < m.height; ++y) {
+    int last = -1000000;  // column of the last set pixel seen from the left, then from the right
+    for (int x = 0; x < m.width; ++x) {
+      if (m.at(x, y)) last = x;
+      if (x - last <= r) tmp.at(x, y) = 1;
+    }
+    last = 1000000;
+    for (int x = m.width - 1; x >= 0; --x) {
+      if (m.at(x, y)) last = x;
+      if (last - x <= r) tmp.at(x, y) = 1;
+    }
+  }
+  for (int x = 0; x < m.width; ++x) {
+    int last = -1000000;
+    for (int y = 0; y < m.height; ++y) {
+      if (tmp.at(x, y)) last = y;
+      if (y - last <= r) out.at(x, y) = 1;
+    }
+    last = 1000000;
+    for (int y = m.height - 1; y >= 0; --y) {
+      if (tmp.at(x, y)) last = y;
+      if (last - y <= r) out.at(x, y) = 1;
+    }
+  }
+  return out;
+}
+
+Mask inverted(const Mask& m) {
+  Mask out = m;
+  for (auto& v : out.data) v = !v;
+  return out;
+}
+
+// The segmentations of decreasing quality of the robustness test (thesis sec. 7.4.5 used zero
+// disparity, a dominant plane and hue; here the true mask is degraded in three documented ways):
+// "dilated" leaks `dilate_px` into the background; "ragged" is eroded by 3 px with 20% of the
+// pixels in a 6 px band around its outline flipped at random; "box" is the object's bounding box.
+Mask degraded(const Mask& m, const std::string& level, int dilate_px, Rng& rng) {
+  if (level == "dilated") return dilated(m, dilate_px);
+  if (level == "ragged") {
+    Mask eroded = inverted(dilated(inverted(m), 3));
+    const Mask outer = dilated(m, 3), inner = inverted(dilated(inverted(m), 6));
+    for (std::size_t i = 0; i < eroded.data.size(); ++i)
+      if (outer.data[i] && !inner.data[i] && rng.uniform() < 0.2) eroded.data[i] = !eroded.data[i];
+    return eroded;
+  }
+  // box
+  int x0 = m.width, x1 = -1, y0 = m.height, y1 = -1;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (m.at(x, y))
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  Mask out(m.width, m.height, 0);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) out.at(x, y) = 1;
+  return out;
 }
 
 // The image at half size as binary PPM (for the probability-map figure), the grasp region
@@ -215,7 +281,10 @@ class ScPlan final : public StudyPlan {
             "repeat_h_trained",
             "repeat_h_untrained",
             "repeat_points",
-            "repeat_h_per_point"};
+            "repeat_h_per_point",
+            "robust_1",
+            "robust_2",
+            "robust_3"};
   }
   std::vector<std::string> curve_columns() const override { return {"model", "fpr", "tpr"}; }
   std::vector<std::string> timing_columns() const override { return {"stage", "seconds"}; }
@@ -265,7 +334,9 @@ class ScPlan final : public StudyPlan {
       bool trained = false;
       std::string cls;
       std::int64_t index = 0;
+      std::vector<ImageFeatures> degraded;  // one per robust.levels entry
     };
+    const auto levels = p_.get_string_list("robust.levels");
     std::vector<RepeatImage> repeat;
     for (const auto& c : synth::grasp_class_names())
       for (std::int64_t k = 0; k < p_.get_int("repeat.images_per_class"); ++k) {
@@ -273,6 +344,12 @@ class ScPlan final : public StudyPlan {
         const synth::Rendering r = synth::random_grasp_image(synth::grasp_class(c), gp, rng);
         RepeatImage ri;
         ri.f = features_of(r, p_, rng);
+        for (const auto& level : levels) {
+          synth::Rendering d = r;
+          d.object =
+              degraded(r.object, level, static_cast<int>(p_.get_int("robust.dilate_px")), rng);
+          ri.degraded.push_back(features_of(d, p_, rng));
+        }
         ri.grasp = r.grasp;
         ri.labels = grasp_labels(r.grasp);
         ri.trained = std::find(classes.begin(), classes.end(), c) != classes.end();
@@ -385,17 +462,44 @@ class ScPlan final : public StudyPlan {
       double h = 0, h_trained = 0, h_untrained = 0;
       std::int64_t points = 0;
       const int pp = static_cast<int>(p_.get_int("patch_px"));
-      for (const auto& ri : repeat) {
-        std::vector<double> map(ri.f.label.size(), NAN);
+      auto probability_map = [&](const ImageFeatures& f) {
+        std::vector<double> map(f.label.size(), NAN);
         std::vector<double> row;
         for (std::size_t q = 0; q < map.size(); ++q) {
-          if (ri.f.label[q] < 0) continue;
+          if (f.label[q] < 0) continue;
           row.clear();
-          append_row(ri.f, q, sc, fb, &row);
+          append_row(f, q, sc, fb, &row);
           Eigen::VectorXd v =
               Eigen::Map<const Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size()));
           v = (v.transpose() - mean).array() / sd.array();
           map[q] = probability(v);
+        }
+        return map;
+      };
+      const auto n_points = static_cast<std::size_t>(p_.get_int("repeat.points"));
+      // Robustness (our reading of eq. 7.18-7.19): the mean over an image's best points under
+      // a degraded mask of the distance to the nearest best point under the true mask, in
+      // patches, over K = the image diagonal in patches; averaged over the images.
+      std::vector<double> deviation(levels.size(), 0.0);
+      std::vector<int> deviation_images(levels.size(), 0);
+      for (const auto& ri : repeat) {
+        const std::vector<double> map = probability_map(ri.f);
+        const int cols = ri.f.sc.cols, rows = ri.f.sc.rows;
+        const double k_diag = std::hypot(cols, rows);
+        const auto reference = best_maxima(map, cols, rows, n_points);
+        for (std::size_t l = 0; l < levels.size(); ++l) {
+          const auto found = best_maxima(probability_map(ri.degraded[l]), cols, rows, n_points);
+          if (reference.empty() || found.empty()) continue;
+          double sum = 0;
+          for (const auto a : found) {
+            double best = INFINITY;
+            for (const auto b : reference)
+              best = std::min(best, std::hypot(double(a % cols) - double(b % cols),
+                                               double(a / cols) - double(b / cols)));
+            sum += best / k_diag;
+          }
+          deviation[l] += sum / static_cast<double>(found.size());
+          ++deviation_images[l];
         }
         const bool shown = ri.index < p_.get_int("eval.map_images_per_class");
         Json top = Json::array();
@@ -424,12 +528,20 @@ class ScPlan final : public StudyPlan {
       }
       const bool have_repeat = !repeat.empty();
       auto rc = [&](double v) { return have_repeat ? number_cell(v) : Cell{}; };
-      out.rows.push_back({model, static_cast<std::int64_t>(x.cols()),
-                          static_cast<std::int64_t>(x.rows()), static_cast<std::int64_t>(xt.rows()),
-                          test_pos, number_cell(auc(score, yt)), number_cell(best_acc),
-                          number_cell(best_thr), c_cell, g_cell, cv_cell, rc(h), rc(h_trained),
-                          rc(h_untrained), points,
-                          points ? number_cell(h / static_cast<double>(points)) : Cell{}});
+      out.rows.push_back(
+          {model, static_cast<std::int64_t>(x.cols()), static_cast<std::int64_t>(x.rows()),
+           static_cast<std::int64_t>(xt.rows()), test_pos, number_cell(auc(score, yt)),
+           number_cell(best_acc), number_cell(best_thr), c_cell, g_cell, cv_cell, rc(h),
+           rc(h_trained), rc(h_untrained), points,
+           points ? number_cell(h / static_cast<double>(points)) : Cell{},
+           levels.empty() || !deviation_images[0] ? Cell{}
+                                                  : number_cell(deviation[0] / deviation_images[0]),
+           levels.size() < 2 || !deviation_images[1]
+               ? Cell{}
+               : number_cell(deviation[1] / deviation_images[1]),
+           levels.size() < 3 || !deviation_images[2]
+               ? Cell{}
+               : number_cell(deviation[2] / deviation_images[2])});
       for (const auto& pt : roc)
         out.curves.push_back({model, number_cell(pt.fpr), number_cell(pt.tpr)});
     }
@@ -480,6 +592,23 @@ Aggregation sc_aggregate(const Params& p, const TrialTables& tt) {
          number_cell(*t.number(r, "repeat_h_untrained")), t.rows()[r][t.column("repeat_points")],
          number_cell(*t.number(r, "repeat_h_per_point"))});
   }
+  Table robust(std::vector<std::string>{"training_set", "model", "level", "deviation"});
+  const auto levels = p.get_string_list("robust.levels");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t.text(r, "status") != "ok") continue;
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      const auto v = t.number(r, "robust_" + std::to_string(l + 1));
+      if (v)
+        robust.add_row({t.text(r, "training_set"), t.text(r, "model"), levels[l], number_cell(*v)});
+    }
+  }
+  agg.tables.push_back({"robustness",
+                        "Deviation of the best points under each degraded mask from those under "
+                        "the true mask: per image the mean over its points of the distance to "
+                        "the nearest reference point over the image diagonal (both in patches), "
+                        "averaged over the repeatability images (our reading of eq. 7.18-7.19); "
+                        "0 = unchanged, lower is more robust",
+                        robust});
   agg.tables.push_back({"repeatability",
                         "Repeatability h = sum over images and best points of exp(-d^2 / 2), d the "
                         "distance to the nearest grasp label's border over twice its major axis "
@@ -505,8 +634,8 @@ Aggregation sc_aggregate(const Params& p, const TrialTables& tt) {
                                s + ").",
                            f.dump()});
   }
-  const bool maps = p.get_int("eval.map_images_per_class") > 0 &&
-                    p.get_int("repeat.images_per_class") > 0;
+  const bool maps =
+      p.get_int("eval.map_images_per_class") > 0 && p.get_int("repeat.images_per_class") > 0;
   for (const auto& st : maps ? sets : std::vector<std::string>{}) {
     Json f{{"kind", "grasp_maps"},
            {"maps", "example/maps_" + st + ".json"},
@@ -524,8 +653,8 @@ Aggregation sc_aggregate(const Params& p, const TrialTables& tt) {
       "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
       "regression; the test set is images drawn separately. A patch is positive when enough of "
       "it is grasp region; every patch that shows the object is scored. Repeatability: the best "
-      "local maxima of each model's probability map on images of all 8 classes. The robustness "
-      "evaluation of the protocol is not in this version.";
+      "local maxima of each model's probability map on images of all 8 classes; robustness: how "
+      "far those points move when the true mask is replaced by degraded ones.";
   return agg;
 }
 
@@ -536,6 +665,10 @@ class ShapeContextStudy final : public Study {
     return "Grasping points from global shape (shape context) against local appearance";
   }
   ParamSchema schema() const override { return sc_schema(); }
+  void validate(const Params& p) const override {
+    if (p.get_string_list("robust.levels").size() > 3)
+      p.fail("robust.levels", "at most 3 levels (the results have columns robust_1..3)");
+  }
   std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
     std::vector<io::LabelledImage> jacquard;
     if (p.get_string("test_images") == "jacquard") {

@@ -48,10 +48,18 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
     EXPECT_GE(h, 0.0);
     EXPECT_LE(h, points);
     EXPECT_NEAR(h, *t.number(r, "repeat_h_trained") + *t.number(r, "repeat_h_untrained"), 1e-9);
+    // Robustness: a deviation per degraded mask, a fraction of the image diagonal.
+    for (const char* c : {"robust_1", "robust_2", "robust_3"}) {
+      const auto d = t.number(r, c);
+      ASSERT_TRUE(d.has_value()) << c;
+      EXPECT_GE(*d, 0.0);
+      EXPECT_LE(*d, 1.0);
+    }
   }
   const Table curves = Table::from_csv(slurp(dir / "curves.csv"), "curves.csv");
   EXPECT_GT(curves.size(), 16u * 3);
   EXPECT_TRUE(fs::exists(dir / "tables/best_accuracy.csv"));
+  EXPECT_TRUE(fs::exists(dir / "tables/robustness.csv"));
   EXPECT_TRUE(fs::exists(dir / "figures/roc_mugs_cups.png"));
   EXPECT_TRUE(fs::exists(dir / "figures/maps_mugs_cups.png"));
   EXPECT_TRUE(fs::exists(dir / "example/maps_pencils.json"));
