@@ -1,6 +1,7 @@
 #pragma once
 // Runs the `tabletop` binary as a user would, for the CLI and study tests.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -60,6 +61,25 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
+}
+
+/// Runs experiments/<study>/ci.yaml with `jobs` once per test process (later calls reuse the
+/// run) and returns its run directory; the run must succeed and print only that directory.
+inline std::filesystem::path run_ci_config(const std::string& study, int jobs) {
+  const std::filesystem::path root = std::filesystem::path(::testing::TempDir()) /
+                                     ("tabletop_" + study + "_ci_" + std::to_string(::getpid()));
+  const std::filesystem::path out = root / ("jobs" + std::to_string(jobs));
+  const std::filesystem::path dir = out / study / "ci";
+  if (!std::filesystem::exists(dir / "trials.csv")) {
+    const std::filesystem::path config =
+        std::filesystem::path(TABLETOP_SOURCE_DIR) / "experiments" / study / "ci.yaml";
+    const CliResult r = run_tabletop(
+        {"run", config.string(), "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
+        root / ("io" + std::to_string(jobs)));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, dir.string() + "\n");  // e.g. PCL's Poisson prints to stdout: not through here
+  }
+  return dir;
 }
 
 }  // namespace tabletop::testing

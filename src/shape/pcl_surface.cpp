@@ -108,7 +108,8 @@ TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
     if (!(c >= 0 && c <= 1))
       throw std::invalid_argument("poisson_mesh: confidence " + std::to_string(i) + " = " +
                                   std::to_string(c) + " (must be in [0, 1])");
-    if (c == 0 || !points[i].allFinite() || !normals[i].allFinite() || !(normals[i].norm() > 0)) continue;
+    if (c == 0 || !points[i].allFinite() || !normals[i].allFinite() || !(normals[i].norm() > 0))
+      continue;
     const Eigen::Vector3d n = c * normals[i].normalized();
     pcl::PointNormal p;
     p.x = static_cast<float>(points[i].x());

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 
 namespace tabletop::io {
@@ -81,10 +82,7 @@ TEST(CornellGrasps, CornersNaNsAndMalformedLines) {
             (d / "r.txt").string() + ": 3 corner lines: not a multiple of 4");
 }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 TEST(JacquardSample, LoadsEveryViewWithMaskAndGrasps) {
   const fs::path dir = data_root() / "grasp_images/jacquard";

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 
 namespace tabletop::io {
@@ -20,10 +21,7 @@ constexpr double kFloatTolerance_m = 6e-8;
 
 fs::path data(const std::string& name) { return fs::path(TABLETOP_TEST_DATA_DIR) / name; }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 std::string error_of(const fs::path& p) {
   try {

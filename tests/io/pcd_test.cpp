@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 
 namespace tabletop::io {
@@ -17,16 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Root of the recorded data (the shared/data folder): $TABLETOP_DATA, else the build's default.
-fs::path data_root() {
-  if (const char* root = std::getenv("TABLETOP_DATA"); root != nullptr && *root != '\0') {
-    return fs::path(root);
-  }
-#ifdef TABLETOP_DEFAULT_DATA_ROOT
-  return fs::path(TABLETOP_DEFAULT_DATA_ROOT);
-#else
-  return {};
-#endif
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 // A fresh scratch directory for one test, removed by the fixture.
 class PcdFilesTest : public ::testing::Test {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/io/pcd.hpp"
@@ -21,16 +22,7 @@ namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-fs::path data_root() {
-  if (const char* root = std::getenv("TABLETOP_DATA"); root != nullptr && *root != '\0') {
-    return fs::path(root);
-  }
-#ifdef TABLETOP_DEFAULT_DATA_ROOT
-  return fs::path(TABLETOP_DEFAULT_DATA_ROOT);
-#else
-  return {};
-#endif
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double c = a.normalized().dot(b.normalized());

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 #include "tabletop/core/table.hpp"
 
 namespace tabletop::testing {
@@ -11,19 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path run_ci(int jobs) {
-  static const fs::path root = fresh_dir("height_ci_" + std::to_string(::getpid()));
-  const fs::path out = root / ("jobs" + std::to_string(jobs));
-  const fs::path dir = out / "height-maps" / "ci";
-  if (!fs::exists(dir / "trials.csv")) {
-    const CliResult r = run_tabletop(
-        {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/height-maps/ci.yaml").string(),
-         "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
-        root / "io");
-    EXPECT_EQ(r.status, 0) << r.err;
-  }
-  return dir;
-}
+fs::path run_ci(int jobs) { return run_ci_config("height-maps", jobs); }
 
 TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
   const fs::path dir = run_ci(1);
@@ -36,9 +25,13 @@ TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
     ASSERT_TRUE(smse_all) << t.text(r, "method");
     EXPECT_GE(*smse_all, 0.0);
     // The trivial model predicts the observed mean everywhere: SMSE against the truth is ~1.
-    if (t.text(r, "method") == "trivial") EXPECT_NEAR(*smse_all, 1.0, 0.05);
+    if (t.text(r, "method") == "trivial") {
+      EXPECT_NEAR(*smse_all, 1.0, 0.05);
+    }
     // Interpolation reproduces the observations exactly on the observed cells.
-    if (t.text(r, "method") == "nearest") EXPECT_EQ(*t.number(r, "smse_pred_obs"), 0.0);
+    if (t.text(r, "method") == "nearest") {
+      EXPECT_EQ(*t.number(r, "smse_pred_obs"), 0.0);
+    }
     // Every GP method has a predictive variance, so an MSLL; the interpolators have none.
     const std::string m = t.text(r, "method");
     const bool gp = m != "nearest" && m != "natural" && m != "trivial";
@@ -53,10 +46,7 @@ TEST(HeightMapsCi, IsByteIdenticalAtOneAndTwoJobs) {
   EXPECT_EQ(slurp(run_ci(1) / "tables/summary.csv"), slurp(run_ci(2) / "tables/summary.csv"));
 }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
   const fs::path mug = data_root() / "pcl/table_scene_mug_stereo_textured.pcd";

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -133,10 +134,7 @@ TEST(Figures, WithoutMatplotlibTablesAreWrittenAndTheReportSaysSo) {
   EXPECT_NE(r.err.find("matplotlib is not available"), std::string::npos) << r.err;
 }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 TEST(RecordedMode, RunsOnTwoMosdScenes) {
   const fs::path mosd = data_root() / "mosd/learn/learn0.pcd";

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 #include "tabletop/core/table.hpp"
 
 namespace tabletop::testing {
@@ -14,19 +15,7 @@ namespace fs = std::filesystem;
 
 const fs::path kCi = fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-completion/ci.yaml";
 
-fs::path run_ci(int jobs) {
-  static const fs::path root = fresh_dir("shape_ci_" + std::to_string(::getpid()));
-  const fs::path out = root / ("jobs" + std::to_string(jobs));
-  const fs::path dir = out / "shape-completion" / "ci";
-  if (!fs::exists(dir / "trials.csv")) {
-    const CliResult r = run_tabletop(
-        {"run", kCi.string(), "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
-        root / "io");
-    EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, dir.string() + "\n");  // PCL's Poisson prints to stdout: not through here
-  }
-  return dir;
-}
+fs::path run_ci(int jobs) { return run_ci_config("shape-completion", jobs); }
 
 TEST(ShapeCompletionCi, EveryViewHasEveryMethodWithOrderedStatistics) {
   const fs::path dir = run_ci(1);
@@ -56,7 +45,9 @@ TEST(ShapeCompletionCi, EveryViewHasEveryMethodWithOrderedStatistics) {
       EXPECT_GT(*t.number(r, "mirrored"), 100.0);
       const double alpha = *t.number(r, "alpha_deg");
       EXPECT_LE(std::abs(alpha), 20.0 + 1e-9);
-      if (t.text(r, "search") == "shift") EXPECT_EQ(alpha, 0.0);
+      if (t.text(r, "search") == "shift") {
+        EXPECT_EQ(alpha, 0.0);
+      }
     }
   }
   for (const char* f : {"tables/summary.csv", "tables/plausibility_fit.csv", "example/points.csv",
@@ -85,10 +76,7 @@ TEST(ShapeCompletion, WritesEachMeshAsPlyOnRequest) {
   }
 }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 TEST(ShapeCompletionYcb, CompletesAScannedMustardBottle) {
   const fs::path mesh = data_root() / "ycb_meshes/YcbMustardBottle/mesh.obj";

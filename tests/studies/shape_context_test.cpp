@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 #include "tabletop/core/table.hpp"
 
 namespace tabletop::testing {
@@ -11,19 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path run_ci(int jobs) {
-  static const fs::path root = fresh_dir("sc_ci_" + std::to_string(::getpid()));
-  const fs::path out = root / ("jobs" + std::to_string(jobs));
-  const fs::path dir = out / "shape-context" / "ci";
-  if (!fs::exists(dir / "trials.csv")) {
-    const CliResult r = run_tabletop(
-        {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/ci.yaml").string(),
-         "--out", out.string(), "--jobs", std::to_string(jobs), "-q"},
-        root / "io");
-    EXPECT_EQ(r.status, 0) << r.err;
-  }
-  return dir;
-}
+fs::path run_ci(int jobs) { return run_ci_config("shape-context", jobs); }
 
 TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
   const fs::path dir = run_ci(1);
@@ -71,10 +60,7 @@ TEST(ShapeContextCi, IsByteIdenticalAtOneAndTwoJobs) {
   EXPECT_EQ(slurp(run_ci(1) / "curves.csv"), slurp(run_ci(2) / "curves.csv"));
 }
 
-fs::path data_root() {
-  if (const char* e = std::getenv("TABLETOP_DATA"); e && *e) return e;
-  return TABLETOP_DEFAULT_DATA_ROOT;
-}
+fs::path data_root() { return tabletop::testing::test_data_root(); }
 
 TEST(ShapeContextJacquard, ModelsTrainedOnSyntheticImagesScoreTheJacquardViews) {
   const fs::path dir = data_root() / "grasp_images/jacquard";
