@@ -589,32 +589,31 @@ Aggregation shape_aggregate(const Params& p, const TrialTables& tt) {
                         "The fit's posterior mean and +-2 predictive std over the data's range",
                         curve});
 
-  Table timing(std::vector<std::string>{"stage", "n", "mean_s", "median_s", "max_s"});
-  for (const auto& st : distinct_values(tt.timings, "stage")) {
-    const Summary sm = summarize(metric_values(tt.timings, "seconds", {{"stage", st}}));
-    timing.add_row({st, static_cast<std::int64_t>(sm.n), number_cell(sm.mean),
-                    number_cell(sm.median), number_cell(sm.max)});
-  }
   agg.tables.push_back({"timing",
                         "Wall time per stage and view [s] (deviation: per mesh, 'eval.samples' "
                         "exact distances)",
-                        timing, false});
+                        detail::stage_timing_table(tt.timings), false});
 
   for (const auto& panel : panel_names) {
     const std::string label = panel == "shift" ? "shift only" : "shift and orientation";
-    Json box{{"kind", "box"},
-             {"table", "tables/panels.csv"},
-             {"value", "dev_median_mm"},
-             {"group", "orientation_deg"},
-             {"hue", "method"},
-             {"filter", {{"panel", panel}}},
-             {"title", "Median mesh deviation per orientation, " + label},
-             {"ylabel", "median deviation [mm]"}};
-    agg.figures.push_back({"deviation_" + panel,
-                           "Per-mesh median deviation of the true surface from each mesh, over "
-                           "all objects, per orientation (symmetry search: " +
-                               label + ").",
-                           box.dump()});
+    // A box plot per orientation of one column of the panels table, methods side by side.
+    auto orientation_box = [&](const std::string& name, const std::string& value,
+                               const std::string& title, const std::string& ylabel,
+                               const std::string& caption) {
+      const Json f{{"kind", "box"},
+                   {"table", "tables/panels.csv"},
+                   {"value", value},
+                   {"group", "orientation_deg"},
+                   {"hue", "method"},
+                   {"filter", {{"panel", panel}}},
+                   {"title", title + ", " + label},
+                   {"ylabel", ylabel}};
+      agg.figures.push_back({name + "_" + panel, caption + " (" + label + ").", f.dump()});
+    };
+    orientation_box("deviation", "dev_median_mm", "Median mesh deviation per orientation",
+                    "median deviation [mm]",
+                    "Per-mesh median deviation of the true surface from each mesh, over all "
+                    "objects, per orientation; symmetry search");
     Json bars{{"kind", "bar_ci"},
               {"table", "tables/per_object.csv"},
               {"group", "object"},
@@ -627,19 +626,10 @@ Aggregation shape_aggregate(const Params& p, const TrialTables& tt) {
                            "intervals (" +
                                label + ").",
                            bars.dump()});
-    Json cen{{"kind", "box"},
-             {"table", "tables/panels.csv"},
-             {"value", "centroid_error_pct"},
-             {"group", "orientation_deg"},
-             {"hue", "method"},
-             {"filter", {{"panel", panel}}},
-             {"title", "Centroid error per orientation, " + label},
-             {"ylabel", "centroid error [% of bbox diagonal]"}};
-    agg.figures.push_back({"centroid_" + panel,
-                           "Distance of each mesh's surface centroid (and the partial cloud's "
-                           "mean) from the true surface centroid, per orientation (" +
-                               label + ").",
-                           cen.dump()});
+    orientation_box("centroid", "centroid_error_pct", "Centroid error per orientation",
+                    "centroid error [% of bbox diagonal]",
+                    "Distance of each mesh's surface centroid (and the partial cloud's mean) "
+                    "from the true surface centroid, per orientation");
   }
   Json fj{{"kind", "bar_ci"}, {"table", "tables/faces.csv"}, {"group", "method"},
           {"hue", "search"},  {"title", "Faces per mesh"},   {"ylabel", "faces"}};

@@ -615,13 +615,8 @@ Aggregation sc_aggregate(const Params& p, const TrialTables& tt) {
                         "(0 inside; points beyond 3 sigma count 0), split into the training set's "
                         "classes and the others; higher is better",
                         rep});
-  Table timing(std::vector<std::string>{"stage", "n", "mean_s", "max_s"});
-  for (const auto& st : distinct_values(tt.timings, "stage")) {
-    const Summary sm = summarize(metric_values(tt.timings, "seconds", {{"stage", st}}));
-    timing.add_row(
-        {st, static_cast<std::int64_t>(sm.n), number_cell(sm.mean), number_cell(sm.max)});
-  }
-  agg.tables.push_back({"timing", "Wall time per stage and training set [s]", timing, false});
+  agg.tables.push_back({"timing", "Wall time per stage and training set [s]",
+                        detail::stage_timing_table(tt.timings), false});
   for (const auto& s : sets) {
     Json f{{"kind", "roc"},
            {"table", "curves.csv"},

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "tabletop/core/stats.hpp"
 #include "tabletop/core/table.hpp"
 
 namespace tabletop::studies::detail {
@@ -34,6 +35,18 @@ inline std::vector<double> metric_values(
     if (auto x = t.number(r, metric)) v.push_back(*x);
   }
   return v;
+}
+
+/// Wall time per stage: n, mean, median and max of `seconds` over the timing rows of each
+/// distinct `stage` (for plans whose timing columns are {"stage", "seconds"}).
+inline Table stage_timing_table(const Table& timings) {
+  Table out(std::vector<std::string>{"stage", "n", "mean_s", "median_s", "max_s"});
+  for (const auto& st : distinct_values(timings, "stage")) {
+    const Summary sm = summarize(metric_values(timings, "seconds", {{"stage", st}}));
+    out.add_row({st, static_cast<std::int64_t>(sm.n), number_cell(sm.mean), number_cell(sm.median),
+                 number_cell(sm.max)});
+  }
+  return out;
 }
 
 }  // namespace tabletop::studies::detail
