@@ -49,6 +49,12 @@ void Progress::advance(std::size_t count) {
   }
 }
 
+void Progress::skip(std::size_t count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ += count;
+  skipped_ += count;
+}
+
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
@@ -59,7 +65,8 @@ void Progress::finish() {
 void Progress::print_locked(bool final) {
   if (quiet_) return;
   const double elapsed = elapsed_s();
-  const double eta = done_ ? elapsed * static_cast<double>(total_ - done_) / done_ : NAN;
+  const std::size_t timed = done_ - skipped_;
+  const double eta = timed ? elapsed * static_cast<double>(total_ - done_) / timed : NAN;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s: %zu/%zu (%.0f%%) elapsed %s, ETA %s", label_.c_str(), done_,
                 total_, total_ ? 100.0 * done_ / total_ : 100.0, format_duration(elapsed).c_str(),

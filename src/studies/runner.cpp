@@ -191,7 +191,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
     log("resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
         " trials taken from the interrupted run");
   Progress progress = Progress::on_stderr(label, n, quiet);
-  if (reused) progress.advance(reused);
+  if (reused) progress.skip(reused);
   auto run_one = [&](std::size_t i) {
     TrialOutput out;
     try {

@@ -17,6 +17,9 @@ class Progress {
   static Progress on_stderr(std::string label, std::size_t total, bool quiet = false);
 
   void advance(std::size_t count = 1);
+  /// Counts `count` items as done without time spent on them (trials taken from an interrupted
+  /// run): they fill the count but not the rate the ETA is estimated from.
+  void skip(std::size_t count);
   /// Final line (always written, unless quiet).
   void finish();
   double elapsed_s() const;
@@ -24,7 +27,7 @@ class Progress {
  private:
   void print_locked(bool final);
   std::string label_;
-  std::size_t total_, done_ = 0;
+  std::size_t total_, done_ = 0, skipped_ = 0;
   std::ostream* out_;
   bool terminal_, quiet_ = false, finished_ = false;
   double interval_s_;
