@@ -72,11 +72,13 @@ target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCL
 tabletop_module(segment DEPS tabletop::core)
 tabletop_module(shape DEPS tabletop::core PRIVATE_DEPS CGAL::CGAL ${PCL_LIBRARIES})
 target_include_directories(tabletop_shape PRIVATE ${PCL_INCLUDE_DIRS})
+tabletop_module(registration DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES})
+target_include_directories(tabletop_registration PRIVATE ${PCL_INCLUDE_DIRS})
 find_library(SVM_LIBRARY NAMES svm REQUIRED)
 tabletop_module(grasp DEPS tabletop::core PRIVATE_DEPS ${OpenCV_LIBS} ${SVM_LIBRARY})
 target_include_directories(tabletop_grasp PRIVATE ${OpenCV_INCLUDE_DIRS})
 tabletop_module(studies DEPS tabletop::core tabletop::gp tabletop::maps tabletop::synth tabletop::io
-  tabletop::segment tabletop::shape tabletop::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  tabletop::segment tabletop::shape tabletop::registration tabletop::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(tabletop_studies PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(tabletop src/app/main.cpp)
