@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace tabletop {
 namespace {
@@ -179,6 +180,31 @@ std::vector<double> roc_at(const std::vector<RocPoint>& curve,
     out.push_back(p.tpr + (q.tpr - p.tpr) * (f - p.fpr) / (q.fpr - p.fpr));
   }
   return out;
+}
+
+Interval wilson_interval(std::size_t k, std::size_t n) {
+  if (k > n)
+    throw std::invalid_argument("wilson_interval: " + std::to_string(k) + " successes in " +
+                                std::to_string(n) + " trials");
+  if (n == 0) return {NAN, NAN};
+  const double z = 1.959963984540054;  // standard normal 0.975 quantile
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double denom = 1 + z * z / nn;
+  const double centre = (p + z * z / (2 * nn)) / denom;
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / denom;
+  // Clamped only against rounding at k = 0 and k = n, where the bound is exactly 0 or 1.
+  return {k == 0 ? 0.0 : centre - half, k == n ? 1.0 : centre + half};
+}
+
+double mcnemar_exact(std::size_t only_a, std::size_t only_b) {
+  const std::size_t n = only_a + only_b, k = std::min(only_a, only_b);
+  if (n == 0) return 1.0;
+  // P(X <= k) for X ~ Binomial(n, 1/2), summed in log space (n may be large).
+  double tail = 0;
+  for (std::size_t i = 0; i <= k; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                     static_cast<double>(n) * std::log(2.0));
+  return std::min(1.0, 2 * tail);
 }
 
 }  // namespace tabletop

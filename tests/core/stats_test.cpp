@@ -327,5 +327,32 @@ TEST(RocAtTest, InterpolatesLinearlyAndTakesTheTopOfVerticalSegments) {
   EXPECT_TRUE(std::isnan(none[0]) && std::isnan(none[1]));
 }
 
+// Reference values: scipy.stats.binomtest(k, n).proportion_ci(method="wilson") and
+// binomtest(a, a + b, 0.5).pvalue (SciPy 1.10).
+TEST(WilsonInterval, MatchesScipy) {
+  struct Case {
+    std::size_t k, n;
+    double low, high;
+  };
+  for (const Case& c :
+       {Case{7, 10, 0.39677814746114526, 0.892208732593699}, Case{0, 12, 0.0, 0.24249400665524085},
+        Case{12, 12, 0.7575059933447592, 1.0},
+        Case{45, 152, 0.22922988125989235, 0.372929900423523}}) {
+    const Interval i = wilson_interval(c.k, c.n);
+    EXPECT_NEAR(i.low, c.low, 1e-9) << c.k << "/" << c.n;
+    EXPECT_NEAR(i.high, c.high, 1e-9) << c.k << "/" << c.n;
+  }
+  EXPECT_TRUE(std::isnan(wilson_interval(0, 0).low));
+  EXPECT_THROW(wilson_interval(3, 2), std::invalid_argument);
+}
+
+TEST(McNemarExact, MatchesScipyBinomTest) {
+  EXPECT_NEAR(mcnemar_exact(3, 10), 0.09228515625, 1e-12);
+  EXPECT_NEAR(mcnemar_exact(0, 5), 0.0625, 1e-12);
+  EXPECT_NEAR(mcnemar_exact(6, 6), 1.0, 1e-12);
+  EXPECT_NEAR(mcnemar_exact(20, 1), 2.09808349609375e-05, 1e-15);
+  EXPECT_EQ(mcnemar_exact(0, 0), 1.0);
+}
+
 }  // namespace
 }  // namespace tabletop

@@ -30,6 +30,18 @@ struct PairedTest {
 /// exactly. NaN pairs are dropped.
 PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double>& b);
 
+/// Wilson score interval (95%) of a proportion of k successes in n trials: {low, high}; {NaN,
+/// NaN} for n = 0. Throws std::invalid_argument for k > n.
+struct Interval {
+  double low = 0, high = 0;
+};
+Interval wilson_interval(std::size_t k, std::size_t n);
+
+/// Exact two-sided McNemar test of paired binary outcomes: `only_a` pairs where only A
+/// succeeded, `only_b` where only B did; p = min(1, 2 P(X <= min(only_a, only_b))) for
+/// X ~ Binomial(only_a + only_b, 1/2); 1 when there is no discordant pair.
+double mcnemar_exact(std::size_t only_a, std::size_t only_b);
+
 /// Area under the ROC curve: P(score of a positive > score of a negative) + 0.5 P(tie).
 /// Labels are 1 (positive) and 0 (negative). NaN when either class is empty.
 double auc(const std::vector<double>& scores, const std::vector<int>& labels);
