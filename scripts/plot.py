@@ -75,6 +75,10 @@ Kinds (keys required unless marked optional):
     [cols x rows values, null = not scored], "top": [[x, y], ...]}}}}}``),
     ``title``.  One row per image, one column per model: the image, the
     probabilities as a translucent colour map, the best points as crosses.
+``confusion``: ``table`` (columns ``true_object``, ``predicted``,
+    ``count``), ``title``; optional ``facet``, ``filter``.  One matrix per
+    facet value over the union of the classes (sorted): rows true, columns
+    predicted, colour the share of the row, the counts written in the cells.
 """
 import csv
 import json
@@ -790,6 +794,49 @@ def draw_grasp_maps(run, spec):
     return fig
 
 
+def draw_confusion(run, spec):
+    """Confusion matrices (rows: true class, columns: predicted; colour: share
+    of the row, text: count), one panel per facet value."""
+    facet = spec.get("facet")
+    table, rows = run.select(spec, ["true_object", "predicted", "count", facet])
+    labels = []
+    for row in rows:
+        for column in ("true_object", "predicted"):
+            if row.cells[column] not in labels:
+                labels.append(row.cells[column])
+    labels.sort()
+    position = {label: i for i, label in enumerate(labels)}
+    facets = group_rows(rows, facet) if facet else {None: rows}
+    size = 1.2 + 0.42 * len(labels)
+    fig = Figure(figsize=(size * len(facets) + 0.6, size + 0.6), layout="constrained")
+    axes = fig.subplots(1, len(facets), squeeze=False)
+    for ax, (facet_value, facet_rows) in zip(axes[0], facets.items()):
+        counts = np.zeros((len(labels), len(labels)))
+        for row in facet_rows:
+            counts[position[row.cells["true_object"]],
+                   position[row.cells["predicted"]]] += table.number(row, "count")
+        totals = counts.sum(axis=1, keepdims=True)
+        share = np.divide(counts, totals, out=np.zeros_like(counts), where=totals > 0)
+        ax.imshow(share, cmap="Blues", vmin=0, vmax=1)
+        for i in range(len(labels)):
+            for j in range(len(labels)):
+                if counts[i, j]:
+                    ax.text(j, i, f"{counts[i, j]:g}", ha="center", va="center",
+                            fontsize="x-small",
+                            color="white" if share[i, j] > 0.6 else "black")
+        ax.set_xticks(range(len(labels)))
+        ax.set_xticklabels(labels, rotation=60, ha="right", rotation_mode="anchor",
+                           fontsize="x-small")
+        ax.set_yticks(range(len(labels)))
+        ax.set_yticklabels(labels, fontsize="x-small")
+        ax.set_xlabel("recognised as")
+        if facet:
+            ax.set_title(f"{facet}={facet_value}", fontsize="small")
+    axes[0][0].set_ylabel("true object")
+    fig.suptitle(spec["title"])
+    return fig
+
+
 # kind -> (drawing function, required keys, optional keys)
 KINDS = {
     "roc": (draw_roc, {"table", "series", "title"},
@@ -806,6 +853,7 @@ KINDS = {
     "completion_example": (draw_completion_example,
                            {"points", "meshes", "title"}, set()),
     "grasp_maps": (draw_grasp_maps, {"maps", "title"}, set()),
+    "confusion": (draw_confusion, {"table", "title"}, {"facet", "filter"}),
 }
 KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool}
 TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",

@@ -1,8 +1,6 @@
 #include "tabletop/registration/icp.hpp"
 
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
+#include <flann/flann.hpp>
 
 #include <Eigen/SVD>
 #include <cmath>
@@ -11,25 +9,28 @@
 
 namespace tabletop::registration {
 
+// FLANN (PCL's k-d tree library) used directly: one exact single-tree search for a whole batch
+// of queries costs far less per query than PCL's one-point wrapper.
 struct ModelIndex::Tree {
-  pcl::KdTreeFLANN<pcl::PointXYZ> kd;
+  std::vector<float> coords;  // row-major n x 3, owned here (FLANN keeps a view)
+  std::unique_ptr<flann::Index<flann::L2_Simple<float>>> index;
 };
 
 ModelIndex::ModelIndex(std::vector<Eigen::Vector3d> points)
     : points_(std::move(points)), tree_(std::make_unique<Tree>()) {
   if (points_.empty()) throw std::invalid_argument("ModelIndex: the model has no points");
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->reserve(points_.size());
+  tree_->coords.reserve(3 * points_.size());
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const auto& p = points_[i];
     if (!p.allFinite())
       throw std::invalid_argument("ModelIndex: model point " + std::to_string(i) +
                                   " is not finite");
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                   static_cast<float>(p.z())));
+    for (int k = 0; k < 3; ++k) tree_->coords.push_back(static_cast<float>(p[k]));
   }
-  tree_->kd.setSortedResults(false);
-  tree_->kd.setInputCloud(cloud);
+  const flann::Matrix<float> data(tree_->coords.data(), points_.size(), 3);
+  tree_->index = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
+      data, flann::KDTreeSingleIndexParams(15));
+  tree_->index->buildIndex();
 }
 
 ModelIndex::~ModelIndex() = default;
@@ -37,15 +38,35 @@ ModelIndex::ModelIndex(ModelIndex&&) noexcept = default;
 ModelIndex& ModelIndex::operator=(ModelIndex&&) noexcept = default;
 
 std::pair<std::size_t, double> ModelIndex::nearest(const Eigen::Vector3d& q) const {
-  pcl::Indices idx(1);
-  std::vector<float> d2(1);
-  const pcl::PointXYZ p(static_cast<float>(q.x()), static_cast<float>(q.y()),
-                        static_cast<float>(q.z()));
-  if (tree_->kd.nearestKSearch(p, 1, idx, d2) < 1)
-    throw std::logic_error("ModelIndex: the k-d tree returned no neighbour");
-  const auto i = static_cast<std::size_t>(idx[0]);
-  // The tree works in float; the distance is recomputed exactly.
-  return {i, (points_[i] - q).squaredNorm()};
+  std::vector<std::size_t> idx;
+  std::vector<double> d2;
+  nearest(std::vector<Eigen::Vector3d>{q}, &idx, &d2);
+  return {idx[0], d2[0]};
+}
+
+void ModelIndex::nearest(const std::vector<Eigen::Vector3d>& queries,
+                         std::vector<std::size_t>* indices, std::vector<double>* sq_dists) const {
+  const std::size_t n = queries.size();
+  indices->resize(n);
+  sq_dists->resize(n);
+  if (n == 0) return;
+  std::vector<float> q(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) q[3 * i + k] = static_cast<float>(queries[i][k]);
+  std::vector<std::size_t> found(n);
+  std::vector<float> dist(n);
+  flann::Matrix<std::size_t> fi(found.data(), n, 1);
+  flann::Matrix<float> fd(dist.data(), n, 1);
+  flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED, 0.0f, /*sorted=*/false);
+  params.cores = 1;
+  if (tree_->index->knnSearch(flann::Matrix<float>(q.data(), n, 3), fi, fd, 1, params) !=
+      static_cast<int>(n))
+    throw std::logic_error("ModelIndex: the k-d tree did not return a neighbour for every query");
+  for (std::size_t i = 0; i < n; ++i) {
+    (*indices)[i] = found[i];
+    // The tree works in float; the distance is recomputed exactly.
+    (*sq_dists)[i] = (points_[found[i]] - queries[i]).squaredNorm();
+  }
 }
 
 namespace {
@@ -71,14 +92,18 @@ double correspond(const ModelIndex& model, const std::vector<Eigen::Vector3d>& d
                   const std::vector<double>& weights, const Eigen::Isometry3d& pose,
                   std::vector<Eigen::Vector3d>* matched) {
   const Eigen::Isometry3d inv = pose.inverse();
+  std::vector<Eigen::Vector3d> local(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) local[i] = inv * data[i];
+  std::vector<std::size_t> idx;
+  std::vector<double> d2;
+  model.nearest(local, &idx, &d2);
   double sum = 0, wsum = 0;
   if (matched) matched->resize(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
-    const auto [j, d2] = model.nearest(inv * data[i]);
     const double w = weights.empty() ? 1.0 : weights[i];
-    sum += w * d2;
+    sum += w * d2[i];
     wsum += w;
-    if (matched) (*matched)[i] = model.points()[j];
+    if (matched) (*matched)[i] = model.points()[idx[i]];
   }
   return sum / wsum;
 }
@@ -173,11 +198,17 @@ PoseError pose_error(const ModelIndex& model, const Eigen::Isometry3d& estimate,
   e.rotation_rad = Eigen::AngleAxisd(estimate.linear().transpose() * truth.linear()).angle();
   e.translation_m = (estimate.translation() - truth.translation()).norm();
   const Eigen::Isometry3d est_inv_truth = estimate.inverse() * truth;
+  std::vector<Eigen::Vector3d> moved(model.points().size());
   double add = 0, adds = 0;
-  for (const auto& m : model.points()) {
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    const auto& m = model.points()[i];
     add += (estimate * m - truth * m).norm();
-    adds += std::sqrt(model.nearest(est_inv_truth * m).second);
+    moved[i] = est_inv_truth * m;
   }
+  std::vector<std::size_t> idx;
+  std::vector<double> d2;
+  model.nearest(moved, &idx, &d2);
+  for (double v : d2) adds += std::sqrt(v);
   const double n = static_cast<double>(model.points().size());
   e.add_m = add / n;
   e.adds_m = adds / n;

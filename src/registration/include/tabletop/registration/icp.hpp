@@ -17,8 +17,9 @@
 
 namespace tabletop::registration {
 
-/// Nearest-neighbour index over a model's points (a k-d tree; PCL's, kept out of this header).
-/// Immutable after construction; queries from several threads at once are safe.
+/// Nearest-neighbour index over a model's points (an exact k-d tree: FLANN, the library under
+/// PCL's k-d tree; kept out of this header).
+/// Immutable after construction.
 class ModelIndex {
  public:
   /// Throws std::invalid_argument for an empty or non-finite point set.
@@ -30,6 +31,9 @@ class ModelIndex {
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   /// Index of the model point closest to q and its squared distance [m^2].
   std::pair<std::size_t, double> nearest(const Eigen::Vector3d& q) const;
+  /// The same for a batch of queries (one search call: much faster per query).
+  void nearest(const std::vector<Eigen::Vector3d>& queries, std::vector<std::size_t>* indices,
+               std::vector<double>* sq_dists) const;
 
  private:
   struct Tree;
