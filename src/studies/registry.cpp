@@ -2,6 +2,7 @@
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/studies/height_maps.hpp"
+#include "tabletop/studies/icp_recognition.hpp"
 #include "tabletop/studies/occupancy_kernels.hpp"
 #include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/shape_context.hpp"
@@ -15,6 +16,7 @@ const std::vector<std::unique_ptr<Study>>& registry() {
     s.push_back(make_occupancy_kernels_study());
     s.push_back(make_height_maps_study());
     s.push_back(make_shape_completion_study());
+    s.push_back(make_icp_recognition_study());
     s.push_back(make_shape_context_study());
     return s;
   }();

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: occupancy\nseed: 1\n",
                   {},
                   "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps, "
-                  "shape-completion, shape-context"},
+                  "shape-completion, icp-recognition, shape-context"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -196,6 +196,19 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: shape-completion\nmesh:\n  poisson_depths: [5, 11]\n",
                   {},
                   "FILE:3: mesh.poisson_depths: 11 is out of range [1, 10]"},
+        BadConfig{"icp_condition_twice",
+                  "study: icp-recognition\ninit:\n  yaw_deg: [0, 45, 45]\n",
+                  {},
+                  "FILE:3: init.yaw_deg: '45' is listed twice"},
+        BadConfig{"icp_unknown_target",
+                  "study: icp-recognition\ntargets: [original, mirrored]\n",
+                  {},
+                  "FILE:2: targets: 'mirrored' is not one of original, completed, weighted"},
+        BadConfig{"icp_sweep_key_without_sweep",
+                  "study: icp-recognition\nsweep:\n  yaw_deg: [90]\n",
+                  {},
+                  "FILE:3: sweep.yaw_deg: is set but unused: it applies only when sweep.run is "
+                  "'true', and sweep.run is 'false'"},
         BadConfig{"grasp_unknown_training_set",
                   "study: shape-context\ntraining_sets: [pencils, teapots]\n",
                   {},
@@ -286,8 +299,8 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
 
 TEST(Cli, ConfigDocsAreUpToDate) {
   const fs::path dir = fresh_dir("cli_docs");
-  for (const std::string study :
-       {"occupancy-kernels", "height-maps", "shape-completion", "shape-context"}) {
+  for (const std::string study : {"occupancy-kernels", "height-maps", "shape-completion",
+                                  "icp-recognition", "shape-context"}) {
     const CliResult r = run_tabletop({"describe", study, "--markdown"}, dir);
     ASSERT_EQ(r.status, 0) << r.err;
     const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config" / (study + ".md");
@@ -311,7 +324,7 @@ TEST(Cli, UnknownStudyForDescribe) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
-            "height-maps, shape-completion, shape-context\n");
+            "height-maps, shape-completion, icp-recognition, shape-context\n");
 }
 
 }  // namespace
