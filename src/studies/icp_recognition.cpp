@@ -11,17 +11,22 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
+#include <variant>
 
 #include "object_views.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
+#include "tabletop/io/ycb_video.hpp"
 #include "tabletop/registration/icp.hpp"
+#include "tabletop/segment/support_plane.hpp"
 #include "tabletop/shape/mesh_deviation.hpp"
 #include "tabletop/synth/object_view.hpp"
 
@@ -32,6 +37,7 @@ using detail::distinct_values;
 using detail::metric_values;
 using detail::Object;
 using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kTargets{"original", "completed", "weighted"};
 
@@ -72,20 +78,41 @@ std::string merged_name(const std::string& name) {
   return name;
 }
 
-Eigen::Isometry3d yaw_about_origin(double yaw_rad, const Eigen::Vector2d& shift) {
+// The turn about the vertical through `centre` (table x, y) by yaw, then a horizontal shift.
+Eigen::Isometry3d turn_about(const Eigen::Vector2d& centre, double yaw_rad,
+                             const Eigen::Vector2d& shift) {
+  const Eigen::Vector3d c(centre.x(), centre.y(), 0);
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(shift.x(), shift.y(), 0);
+  t.translation() = c - t.linear() * c + Eigen::Vector3d(shift.x(), shift.y(), 0);
   return t;
 }
 
+const detail::AppliesWhen kSynthetic{"source", "synthetic"};
+
 ParamSchema icp_schema() {
   ParamSchema s;
-  detail::add_objects_key(s);
+  s.add_choice("source", "synthetic", {"synthetic", "recorded"},
+               "Views: study 5's synthetic views of `objects`, or the recorded YCB-Video frames "
+               "(real RGB-D views with ground-truth poses; every labelled object is a view).");
+  detail::add_objects_key(s, kSynthetic);
   s.add_double_list("orientations_deg", {0, 45, 90, 135, 180, 225, 270, 315}, -360, 360,
                     "Turns of each object about the vertical (study 5's views); 0 puts its "
-                    "longest footprint axis parallel to the image plane.");
-  detail::add_view_keys(s);
+                    "longest footprint axis parallel to the image plane.")
+      .only_if("source", "synthetic");
+  detail::add_view_keys(s, kSynthetic);
+  s.add_int("model.points", 2000, 10, 1000000,
+            "Points sampled uniformly (by area) on each model's mesh: the model database.")
+      .only_if("source", "synthetic");
+  s.add_string("recorded.dir", "ycb_video",
+               "YCB-Video folder with frames/ and models/ (relative: to the data root).")
+      .only_if("source", "recorded");
+  s.add_int("recorded.max_views", 0, 0, 100000,
+            "Use the first this many labelled objects of the frames (0: all).")
+      .only_if("source", "recorded");
+  s.add_double("recorded.table_inlier_m", 0.01, 1e-4, 0.1,
+               "RANSAC inlier distance of the table plane fitted to each frame [m].")
+      .only_if("source", "recorded");
   s.add_choice("symmetry.search", "shift_orientation", {"shift", "shift_orientation"},
                "The symmetry search that completes the cloud: shift only, or shift and "
                "orientation.");
@@ -94,8 +121,6 @@ ParamSchema icp_schema() {
                     "Registration targets: the original cloud (after outlier removal), the "
                     "completed cloud, and the completed cloud weighted by plausibility "
                     "(weighted ICP).");
-  s.add_int("model.points", 2000, 10, 1000000,
-            "Points sampled uniformly (by area) on each model's mesh: the model database.");
   s.add_int("icp.data_points", 1000, 0, 10000000,
             "Target points used per registration: a seeded uniform subset, the same for the "
             "completed and weighted targets (0: all).");
@@ -107,7 +132,7 @@ ParamSchema icp_schema() {
                     "Initial-pose conditions: the true pose turned by these angles about the "
                     "vertical through the object (0: the true pose; the thesis: 0, +45, -45).");
   s.add_bool("recognition", true,
-             "Register every model in `objects` from each condition and recognise by the "
+             "Register every model of the database from each condition and recognise by the "
              "lowest error (eq. 7.6); false: the true model only.");
   s.add_bool("sweep.run", false,
              "Also register the true model from a sweep of initial poses (the convergence "
@@ -119,6 +144,10 @@ ParamSchema icp_schema() {
                     "Convergence basin: initial horizontal shifts [m], in a seeded random "
                     "direction per trial and sweep pose.")
       .only_if("sweep.run", "true");
+  s.add_bool("output.write_clouds", false,
+             "Write each view's completed cloud as clouds/<object>_<view>.csv (table frame, "
+             "metres: x, y, z, kind = original or mirrored, plausibility) and its true pose as "
+             "clouds/<object>_<view>_truth.txt (4 x 4, model to table).");
   s.add_double("eval.success_adds", 0.1, 0.0, 10.0,
                "A pose is correct when its ADD-S is below this fraction of the model's "
                "bounding-box diagonal (Hinterstoisser et al.'s criterion).");
@@ -131,38 +160,39 @@ struct Model {
   double diagonal_m = 0;
 };
 
-class IcpPlan final : public StudyPlan {
+Model make_model(std::string name, std::vector<Eigen::Vector3d> points) {
+  Model m{std::move(name), std::move(points), 0};
+  Eigen::AlignedBox3d box;
+  for (const auto& q : m.points) box.extend(q);
+  m.diagonal_m = box.diagonal().norm();
+  return m;
+}
+
+// One object's view, completed, with what the registrations need: the true model and pose, and
+// each model's pose before the conditions' turns (the synthetic views: the model's own table
+// pose at the view's orientation; the recorded ones: the true object's pose).
+struct PreparedView {
+  std::string status = "ok", error;
+  shape::Completion completion;
+  std::size_t true_model = 0;
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();  // true model -> table
+  std::vector<Eigen::Isometry3d> base;                      // per model
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();         // vertical axis of the turns
+};
+
+// The registrations of every view, whatever its source.
+class IcpPlanBase : public StudyPlan {
  public:
-  IcpPlan(const Params& p, const RunEnv& env, std::vector<Object> objects)
+  explicit IcpPlanBase(const Params& p, const RunEnv& env)
       : p_(p),
         seed_(env.seed),
-        objects_(std::move(objects)),
-        orient_(p.get_double_list("orientations_deg")),
         targets_(p.get_string_list("targets")),
         conditions_(p.get_double_list("init.yaw_deg")),
         sweep_yaw_(p.get_bool("sweep.run") ? p.get_double_list("sweep.yaw_deg")
                                            : std::vector<double>{}),
         sweep_shift_(p.get_bool("sweep.run") ? p.get_double_list("sweep.shift_m")
-                                             : std::vector<double>{}) {
-    // The model database: uniform surface samples of every object, in its own frame.
-    const auto n = static_cast<std::size_t>(p.get_int("model.points"));
-    for (std::size_t k = 0; k < objects_.size(); ++k) {
-      Rng rng = Rng::derive(seed_, "icp-recognition/model", k);
-      Model m;
-      m.name = objects_[k].name;
-      m.points = shape::sample_surface(objects_[k].mesh, n, rng);
-      Eigen::AlignedBox3d box;
-      for (const auto& q : m.points) box.extend(q);
-      m.diagonal_m = box.diagonal().norm();
-      models_.push_back(std::move(m));
-    }
-  }
+                                             : std::vector<double>{}) {}
 
-  std::size_t num_trials() const override { return objects_.size() * orient_.size(); }
-  std::vector<std::string> key_columns() const override { return {"object", "orientation_deg"}; }
-  std::vector<Cell> trial_key(std::size_t i) const override {
-    return {objects_[i / orient_.size()].name, number_cell(orient_[i % orient_.size()])};
-  }
   std::vector<std::string> inner_key_columns() const override {
     return {"target", "init", "model"};
   }
@@ -176,9 +206,6 @@ class IcpPlan final : public StudyPlan {
   }
 
   TrialOutput run_trial(std::size_t i) const override {
-    const std::size_t oi = i % orient_.size(), obj_index = i / orient_.size();
-    const Object& obj = objects_[obj_index];
-    const double yaw = orient_[oi] * kPi / 180;
     TrialOutput out;
     auto t = Clock::now();
     auto lap = [&](const std::string& stage, std::int64_t registrations = 0,
@@ -186,23 +213,27 @@ class IcpPlan final : public StudyPlan {
       out.timing_rows.push_back({stage, seconds_since(t), registrations, queries});
       t = Clock::now();
     };
-
-    // Study 5's view and completion.
-    const Eigen::Isometry3d truth_pose = synth::table_pose(obj.mesh, yaw);
-    const TriangleMesh truth = transformed(obj.mesh, truth_pose);
-    Rng view_rng = Rng::derive(seed_, "icp-recognition/view", i);
-    const synth::ObjectView view =
-        synth::render_object_view(truth, detail::view_params(p_), view_rng);
-    lap("render");
-    shape::CompletionParams cp = detail::completion_params(p_, "completion.");
-    cp.symmetry.shift_only = p_.get_string("symmetry.search") == "shift";
-    const shape::Completion c = shape::complete_by_symmetry(
-        view.cloud, detail::view_geometry(view), view.camera.table_from_camera.translation(), cp);
-    lap("completion");
-    if (c.status != "ok") {
-      out.status = c.status;
-      out.error = "the symmetry search returned " + c.status;
+    const PreparedView pv = prepare(i, lap);
+    if (pv.status != "ok") {
+      out.status = pv.status;
+      out.error = pv.error;
       return out;
+    }
+    const shape::Completion& c = pv.completion;
+    if (p_.get_bool("output.write_clouds")) {
+      std::ostringstream csv, pose;
+      csv << "x,y,z,kind,plausibility\n";
+      for (std::size_t k = 0; k < c.points.size(); ++k)
+        csv << c.points[k].x() << "," << c.points[k].y() << "," << c.points[k].z() << ","
+            << (k < c.original.size() ? "original" : "mirrored") << "," << c.plausibility[k]
+            << "\n";
+      pose << pv.truth.matrix() << "\n";
+      const auto key = trial_key(i);
+      std::string stem = "clouds/" + std::get<std::string>(key[0]) + "_";
+      stem += std::holds_alternative<std::string>(key[1]) ? std::get<std::string>(key[1])
+                                                          : number_text(std::get<double>(key[1]));
+      out.artifacts[stem + ".csv"] = csv.str();
+      out.artifacts[stem + "_truth.txt"] = pose.str();
     }
 
     // The targets, subsampled (the completed and weighted targets share their subset).
@@ -241,7 +272,7 @@ class IcpPlan final : public StudyPlan {
     const bool recognition = p_.get_bool("recognition");
     std::vector<std::size_t> model_ids;
     for (std::size_t k = 0; k < models_.size(); ++k)
-      if (recognition || k == obj_index) model_ids.push_back(k);
+      if (recognition || k == pv.true_model) model_ids.push_back(k);
     std::map<std::size_t, registration::ModelIndex> index;
     for (auto k : model_ids) index.emplace(k, registration::ModelIndex(models_[k].points));
     lap("models");
@@ -262,16 +293,15 @@ class IcpPlan final : public StudyPlan {
       auto register_one = [&](std::size_t k, const std::string& init, const std::string& kind,
                               double yaw_off_deg, double shift_m, double dir) {
         const Model& m = models_[k];
-        const Eigen::Isometry3d model_truth = synth::table_pose(objects_[k].mesh, yaw);
         const Eigen::Isometry3d initial =
-            yaw_about_origin(yaw_off_deg * kPi / 180,
-                             shift_m * Eigen::Vector2d(std::cos(dir), std::sin(dir))) *
-            model_truth;
+            turn_about(pv.centre, yaw_off_deg * kPi / 180,
+                       shift_m * Eigen::Vector2d(std::cos(dir), std::sin(dir))) *
+            pv.base[k];
         const registration::IcpResult r =
             registration::icp(index.at(k), td.points, td.weights, initial, ip);
         ++registrations;
         queries += static_cast<std::int64_t>(r.queries);
-        const bool is_true = k == obj_index;
+        const bool is_true = k == pv.true_model;
         std::vector<Cell> row{target,
                               init,
                               m.name,
@@ -285,8 +315,7 @@ class IcpPlan final : public StudyPlan {
                               static_cast<std::int64_t>(r.converged),
                               static_cast<std::int64_t>(r.queries)};
         if (is_true) {
-          const registration::PoseError e =
-              registration::pose_error(index.at(k), r.pose, truth_pose);
+          const registration::PoseError e = registration::pose_error(index.at(k), r.pose, pv.truth);
           row.push_back(number_cell(e.rotation_rad * 180 / kPi));
           row.push_back(number_cell(e.translation_m));
           row.push_back(number_cell(e.add_m));
@@ -305,7 +334,7 @@ class IcpPlan final : public StudyPlan {
       for (std::size_t a = 0; a < sweep_yaw_.size(); ++a)
         for (std::size_t b = 0; b < sweep_shift_.size(); ++b)
           register_one(
-              obj_index,
+              pv.true_model,
               "sweep:yaw=" + number_text(sweep_yaw_[a]) + ",shift=" + number_text(sweep_shift_[b]),
               "sweep", sweep_yaw_[a], sweep_shift_[b], sweep_dir[a * sweep_shift_.size() + b]);
       lap("icp_" + target, registrations, queries);
@@ -313,14 +342,186 @@ class IcpPlan final : public StudyPlan {
     return out;
   }
 
- private:
+ protected:
+  using Lap = std::function<void(const std::string&, std::int64_t, std::int64_t)>;
+  virtual PreparedView prepare(std::size_t i, const Lap& lap) const = 0;
+
+  shape::Completion complete(const std::vector<Eigen::Vector3d>& cloud,
+                             const shape::ViewGeometry& geom, const Eigen::Vector3d& eye) const {
+    shape::CompletionParams cp = detail::completion_params(p_, "completion.");
+    cp.symmetry.shift_only = p_.get_string("symmetry.search") == "shift";
+    return shape::complete_by_symmetry(cloud, geom, eye, cp);
+  }
+
   Params p_;
   std::uint64_t seed_;
-  std::vector<Object> objects_;
-  std::vector<double> orient_;
   std::vector<std::string> targets_;
   std::vector<double> conditions_, sweep_yaw_, sweep_shift_;
   std::vector<Model> models_;
+};
+
+// Study 5's synthetic views: every object in every orientation, the models sampled on the
+// objects' meshes.
+class SyntheticIcpPlan final : public IcpPlanBase {
+ public:
+  SyntheticIcpPlan(const Params& p, const RunEnv& env, std::vector<Object> objects)
+      : IcpPlanBase(p, env),
+        objects_(std::move(objects)),
+        orient_(p.get_double_list("orientations_deg")) {
+    const auto n = static_cast<std::size_t>(p.get_int("model.points"));
+    for (std::size_t k = 0; k < objects_.size(); ++k) {
+      Rng rng = Rng::derive(seed_, "icp-recognition/model", k);
+      models_.push_back(
+          make_model(objects_[k].name, shape::sample_surface(objects_[k].mesh, n, rng)));
+    }
+  }
+  std::size_t num_trials() const override { return objects_.size() * orient_.size(); }
+  std::vector<std::string> key_columns() const override { return {"object", "orientation_deg"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    return {objects_[i / orient_.size()].name, number_cell(orient_[i % orient_.size()])};
+  }
+
+ protected:
+  PreparedView prepare(std::size_t i, const Lap& lap) const override {
+    PreparedView pv;
+    pv.true_model = i / orient_.size();
+    const Object& obj = objects_[pv.true_model];
+    const double yaw = orient_[i % orient_.size()] * kPi / 180;
+    pv.truth = synth::table_pose(obj.mesh, yaw);
+    const TriangleMesh truth = transformed(obj.mesh, pv.truth);
+    Rng view_rng = Rng::derive(seed_, "icp-recognition/view", i);
+    const synth::ObjectView view =
+        synth::render_object_view(truth, detail::view_params(p_), view_rng);
+    lap("render", 0, 0);
+    pv.completion = complete(view.cloud, detail::view_geometry(view),
+                             view.camera.table_from_camera.translation());
+    lap("completion", 0, 0);
+    if (pv.completion.status != "ok") {
+      pv.status = pv.completion.status;
+      pv.error = "the symmetry search returned " + pv.completion.status;
+    }
+    // table_pose centres each footprint on the origin: the turns are about the vertical there.
+    for (const auto& o : objects_) pv.base.push_back(synth::table_pose(o.mesh, yaw));
+    return pv;
+  }
+
+ private:
+  std::vector<Object> objects_;
+  std::vector<double> orient_;
+};
+
+// The YCB-Video frames: every labelled object of every frame is a view; the models are
+// YCB-Video's point samples.
+class RecordedIcpPlan final : public IcpPlanBase {
+ public:
+  RecordedIcpPlan(const Params& p, const RunEnv& env) : IcpPlanBase(p, env) {
+    fs::path dir = p.get_string("recorded.dir");
+    if (dir.is_relative()) {
+      if (env.data_root.empty())
+        p.fail("recorded.dir", "'" + dir.string() +
+                                   "' is relative, and there is no data root (pass --data-root "
+                                   "or set TABLETOP_DATA)");
+      dir = env.data_root / dir;
+    }
+    if (!fs::is_directory(dir / "frames") || !fs::is_directory(dir / "models"))
+      p.fail("recorded.dir", "'" + dir.string() + "' has no frames/ and models/ folders");
+    const auto names = io::ycb_video_model_names(dir / "models");
+    for (const auto& n : names)
+      models_.push_back(make_model(n, io::read_xyz_points(dir / "models" / n / "points.xyz")));
+    const auto max_views = static_cast<std::size_t>(p.get_int("recorded.max_views"));
+    for (const auto& id : io::ycb_video_frame_ids(dir / "frames")) {
+      frames_.push_back(io::read_ycb_video_frame(dir / "frames", id, names));
+      for (std::size_t o = 0; o < frames_.back().objects.size(); ++o)
+        if (max_views == 0 || views_.size() < max_views) views_.emplace_back(frames_.size() - 1, o);
+    }
+  }
+  std::size_t num_trials() const override { return views_.size(); }
+  std::vector<std::string> key_columns() const override { return {"object", "frame"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    const auto& f = frames_[views_[i].first];
+    return {f.objects[views_[i].second].model, f.id};
+  }
+
+ protected:
+  PreparedView prepare(std::size_t i, const Lap& lap) const override {
+    PreparedView pv;
+    const io::YcbVideoFrame& f = frames_[views_[i].first];
+    const io::YcbVideoObject& obj = f.objects[views_[i].second];
+    for (std::size_t k = 0; k < models_.size(); ++k)
+      if (models_[k].name == obj.model) pv.true_model = k;
+    auto back_project = [&](int u, int v) {
+      const double z = f.depth_m[static_cast<std::size_t>(v) * f.width + u];
+      return Eigen::Vector3d((u - f.cx) * z / f.fx, (v - f.cy) * z / f.fy, z);
+    };
+    // The table: the dominant plane of the frame (every other pixel).
+    std::vector<Eigen::Vector3f> scene;
+    for (int v = 0; v < f.height; v += 2)
+      for (int u = 0; u < f.width; u += 2)
+        if (std::isfinite(f.depth_m[static_cast<std::size_t>(v) * f.width + u]))
+          scene.push_back(back_project(u, v).cast<float>());
+    segment::PlaneFitParams pp;
+    pp.inlier_distance_m = p_.get_double("recorded.table_inlier_m");
+    pp.seed = Rng::derive(seed_, "icp-recognition/table", views_[i].first).next_u64();
+    const segment::PlaneFit plane = segment::fit_support_plane(scene, Eigen::Vector3f::Zero(), pp);
+    std::vector<Eigen::Vector3d> cam_cloud;
+    std::vector<std::uint8_t> mask(f.label.size(), 0);
+    for (int v = 0; v < f.height; ++v)
+      for (int u = 0; u < f.width; ++u) {
+        const std::size_t k = static_cast<std::size_t>(v) * f.width + u;
+        if (f.label[k] != obj.class_index) continue;
+        mask[k] = 1;
+        if (std::isfinite(f.depth_m[k])) cam_cloud.push_back(back_project(u, v));
+      }
+    lap("segment", 0, 0);
+    if (!plane.ok) {
+      pv.status = "no_table";
+      pv.error = "no table plane in frame " + f.id + ": " + plane.message;
+      return pv;
+    }
+    if (cam_cloud.size() < 50) {
+      pv.status = "too_few_points";
+      pv.error = std::to_string(cam_cloud.size()) + " object points with a depth";
+      return pv;
+    }
+    // Table frame: z = the plane's normal (towards the camera), x = the camera's x axis on the
+    // plane, origin = the object's centroid dropped onto the plane.
+    const Eigen::Vector3d n = plane.normal.normalized();
+    Eigen::Vector3d x = Eigen::Vector3d::UnitX() - n.x() * n;
+    if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - n.y() * n;
+    x.normalize();
+    const Eigen::Vector3d y = n.cross(x);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& q : cam_cloud) centroid += q;
+    centroid /= static_cast<double>(cam_cloud.size());
+    const Eigen::Vector3d origin = centroid - (n.dot(centroid) + plane.offset) * n;
+    Eigen::Isometry3d table_from_camera = Eigen::Isometry3d::Identity();
+    table_from_camera.linear().row(0) = x.transpose();
+    table_from_camera.linear().row(1) = y.transpose();
+    table_from_camera.linear().row(2) = n.transpose();
+    table_from_camera.translation() = -(table_from_camera.linear() * origin);
+    std::vector<Eigen::Vector3d> cloud;
+    for (const auto& q : cam_cloud) cloud.push_back(table_from_camera * q);
+    shape::ViewGeometry geom;
+    geom.width = f.width, geom.height = f.height;
+    geom.fx = f.fx, geom.fy = f.fy, geom.cx = f.cx, geom.cy = f.cy;
+    geom.camera_from_table = table_from_camera.inverse();
+    geom.depth_m = f.depth_m;
+    geom.mask = mask;
+    pv.completion = complete(cloud, geom, table_from_camera.translation());
+    lap("completion", 0, 0);
+    if (pv.completion.status != "ok") {
+      pv.status = pv.completion.status;
+      pv.error = "the symmetry search returned " + pv.completion.status;
+    }
+    pv.truth = table_from_camera * obj.camera_from_object;
+    pv.centre = pv.truth.translation().head<2>();
+    pv.base.assign(models_.size(), pv.truth);  // every model starts at the true object's pose
+    return pv;
+  }
+
+ private:
+  std::vector<io::YcbVideoFrame> frames_;
+  std::vector<std::pair<std::size_t, std::size_t>> views_;  // (frame, object)
 };
 
 // ---- Report.
@@ -347,8 +548,10 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
                                       "ci95_high", "mse_mm2_median", "rot_err_deg_median",
                                       "trans_err_mm_mean", "adds_mm_mean", "pose_ok", "pose_n",
                                       "rate", "rate_ci95_low", "rate_ci95_high"});
-  Table per_orientation(std::vector<std::string>{"target", "init", "object", "orientation_deg",
-                                                 "mse_mm2", "adds_mm", "rot_err_deg"});
+  // The view's column beside the object: the orientation (synthetic) or the frame (recorded).
+  const std::string view_col = t.has_column("orientation_deg") ? "orientation_deg" : "frame";
+  Table per_orientation(std::vector<std::string>{"target", "init", "object", view_col, "mse_mm2",
+                                                 "adds_mm", "rot_err_deg"});
   for (const auto& tg : targets)
     for (const auto& init : conditions) {
       const std::vector<std::pair<std::string, std::string>> w{
@@ -383,8 +586,8 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
       continue;
     const auto mse = t.number(r, "mse_m2"), adds = t.number(r, "adds_m");
     per_orientation.add_row({t.text(r, "target"), t.text(r, "init"), t.text(r, "object"),
-                             t.text(r, "orientation_deg"), number_cell(*mse * 1e6),
-                             number_cell(*adds * 1e3), number_cell(*t.number(r, "rot_err_deg"))});
+                             t.text(r, view_col), number_cell(*mse * 1e6), number_cell(*adds * 1e3),
+                             number_cell(*t.number(r, "rot_err_deg"))});
   }
   agg.tables.push_back(
       {"pose",
@@ -407,8 +610,8 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
   std::map<std::tuple<std::string, std::string, std::string, std::string>, std::size_t> n_models;
   for (std::size_t r = 0; r < t.size(); ++r) {
     if (t.text(r, "status") != "ok" || t.text(r, "init_kind") != "condition") continue;
-    const auto key = std::make_tuple(t.text(r, "object"), t.text(r, "orientation_deg"),
-                                     t.text(r, "target"), t.text(r, "init"));
+    const auto key = std::make_tuple(t.text(r, "object"), t.text(r, view_col), t.text(r, "target"),
+                                     t.text(r, "init"));
     const double mse = *t.number(r, "mse_m2");
     ++n_models[key];
     auto it = best.find(key);
@@ -612,7 +815,7 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
     nlohmann::json f{{"kind", "box"},
                      {"table", "tables/pose_per_orientation.csv"},
                      {"value", "mse_mm2"},
-                     {"group", "orientation_deg"},
+                     {"group", view_col},
                      {"hue", "target"},
                      {"filter", {{"init", init}}},
                      {"title", "Final registration error, true model, initial pose " + init},
@@ -646,14 +849,12 @@ class IcpRecognitionStudy final : public Study {
   }
   ParamSchema schema() const override { return icp_schema(); }
   void validate(const Params& p) const override {
-    if (p.get_string_list("objects").empty()) p.fail("objects", "the list is empty");
-    if (p.get_double_list("orientations_deg").empty())
-      p.fail("orientations_deg", "the list is empty");
     if (p.get_string_list("targets").empty()) p.fail("targets", "the list is empty");
     if (p.get_double_list("init.yaw_deg").empty()) p.fail("init.yaw_deg", "the list is empty");
   }
   std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
-    return std::make_unique<IcpPlan>(p, env, detail::load_objects(p, env));
+    if (p.get_string("source") == "recorded") return std::make_unique<RecordedIcpPlan>(p, env);
+    return std::make_unique<SyntheticIcpPlan>(p, env, detail::load_objects(p, env));
   }
   Aggregation aggregate(const Params& p, const TrialTables& t) const override {
     return icp_aggregate(p, t);

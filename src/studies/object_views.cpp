@@ -81,7 +81,7 @@ std::vector<Object> load_objects(const Params& p, const RunEnv& env) {
   return out;
 }
 
-void add_objects_key(ParamSchema& s) {
+void add_objects_key(ParamSchema& s, const AppliesWhen& when) {
   std::vector<std::string> all = kProcedural;
   all.insert(all.end(), kYcb.begin(), kYcb.end());
   s.add_choice_list("objects", all, {},
@@ -90,21 +90,32 @@ void add_objects_key(ParamSchema& s) {
                     "YcbCrackerBox, ... read from <data root>/ycb_meshes/<name>/mesh.obj), or a "
                     "mesh file path (.obj, .ply, .stl, .off, metres; relative to the working "
                     "directory).");
+  if (!when.key.empty()) s.only_if(when.key, when.value);
 }
 
-void add_view_keys(ParamSchema& s) {
+void add_view_keys(ParamSchema& s, const AppliesWhen& when) {
+  auto cond = [&] {
+    if (!when.key.empty()) s.only_if(when.key, when.value);
+  };
   s.add_double("view.distance_m", 0.8, 0.2, 5.0,
                "Camera centre to the object's bounding-box centre [m].");
+  cond();
   s.add_double("view.elevation_deg", 35, 1, 89,
                "Camera elevation above the table plane, seen from the object [deg].");
+  cond();
   s.add_double("view.baseline_m", 0.09, 0.01, 1.0, "Stereo baseline [m] (noise model only).");
+  cond();
   s.add_double("view.disparity_noise_px", 0.3, 0.0, 10.0,
                "Std of the Gaussian disparity noise [px] (study 3's model).");
+  cond();
   s.add_double("view.outlier_fraction", 0.01, 0.0, 1.0,
                "Object pixels with a stereo mismatch (an outlier).");
+  cond();
   s.add_double("view.outlier_disparity_px", 8.0, 0.0, 100.0,
                "A mismatch adds a disparity error uniform in +-this [px].");
+  cond();
   s.add_int("view.cloud_stride", 1, 1, 16, "Every k-th pixel in u and v goes into the cloud.");
+  cond();
 }
 
 synth::ObjectViewParams view_params(const Params& p) {

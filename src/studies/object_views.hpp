@@ -19,14 +19,19 @@ struct Object {
   TriangleMesh mesh;   // object frame as given
 };
 
+/// A condition under which keys apply (ParamSchema::only_if); empty key: always.
+struct AppliesWhen {
+  std::string key, value;
+};
+
 /// The `objects` key: procedural names, YCB scan names and mesh paths (no default).
-void add_objects_key(ParamSchema& s);
+void add_objects_key(ParamSchema& s, const AppliesWhen& when = {});
 /// The objects listed in `objects`, loaded and checked (DataError naming the entry for a bad
 /// mesh or a missing data root; a config error for an unknown name or a duplicate).
 std::vector<Object> load_objects(const Params& p, const RunEnv& env);
 
 /// view.*: the partial stereo view of one object (study 5's camera and noise).
-void add_view_keys(ParamSchema& s);
+void add_view_keys(ParamSchema& s, const AppliesWhen& when = {});
 synth::ObjectViewParams view_params(const Params& p);
 
 /// symmetry.*: the symmetry search; and the completion's outlier and normal keys under

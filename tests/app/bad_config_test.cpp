@@ -209,6 +209,15 @@ INSTANTIATE_TEST_SUITE_P(
                   {},
                   "FILE:3: sweep.yaw_deg: is set but unused: it applies only when sweep.run is "
                   "'true', and sweep.run is 'false'"},
+        BadConfig{"icp_recorded_dir_missing",
+                  "study: icp-recognition\nsource: recorded\nrecorded:\n  dir: /nonexistent/ycbv\n",
+                  {},
+                  "FILE:4: recorded.dir: '/nonexistent/ycbv' has no frames/ and models/ folders"},
+        BadConfig{"icp_view_key_for_recorded",
+                  "study: icp-recognition\nsource: recorded\nview:\n  cloud_stride: 2\n",
+                  {},
+                  "FILE:4: view.cloud_stride: is set but unused: it applies only when source is "
+                  "'synthetic', and source is 'recorded'"},
         BadConfig{"grasp_unknown_training_set",
                   "study: shape-context\ntraining_sets: [pencils, teapots]\n",
                   {},

@@ -126,5 +126,42 @@ TEST(IcpRecognitionYcb, RegistersAScannedPowerDrill) {
   }
 }
 
+TEST(IcpRecognitionRecorded, RegistersTheYcbVideoObjectsOnTheirTablePlane) {
+  const fs::path root_data = test_data_root();
+  if (!fs::exists(root_data / "ycb_video/frames"))
+    GTEST_SKIP() << "recorded data absent (" << root_data << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("icp_recorded_" + std::to_string(::getpid()));
+  const fs::path cfg = root / "rec.yaml";
+  write_text(cfg,
+             "study: icp-recognition\nsource: recorded\ntargets: [original]\n"
+             "recognition: false\noutput:\n  write_clouds: true\n");
+  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (root / "out").string(),
+                                    "--data-root", root_data.string(), "-q"},
+                                   root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = root / "out/icp-recognition/rec";
+  const Table t = read(dir / "trials.csv");
+  // 7 labelled objects in the two frames x 3 conditions, the true model only.
+  ASSERT_EQ(t.size(), 7u * 3u);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    ASSERT_EQ(t.text(k, "status"), "ok") << t.text(k, "error");
+    if (t.text(k, "init") != "gt") continue;
+    // The real cloud of the object, in the frame's table frame, stays within a centimetre of
+    // the annotated pose.
+    EXPECT_LT(*t.number(k, "adds_m"), 0.01) << t.text(k, "object");
+  }
+  // The objects stand on the fitted table: their points lie above it (flying pixels at the
+  // edges aside) and below 30 cm.
+  const std::string csv = slurp(dir / "clouds/025_mug_000001.csv");
+  const Table c = Table::from_csv(csv, "mug.csv");
+  std::size_t below = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double z = *c.number(k, "z");
+    below += z < -0.005;
+    EXPECT_LT(z, 0.3);
+  }
+  EXPECT_LT(below, c.size() / 100);
+}
+
 }  // namespace
 }  // namespace tabletop::testing
