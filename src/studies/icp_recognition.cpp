@@ -544,10 +544,17 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
   for (double c : p.get_double_list("init.yaw_deg")) conditions.push_back(condition_label(c));
 
   // Pose estimation with the identity known: the true model's rows.
-  Table pose(std::vector<std::string>{"target", "init", "n", "mse_mm2_mean", "ci95_low",
-                                      "ci95_high", "mse_mm2_median", "rot_err_deg_median",
-                                      "trans_err_mm_mean", "adds_mm_mean", "pose_ok", "pose_n",
-                                      "rate", "rate_ci95_low", "rate_ci95_high"});
+  Table pose(std::vector<std::string>{
+      "target", "init", "n", "mse_mm2_mean", "ci95_low", "ci95_high", "mse_mm2_median",
+      "rot_err_deg_median", "trans_err_mm_mean", "adds_mm_mean", "pose_ok", "pose_n", "rate",
+      "rate_ci95_low", "rate_ci95_high", "add_ok", "add_rate"});
+  // The strict criterion beside ADD-S's: ADD (the same model point under both poses) under the
+  // same fraction of the diagonal, which counts a turn about a symmetry axis as an error.
+  const double success = p.get_double("eval.success_adds");
+  auto add_ok = [&](std::size_t r) {
+    const auto add = t.number(r, "add_m"), diag = t.number(r, "diameter_m");
+    return add && diag && *add < success * *diag;
+  };
   // The view's column beside the object: the orientation (synthetic) or the frame (recorded).
   const std::string view_col = t.has_column("orientation_deg") ? "orientation_deg" : "frame";
   Table per_orientation(std::vector<std::string>{"target", "init", "object", view_col, "mse_mm2",
@@ -578,6 +585,13 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
                             number_cell(summarize(scaled("trans_err_m", 1e3)).mean),
                             number_cell(summarize(scaled("adds_m", 1e3)).mean)};
       for (auto& cell : rate.cells()) row.push_back(cell);
+      std::int64_t strict = 0;
+      for (std::size_t r = 0; r < t.size(); ++r)
+        if (t.text(r, "status") == "ok" && t.text(r, "target") == tg && t.text(r, "init") == init &&
+            t.text(r, "true_model") == "1")
+          strict += add_ok(r);
+      row.emplace_back(strict);
+      row.push_back(rate.n ? number_cell(static_cast<double>(strict) / rate.n) : Cell{});
       pose.add_row(row);
     }
   for (std::size_t r = 0; r < t.size(); ++r) {
@@ -594,7 +608,8 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
        "Pose estimation with the identity known (the true model), per target and initial pose: "
        "final (weighted) mean squared error [mm^2] (mean, 95% Student-t interval, median), "
        "median rotation error [deg], mean translation error and ADD-S [mm], and the poses with "
-       "ADD-S under eval.success_adds of the model's diagonal (count, views, rate, Wilson 95%)",
+       "ADD-S under eval.success_adds of the model's diagonal (count, views, rate, Wilson 95%); "
+       "add_ok / add_rate: the same with ADD, which counts turns about a symmetry axis as errors",
        pose});
   agg.tables.push_back({"pose_per_orientation",
                         "Every view's final error [mm^2], ADD-S [mm] and rotation error [deg] "
@@ -729,22 +744,28 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
     }
   }
 
-  // The convergence basin of the true model.
-  Table basin(std::vector<std::string>{"target", "yaw_deg", "shift_m", "ok", "n", "mean",
-                                       "ci95_low", "ci95_high", "adds_mm_median"});
+  // The convergence basin of the true model, by either criterion.
+  Table basin(std::vector<std::string>{"criterion", "target", "yaw_deg", "shift_m", "ok", "n",
+                                       "mean", "ci95_low", "ci95_high", "adds_mm_median",
+                                       "rot_err_deg_median"});
   {
-    std::map<std::tuple<std::string, double, double>, std::pair<RateCells, std::vector<double>>>
-        cells;
+    struct BasinCell {
+      RateCells adds, add;
+      std::vector<double> adds_mm, rot_deg;
+    };
+    std::map<std::tuple<std::string, double, double>, BasinCell> cells;
     std::vector<std::tuple<std::string, double, double>> order;
     for (std::size_t r = 0; r < t.size(); ++r) {
       if (t.text(r, "status") != "ok" || t.text(r, "init_kind") != "sweep") continue;
       const auto key = std::make_tuple(t.text(r, "target"), *t.number(r, "init_yaw_deg"),
                                        *t.number(r, "init_shift_m"));
       if (!cells.count(key)) order.push_back(key);
-      auto& [rate, adds] = cells[key];
-      ++rate.n;
-      rate.k += *t.number(r, "pose_ok") > 0.5;
-      adds.push_back(*t.number(r, "adds_m") * 1e3);
+      BasinCell& cell = cells[key];
+      ++cell.adds.n, ++cell.add.n;
+      cell.adds.k += *t.number(r, "pose_ok") > 0.5;
+      cell.add.k += add_ok(r);
+      cell.adds_mm.push_back(*t.number(r, "adds_m") * 1e3);
+      cell.rot_deg.push_back(*t.number(r, "rot_err_deg"));
     }
     // In the order of `targets`, then yaw, then shift.
     auto rank = [&](const std::string& tg) {
@@ -754,38 +775,49 @@ Aggregation icp_aggregate(const Params& p, const TrialTables& tt) {
       return std::make_tuple(rank(std::get<0>(a)), std::get<1>(a), std::get<2>(a)) <
              std::make_tuple(rank(std::get<0>(b)), std::get<1>(b), std::get<2>(b));
     });
-    for (const auto& key : order) {
-      const auto& [rate, adds] = cells[key];
-      std::vector<Cell> row{std::get<0>(key), number_cell(std::get<1>(key)),
-                            number_cell(std::get<2>(key))};
-      for (auto& c : rate.cells()) row.push_back(c);
-      row.push_back(number_cell(summarize(adds).median));
-      basin.add_row(row);
-    }
+    for (const char* criterion : {"ADD-S", "ADD"})
+      for (const auto& key : order) {
+        const BasinCell& cell = cells[key];
+        std::vector<Cell> row{std::string(criterion), std::get<0>(key),
+                              number_cell(std::get<1>(key)), number_cell(std::get<2>(key))};
+        for (auto& c : (std::string(criterion) == "ADD" ? cell.add : cell.adds).cells())
+          row.push_back(c);
+        row.push_back(number_cell(summarize(cell.adds_mm).median));
+        row.push_back(number_cell(summarize(cell.rot_deg).median));
+        basin.add_row(row);
+      }
     if (!order.empty()) {
       agg.tables.push_back(
           {"basin",
            "Convergence basin: the true model registered from the true pose turned by yaw_deg "
-           "and shifted by shift_m; poses correct by eval.success_adds (count, views, rate "
-           "`mean` with Wilson 95% interval) and the median ADD-S [mm]",
+           "and shifted by shift_m; poses correct by ADD-S (indifferent to symmetries) or by ADD "
+           "under eval.success_adds of the model's diagonal (count, views, rate `mean` with "
+           "Wilson 95% interval); the median ADD-S [mm] and rotation error [deg] (meaningless "
+           "about a symmetry axis)",
            basin});
-      for (double shift :
-           p.get_bool("sweep.run") ? p.get_double_list("sweep.shift_m") : std::vector<double>{}) {
-        nlohmann::json f{
-            {"kind", "bar_ci"},
-            {"table", "tables/basin.csv"},
-            {"group", "yaw_deg"},
-            {"hue", "target"},
-            {"filter", {{"shift_m", number_text(shift)}}},
-            {"title", "Correct poses by initial yaw offset, shift " + number_text(shift) + " m"},
-            {"ylabel", "share of views with a correct pose"}};
-        agg.figures.push_back({file_stem("basin_shift_" + number_text(shift)),
-                               "Share of views whose true model converged to a correct pose "
-                               "(ADD-S criterion), per initial yaw offset, with Wilson 95% "
-                               "intervals; initial shift " +
-                                   number_text(shift) + " m.",
-                               f.dump()});
-      }
+      for (const char* criterion : {"ADD-S", "ADD"})
+        for (double shift :
+             p.get_bool("sweep.run") ? p.get_double_list("sweep.shift_m") : std::vector<double>{}) {
+          nlohmann::json f{
+              {"kind", "bar_ci"},
+              {"table", "tables/basin.csv"},
+              {"group", "yaw_deg"},
+              {"hue", "target"},
+              {"filter", {{"criterion", criterion}, {"shift_m", number_text(shift)}}},
+              {"title", std::string("Correct poses (") + criterion +
+                            ") by initial yaw offset, shift " + number_text(shift) + " m"},
+              {"ylabel", "share of views with a correct pose"}};
+          agg.figures.push_back(
+              {file_stem(std::string("basin_") +
+                         (std::string(criterion) == "ADD" ? "add" : "adds") + "_shift_" +
+                         number_text(shift)),
+               std::string("Share of views whose true model converged to a correct pose (") +
+                   criterion +
+                   "), per initial yaw offset, with Wilson 95% intervals; initial "
+                   "shift " +
+                   number_text(shift) + " m.",
+               f.dump()});
+        }
     }
   }
 

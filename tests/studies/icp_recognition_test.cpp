@@ -70,7 +70,8 @@ TEST(IcpRecognitionCi, EveryViewHasEveryRegistration) {
   for (const char* f :
        {"tables/pose.csv", "tables/recognition_table.csv", "tables/f1.csv",
         "tables/paired_tests.csv", "tables/basin.csv", "timing/registration_time.csv",
-        "figures/confusion_p45.png", "figures/pose_error_gt.png", "figures/basin_shift_0_03.png"})
+        "figures/confusion_p45.png", "figures/pose_error_gt.png",
+        "figures/basin_add_shift_0_03.png", "figures/basin_adds_shift_0.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
 
