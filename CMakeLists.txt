@@ -95,6 +95,9 @@ if(TABLETOP_BUILD_BENCHMARKS)
   target_link_libraries(tabletop_bench_grasp PRIVATE tabletop::grasp benchmark::benchmark)
   add_executable(tabletop_bench_shape bench/shape_bench.cpp)
   target_link_libraries(tabletop_bench_shape PRIVATE tabletop::shape tabletop::synth benchmark::benchmark)
+  add_executable(tabletop_bench_registration bench/registration_bench.cpp)
+  target_link_libraries(tabletop_bench_registration PRIVATE tabletop::registration tabletop::shape
+    tabletop::synth benchmark::benchmark)
 endif()
 
 if(TABLETOP_BUILD_TESTS)
