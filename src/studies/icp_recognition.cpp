@@ -20,6 +20,7 @@
 #include <variant>
 
 #include "object_views.hpp"
+#include "recorded_scenes.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
@@ -415,14 +416,7 @@ class SyntheticIcpPlan final : public IcpPlanBase {
 class RecordedIcpPlan final : public IcpPlanBase {
  public:
   RecordedIcpPlan(const Params& p, const RunEnv& env) : IcpPlanBase(p, env) {
-    fs::path dir = p.get_string("recorded.dir");
-    if (dir.is_relative()) {
-      if (env.data_root.empty())
-        p.fail("recorded.dir", "'" + dir.string() +
-                                   "' is relative, and there is no data root (pass --data-root "
-                                   "or set TABLETOP_DATA)");
-      dir = env.data_root / dir;
-    }
+    const fs::path dir = recorded_dir(p, env);
     if (!fs::is_directory(dir / "frames") || !fs::is_directory(dir / "models"))
       p.fail("recorded.dir", "'" + dir.string() + "' has no frames/ and models/ folders");
     const auto names = io::ycb_video_model_names(dir / "models");
@@ -880,10 +874,6 @@ class IcpRecognitionStudy final : public Study {
            "recognition";
   }
   ParamSchema schema() const override { return icp_schema(); }
-  void validate(const Params& p) const override {
-    if (p.get_string_list("targets").empty()) p.fail("targets", "the list is empty");
-    if (p.get_double_list("init.yaw_deg").empty()) p.fail("init.yaw_deg", "the list is empty");
-  }
   std::unique_ptr<StudyPlan> plan(const Params& p, const RunEnv& env) const override {
     if (p.get_string("source") == "recorded") return std::make_unique<RecordedIcpPlan>(p, env);
     return std::make_unique<SyntheticIcpPlan>(p, env, detail::load_objects(p, env));

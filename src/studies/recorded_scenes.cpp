@@ -8,7 +8,7 @@
 
 namespace tabletop::studies {
 
-std::vector<std::filesystem::path> recorded_files(const Params& p, const RunEnv& env) {
+std::filesystem::path recorded_dir(const Params& p, const RunEnv& env) {
   std::filesystem::path dir = p.get_string("recorded.dir");
   if (dir.is_relative()) {
     if (env.data_root.empty())
@@ -17,6 +17,11 @@ std::vector<std::filesystem::path> recorded_files(const Params& p, const RunEnv&
                                  "set TABLETOP_DATA)");
     dir = env.data_root / dir;
   }
+  return dir;
+}
+
+std::vector<std::filesystem::path> recorded_files(const Params& p, const RunEnv& env) {
+  const std::filesystem::path dir = recorded_dir(p, env);
   if (!std::filesystem::is_directory(dir))
     p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
   if (p.has("recorded.file") && !p.get_string("recorded.file").empty()) {

@@ -11,6 +11,10 @@
 
 namespace tabletop::studies {
 
+/// `recorded.dir` as a path: relative ones are under the data root (a ConfigError naming the key
+/// when there is none).
+std::filesystem::path recorded_dir(const Params& p, const RunEnv& env);
+
 /// The files of `recorded.dir` (relative to the data root, or absolute), in natural order,
 /// the first `recorded.max_scenes` (0: all); only `recorded.file` when the schema declares it
 /// and it is set. Bad settings are ConfigErrors naming the key.
