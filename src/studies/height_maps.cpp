@@ -5,6 +5,7 @@
 #include "tabletop/studies/height_maps.hpp"
 
 #include "recorded_scenes.hpp"
+#include "study_util.hpp"
 #include "table_query.hpp"
 
 #include <algorithm>
@@ -38,10 +39,8 @@ namespace {
 using detail::distinct_values;
 using detail::metric_values;
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 const std::vector<std::string> kMethods{"sod_confidence", "sod_uniform", "sr",
                                         "fitc",           "fitc_grid",   "compact",

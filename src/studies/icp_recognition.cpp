@@ -21,6 +21,7 @@
 
 #include "object_views.hpp"
 #include "recorded_scenes.hpp"
+#include "study_util.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
@@ -34,23 +35,15 @@
 namespace tabletop::studies {
 namespace {
 
+using detail::Clock;
 using detail::distinct_values;
 using detail::metric_values;
+using detail::number_text;
 using detail::Object;
-using Clock = std::chrono::steady_clock;
+using detail::seconds_since;
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kTargets{"original", "completed", "weighted"};
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 // The label of an initial-pose condition: "gt" for the true pose, else the signed yaw offset.
 std::string condition_label(double yaw_deg) {

@@ -7,6 +7,7 @@
 
 #include "occupancy_kernels_internal.hpp"
 #include "recorded_scenes.hpp"
+#include "study_util.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
@@ -22,10 +23,8 @@ namespace tabletop::studies {
 namespace occupancy {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 std::vector<double> fpr_grid(std::int64_t points) {
   std::vector<double> g;

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "object_views.hpp"
+#include "study_util.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/bayes_linear.hpp"
 #include "tabletop/core/error.hpp"
@@ -33,12 +34,9 @@ using detail::load_objects;
 using detail::metric_values;
 using detail::Object;
 using Json = nlohmann::ordered_json;
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::seconds_since;
 constexpr double kPi = 3.14159265358979323846;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 ParamSchema shape_schema() {
   ParamSchema s;
@@ -75,12 +73,6 @@ ParamSchema shape_schema() {
 
 std::string method_name(int depth, bool plaus) {
   return "poisson" + std::to_string(depth) + (plaus ? "_plaus" : "");
-}
-
-std::string angle_text(double deg) {
-  std::ostringstream os;
-  os << deg;
-  return os.str();
 }
 
 // Vertices and faces of a mesh as JSON for the example figure.
@@ -200,8 +192,8 @@ class ShapePlan final : public StudyPlan {
     auto keep_mesh = [&](const std::string& search, const std::string& method,
                          const TriangleMesh& mesh) {
       if (write && !mesh.faces.empty())
-        out.artifacts["meshes/" + obj.name + "/" + angle_text(orient_[oi]) + "_" + search + "_" +
-                      method + ".ply"] = io::ply_bytes(mesh);
+        out.artifacts["meshes/" + obj.name + "/" + detail::number_text(orient_[oi]) + "_" + search +
+                      "_" + method + ".ply"] = io::ply_bytes(mesh);
     };
 
     // The partial cloud's own centroid: what a grasp planner without completion would use.

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "study_util.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
@@ -36,11 +37,8 @@ using grasp::grasp_labels;
 using grasp::GraspLabel;
 using grasp::repeat_term;
 using Json = nlohmann::ordered_json;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 // The thesis's four training sets.
 const std::vector<std::pair<std::string, std::vector<std::string>>> kTrainingSets{

@@ -21,6 +21,20 @@ fs::path run_ci(int jobs) { return run_ci_config("icp-recognition", jobs); }
 
 Table read(const fs::path& p) { return Table::from_csv(slurp(p), p.string()); }
 
+// Runs the config `yaml` as <name>.yaml in a fresh folder (with the data root when given) and
+// returns its run directory; the run must succeed.
+fs::path run_config(const std::string& name, const std::string& yaml,
+                    const fs::path& data_root = {}) {
+  const fs::path root = fresh_dir("icp_" + name + "_" + std::to_string(::getpid()));
+  const fs::path cfg = root / (name + ".yaml");
+  write_text(cfg, yaml);
+  std::vector<std::string> args{"run", cfg.string(), "--out", (root / "out").string(), "-q"};
+  if (!data_root.empty()) args.insert(args.end(), {"--data-root", data_root.string()});
+  const CliResult r = run_tabletop(args, root / "io");
+  EXPECT_EQ(r.status, 0) << r.err;
+  return root / "out/icp-recognition" / name;
+}
+
 TEST(IcpRecognitionCi, EveryViewHasEveryRegistration) {
   const fs::path dir = run_ci(1);
   const Table t = read(dir / "trials.csv");
@@ -87,16 +101,12 @@ TEST(IcpRecognition, NoiseFreeViewAndDenseModelRegisterToTheTruePose) {
   // Poisson process of density rho on the surface) the squared distance from a surface point to
   // the nearest sample has mean 1 / (pi rho). 20,000 samples on the tea box (13 x 7.5 x 7 cm,
   // area 0.0482 m^2): 0.77 mm^2.
-  const fs::path root = fresh_dir("icp_noise_free_" + std::to_string(::getpid()));
-  const fs::path cfg = root / "noise_free.yaml";
-  write_text(cfg,
-             "study: icp-recognition\nobjects: [box_tea]\norientations_deg: [30]\n"
-             "view:\n  disparity_noise_px: 0\n  outlier_fraction: 0\nmodel:\n  points: 20000\n"
-             "icp:\n  data_points: 0\ntargets: [original]\ninit:\n  yaw_deg: [0]\n");
-  const CliResult r =
-      run_tabletop({"run", cfg.string(), "--out", (root / "out").string(), "-q"}, root / "io");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const Table t = read(root / "out/icp-recognition/noise_free/trials.csv");
+  const Table t = read(
+      run_config("noise_free",
+                 "study: icp-recognition\nobjects: [box_tea]\norientations_deg: [30]\n"
+                 "view:\n  disparity_noise_px: 0\n  outlier_fraction: 0\nmodel:\n  points: 20000\n"
+                 "icp:\n  data_points: 0\ntargets: [original]\ninit:\n  yaw_deg: [0]\n") /
+      "trials.csv");
   ASSERT_EQ(t.size(), 1u);
   const double area = 2 * (0.13 * 0.075 + 0.13 * 0.07 + 0.075 * 0.07);
   const double expected = area / (3.14159265358979323846 * 20000);
@@ -109,17 +119,13 @@ TEST(IcpRecognitionYcb, RegistersAScannedPowerDrill) {
   const fs::path root_data = test_data_root();
   const fs::path mesh = root_data / "ycb_meshes/YcbPowerDrill/mesh.obj";
   if (!fs::exists(mesh)) GTEST_SKIP() << "recorded data absent (" << mesh << "); set TABLETOP_DATA";
-  const fs::path root = fresh_dir("icp_ycb_" + std::to_string(::getpid()));
-  const fs::path cfg = root / "ycb.yaml";
-  write_text(cfg,
-             "study: icp-recognition\nobjects: [YcbPowerDrill, YcbMustardBottle]\n"
-             "orientations_deg: [0]\nview:\n  cloud_stride: 2\nmodel:\n  points: 1000\n"
-             "icp:\n  data_points: 500\n");
-  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (root / "out").string(),
-                                    "--data-root", root_data.string(), "-q"},
-                                   root / "io");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const Table t = read(root / "out/icp-recognition/ycb/trials.csv");
+  const Table t =
+      read(run_config("ycb",
+                      "study: icp-recognition\nobjects: [YcbPowerDrill, YcbMustardBottle]\n"
+                      "orientations_deg: [0]\nview:\n  cloud_stride: 2\nmodel:\n  points: 1000\n"
+                      "icp:\n  data_points: 500\n",
+                      root_data) /
+           "trials.csv");
   ASSERT_EQ(t.size(), 2u * 3u * 3u * 2u);
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (t.text(k, "true_model") != "1" || t.text(k, "init") != "gt") continue;
@@ -131,16 +137,10 @@ TEST(IcpRecognitionRecorded, RegistersTheYcbVideoObjectsOnTheirTablePlane) {
   const fs::path root_data = test_data_root();
   if (!fs::exists(root_data / "ycb_video/frames"))
     GTEST_SKIP() << "recorded data absent (" << root_data << "); set TABLETOP_DATA";
-  const fs::path root = fresh_dir("icp_recorded_" + std::to_string(::getpid()));
-  const fs::path cfg = root / "rec.yaml";
-  write_text(cfg,
-             "study: icp-recognition\nsource: recorded\ntargets: [original]\n"
-             "recognition: false\noutput:\n  write_clouds: true\n");
-  const CliResult r = run_tabletop({"run", cfg.string(), "--out", (root / "out").string(),
-                                    "--data-root", root_data.string(), "-q"},
-                                   root / "io");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const fs::path dir = root / "out/icp-recognition/rec";
+  const fs::path dir = run_config("rec",
+                                  "study: icp-recognition\nsource: recorded\ntargets: [original]\n"
+                                  "recognition: false\noutput:\n  write_clouds: true\n",
+                                  root_data);
   const Table t = read(dir / "trials.csv");
   // 7 labelled objects in the two frames x 3 conditions, the true model only.
   ASSERT_EQ(t.size(), 7u * 3u);
