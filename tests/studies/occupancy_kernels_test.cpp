@@ -1,6 +1,6 @@
 // End-to-end tests of the occupancy-kernels study through the `tabletop` command: the shipped
-// CI config runs, is byte-identical at --jobs 1 and 2, is re-derived identically by `report`,
-// and matches the committed reference results.
+// CI config runs, is byte-identical at --jobs 1 and 2, and is re-derived identically by `report`
+// (its committed reference results are checked in ci_reference_test.cpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -77,26 +77,6 @@ TEST_F(CiRun, ReportRederivesTheSameTablesFromTrialsAlone) {
   for (const auto& e : fs::directory_iterator(run(1) / "tables"))
     EXPECT_EQ(slurp(e.path()), slurp(copy / "tables" / e.path().filename())) << e.path().filename();
   EXPECT_TRUE(fs::exists(copy / "report.md"));
-}
-
-// The committed reference was produced by this config on this project's machine kind. OpenBLAS
-// picks its kernels by CPU, so another CPU can round differently in the last digits, and the
-// hyperparameter optimiser can amplify that; 1e-6 relative is far below any difference the
-// study reports (AUCs are compared to 3 digits) and far above rounding on one machine (0).
-constexpr double kReferenceRtol = 1e-6;
-constexpr double kReferenceAtol = 1e-9;
-
-TEST_F(CiRun, MatchesTheCommittedReferenceResults) {
-  const fs::path reference = kSource / "tests/reference/occupancy-kernels/ci";
-  ASSERT_TRUE(fs::exists(reference / "tables")) << "no committed reference at " << reference;
-  char rtol[32], atol[32];
-  std::snprintf(rtol, sizeof rtol, "%g", kReferenceRtol);
-  std::snprintf(atol, sizeof atol, "%g", kReferenceAtol);
-  const CliResult r =
-      run_tabletop({"compare", run(1).string(), reference.string(), "--rtol", rtol, "--atol", atol},
-                   scratch("io_compare"));
-  EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("SAME: 0 value(s) differ"), std::string::npos) << r.out;
 }
 
 TEST(Compare, ReportsADifferenceAndExitsOne) {

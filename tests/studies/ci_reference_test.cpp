@@ -1,0 +1,60 @@
+// Regenerating the CI results: every study's experiments/<study>/ci.yaml is run through the
+// `tabletop` command and its tables are compared with `tabletop compare` against the reference
+// committed in tests/reference/<study>/ci/tables/ (see tests/reference/README.md for how to
+// regenerate one when a change alters results on purpose).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "../cli_util.hpp"
+
+namespace tabletop::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The references were produced by these configs on this project's machine kind (Debian 12,
+// OpenBLAS 0.3.21), where a rerun reproduces them exactly (0 differences at any tolerance).
+// OpenBLAS picks its kernels by CPU, so another CPU can round differently in the last digits and
+// the hyperparameter optimisers and ICP iterations can amplify that; 1e-6 relative is far below
+// any difference the studies report (AUCs, SMSEs and rates are read to 3 digits, deviations to
+// 0.1 mm) and far above rounding on one machine. The absolute 1e-9 covers values that are 0 up
+// to rounding (a difference of two equal means).
+constexpr double kReferenceRtol = 1e-6;
+constexpr double kReferenceAtol = 1e-9;
+
+class CiReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CiReference, MatchesTheCommittedReferenceResults) {
+  const std::string study = GetParam();
+  const fs::path reference = fs::path(TABLETOP_SOURCE_DIR) / "tests/reference" / study / "ci";
+  ASSERT_TRUE(fs::exists(reference / "tables")) << "no committed reference at " << reference;
+  const fs::path run = run_ci_config(study, 1);
+  char rtol[32], atol[32];
+  std::snprintf(rtol, sizeof rtol, "%g", kReferenceRtol);
+  std::snprintf(atol, sizeof atol, "%g", kReferenceAtol);
+  const CliResult r =
+      run_tabletop({"compare", run.string(), reference.string(), "--rtol", rtol, "--atol", atol},
+                   run.parent_path().parent_path() / "io_compare");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("SAME: 0 value(s) differ"), std::string::npos) << r.out;
+  // Every reference table is regenerated (compare also fails on a table only one side has).
+  int tables = 0;
+  for (const auto& e : fs::directory_iterator(reference / "tables"))
+    tables += e.path().extension() == ".csv";
+  EXPECT_GT(tables, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference,
+                         ::testing::Values("occupancy-kernels", "height-maps", "shape-completion",
+                                           "icp-recognition", "shape-context"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (auto& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace tabletop::testing
