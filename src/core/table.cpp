@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "tabletop/core/error.hpp"
 
@@ -58,6 +59,18 @@ std::string format_cell(const Cell& cell) {
       cell);
 }
 
+Row::Row(std::shared_ptr<const std::vector<std::string>> columns)
+    : columns_(std::move(columns)), cells_(columns_->size()) {}
+
+Row::Row(std::vector<std::string> columns)
+    : Row(std::make_shared<const std::vector<std::string>>(std::move(columns))) {}
+
+Cell& Row::operator[](const std::string& column) {
+  for (std::size_t i = 0; i < columns_->size(); ++i)
+    if ((*columns_)[i] == column) return cells_[i];
+  throw std::logic_error("row: no column '" + column + "'");
+}
+
 Table::Table(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
 bool Table::has_column(const std::string& name) const {
@@ -77,6 +90,11 @@ void Table::add_row(std::vector<Cell> row) {
     throw std::logic_error("table row has " + std::to_string(row.size()) + " cells for " +
                            std::to_string(columns_.size()) + " columns");
   rows_.push_back(std::move(row));
+}
+
+void Table::add_row(const Row& row) {
+  if (row.columns() != columns_) throw std::logic_error("table row built for other columns");
+  rows_.push_back(row.cells());
 }
 
 void Table::add(std::initializer_list<std::pair<std::string, Cell>> cells) {

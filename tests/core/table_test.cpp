@@ -170,5 +170,18 @@ TEST(TableTest, MarkdownHasHeaderRuleAndRoundedRows) {
             "| c | 1.235e+06 |  |\n");
 }
 
+
+TEST(Row, SetsCellsByNameAndLeavesTheRestMissing) {
+  Table t(std::vector<std::string>{"method", "auc", "n"});
+  Row r(t.columns());
+  r["n"] = std::int64_t{3};
+  r["method"] = std::string("SE");
+  t.add_row(r);
+  EXPECT_EQ(t.to_csv(), "method,auc,n\nSE,,3\n");
+  EXPECT_THROW(r["aux"], std::logic_error);
+  Row other(std::vector<std::string>{"method", "n"});
+  EXPECT_THROW(t.add_row(other), std::logic_error);
+}
+
 }  // namespace
 }  // namespace tabletop

@@ -3,6 +3,7 @@
 // CSV numbers use the shortest representation that round-trips, so files are byte-stable.
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,6 +18,23 @@ using Cell = std::variant<std::monostate, std::int64_t, double, std::string>;
 Cell number_cell(double v);
 std::string format_cell(const Cell& cell);
 
+/// A row under construction for a table whose columns are fixed in one place (a study plan's
+/// result columns), set by column name: nothing is matched by position. An unknown column is a
+/// std::logic_error (a bug); a cell not set stays missing.
+class Row {
+ public:
+  explicit Row(std::shared_ptr<const std::vector<std::string>> columns);
+  explicit Row(std::vector<std::string> columns);
+
+  Cell& operator[](const std::string& column);
+  const std::vector<std::string>& columns() const { return *columns_; }
+  const std::vector<Cell>& cells() const { return cells_; }
+
+ private:
+  std::shared_ptr<const std::vector<std::string>> columns_;
+  std::vector<Cell> cells_;
+};
+
 class Table {
  public:
   Table() = default;
@@ -29,6 +47,8 @@ class Table {
   std::size_t column(const std::string& name) const;  // throws DataError when absent
 
   void add_row(std::vector<Cell> row);
+  /// Adds a Row built for exactly this table's columns.
+  void add_row(const Row& row);
   /// Adds a row from (column, value) pairs; unnamed columns stay missing.
   void add(std::initializer_list<std::pair<std::string, Cell>> cells);
 
