@@ -61,6 +61,10 @@ target_compile_definitions(tabletop_core PRIVATE
   TABLETOP_CXX_FLAGS="${TABLETOP_CXX_FLAGS}"
   TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}"
   TABLETOP_VERSION="${PROJECT_VERSION}")
+# The experiment harness: study interface, registry, runner, run directory assembly, resume,
+# worker processes, reports and compare. It depends on core only (no PCL, CGAL, OpenCV, libsvm).
+tabletop_module(harness DEPS tabletop::core PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(tabletop_harness PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
 tabletop_module(synth DEPS tabletop::core tabletop::maps PRIVATE_DEPS CGAL::CGAL)
@@ -77,7 +81,7 @@ target_include_directories(tabletop_registration PRIVATE ${PCL_INCLUDE_DIRS})
 find_library(SVM_LIBRARY NAMES svm REQUIRED)
 tabletop_module(grasp DEPS tabletop::core PRIVATE_DEPS ${OpenCV_LIBS} ${SVM_LIBRARY})
 target_include_directories(tabletop_grasp PRIVATE ${OpenCV_INCLUDE_DIRS})
-tabletop_module(studies DEPS tabletop::core tabletop::gp tabletop::maps tabletop::synth tabletop::io
+tabletop_module(studies DEPS tabletop::core tabletop::harness tabletop::gp tabletop::maps tabletop::synth tabletop::io
   tabletop::segment tabletop::shape tabletop::registration tabletop::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(tabletop_studies PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

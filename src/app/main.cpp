@@ -5,7 +5,8 @@
 #include <iostream>
 
 #include "tabletop/core/error.hpp"
-#include "tabletop/studies/runner.hpp"
+#include "tabletop/harness/runner.hpp"
+#include "tabletop/studies/registry.hpp"
 
 namespace fs = std::filesystem;
 using namespace tabletop;
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  studies::RunRequest run;
+  harness::RunRequest run;
   std::string config, data_root;
   auto* run_cmd =
       app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
   report_cmd->add_option("run_dir", run_dir, "Run directory")->required();
 
   std::string run_a, run_b;
-  studies::CompareOptions cmp;
+  harness::CompareOptions cmp;
   auto* compare_cmd = app.add_subcommand(
       "compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
   compare_cmd->add_option("run_a", run_a, "First run directory")->required();
@@ -77,17 +78,17 @@ int main(int argc, char** argv) {
       run.config = config;
       run.data_root = data_root;
       run.command_line = command_line;
-      const fs::path out = studies::run_config(run);
+      const fs::path out = harness::run_config(studies::registry(), run);
       std::cout << out.string() << "\n";
     } else if (list_cmd->parsed()) {
-      studies::list_studies(experiments_dir(), std::cout);
+      harness::list_studies(studies::registry(), experiments_dir(), std::cout);
     } else if (describe_cmd->parsed()) {
-      studies::describe_study(study, std::cout, markdown);
+      harness::describe_study(studies::registry(), study, std::cout, markdown);
     } else if (report_cmd->parsed()) {
-      studies::report_run(run_dir);
+      harness::report_run(studies::registry(), run_dir);
       std::cout << (fs::path(run_dir) / "report.md").string() << "\n";
     } else if (compare_cmd->parsed()) {
-      return studies::compare_runs(run_a, run_b, cmp, std::cout) == 0 ? 0 : 1;
+      return harness::compare_runs(run_a, run_b, cmp, std::cout) == 0 ? 0 : 1;
     }
   } catch (const Error& e) {
     std::cerr << "tabletop: error: " << e.what() << "\n";

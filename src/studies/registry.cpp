@@ -1,45 +1,38 @@
-#include <algorithm>
+#include "tabletop/studies/registry.hpp"
 
-#include "tabletop/core/error.hpp"
+#include <boost/version.hpp>
+
+#include "tabletop/gp/classifier.hpp"
+#include "tabletop/gp/linalg.hpp"
+#include "tabletop/io/pcd.hpp"
 #include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/icp_recognition.hpp"
 #include "tabletop/studies/occupancy_kernels.hpp"
 #include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/shape_context.hpp"
-#include "tabletop/studies/study.hpp"
 
 namespace tabletop::studies {
 
-const std::vector<std::unique_ptr<Study>>& registry() {
-  static const std::vector<std::unique_ptr<Study>> studies = [] {
-    std::vector<std::unique_ptr<Study>> s;
-    s.push_back(make_occupancy_kernels_study());
-    s.push_back(make_height_maps_study());
-    s.push_back(make_shape_completion_study());
-    s.push_back(make_icp_recognition_study());
-    s.push_back(make_shape_context_study());
-    return s;
+const harness::Registry& registry() {
+  static const harness::Registry r = [] {
+    harness::Registry r;
+    r.add(make_occupancy_kernels_study());
+    r.add(make_height_maps_study());
+    r.add(make_shape_completion_study());
+    r.add(make_icp_recognition_study());
+    r.add(make_shape_context_study());
+    // Trials run in parallel, each with one BLAS thread; the manifest records the libraries.
+    r.on_run([](Manifest& m) {
+      gp::use_single_threaded_blas();
+      m.notes.emplace_back("blas", gp::blas_config());
+      m.libraries = {{"ceres", gp::ceres_version()},
+                     {"pcl", io::pcl_version()},
+                     {"boost", BOOST_LIB_VERSION},
+                     {"openblas", gp::blas_config()}};
+    });
+    return r;
   }();
-  return studies;
-}
-
-const Study& find_study(const std::string& name, const std::string& where) {
-  std::string known;
-  for (const auto& s : registry()) {
-    if (s->name() == name) return *s;
-    known += (known.empty() ? "" : ", ") + s->name();
-  }
-  throw ConfigError(where + ": study: '" + name + "' is not one of " + known);
-}
-
-ParamSchema config_schema(const Study& study) {
-  ParamSchema schema;
-  schema.add_choice("study", study.name(), {study.name()}, "The study this config runs.");
-  schema.add_int("seed", 1, 0, 9.0e15,
-                 "Master seed; every trial's generator derives from (seed, study, trial).");
-  const ParamSchema own = study.schema();
-  for (const auto& spec : own.specs()) schema.append(spec);
-  return schema;
+  return r;
 }
 
 }  // namespace tabletop::studies

@@ -1,107 +1,15 @@
 #pragma once
-// The study interface: every study declares its parameters, splits its work into independent
-// trials, and derives its tables and figures from the trial tables alone.
-#include <cstdint>
-#include <filesystem>
-#include <map>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include "tabletop/core/params.hpp"
-#include "tabletop/core/table.hpp"
+// Transitional: the harness's study types under their old namespace, while the studies move to
+// src/studies/<study>/ one by one. Removed when the last study has moved.
+#include "tabletop/harness/study.hpp"
 
 namespace tabletop::studies {
-
-/// What a study may know about the run it is part of.
-struct RunEnv {
-  std::uint64_t seed = 1;
-  std::filesystem::path data_root;  // empty when no data root exists
-};
-
-/// The output of one trial. `results` are the trial's result columns (status and error are added
-/// by the harness); `curves` and `timings` rows follow the plan's curve and timing columns.
-struct TrialOutput {
-  std::vector<Cell> results;
-  // A trial that evaluates several methods on the same data returns one row per method here
-  // instead: each row is the plan's inner key cells followed by its result cells. Every row
-  // shares the trial's status and error.
-  std::vector<std::vector<Cell>> rows;
-  std::vector<std::vector<Cell>> curves;
-  std::vector<Cell> timings;
-  std::vector<std::vector<Cell>> timing_rows;  // several timing rows (e.g. one per method)
-  std::string status = "ok";  // "ok", or a short word for a recorded algorithm outcome
-  std::string error;          // why, when status is not ok
-  std::map<std::string, std::string> artifacts;  // extra files: relative path -> content
-};
-
-/// The trials of one run, fixed by the resolved parameters.
-class StudyPlan {
- public:
-  virtual ~StudyPlan() = default;
-  virtual std::size_t num_trials() const = 0;
-  /// Columns identifying a trial (scene, method, setting) and their values for trial i.
-  virtual std::vector<std::string> key_columns() const = 0;
-  virtual std::vector<Cell> trial_key(std::size_t i) const = 0;
-  /// Columns that tell apart the rows of one trial (e.g. "method"), after the key columns.
-  virtual std::vector<std::string> inner_key_columns() const { return {}; }
-  virtual std::vector<std::string> result_columns() const = 0;
-  virtual std::vector<std::string> curve_columns() const { return {}; }
-  virtual std::vector<std::string> timing_columns() const { return {}; }
-  /// Runs trial i. It must depend only on the parameters, the seed and i (not on other trials,
-  /// threads or time), and may throw: the harness records the error and goes on.
-  virtual TrialOutput run_trial(std::size_t i) const = 0;
-  /// Whether trials may run on threads of one process. A plan whose trials call a library with
-  /// process-wide mutable state (PCL's Poisson) says no: its trials then run in worker
-  /// processes (see --jobs), and a crash inside one costs only that trial.
-  virtual bool thread_safe() const { return true; }
-};
-
-/// The per-trial tables a run wrote, as read back by `tabletop report`.
-struct TrialTables {
-  Table trials, curves, timings;
-};
-
-struct ReportTable {
-  std::string name;     // file stem under tables/ (or timing/ when !deterministic)
-  std::string caption;  // one sentence: what the numbers are
-  Table table;
-  bool deterministic = true;  // false for wall-clock timings: excluded from `compare`
-};
-
-struct ReportFigure {
-  std::string name;  // file stem under figures/
-  std::string caption;
-  std::string spec_json;  // one figure object of scripts/plot.py's figures.json
-};
-
-struct Aggregation {
-  std::vector<ReportTable> tables;
-  std::vector<ReportFigure> figures;
-  std::string notes_markdown;  // what was measured, and how to read it
-};
-
-class Study {
- public:
-  virtual ~Study() = default;
-  virtual std::string name() const = 0;   // e.g. "occupancy-kernels"
-  virtual std::string title() const = 0;  // one line
-  /// The study's own parameters (the harness adds `study` and `seed`).
-  virtual ParamSchema schema() const = 0;
-  /// Cross-key checks beyond each key's own range; throw via Params::fail.
-  virtual void validate(const Params& params) const {}
-  /// Prepares the trials (may read recorded data: bad data is a DataError here, before any
-  /// result is written).
-  virtual std::unique_ptr<StudyPlan> plan(const Params& params, const RunEnv& env) const = 0;
-  virtual Aggregation aggregate(const Params& params, const TrialTables& tables) const = 0;
-};
-
-/// All studies, by name.
-const std::vector<std::unique_ptr<Study>>& registry();
-/// The study of that name; ConfigError listing the known studies otherwise.
-const Study& find_study(const std::string& name, const std::string& where);
-
-/// The full schema of a study's configs: `study`, `seed`, then the study's own keys.
-ParamSchema config_schema(const Study& study);
-
+using harness::Aggregation;
+using harness::ReportFigure;
+using harness::ReportTable;
+using harness::RunEnv;
+using harness::Study;
+using harness::StudyPlan;
+using harness::TrialOutput;
+using harness::TrialTables;
 }  // namespace tabletop::studies

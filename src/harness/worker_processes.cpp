@@ -22,7 +22,7 @@
 
 namespace fs = std::filesystem;
 
-namespace tabletop::studies::detail {
+namespace tabletop::harness::detail {
 namespace {
 
 std::string trial_file(const fs::path& dir, std::size_t i, const char* suffix) {
@@ -168,4 +168,4 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
   fs::remove_all(scratch, ec);
 }
 
-}  // namespace tabletop::studies::detail
+}  // namespace tabletop::harness::detail

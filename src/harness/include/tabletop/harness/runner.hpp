@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "tabletop/studies/study.hpp"
+#include "tabletop/harness/registry.hpp"
+#include "tabletop/harness/study.hpp"
 
-namespace tabletop::studies {
+namespace tabletop::harness {
 
 struct RunRequest {
   std::filesystem::path config;
@@ -26,7 +27,7 @@ struct RunRequest {
 
 /// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
 /// anything is written.
-std::filesystem::path run_config(const RunRequest& request);
+std::filesystem::path run_config(const Registry& registry, const RunRequest& request);
 
 /// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
 class TrialStore {
@@ -47,7 +48,8 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
                        const TrialStore* store = nullptr);
 
 /// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
-void report_run(const std::filesystem::path& run_dir, bool quiet = false);
+void report_run(const Registry& registry, const std::filesystem::path& run_dir,
+                bool quiet = false);
 
 struct CompareOptions {
   double rtol = 1e-9, atol = 1e-12;
@@ -61,8 +63,10 @@ int compare_runs(const std::filesystem::path& a, const std::filesystem::path& b,
 std::filesystem::path resolve_data_root(const std::filesystem::path& explicit_root);
 
 /// `tabletop list` and `tabletop describe` output.
-void list_studies(const std::filesystem::path& experiments_dir, std::ostream& out);
+void list_studies(const Registry& registry, const std::filesystem::path& experiments_dir,
+                  std::ostream& out);
 /// Plain text, or a Markdown table (the docs/config/ pages).
-void describe_study(const std::string& name, std::ostream& out, bool markdown = false);
+void describe_study(const Registry& registry, const std::string& name, std::ostream& out,
+                    bool markdown = false);
 
-}  // namespace tabletop::studies
+}  // namespace tabletop::harness

@@ -1,6 +1,6 @@
 // The harness's trial loop: failing trials are recorded and the run goes on; results are in
 // trial order whatever the number of jobs.
-#include "tabletop/studies/runner.hpp"
+#include "tabletop/harness/runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace tabletop::studies {
+namespace tabletop::harness {
 namespace {
 
 // Trial i yields i^2; trial 2 throws, trial 4 reports an algorithm outcome.
@@ -136,4 +136,4 @@ TEST(RunTrials, AWorkerThatDiesCostsOnlyItsTrial) {
 }
 
 }  // namespace
-}  // namespace tabletop::studies
+}  // namespace tabletop::harness

@@ -12,9 +12,9 @@
 #include <optional>
 #include <string>
 
-#include "tabletop/studies/runner.hpp"
+#include "tabletop/harness/runner.hpp"
 
-namespace tabletop::studies::detail {
+namespace tabletop::harness::detail {
 
 /// Exact, lossless JSON of a trial output (doubles as hexadecimal floats, NaN and infinities kept).
 std::string trial_to_json(const TrialOutput& out);
@@ -44,4 +44,4 @@ class CheckpointStore final : public TrialStore {
   std::size_t found_ = 0;
 };
 
-}  // namespace tabletop::studies::detail
+}  // namespace tabletop::harness::detail

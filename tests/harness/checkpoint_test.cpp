@@ -1,6 +1,6 @@
 // Interrupted runs: a finished trial survives on disk exactly, a resumed run gives the tables of
 // an uninterrupted one, and the CLI refuses to mix runs or to drop finished trials silently.
-#include "../../src/studies/checkpoint.hpp"
+#include "../../src/harness/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -16,7 +16,7 @@
 #include "../cli_util.hpp"
 #include "tabletop/core/error.hpp"
 
-namespace tabletop::studies {
+namespace tabletop::harness {
 namespace {
 
 namespace fs = std::filesystem;
@@ -229,4 +229,4 @@ TEST(Checkpoint, AKilledRunResumesFromTheCommandLine) {
 }
 
 }  // namespace
-}  // namespace tabletop::studies
+}  // namespace tabletop::harness

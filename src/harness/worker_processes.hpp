@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "tabletop/core/progress.hpp"
-#include "tabletop/studies/runner.hpp"
+#include "tabletop/harness/runner.hpp"
 
-namespace tabletop::studies::detail {
+namespace tabletop::harness::detail {
 
 /// Runs the trials `todo` of `plan` on `jobs` worker processes into outputs[i]. `run_one` runs
 /// one trial (catching its exceptions). Must be called while the process has one thread.
@@ -23,4 +23,4 @@ void run_in_worker_processes(const std::vector<std::size_t>& todo, int jobs,
                              std::vector<TrialOutput>& outputs, const TrialStore* store,
                              Progress& progress);
 
-}  // namespace tabletop::studies::detail
+}  // namespace tabletop::harness::detail

@@ -12,7 +12,7 @@
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-namespace tabletop::studies::detail {
+namespace tabletop::harness::detail {
 namespace {
 
 // Cells as tagged values: {"i": int}, {"d": "%a"} (exact, and NaN/inf survive), {"s": text},
@@ -193,4 +193,4 @@ void CheckpointStore::remove() const {
   fs::remove_all(dir_, ec);
 }
 
-}  // namespace tabletop::studies::detail
+}  // namespace tabletop::harness::detail

@@ -1,0 +1,253 @@
+// Running a config: strict resolution, the trials (threads or worker processes, resumable), and
+// the run directory assembled in staging and committed only when complete.
+#include "tabletop/harness/runner.hpp"
+
+#include "checkpoint.hpp"
+#include "worker_processes.hpp"
+
+#include "report.hpp"
+
+#include <chrono>
+#include <cstdlib>
+
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/parallel.hpp"
+#include "tabletop/core/progress.hpp"
+#include "tabletop/core/provenance.hpp"
+#include "tabletop/core/run_dir.hpp"
+#include "tabletop/harness/registry.hpp"
+#include "tabletop/harness/study.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tabletop::harness {
+namespace {
+
+using detail::one_line;
+using detail::RunLog;
+
+Table make_table(const std::vector<std::string>& a, const std::vector<std::string>& b,
+                 const std::vector<std::string>& c = {}) {
+  std::vector<std::string> cols{"trial"};
+  cols.insert(cols.end(), a.begin(), a.end());
+  cols.insert(cols.end(), b.begin(), b.end());
+  cols.insert(cols.end(), c.begin(), c.end());
+  return Table(cols);
+}
+
+}  // namespace
+
+TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
+                       const std::function<void(const std::string&)>& log,
+                       std::vector<TrialOutput>* outputs_out, const TrialStore* store) {
+  const std::size_t n = plan.num_trials();
+  std::vector<TrialOutput> outputs(n);
+  std::vector<char> done(n, 0);
+  std::size_t reused = 0;
+  if (store)
+    for (std::size_t i = 0; i < n; ++i)
+      if (auto saved = store->load(i)) {
+        outputs[i] = std::move(*saved);
+        done[i] = 1;
+        ++reused;
+      }
+  if (reused && log)
+    log("resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
+        " trials taken from the interrupted run");
+  Progress progress = Progress::on_stderr(label, n, quiet);
+  if (reused) progress.skip(reused);
+  auto run_one = [&](std::size_t i) {
+    TrialOutput out;
+    try {
+      out = plan.run_trial(i);
+    } catch (const std::exception& e) {
+      out = TrialOutput{};
+      out.status = "error";
+      out.error = one_line(e.what());
+    }
+    return out;
+  };
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!done[i]) todo.push_back(i);
+  if (plan.thread_safe()) {
+    parallel_for(
+        todo.size(), jobs,
+        [&](std::size_t k) {
+          outputs[todo[k]] = run_one(todo[k]);
+          if (store) store->save(todo[k], outputs[todo[k]]);
+        },
+        &progress);
+  } else {
+    detail::run_in_worker_processes(todo, jobs, run_one, outputs, store, progress);
+  }
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (outputs[i].status == "ok") continue;
+    ++failures;
+    if (log && !done[i])
+      log("trial " + std::to_string(i) + ": " + outputs[i].status + ": " + outputs[i].error);
+  }
+  progress.finish();
+
+  const auto keys = plan.key_columns();
+  TrialTables tables;
+  std::vector<std::string> outer = keys;
+  const auto inner = plan.inner_key_columns();
+  outer.insert(outer.end(), inner.begin(), inner.end());
+  tables.trials = make_table(outer, {"status", "error"}, plan.result_columns());
+  tables.curves = make_table(keys, plan.curve_columns());
+  tables.timings = make_table(keys, plan.timing_columns());
+  const std::size_t n_results = plan.result_columns().size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<Cell> key = plan.trial_key(i);
+    // [trial, key..., extra..., rest padded to `width`]: a failed trial's missing cells stay empty.
+    auto row = [&](const std::vector<Cell>& extra, std::vector<Cell> rest, std::size_t width) {
+      std::vector<Cell> r{static_cast<std::int64_t>(i)};
+      r.insert(r.end(), key.begin(), key.end());
+      r.insert(r.end(), extra.begin(), extra.end());
+      rest.resize(width);
+      r.insert(r.end(), rest.begin(), rest.end());
+      return r;
+    };
+    const TrialOutput& out = outputs[i];
+    if (out.rows.empty()) {
+      std::vector<Cell> extra(inner.size());
+      extra.emplace_back(out.status);
+      extra.emplace_back(out.error);
+      tables.trials.add_row(row(extra, out.results, n_results));
+    }
+    for (const auto& cells : out.rows) {
+      if (cells.size() < inner.size())
+        throw std::logic_error("a trial row is shorter than the inner key columns");
+      std::vector<Cell> extra(cells.begin(),
+                              cells.begin() + static_cast<std::ptrdiff_t>(inner.size()));
+      extra.emplace_back(out.status);
+      extra.emplace_back(out.error);
+      tables.trials.add_row(row(
+          extra,
+          std::vector<Cell>(cells.begin() + static_cast<std::ptrdiff_t>(inner.size()), cells.end()),
+          n_results));
+    }
+    for (const auto& c : out.curves) tables.curves.add_row(row({}, c, plan.curve_columns().size()));
+    if (!out.timings.empty())
+      tables.timings.add_row(row({}, out.timings, plan.timing_columns().size()));
+    for (const auto& t : out.timing_rows)
+      tables.timings.add_row(row({}, t, plan.timing_columns().size()));
+  }
+  if (log) log(std::to_string(n - failures) + " of " + std::to_string(n) + " trials ok");
+  if (outputs_out) *outputs_out = std::move(outputs);
+  return tables;
+}
+
+fs::path resolve_data_root(const fs::path& explicit_root) {
+  if (!explicit_root.empty()) {
+    if (!fs::is_directory(explicit_root))
+      throw DataError("--data-root " + explicit_root.string() + ": not a directory");
+    return fs::absolute(explicit_root);
+  }
+  if (const char* env = std::getenv("TABLETOP_DATA"); env && *env) {
+    if (!fs::is_directory(env))
+      throw DataError("TABLETOP_DATA=" + std::string(env) + ": not a directory");
+    return fs::absolute(env);
+  }
+  const fs::path def = build_info().default_data_root;
+  if (fs::is_directory(def)) return def;
+  return {};
+}
+
+fs::path run_config(const Registry& registry, const RunRequest& req) {
+  RunLog log(req.quiet);
+  Manifest manifest;
+  manifest.start_time = utc_now();
+  manifest.command_line = req.command_line;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto stage = [&](const std::string& name, std::chrono::steady_clock::time_point since) {
+    manifest.stage_seconds.emplace_back(
+        name, std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count());
+  };
+
+  if (!fs::exists(req.config)) throw ConfigError(req.config.string() + ": no such config file");
+  const std::string study_name = read_config_study(req.config);
+  const Study& study = registry.find(study_name, req.config.string());
+  const ParamSchema schema = config_schema(study);
+  const Params params = resolve_params(schema, req.config, req.overrides);
+  study.validate(params);
+  if (req.jobs < 1) throw ConfigError("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
+
+  const std::string name = req.name.empty() ? req.config.stem().string() : req.name;
+  if (name.find('/') != std::string::npos || name.empty() || name[0] == '.')
+    throw ConfigError("--name '" + name + "': must be a plain directory name");
+  const fs::path final_dir = req.out_dir / study.name() / name;
+  if (fs::exists(final_dir) && !req.force)
+    throw IoError(final_dir.string() +
+                  ": the run directory exists; choose another --name or pass --force");
+
+  RunEnv env;
+  env.seed = static_cast<std::uint64_t>(params.get_int("seed"));
+  env.data_root = resolve_data_root(req.data_root);
+  manifest.study = study.name();
+  manifest.run_name = name;
+  manifest.seed = env.seed;
+  manifest.jobs = req.jobs;
+  manifest.data_root = env.data_root.string();
+  registry.prepare_run(manifest);
+
+  auto tp = std::chrono::steady_clock::now();
+  const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
+  stage("plan", tp);
+
+  // The finished trials of this run, kept until the run directory is committed (--resume).
+  const std::string resolved_yaml = params.to_yaml(schema);
+  const detail::CheckpointStore store(req.out_dir / study.name() / ("." + name + ".trials"),
+                                      "study: " + study.name() + "\n" + resolved_yaml, req.resume,
+                                      req.force);
+  const GitState git = git_state(build_info().source_dir);
+  const std::string code =
+      git.commit.empty() ? build_info().version : git.commit + (git.dirty ? " (dirty)" : "");
+  if (store.found()) {
+    const std::string earlier = store.code();
+    manifest.notes.emplace_back("resumed", std::to_string(store.found()) +
+                                               " trial(s) from an interrupted run of " + earlier);
+    if (earlier != code && earlier.find(code) == std::string::npos)
+      log.line("warning: the interrupted run was built from " + earlier + ", this one from " +
+               code + "; manifest.json records both");
+  }
+  store.set_code(code);
+
+  RunDirectory run(final_dir, req.force);
+  run.write("config.resolved.yaml", resolved_yaml);
+  const std::size_t n = plan->num_trials();
+  log.line("study " + study.name() + ", run " + name + ": " + std::to_string(n) + " trials on " +
+           std::to_string(req.jobs) + " job(s)");
+
+  tp = std::chrono::steady_clock::now();
+  std::vector<TrialOutput> outputs;
+  const TrialTables tables = run_trials(
+      *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
+      &outputs, &store);
+  stage("trials", tp);
+  for (const auto& o : outputs)
+    for (const auto& [path, content] : o.artifacts) run.write(path, content);
+  run.write("trials.csv", tables.trials.to_csv());
+  if (!plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
+  if (!plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
+
+  tp = std::chrono::steady_clock::now();
+  detail::write_report(
+      study, params, tables, run.staging(),
+      [&](const std::string& rel, const std::string& content) { run.write(rel, content); }, log,
+      "Run `" + name + "` of config `" + req.config.string() + "`, seed " +
+          std::to_string(env.seed) + ".");
+  stage("report", tp);
+  stage("total", t0);
+  manifest.end_time = utc_now();
+  run.write("manifest.json", manifest_json(manifest));
+  log.line("results in " + final_dir.string());
+  run.write("log.txt", log.text());
+  run.commit();
+  store.remove();
+  return final_dir;
+}
+
+}  // namespace tabletop::harness

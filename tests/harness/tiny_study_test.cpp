@@ -1,0 +1,211 @@
+// The harness on its own: a tiny study written the way every study is (typed options, a trial
+// grid, rows by column name, an aggregation by group-by) runs through run_config into a complete
+// run directory, its report is re-derived from the trial tables alone, and bad configs are
+// refused before anything is written. This program links tabletop::harness (and core) only:
+// none of PCL, CGAL, OpenCV or libsvm.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/table_ops.hpp"
+#include "tabletop/harness/registry.hpp"
+#include "tabletop/harness/runner.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The mean of n uniform draws, estimated by two methods: the sample mean and the midrange.
+struct TinyOptions {
+  int scenes = 3;
+  std::vector<std::int64_t> draws{10, 100};
+  std::vector<std::string> methods{"mean", "midrange"};
+};
+
+const OptionSchema<TinyOptions>& tiny_options() {
+  static const OptionSchema<TinyOptions> s = [] {
+    OptionSchema<TinyOptions> s;
+    s.add("scenes", {1, 1000}, "Repetitions.", &TinyOptions::scenes);
+    s.add("draws", {1, 100000}, "Draws per repetition.", &TinyOptions::draws);
+    s.add_choice("methods", {"mean", "midrange"}, "Estimators.", &TinyOptions::methods);
+    return s;
+  }();
+  return s;
+}
+
+class TinyPlan final : public GridPlan {
+ public:
+  TinyPlan(const TinyOptions& o, std::uint64_t seed)
+      : GridPlan(TrialGrid().add_count("scene", static_cast<std::size_t>(o.scenes)).add("draws", o.draws),
+                 {.inner_keys = {"method"}, .results = {"estimate", "abs_error"}}),
+        o_(o),
+        seed_(seed) {}
+  TrialOutput run_trial(std::size_t i) const override {
+    const auto [scene, draws] = grid().split<2>(i);
+    Rng rng = Rng::derive(seed_, "tiny/scene", scene);
+    std::vector<double> x(static_cast<std::size_t>(o_.draws[draws]));
+    for (auto& v : x) v = rng.uniform();
+    TrialOutput out;
+    for (const auto& m : o_.methods) {
+      double est = 0;
+      if (m == "mean") {
+        for (double v : x) est += v / static_cast<double>(x.size());
+      } else {
+        est = 0.5 * (*std::min_element(x.begin(), x.end()) + *std::max_element(x.begin(), x.end()));
+      }
+      Row r = row();
+      r["method"] = m;
+      r["estimate"] = est;
+      r["abs_error"] = std::abs(est - 0.5);
+      out.rows.push_back(r.cells());
+    }
+    return out;
+  }
+
+ private:
+  TinyOptions o_;
+  std::uint64_t seed_;
+};
+
+Aggregation tiny_aggregate(const TinyOptions&, const TrialTables& t) {
+  Aggregation agg;
+  agg.tables.push_back({"summary", "Absolute error per method and number of draws",
+                        summarise_long(t.trials, {"method", "draws"}, {"abs_error"})});
+  agg.figures.push_back({"errors", "Errors.",
+                         R"({"kind": "box", "table": "trials.csv", "value": "abs_error",
+                             "group": "method"})"});
+  return agg;
+}
+
+const Registry& tiny_registry() {
+  static const Registry r = [] {
+    Registry r;
+    r.add(make_study<TinyOptions>(
+        {.name = "tiny",
+         .title = "Estimators of the mean of uniform draws",
+         .options = &tiny_options,
+         .check =
+             [](const TinyOptions& o, const Params& p) {
+               for (auto d : o.draws)
+                 if (d < 2 && std::find(o.methods.begin(), o.methods.end(), "midrange") !=
+                                  o.methods.end())
+                   p.fail("draws", std::to_string(d) + " draw: the midrange needs two");
+             },
+         .plan = [](const TinyOptions& o, const Params&, const RunEnv& env)
+             -> std::unique_ptr<StudyPlan> { return std::make_unique<TinyPlan>(o, env.seed); },
+         .aggregate = &tiny_aggregate}));
+    r.on_run([](Manifest& m) { m.notes.emplace_back("tiny", "prepared"); });
+    return r;
+  }();
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("tabletop_tiny_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // No figures in a hermetic test: a Python without matplotlib.
+  ::setenv("TABLETOP_PYTHON", "/bin/false", 1);
+  return dir;
+}
+
+fs::path write_config(const fs::path& dir, const std::string& text) {
+  const fs::path cfg = dir / "tiny.yaml";
+  std::ofstream(cfg) << text;
+  return cfg;
+}
+
+TEST(TinyStudy, RunsIntoACompleteRunDirectory) {
+  const fs::path dir = fresh("run");
+  RunRequest req;
+  req.config = write_config(dir, "study: tiny\nseed: 3\nscenes: 2\n");
+  req.out_dir = dir / "results";
+  req.jobs = 2;
+  req.quiet = true;
+  const fs::path run = run_config(tiny_registry(), req);
+  EXPECT_EQ(run, dir / "results/tiny/tiny");
+  for (const char* f : {"config.resolved.yaml", "manifest.json", "trials.csv", "tables/summary.csv",
+                        "tables/summary.md", "figures.json", "report.md", "log.txt"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+  const Table t = Table::from_csv(slurp(run / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 2u * 2u * 2u);  // scenes x draws x methods
+  EXPECT_EQ(t.columns(), (std::vector<std::string>{"trial", "scene", "draws", "method", "status",
+                                                   "error", "estimate", "abs_error"}));
+  EXPECT_EQ(t.text(3, "draws"), "100");
+  EXPECT_EQ(t.text(3, "method"), "midrange");
+  // The sample mean of 100 uniform draws is within 4 standard errors (0.029) of 1/2.
+  EXPECT_LT(*t.number(2, "abs_error"), 4 * std::sqrt(1.0 / 12 / 100));
+  const Table s = Table::from_csv(slurp(run / "tables/summary.csv"), "summary.csv");
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s.text(0, "method") + "/" + s.text(0, "draws") + "/" + s.text(0, "n"), "mean/10/2");
+  EXPECT_NE(slurp(run / "manifest.json").find("\"tiny\": \"prepared\""), std::string::npos);
+  EXPECT_NE(slurp(run / "report.md").find("Figures were not made"), std::string::npos);
+  EXPECT_NE(slurp(run / "config.resolved.yaml").find("draws: [10, 100]"), std::string::npos);
+}
+
+TEST(TinyStudy, ReportRederivesTheTablesAndJobsDoNotMatter) {
+  const fs::path dir = fresh("report");
+  RunRequest req;
+  req.config = write_config(dir, "study: tiny\nscenes: 4\n");
+  req.out_dir = dir / "a";
+  req.quiet = true;
+  const fs::path one = run_config(tiny_registry(), req);
+  req.out_dir = dir / "b";
+  req.jobs = 3;
+  const fs::path three = run_config(tiny_registry(), req);
+  EXPECT_EQ(slurp(one / "trials.csv"), slurp(three / "trials.csv"));
+  const std::string summary = slurp(one / "tables/summary.csv");
+  fs::remove(one / "tables/summary.csv");
+  report_run(tiny_registry(), one, true);
+  EXPECT_EQ(slurp(one / "tables/summary.csv"), summary);
+}
+
+TEST(TinyStudy, BadConfigsAreRefusedBeforeAnythingIsWritten) {
+  const fs::path dir = fresh("bad");
+  RunRequest req;
+  req.out_dir = dir / "results";
+  req.quiet = true;
+  auto message = [&](const std::string& text) {
+    req.config = write_config(dir, text);
+    try {
+      run_config(tiny_registry(), req);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string cfg = (dir / "tiny.yaml").string();
+  EXPECT_EQ(message("study: tiny\nmethods: [median]\n"),
+            cfg + ":2: methods: 'median' is not one of mean, midrange");
+  EXPECT_EQ(message("study: tiny\ndraws: [1, 5]\n"),
+            cfg + ":2: draws: 1 draw: the midrange needs two");
+  EXPECT_EQ(message("study: huge\n"), cfg + ": study: 'huge' is not one of tiny");
+  EXPECT_FALSE(fs::exists(dir / "results"));
+}
+
+TEST(TinyStudy, DescribeListsTheDeclaredKeys) {
+  std::ostringstream out;
+  describe_study(tiny_registry(), "tiny", out, false);
+  EXPECT_NE(out.str().find("draws  (list of int, default [10, 100], [1, 100000])"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("seed  (int, default 1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tabletop::harness
