@@ -43,6 +43,9 @@ string(STRIP "${TABLETOP_CXX_FLAGS}" TABLETOP_CXX_FLAGS)
 get_filename_component(TABLETOP_DEFAULT_DATA_ROOT "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# The harness and the studies fill option and query structs by designated initializers, which
+# leave the other members at their defaults on purpose: no missing-initializer warnings there.
+set(TABLETOP_DESIGNATED_INIT -Wno-missing-field-initializers)
 
 # One static library per module: src/<module>/*.cpp with public headers in src/<module>/include.
 function(tabletop_module name)
@@ -65,6 +68,7 @@ target_compile_definitions(tabletop_core PRIVATE
 # worker processes, reports and compare. It depends on core only (no PCL, CGAL, OpenCV, libsvm).
 tabletop_module(harness DEPS tabletop::core PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(tabletop_harness PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_options(tabletop_harness PRIVATE ${TABLETOP_DESIGNATED_INIT})
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
 tabletop_module(synth DEPS tabletop::core tabletop::maps PRIVATE_DEPS CGAL::CGAL)
@@ -81,9 +85,27 @@ target_include_directories(tabletop_registration PRIVATE ${PCL_INCLUDE_DIRS})
 find_library(SVM_LIBRARY NAMES svm REQUIRED)
 tabletop_module(grasp DEPS tabletop::core PRIVATE_DEPS ${OpenCV_LIBS} ${SVM_LIBRARY})
 target_include_directories(tabletop_grasp PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Studies: one library per folder src/studies/<folder>/ (its headers included as
+# "<folder>/x.hpp"), on the harness and the algorithm modules it uses; `recorded` and `objects`
+# are what several studies share. tabletop::studies registers them all.
+function(tabletop_study_library folder)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/studies/${folder}/*.cpp)
+  add_library(tabletop_studies_${folder} STATIC ${_sources})
+  add_library(tabletop::studies_${folder} ALIAS tabletop_studies_${folder})
+  target_include_directories(tabletop_studies_${folder} PUBLIC ${CMAKE_SOURCE_DIR}/src/studies)
+  target_link_libraries(tabletop_studies_${folder} PUBLIC tabletop::harness ${ARG_DEPS}
+    PRIVATE nlohmann_json::nlohmann_json ${ARG_PRIVATE_DEPS})
+  target_compile_options(tabletop_studies_${folder} PRIVATE ${TABLETOP_DESIGNATED_INIT})
+endfunction()
+tabletop_study_library(recorded DEPS tabletop::io tabletop::segment)
+tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
+tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth
+  tabletop::studies_recorded)
 tabletop_module(studies DEPS tabletop::core tabletop::harness tabletop::gp tabletop::maps tabletop::synth tabletop::io
-  tabletop::segment tabletop::shape tabletop::registration tabletop::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
-target_compile_definitions(tabletop_studies PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  tabletop::segment tabletop::shape tabletop::registration tabletop::grasp
+  tabletop::studies_recorded tabletop::studies_objects tabletop::studies_occupancy_kernels
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_executable(tabletop src/app/main.cpp)
 target_link_libraries(tabletop PRIVATE tabletop::studies CLI11::CLI11 nlohmann_json::nlohmann_json)

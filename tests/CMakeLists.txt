@@ -10,6 +10,7 @@ function(tabletop_tests module)
   endif()
   add_executable(${module}_tests ${_sources})
   target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_options(${module}_tests PRIVATE ${TABLETOP_DESIGNATED_INIT})
   target_compile_definitions(${module}_tests PRIVATE
     TABLETOP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -71,6 +71,19 @@ Summary summarize(const std::vector<double>& values) {
   return s;
 }
 
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p[a] < p[b]; });
+  std::vector<double> adj(p.size());
+  double running = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    running = std::max(running, std::min(1.0, static_cast<double>(p.size() - k) * p[order[k]]));
+    adj[order[k]] = running;
+  }
+  return adj;
+}
+
 PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) throw std::invalid_argument("wilcoxon_signed_rank: sizes differ");
   PairedTest t;

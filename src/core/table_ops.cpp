@@ -145,6 +145,18 @@ Cell stat_cell(const Summary& s, Stat stat) {
   throw std::logic_error("stat_cell: unknown statistic");
 }
 
+std::vector<Cell> summary_cells(const Summary& s) {
+  std::vector<Cell> out;
+  for (Stat st : {Stat::kN, Stat::kMean, Stat::kStd, Stat::kCi95Low, Stat::kCi95High, Stat::kMedian})
+    out.push_back(stat_cell(s, st));
+  return out;
+}
+
+std::vector<std::string> summary_columns(std::vector<std::string> keys) {
+  for (const char* c : {"n", "mean", "std", "ci95_low", "ci95_high", "median"}) keys.push_back(c);
+  return keys;
+}
+
 Cell mean_pm_std(const Summary& s, int decimals) {
   if (s.n == 0) return std::string();
   char buf[64];
@@ -209,19 +221,16 @@ Table summarise(const Table& t, const std::vector<std::string>& by,
 Table summarise_long(const Table& t, const std::vector<std::string>& by,
                      const std::vector<std::string>& metrics, const Where& where,
                      const std::string& metric_column) {
-  std::vector<std::string> names = by;
-  names.push_back(metric_column);
-  for (const char* s : {"n", "mean", "std", "ci95_low", "ci95_high", "median"}) names.push_back(s);
-  Table out(names);
+  std::vector<std::string> keys = by;
+  keys.push_back(metric_column);
+  Table out(summary_columns(keys));
   for (const auto& g : group_by(t, by, where))
     for (const auto& m : metrics) {
       const Summary s = summarize(values(t, m, g.rows));
       if (s.n == 0) continue;
       std::vector<Cell> row = g.key;
       row.emplace_back(m);
-      for (Stat st :
-           {Stat::kN, Stat::kMean, Stat::kStd, Stat::kCi95Low, Stat::kCi95High, Stat::kMedian})
-        row.push_back(stat_cell(s, st));
+      for (auto& c : summary_cells(s)) row.push_back(std::move(c));
       out.add_row(std::move(row));
     }
   return out;

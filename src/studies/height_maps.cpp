@@ -4,7 +4,7 @@
 // trivial interpolation.
 #include "tabletop/studies/height_maps.hpp"
 
-#include "recorded_scenes.hpp"
+#include "recorded/recorded_scenes.hpp"
 #include "study_util.hpp"
 #include "table_query.hpp"
 

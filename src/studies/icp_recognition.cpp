@@ -19,8 +19,8 @@
 #include <tuple>
 #include <variant>
 
-#include "object_views.hpp"
-#include "recorded_scenes.hpp"
+#include "objects/object_views.hpp"
+#include "recorded/recorded_scenes.hpp"
 #include "study_util.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/error.hpp"

@@ -2,12 +2,12 @@
 
 #include <boost/version.hpp>
 
+#include "occupancy_kernels/study.hpp"
 #include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/io/pcd.hpp"
 #include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/icp_recognition.hpp"
-#include "tabletop/studies/occupancy_kernels.hpp"
 #include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/shape_context.hpp"
 
@@ -16,7 +16,7 @@ namespace tabletop::studies {
 const harness::Registry& registry() {
   static const harness::Registry r = [] {
     harness::Registry r;
-    r.add(make_occupancy_kernels_study());
+    r.add(occupancy_kernels::make_study());
     r.add(make_height_maps_study());
     r.add(make_shape_completion_study());
     r.add(make_icp_recognition_study());

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "object_views.hpp"
+#include "objects/object_views.hpp"
 #include "study_util.hpp"
 #include "table_query.hpp"
 #include "tabletop/core/bayes_linear.hpp"

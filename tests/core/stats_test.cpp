@@ -354,5 +354,16 @@ TEST(McNemarExact, MatchesScipyBinomTest) {
   EXPECT_EQ(mcnemar_exact(0, 0), 1.0);
 }
 
+TEST(Holm, StepDownAdjustmentByHand) {
+  // Sorted 0.01, 0.03, 0.04: 3 x 0.01 = 0.03; 2 x 0.03 = 0.06; 1 x 0.04 = 0.04 -> max 0.06.
+  const std::vector<double> adj = holm_adjust({0.01, 0.04, 0.03});
+  ASSERT_EQ(adj.size(), 3u);
+  EXPECT_DOUBLE_EQ(adj[0], 0.03);
+  EXPECT_DOUBLE_EQ(adj[1], 0.06);
+  EXPECT_DOUBLE_EQ(adj[2], 0.06);
+  EXPECT_EQ(holm_adjust({0.6, 0.7}), (std::vector<double>{1.0, 1.0}));  // capped at 1
+  EXPECT_TRUE(holm_adjust({}).empty());
+}
+
 }  // namespace
 }  // namespace tabletop

@@ -42,6 +42,9 @@ Interval wilson_interval(std::size_t k, std::size_t n);
 /// X ~ Binomial(only_a + only_b, 1/2); 1 when there is no discordant pair.
 double mcnemar_exact(std::size_t only_a, std::size_t only_b);
 
+/// Holm's step-down adjustment of a family of p-values (in the family's order).
+std::vector<double> holm_adjust(const std::vector<double>& p);
+
 /// Area under the ROC curve: P(score of a positive > score of a negative) + 0.5 P(tie).
 /// Labels are 1 (positive) and 0 (negative). NaN when either class is empty.
 double auc(const std::vector<double>& scores, const std::vector<int>& labels);

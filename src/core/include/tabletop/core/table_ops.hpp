@@ -74,6 +74,10 @@ enum class Stat { kN, kMean, kStd, kCi95Low, kCi95High, kMedian, kMin, kMax };
 /// A statistic of a summary as a cell (missing when undefined: no values, or n < 2 for std and
 /// the interval).
 Cell stat_cell(const Summary& s, Stat stat);
+/// n, mean, std, ci95_low, ci95_high, median: the cells of a summary table's statistics columns
+/// (`summary_columns` appends their names to the key columns).
+std::vector<Cell> summary_cells(const Summary& s);
+std::vector<std::string> summary_columns(std::vector<std::string> keys);
 /// "0.912 ± 0.013" with `decimals` decimals (std 0 for one value); empty for no values.
 Cell mean_pm_std(const Summary& s, int decimals);
 

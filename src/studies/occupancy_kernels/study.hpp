@@ -3,10 +3,10 @@
 // table-top occupancy grid best, by GP classification with the Laplace approximation.
 #include <memory>
 
-#include "tabletop/studies/study.hpp"
+#include "tabletop/harness/study.hpp"
 
-namespace tabletop::studies {
+namespace tabletop::studies::occupancy_kernels {
 
-std::unique_ptr<Study> make_occupancy_kernels_study();
+std::unique_ptr<harness::Study> make_study();
 
-}  // namespace tabletop::studies
+}  // namespace tabletop::studies::occupancy_kernels

@@ -1,4 +1,4 @@
-#include "object_views.hpp"
+#include "objects/object_views.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -47,7 +47,7 @@ bool is_mesh_path(const std::string& s) {
 
 }  // namespace
 
-std::vector<Object> load_objects(const Params& p, const RunEnv& env) {
+std::vector<Object> load_objects(const Params& p, const harness::RunEnv& env) {
   std::vector<Object> out;
   for (const auto& entry : p.get_string_list("objects")) {
     Object o;

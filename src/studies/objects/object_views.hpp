@@ -8,7 +8,7 @@
 #include "tabletop/core/mesh.hpp"
 #include "tabletop/core/params.hpp"
 #include "tabletop/shape/completion.hpp"
-#include "tabletop/studies/study.hpp"
+#include "tabletop/harness/study.hpp"
 #include "tabletop/synth/object_view.hpp"
 
 namespace tabletop::studies::detail {
@@ -28,7 +28,7 @@ struct AppliesWhen {
 void add_objects_key(ParamSchema& s, const AppliesWhen& when = {});
 /// The objects listed in `objects`, loaded and checked (DataError naming the entry for a bad
 /// mesh or a missing data root; a config error for an unknown name or a duplicate).
-std::vector<Object> load_objects(const Params& p, const RunEnv& env);
+std::vector<Object> load_objects(const Params& p, const harness::RunEnv& env);
 
 /// view.*: the partial stereo view of one object (study 5's camera and noise).
 void add_view_keys(ParamSchema& s, const AppliesWhen& when = {});

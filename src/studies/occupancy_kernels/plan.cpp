@@ -1,0 +1,427 @@
+// Study 1's trials. A trial is one (scene, free-sample count, kernel): the camera's occupancy
+// grid of the scene, a confidence-weighted training draw from its observed cells (the same for
+// every kernel: paired comparisons), a Laplace GP classifier with learned hyperparameters, and
+// the AUC of its p(occ) per cell subset.
+#include "occupancy_kernels/plan.hpp"
+
+#include <cmath>
+
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+#include "tabletop/gp/classifier.hpp"
+#include "tabletop/harness/stage_clock.hpp"
+#include "tabletop/harness/typed_study.hpp"
+#include "tabletop/maps/cloud_grid.hpp"
+#include "tabletop/maps/occupancy_grid.hpp"
+#include "tabletop/maps/training_samples.hpp"
+#include "tabletop/synth/scene2d.hpp"
+
+namespace tabletop::studies::occupancy_kernels {
+namespace {
+
+using harness::Clock;
+using harness::seconds_since;
+using harness::TrialOutput;
+
+const std::vector<std::string> kOptimiserColumns{"lml_initial",           "lml",
+                                                 "optimizer_status",      "optimizer_iterations",
+                                                 "optimizer_evaluations", "laplace_converged"};
+
+std::vector<std::string> with_fit_columns(std::vector<std::string> c) {
+  c.insert(c.end(), kOptimiserColumns.begin(), kOptimiserColumns.end());
+  c.insert(c.end(), hyperparameter_columns().begin(), hyperparameter_columns().end());
+  return c;
+}
+
+// Result of one GP fit and prediction on a set of query cells.
+struct GpOutcome {
+  gp::HyperFitReport report;
+  Eigen::VectorXd theta;
+  std::vector<std::string> names;
+  gp::LaplacePrediction prediction;
+  double fit_s = 0, predict_s = 0;
+};
+
+// Training set from candidate cells (coordinates and p(occ)).
+struct TrainingSet {
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  std::size_t occupied = 0, free = 0;
+};
+
+// What the synthetic and recorded plans share: the trial grid (scene x n_free x kernel, keyed
+// scene, kernel, n_free), the GP fit, the training draw, and the fit's columns and ROC curves.
+class KernelPlan : public harness::GridPlan {
+ protected:
+  KernelPlan(const Options& o, const harness::RunEnv& env, std::vector<Cell> scenes,
+             std::vector<std::string> results)
+      : GridPlan(TrialGrid()
+                     .add("scene", std::move(scenes))
+                     .add("n_free", o.gp.free_samples)
+                     .add("kernel", o.gp.kernels)
+                     .columns_in_order({"scene", "kernel", "n_free"}),
+                 {.results = with_fit_columns(std::move(results)),
+                  .curves = {"method", "subset", "fpr", "tpr"},
+                  .timings = {"fit_s", "predict_s"}}),
+        o_(o),
+        seed_(env.seed) {
+    for (int i = 0; i < o.eval.roc_points; ++i)
+      fpr_grid_.push_back(static_cast<double>(i) / (o.eval.roc_points - 1));
+  }
+
+  GpOutcome fit_and_predict(const std::string& kernel, const Eigen::MatrixXd& x,
+                            const Eigen::VectorXd& y, const Eigen::MatrixXd& x_star) const {
+    GpOutcome out;
+    gp::GpClassifier gpc(gp::make_kernel(kernel, 2, o_.gp.init),
+                         gp::parse_likelihood(o_.gp.likelihood));
+    auto t = Clock::now();
+    out.report = gpc.fit(x, y, o_.gp.fit);
+    out.fit_s = seconds_since(t);
+    t = Clock::now();
+    out.prediction = gpc.predict(x_star);
+    out.predict_s = seconds_since(t);
+    out.theta = gpc.kernel().params();
+    out.names = gpc.kernel().param_names();
+    return out;
+  }
+
+  TrainingSet draw_training(const std::vector<Eigen::Vector2d>& coords,
+                            const std::vector<double>& prob, std::int64_t n_free,
+                            Rng& rng) const {
+    const auto sel = maps::select_training_cells(
+        prob, static_cast<std::size_t>(o_.gp.max_occupied_samples),
+        static_cast<std::size_t>(n_free), rng, o_.gp.sampling == "confidence");
+    std::vector<std::size_t> cells = sel.occupied;
+    cells.insert(cells.end(), sel.free.begin(), sel.free.end());
+    TrainingSet t;
+    t.occupied = sel.occupied.size();
+    t.free = sel.free.size();
+    t.x.resize(static_cast<Eigen::Index>(cells.size()), 2);
+    t.y.resize(static_cast<Eigen::Index>(cells.size()));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      t.x.row(static_cast<Eigen::Index>(k)) = coords[cells[k]].transpose();
+      t.y(static_cast<Eigen::Index>(k)) = prob[cells[k]] > 0.5 ? 1.0 : -1.0;
+    }
+    return t;
+  }
+
+  // The optimiser's outcome and the learned log hyperparameters of `fit`.
+  static void set_fit(Row& r, const GpOutcome& fit) {
+    r["lml_initial"] = number_cell(fit.report.initial_lml);
+    r["lml"] = number_cell(fit.report.final_lml);
+    r["optimizer_status"] = fit.report.status;
+    r["optimizer_iterations"] = static_cast<std::int64_t>(fit.report.iterations);
+    r["optimizer_evaluations"] = static_cast<std::int64_t>(fit.report.evaluations);
+    r["laplace_converged"] = static_cast<std::int64_t>(fit.report.laplace_converged ? 1 : 0);
+    for (std::size_t k = 0; k < fit.names.size(); ++k)
+      r[fit.names[k]] = number_cell(fit.theta(static_cast<Eigen::Index>(k)));
+  }
+
+  void add_curve(TrialOutput& out, const std::string& method, const std::string& subset,
+                 const std::vector<double>& scores, const std::vector<int>& labels) const {
+    const auto tpr = roc_at(roc_curve(scores, labels), fpr_grid_);
+    for (std::size_t k = 0; k < fpr_grid_.size(); ++k) {
+      Row c = curve_row();
+      c["method"] = method;
+      c["subset"] = subset;
+      c["fpr"] = fpr_grid_[k];
+      c["tpr"] = number_cell(tpr[k]);
+      out.curves.push_back(c.cells());
+    }
+  }
+
+  void add_timing(TrialOutput& out, double fit_s, double predict_s) const {
+    Row t = timing_row();
+    t["fit_s"] = fit_s;
+    t["predict_s"] = predict_s;
+    out.timing_rows.push_back(t.cells());
+  }
+
+  Options o_;
+  std::uint64_t seed_;
+  std::vector<double> fpr_grid_;
+};
+
+std::vector<Cell> scene_numbers(int n) {
+  std::vector<Cell> v;
+  for (int s = 0; s < n; ++s) v.emplace_back(static_cast<std::int64_t>(s));
+  return v;
+}
+
+// ---------------------------------------------------------------- synthetic scenes
+class SyntheticPlan final : public KernelPlan {
+ public:
+  SyntheticPlan(const Options& o, const harness::RunEnv& env)
+      : KernelPlan(o, env, scene_numbers(o.scenes),
+                   {"n_cells", "n_observed", "n_unobserved", "n_occupied",
+                    "n_occupied_unobserved", "n_train", "n_train_occupied", "n_train_free",
+                    "auc_all", "auc_unobserved", "auc_observed", "camera_auc_all",
+                    "camera_auc_unobserved"}),
+        example_kernel_(example_kernel(o)),
+        example_free_(example_free_samples(o)) {}
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const auto [s, f, k] = grid().split<3>(i);
+    const std::int64_t n_free = o_.gp.free_samples[f];
+    const std::string& kernel = o_.gp.kernels[k];
+    // The scene and its observation depend on the scene only; the training draw on the scene
+    // and the sample count: every kernel sees the same data (paired comparisons).
+    Rng scene_rng = Rng::derive(seed_, "occupancy-kernels/scene", s);
+    const synth::Scene2D scene = synth::generate_scene2d(o_.scene, scene_rng);
+    const maps::OccupancyGrid camera = observe(scene, scene_rng);
+    const std::size_t n = camera.size();
+    std::vector<Eigen::Vector2d> coords(n), cand_coords;
+    std::vector<double> prob(n), cand_prob;
+    std::size_t observed = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      coords[c] = Eigen::Vector2d(static_cast<double>(c % camera.cols),
+                                  static_cast<double>(c / camera.cols));
+      prob[c] = camera.probability(c);
+      if (!camera.observed(c)) continue;
+      ++observed;
+      cand_coords.push_back(coords[c]), cand_prob.push_back(prob[c]);
+    }
+    Rng sample_rng =
+        Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(n_free));
+    const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
+    Eigen::MatrixXd all(static_cast<Eigen::Index>(n), 2);
+    for (std::size_t c = 0; c < n; ++c) all.row(static_cast<Eigen::Index>(c)) = coords[c].transpose();
+    const GpOutcome gp = fit_and_predict(kernel, train.x, train.y, all);
+
+    std::vector<int> truth(scene.occupied.begin(), scene.occupied.end());
+    std::vector<double> gp_p(gp.prediction.probability.data(),
+                             gp.prediction.probability.data() + n);
+    std::vector<double> gp_un, cam_un, gp_obs;
+    std::vector<int> truth_un, truth_obs;
+    std::int64_t occ = 0, occ_un = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      occ += truth[c];
+      if (camera.observed(c)) {
+        gp_obs.push_back(gp_p[c]), truth_obs.push_back(truth[c]);
+      } else {
+        gp_un.push_back(gp_p[c]), cam_un.push_back(prob[c]), truth_un.push_back(truth[c]);
+        occ_un += truth[c];
+      }
+    }
+    TrialOutput out;
+    Row r = row();
+    r["n_cells"] = static_cast<std::int64_t>(n);
+    r["n_observed"] = static_cast<std::int64_t>(observed);
+    r["n_unobserved"] = static_cast<std::int64_t>(n - observed);
+    r["n_occupied"] = occ;
+    r["n_occupied_unobserved"] = occ_un;
+    r["n_train"] = static_cast<std::int64_t>(train.x.rows());
+    r["n_train_occupied"] = static_cast<std::int64_t>(train.occupied);
+    r["n_train_free"] = static_cast<std::int64_t>(train.free);
+    r["auc_all"] = number_cell(auc(gp_p, truth));
+    r["auc_unobserved"] = number_cell(auc(gp_un, truth_un));
+    r["auc_observed"] = number_cell(auc(gp_obs, truth_obs));
+    r["camera_auc_all"] = number_cell(auc(prob, truth));
+    r["camera_auc_unobserved"] = number_cell(auc(cam_un, truth_un));
+    set_fit(r, gp);
+    out.rows.push_back(r.cells());
+    add_timing(out, gp.fit_s, gp.predict_s);
+    add_curve(out, kernel, "all", gp_p, truth);
+    add_curve(out, kernel, "unobserved", gp_un, truth_un);
+    if (k == 0) {  // the camera-only grid is the same for every kernel: once per (scene, n_free)
+      add_curve(out, "camera", "all", prob, truth);
+      add_curve(out, "camera", "unobserved", cam_un, truth_un);
+    }
+    if (static_cast<int>(s) == o_.eval.example_scene && kernel == example_kernel_ &&
+        n_free == example_free_)
+      out.artifacts["example/example_grid.csv"] =
+          example_table(camera, truth, gp, train, coords).to_csv();
+    return out;
+  }
+
+ private:
+  maps::OccupancyGrid observe(const synth::Scene2D& scene, Rng& rng) const {
+    maps::OccupancyGrid grid(scene.cols, scene.rows);
+    const double max_heading = o_.camera.max_heading_deg * M_PI / 180.0;
+    maps::CameraPose2D pose;
+    pose.position = Eigen::Vector2d(-o_.camera.offset_cells, 0.5 * (scene.rows - 1));
+    for (int obs = 0; obs < o_.camera.observations; ++obs) {
+      pose.heading_rad = rng.uniform(-max_heading, max_heading);
+      maps::integrate_scan(grid, synth::simulate_scan(scene, pose, o_.camera.beam, rng),
+                           o_.camera.beam);
+    }
+    return grid;
+  }
+
+  // Every cell of the example scene: truth, camera grid, GP prediction and training labels.
+  static Table example_table(const maps::OccupancyGrid& camera, const std::vector<int>& truth,
+                             const GpOutcome& gp, const TrainingSet& train,
+                             const std::vector<Eigen::Vector2d>& coords) {
+    Table t(
+        {"w", "v", "truth", "observed", "camera_p", "gp_p", "gp_mean", "gp_std", "train_label"});
+    std::vector<Cell> label(camera.size());
+    for (Eigen::Index r = 0; r < train.x.rows(); ++r) {
+      const std::size_t c = static_cast<std::size_t>(train.x(r, 1)) * camera.cols +
+                            static_cast<std::size_t>(train.x(r, 0));
+      label[c] = static_cast<std::int64_t>(train.y(r));
+    }
+    for (std::size_t c = 0; c < camera.size(); ++c) {
+      const auto ci = static_cast<Eigen::Index>(c);
+      t.add_row({static_cast<std::int64_t>(coords[c].x()), static_cast<std::int64_t>(coords[c].y()),
+                 static_cast<std::int64_t>(truth[c]), static_cast<std::int64_t>(camera.observed(c)),
+                 camera.probability(c), gp.prediction.probability(ci), gp.prediction.mean(ci),
+                 std::sqrt(gp.prediction.variance(ci)), label[c]});
+    }
+    return t;
+  }
+
+  std::string example_kernel_;
+  std::int64_t example_free_;
+};
+
+// ---------------------------------------------------------------- recorded clouds
+struct RecordedScene {
+  std::string name;
+  maps::CloudGrid grid;
+};
+
+std::vector<Cell> scene_names(const std::vector<RecordedScene>& scenes) {
+  std::vector<Cell> v;
+  for (const auto& s : scenes) v.emplace_back(s.name);
+  return v;
+}
+
+// A real scene's cells: observed (with p(occ) from the points' evidence), occluded, unknown.
+struct RecordedCells {
+  std::vector<std::size_t> observed, occluded;
+  std::vector<double> prob;  // per observed cell
+  std::size_t unknown = 0, occupied = 0;
+};
+
+class RecordedPlan final : public KernelPlan {
+ public:
+  RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
+      : KernelPlan(o, env, scene_names(scenes),
+                   {"n_cells", "n_observed", "n_occupied_observed", "n_occluded", "n_unknown",
+                    "folds", "auc_heldout", "baseline_auc_heldout", "mean_p_occluded"}),
+        scenes_(std::move(scenes)) {}
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const auto [s, f, k] = grid().split<3>(i);
+    const std::int64_t n_free = o_.gp.free_samples[f];
+    const maps::CloudGrid& g = scenes_[s].grid;
+    const RecordedCells cells = classify(g);
+    auto coord = [&](std::size_t c) {
+      return Eigen::Vector2d(static_cast<double>(c % g.cols), static_cast<double>(c / g.cols));
+    };
+    const int folds = o_.recorded.folds;
+    // Fold assignment is a seeded shuffle of the observed cells, shared by every method.
+    Rng fold_rng = Rng::derive(seed_, "occupancy-kernels/folds", s);
+    const std::vector<int> fold_of =
+        recorded::fold_assignment(cells.observed.size(), folds, fold_rng);
+    const std::size_t n_occluded = cells.occluded.size();
+    Eigen::MatrixXd occ_x(static_cast<Eigen::Index>(n_occluded), 2);
+    for (std::size_t j = 0; j < n_occluded; ++j)
+      occ_x.row(static_cast<Eigen::Index>(j)) = coord(cells.occluded[j]).transpose();
+    std::vector<double> scores, baseline;
+    std::vector<int> labels;
+    double p_occluded_sum = 0, fit_s = 0, predict_s = 0;
+    GpOutcome last;
+    for (int fold = 0; fold < folds; ++fold) {
+      std::vector<Eigen::Vector2d> cand_coords;
+      std::vector<double> cand_prob;
+      std::vector<std::size_t> held;
+      for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+        if (fold_of[j] == fold)
+          held.push_back(j);
+        else
+          cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
+      }
+      Rng sample_rng = Rng::derive(seed_, "occupancy-kernels/recorded-sample",
+                                   s * 1000 + static_cast<std::uint64_t>(fold),
+                                   static_cast<std::uint64_t>(n_free));
+      const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
+      Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size() + n_occluded), 2);
+      for (std::size_t j = 0; j < held.size(); ++j)
+        query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
+      if (n_occluded) query.bottomRows(occ_x.rows()) = occ_x;
+      last = fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+      fit_s += last.fit_s, predict_s += last.predict_s;
+      for (std::size_t j = 0; j < held.size(); ++j) {
+        scores.push_back(last.prediction.probability(static_cast<Eigen::Index>(j)));
+        baseline.push_back(0.5);  // a held-out cell has no evidence in the camera-only grid
+        labels.push_back(cells.prob[held[j]] > 0.5 ? 1 : 0);
+      }
+      for (std::size_t j = 0; j < n_occluded; ++j)
+        p_occluded_sum += last.prediction.probability(static_cast<Eigen::Index>(held.size() + j));
+    }
+    TrialOutput out;
+    Row r = row();
+    r["n_cells"] = static_cast<std::int64_t>(g.evidence.size());
+    r["n_observed"] = static_cast<std::int64_t>(cells.observed.size());
+    r["n_occupied_observed"] = static_cast<std::int64_t>(cells.occupied);
+    r["n_occluded"] = static_cast<std::int64_t>(n_occluded);
+    r["n_unknown"] = static_cast<std::int64_t>(cells.unknown);
+    r["folds"] = static_cast<std::int64_t>(folds);
+    r["auc_heldout"] = number_cell(auc(scores, labels));
+    r["baseline_auc_heldout"] = number_cell(auc(baseline, labels));
+    if (n_occluded) r["mean_p_occluded"] = number_cell(p_occluded_sum / (folds * n_occluded));
+    set_fit(r, last);  // the last fold's fit
+    out.rows.push_back(r.cells());
+    add_timing(out, fit_s / folds, predict_s / folds);
+    add_curve(out, o_.gp.kernels[k], "heldout", scores, labels);
+    if (k == 0) add_curve(out, "camera", "heldout", baseline, labels);
+    return out;
+  }
+
+ private:
+  RecordedCells classify(const maps::CloudGrid& g) const {
+    const auto log_odds = [](double p) { return std::log(p / (1 - p)); };
+    const double l_occ = log_odds(o_.recorded.p_point_occupied);
+    const double l_free = log_odds(o_.recorded.p_point_free);
+    RecordedCells cells;
+    for (std::size_t c = 0; c < g.evidence.size(); ++c) {
+      const auto e = g.evidence[c];
+      if (e == maps::CellEvidence::kOccupied || e == maps::CellEvidence::kFree) {
+        cells.observed.push_back(c);
+        // Evidence of the points in the cell, combined as independent measurements.
+        const double l = e == maps::CellEvidence::kOccupied ? g.object_points[c] * l_occ
+                                                            : g.table_points[c] * l_free;
+        cells.prob.push_back(1.0 / (1.0 + std::exp(-l)));
+        cells.occupied += e == maps::CellEvidence::kOccupied;
+      } else if (e == maps::CellEvidence::kOccluded) {
+        cells.occluded.push_back(c);
+      } else {
+        ++cells.unknown;
+      }
+    }
+    return cells;
+  }
+
+  std::vector<RecordedScene> scenes_;
+};
+
+std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
+                                         const harness::RunEnv& env) {
+  std::vector<RecordedScene> scenes;
+  for (const auto& file : recorded::files(o.recorded.folder, env, p)) {
+    const recorded::TableScene ts =
+        recorded::load_table_scene(file, o.recorded.plane_inlier_distance_m, env.seed);
+    scenes.push_back({file.filename().string(),
+                      maps::project_cloud_to_grid(ts.cloud.points, ts.cloud.sensor_origin,
+                                                  ts.plane.normal, ts.plane.offset,
+                                                  ts.plane.inliers, o.recorded.grid)});
+  }
+  return scenes;
+}
+
+}  // namespace
+
+const std::vector<std::string>& hyperparameter_columns() {
+  static const std::vector<std::string> cols{"log_ell",   "log_ell1",   "log_ell2", "log_sf",
+                                             "log_alpha", "log_sigma0", "log_sigma"};
+  return cols;
+}
+
+std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
+                                              const harness::RunEnv& env) {
+  if (o.source == Source::kSynthetic) return std::make_unique<SyntheticPlan>(o, env);
+  return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
+}
+
+}  // namespace tabletop::studies::occupancy_kernels

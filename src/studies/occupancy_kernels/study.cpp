@@ -1,0 +1,20 @@
+#include "occupancy_kernels/study.hpp"
+
+#include "occupancy_kernels/aggregate.hpp"
+#include "occupancy_kernels/options.hpp"
+#include "occupancy_kernels/plan.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::studies::occupancy_kernels {
+
+std::unique_ptr<harness::Study> make_study() {
+  return harness::make_study<Options>(
+      {.name = "occupancy-kernels",
+       .title = "Covariance functions for GP occupancy-grid prediction (thesis ch. 4.1)",
+       .options = &options,
+       .check = &check,
+       .plan = &make_plan,
+       .aggregate = &aggregate});
+}
+
+}  // namespace tabletop::studies::occupancy_kernels

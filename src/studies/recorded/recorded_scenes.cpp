@@ -1,0 +1,75 @@
+#include "recorded/recorded_scenes.hpp"
+
+#include <functional>
+#include <string>
+
+#include "tabletop/core/error.hpp"
+
+namespace tabletop::studies {
+namespace recorded {
+
+std::filesystem::path resolve_dir(const std::string& dir, const std::string& key,
+                                  const harness::RunEnv& env, const Params& p) {
+  std::filesystem::path path = dir;
+  if (path.is_relative()) {
+    if (env.data_root.empty())
+      p.fail(key, "'" + path.string() +
+                      "' is relative, and there is no data root (pass --data-root or set "
+                      "TABLETOP_DATA)");
+    path = env.data_root / path;
+  }
+  return path;
+}
+
+std::vector<std::filesystem::path> files(const Folder& folder, const harness::RunEnv& env,
+                                         const Params& p) {
+  const std::filesystem::path dir = resolve_dir(folder.dir, "recorded.dir", env, p);
+  if (!std::filesystem::is_directory(dir))
+    p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
+  if (!folder.file.empty()) {
+    if (!std::filesystem::exists(dir / folder.file))
+      p.fail("recorded.file", "'" + folder.file + "' is not in " + dir.string());
+    return {dir / folder.file};
+  }
+  auto files = io::list_pcd_files(dir);
+  const auto max_scenes = static_cast<std::size_t>(folder.max_scenes);
+  if (max_scenes > 0 && files.size() > max_scenes) files.resize(max_scenes);
+  return files;
+}
+
+TableScene load_table_scene(const std::filesystem::path& file, double inlier_distance_m,
+                            std::uint64_t seed) {
+  TableScene s;
+  s.cloud = io::read_pcd(file);
+  segment::PlaneFitParams pf;
+  pf.inlier_distance_m = inlier_distance_m;
+  pf.seed = mix64(seed ^ std::hash<std::string>{}(file.filename().string()));
+  s.plane = segment::fit_support_plane(s.cloud.points, s.cloud.sensor_origin, pf);
+  if (!s.plane.ok) throw DataError(file.string() + ": no table plane found: " + s.plane.message);
+  return s;
+}
+
+std::vector<int> fold_assignment(std::size_t n, int folds, Rng& rng) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t j = 0; j < n; ++j) order[j] = j;
+  for (std::size_t j = n; j > 1; --j) std::swap(order[j - 1], order[rng.uniform_index(j)]);
+  std::vector<int> fold_of(n);
+  for (std::size_t j = 0; j < n; ++j) fold_of[order[j]] = static_cast<int>(j % folds);
+  return fold_of;
+}
+
+}  // namespace recorded
+
+std::filesystem::path recorded_dir(const Params& p, const harness::RunEnv& env) {
+  return recorded::resolve_dir(p.get_string("recorded.dir"), "recorded.dir", env, p);
+}
+
+std::vector<std::filesystem::path> recorded_files(const Params& p, const harness::RunEnv& env) {
+  recorded::Folder f;
+  f.dir = p.get_string("recorded.dir");
+  f.max_scenes = static_cast<int>(p.get_int("recorded.max_scenes"));
+  if (p.has("recorded.file")) f.file = p.get_string("recorded.file");
+  return recorded::files(f, env, p);
+}
+
+}  // namespace tabletop::studies
