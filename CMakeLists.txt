@@ -102,9 +102,12 @@ tabletop_study_library(recorded DEPS tabletop::io tabletop::segment)
 tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
 tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)
+tabletop_study_library(height_maps DEPS tabletop::gp tabletop::maps tabletop::synth
+  tabletop::studies_recorded)
 tabletop_module(studies DEPS tabletop::core tabletop::harness tabletop::gp tabletop::maps tabletop::synth tabletop::io
   tabletop::segment tabletop::shape tabletop::registration tabletop::grasp
   tabletop::studies_recorded tabletop::studies_objects tabletop::studies_occupancy_kernels
+  tabletop::studies_height_maps
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_executable(tabletop src/app/main.cpp)

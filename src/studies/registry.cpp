@@ -2,11 +2,11 @@
 
 #include <boost/version.hpp>
 
+#include "height_maps/study.hpp"
 #include "occupancy_kernels/study.hpp"
 #include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/io/pcd.hpp"
-#include "tabletop/studies/height_maps.hpp"
 #include "tabletop/studies/icp_recognition.hpp"
 #include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/shape_context.hpp"
@@ -17,7 +17,7 @@ const harness::Registry& registry() {
   static const harness::Registry r = [] {
     harness::Registry r;
     r.add(occupancy_kernels::make_study());
-    r.add(make_height_maps_study());
+    r.add(height_maps::make_study());
     r.add(make_shape_completion_study());
     r.add(make_icp_recognition_study());
     r.add(make_shape_context_study());

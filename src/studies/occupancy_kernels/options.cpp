@@ -123,14 +123,7 @@ void declare(OptionSchema<O>& s) {
 
 }  // namespace
 
-const OptionSchema<Options>& options() {
-  static const OptionSchema<Options> s = [] {
-    OptionSchema<Options> s;
-    declare(s);
-    return s;
-  }();
-  return s;
-}
+const OptionSchema<Options>& options() { return declared_once(&declare); }
 
 std::string example_kernel(const Options& o) {
   const auto& ks = o.gp.kernels;
@@ -151,10 +144,8 @@ void check(const Options& o, const Params& p) {
       p.fail("scene.min_size_cells", format_value(p.value("scene.min_size_cells")) +
                                          " is larger than scene.max_size_cells (" +
                                          format_value(p.value("scene.max_size_cells")) + ")");
-    if (o.eval.example_scene >= o.scenes)
-      p.fail("eval.example_scene", std::to_string(o.eval.example_scene) +
-                                       " is not a scene (scenes: " + std::to_string(o.scenes) +
-                                       ")");
+    check_index(p, "eval.example_scene", o.eval.example_scene, o.scenes, "a scene",
+                "scenes: " + std::to_string(o.scenes));
   }
   if (p.was_set("eval.example_kernel") && example_kernel(o) != o.eval.example_kernel)
     p.fail("eval.example_kernel", "'" + o.eval.example_kernel + "' is not in gp.kernels");

@@ -190,4 +190,23 @@ class OptionSchema {
   std::string when_key_, when_value_;
 };
 
+/// The schema `declare` builds, built once per options struct (each study's `options()`).
+template <class O>
+const OptionSchema<O>& declared_once(void (*declare)(OptionSchema<O>&)) {
+  static const OptionSchema<O> schema = [declare] {
+    OptionSchema<O> s;
+    declare(s);
+    return s;
+  }();
+  return schema;
+}
+
+/// An index into a list of `count` things (an example scene, an example object): Params::fail
+/// naming `key` with "<index> is not <what> (<count_text>)" when it is out of range.
+inline void check_index(const Params& p, const std::string& key, std::int64_t index,
+                        std::int64_t count, const std::string& what,
+                        const std::string& count_text) {
+  if (index >= count) p.fail(key, std::to_string(index) + " is not " + what + " (" + count_text + ")");
+}
+
 }  // namespace tabletop

@@ -3,10 +3,10 @@
 // by GP regression against interpolation baselines.
 #include <memory>
 
-#include "tabletop/studies/study.hpp"
+#include "tabletop/harness/study.hpp"
 
-namespace tabletop::studies {
+namespace tabletop::studies::height_maps {
 
-std::unique_ptr<Study> make_height_maps_study();
+std::unique_ptr<harness::Study> make_study();
 
-}  // namespace tabletop::studies
+}  // namespace tabletop::studies::height_maps

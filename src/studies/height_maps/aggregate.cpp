@@ -1,0 +1,128 @@
+#include "height_maps/aggregate.hpp"
+
+#include <nlohmann/json.hpp>
+#include <tuple>
+
+#include "tabletop/core/stats.hpp"
+#include "tabletop/core/table_ops.hpp"
+
+namespace tabletop::studies::height_maps {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using harness::Aggregation;
+
+Column mean_std(const std::string& name, const std::string& metric) {
+  return {name, [metric](const Table& t, const std::vector<std::size_t>& rows) {
+            return mean_pm_std(summarize(values(t, metric, rows)), 4);
+          }};
+}
+
+void add_figures(const Options& o, const Table& t, Aggregation& agg) {
+  const auto resolutions = distinct_values(t, "resolution");
+  const auto recogs = distinct_values(t, "recognition");
+  for (const auto& [name, metric, label] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"smse_all", "smse_pred_truth_all", "SMSE, prediction vs truth, all cells"},
+           {"smse_observed", "smse_pred_truth_observed",
+            "SMSE, prediction vs truth, observed cells"},
+           {"smse_pred_obs", "smse_pred_obs", "SMSE, prediction vs observation, observed cells"},
+           {"msll_all", "msll_all", "MSLL, all cells"}}) {
+    for (const auto& res : resolutions) {
+      Json f{{"kind", "box"},
+             {"table", "trials.csv"},
+             {"value", metric},
+             {"group", "method"},
+             {"hue", "recognition"},
+             {"filter", {{"resolution", res}}},
+             {"title", label + ", " + res + " x " + res},
+             {"ylabel", metric}};
+      agg.figures.push_back({name + "_" + res,
+                             "Per-scene " + label + " per method at " + res + " x " + res +
+                                 " (boxes with and without recognition).",
+                             f.dump()});
+    }
+  }
+  if (resolutions.empty()) return;
+  Json ex{{"kind", "height_example"},
+          {"table", "example/example_map.csv"},
+          {"title", "Scene " + std::to_string(o.example_scene) + ", " + resolutions.front() +
+                        " x " + resolutions.front() + ", recognition " +
+                        (recogs.empty() ? std::string("?") : recogs.back())}};
+  agg.figures.push_back({"example",
+                         "Ground truth, the fused height map, its variance (unknown cells "
+                         "blank), and each predictor's map.",
+                         ex.dump()});
+}
+
+Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
+  const Table& t = tt.trials;
+  Aggregation agg;
+  agg.tables.push_back(
+      {"summary",
+       "Every metric per resolution, recognition and method across scenes (mean, sample std, 95% "
+       "Student-t interval, median). SMSE is the mean squared error over the variance of the "
+       "targets (thesis eq. 4.39); MSLL the mean standardised log loss (R&W eq. 2.34, against a "
+       "Gaussian of the observed heights' mean and variance); coverage the fraction of cells "
+       "predicted",
+       summarise_long(t, {"resolution", "recognition", "method"},
+                      {"smse_pred_truth_all", "smse_pred_truth_observed", "smse_pred_obs",
+                       "smse_obs_truth", "msll_all", "msll_observed", "coverage"})});
+  agg.tables.push_back({"method_table",
+                        "Prediction of every cell against the ground truth: mean ± std across "
+                        "scenes of SMSE and MSLL per method, resolution and recognition (lower "
+                        "is better)",
+                        pivot(t, {"method"}, {"resolution", "recognition"},
+                              {mean_std("smse_all", "smse_pred_truth_all"),
+                               mean_std("msll_all", "msll_all")})});
+  agg.tables.push_back({"timing",
+                        "Wall time per prediction of the whole map (including the method's fit) "
+                        "[s], one BLAS thread",
+                        summarise(tt.timings, {"resolution", "recognition", "method"},
+                                  {stat("n", "predict_s", Stat::kN),
+                                   stat("predict_s_mean", "predict_s", Stat::kMean),
+                                   stat("predict_s_median", "predict_s", Stat::kMedian)},
+                                  Where::all(), {.keep_empty = true}),
+                        false});
+  add_figures(o, t, agg);
+  agg.notes_markdown =
+      "Synthetic table tops with boxes and cylinders seen by a stereo head from beside the "
+      "table; heights from OctoMap voxel votes fused per cell by Kalman filters, with and "
+      "without the recognition virtual sensor (each fixated object's pose by RANSAC with its "
+      "known shape, its footprint's cells at its known height). `smse_obs_truth` is the noise "
+      "floor of the observations; `smse_pred_obs` and `smse_pred_truth_observed` are on the "
+      "observed cells, `smse_pred_truth_all` and `msll_all` on every cell.";
+  return agg;
+}
+
+Aggregation recorded(const harness::TrialTables& tt) {
+  Aggregation agg;
+  agg.tables.push_back({"summary",
+                        "Held-out observed cells of recorded scenes (k-fold): SMSE and MSLL of "
+                        "each method's prediction against the fused observation, and coverage",
+                        summarise_long(tt.trials, {"method"},
+                                       {"smse_heldout", "msll_heldout", "coverage_heldout"})});
+  Json f{{"kind", "box"},
+         {"table", "trials.csv"},
+         {"value", "smse_heldout"},
+         {"group", "method"},
+         {"title", "SMSE on held-out observed cells (recorded scenes)"},
+         {"ylabel", "SMSE"}};
+  agg.figures.push_back(
+      {"smse_heldout", "Per-scene SMSE on held-out observed cells per method.", f.dump()});
+  agg.notes_markdown =
+      "Recorded clouds: the table plane by RANSAC, the cloud in the table frame inserted into "
+      "an OctoMap from the sensor origin, voxel votes and Kalman fusion as for stereo. There is "
+      "no ground truth for a real scene, so what is measured is the prediction of held-out "
+      "observed cells (k-fold over the observed cells) against their fused observation; it "
+      "scores interpolation between observed cells, not prediction behind real occluders.";
+  return agg;
+}
+
+}  // namespace
+
+Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
+  return o.source == Source::kRecorded ? recorded(tt) : synthetic(o, tt);
+}
+
+}  // namespace tabletop::studies::height_maps

@@ -1,0 +1,36 @@
+#pragma once
+// One scene's height map as the predictors see it: the stereo (and recognition) heights fused
+// per cell by Kalman filters, which cells are known, and the truth where there is one.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "height_maps/options.hpp"
+#include "recorded/recorded_scenes.hpp"
+
+namespace tabletop::studies::height_maps {
+
+struct FusedMap {
+  int cols = 0, rows = 0;
+  double cell_m = 0;
+  std::vector<double> truth;            // every cell (empty for a recorded scene)
+  std::vector<double> mean, variance;   // fused height and its variance (NaN where unknown)
+  std::vector<std::uint8_t> known;
+};
+
+/// Synthetic scene `scene` at `resolution` cells per side: rendered by the stereo head from
+/// `camera.observations` fixations, voted into voxels, fused per cell, with the recognition
+/// sensor's heights of each fixated object when `recognition`.
+FusedMap sense_and_fuse(const Options& o, std::uint64_t seed, std::size_t scene, int resolution,
+                        bool recognition);
+
+/// A recorded cloud with its table plane: projected on the table grid, voted and fused as for
+/// stereo (no truth).
+FusedMap fuse_recorded(const Options& o, const recorded::TableScene& scene);
+
+/// The known cells, in index order.
+std::vector<std::size_t> known_cells(const FusedMap& m);
+/// The centres of `cells` [m] (one row each: x, y).
+Eigen::MatrixXd cell_centres(const FusedMap& m, const std::vector<std::size_t>& cells);
+
+}  // namespace tabletop::studies::height_maps

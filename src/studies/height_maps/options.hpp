@@ -1,0 +1,78 @@
+#pragma once
+// The options of study 3 (height-maps): every configuration key is a field here, declared once
+// in options.cpp with its doc and range; its default is the field's initial value.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "recorded/recorded_scenes.hpp"
+#include "tabletop/core/options.hpp"
+#include "tabletop/maps/height_map.hpp"
+#include "tabletop/synth/stereo_camera.hpp"
+
+namespace tabletop::studies::height_maps {
+
+enum class Source { kSynthetic, kRecorded };
+
+/// The names of the predictors of the method table (methods.cpp), in its order.
+const std::vector<std::string>& method_names();
+
+struct SceneOptions {
+  double table_size_m = 1.0;  // side of the square table [m]
+  int objects = 10;           // boxes and cylinders, overlaps allowed
+  double p_cylinder = 0.5;
+};
+
+struct CameraOptions {
+  int observations = 3;  // each fixating a random object
+  synth::StereoParams stereo;
+  int cloud_stride = 1;  // every k-th pixel in both directions (1: the protocol's dense stereo)
+};
+
+struct FusionOptions {
+  double sigma1_m = 0.01;  // stereo height std at cost 1
+  std::vector<std::string> recognition{"without", "with"};
+  double sigma2_m = 0.01;             // recognition height std scale
+  double footprint_sigma_m = 0.005;   // std of the recognition footprint's blur
+  double occupied_height_m = 0.01;    // a fused height above this counts as occupied (sampling)
+};
+
+struct GpOptions {
+  std::vector<std::string> methods = method_names();
+  int free_samples = 600;
+  int occupied_samples = 400;
+  double init_length_scale_m = 0.05;
+  double init_signal_std_m = 0.1;
+  double init_noise_std_m = 0.01;
+  int max_iterations = 50;
+  double compact_support_factor = 3.0;  // in learned SE length scales
+  double grid_spacing = 1.0;            // fitc_grid: inducing spacing in learned length scales
+  int grid_max_per_axis = 50;
+  bool compact_variance = true;
+};
+
+struct RecordedOptions {
+  recorded::Folder folder{.max_scenes = 5};
+  double cell_size_m = 0.005;
+  int folds = 5;
+  double plane_inlier_distance_m = 0.01;
+};
+
+struct Options {
+  Source source = Source::kSynthetic;
+  int scenes = 50;
+  SceneOptions scene;
+  std::vector<std::int64_t> resolutions{250, 500};
+  CameraOptions camera;
+  maps::VoxelVoteParams votes{.max_height_m = 0.4};
+  FusionOptions fusion;
+  GpOptions gp;
+  int example_scene = 0;
+  RecordedOptions recorded;
+};
+
+const OptionSchema<Options>& options();
+/// Cross-key checks (Params::fail naming the key).
+void check(const Options& o, const Params& p);
+
+}  // namespace tabletop::studies::height_maps

@@ -1,0 +1,267 @@
+// Study 3's trials. Synthetic: a table top seen by the stereo head, fused with and without the
+// recognition sensor, and every method's map scored against the truth on all cells and on the
+// observed ones. Recorded: a real cloud's fused map, its observed cells split into folds, and
+// every method scored on the held-out cells against their fused observation.
+#include "height_maps/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "height_maps/fused_map.hpp"
+#include "height_maps/methods.hpp"
+#include "tabletop/core/regression_metrics.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::studies::height_maps {
+namespace {
+
+using harness::TrialOutput;
+
+Eigen::VectorXd heights(const FusedMap& m, const std::vector<std::size_t>& cells) {
+  Eigen::VectorXd y(static_cast<Eigen::Index>(cells.size()));
+  for (std::size_t k = 0; k < cells.size(); ++k) y(static_cast<Eigen::Index>(k)) = m.mean[cells[k]];
+  return y;
+}
+
+MeanVariance stats_of(const Eigen::VectorXd& y) {
+  return mean_and_variance(std::vector<double>(y.data(), y.data() + y.size()));
+}
+
+std::size_t finite_count(const std::vector<double>& v) {
+  return static_cast<std::size_t>(
+      std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
+}
+
+// ---------------------------------------------------------------- synthetic table tops
+class SyntheticPlan final : public harness::GridPlan {
+ public:
+  SyntheticPlan(const Options& o, const harness::RunEnv& env)
+      : GridPlan(TrialGrid()
+                     .add_count("scene", static_cast<std::size_t>(o.scenes))
+                     .add("resolution", o.resolutions)
+                     .add("recognition", o.fusion.recognition),
+                 {.inner_keys = {"method"},
+                  .results = {"method_status", "n_cells", "n_observed", "n_train", "coverage",
+                              "smse_obs_truth", "smse_pred_obs", "smse_pred_truth_observed",
+                              "smse_pred_truth_all", "msll_all", "msll_observed", "log_ell",
+                              "log_sf", "log_noise"},
+                  .timings = {"method", "predict_s"}}),
+        o_(o),
+        seed_(env.seed) {}
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const auto [s, r, g] = grid().split<3>(i);
+    const int res = static_cast<int>(o_.resolutions[r]);
+    const FusedMap m = sense_and_fuse(o_, seed_, s, res, o_.fusion.recognition[g] == "with");
+    const std::size_t n = m.truth.size();
+    const std::vector<std::size_t> observed = known_cells(m);
+    std::vector<std::size_t> all(n);
+    for (std::size_t c = 0; c < n; ++c) all[c] = c;
+    const Eigen::MatrixXd x_all = cell_centres(m, all), x_obs = cell_centres(m, observed);
+    const Eigen::VectorXd y_obs = heights(m, observed);
+    Rng rng_c = Rng::derive(seed_, "height-maps/confidence", s, static_cast<std::uint64_t>(res));
+    Rng rng_u = Rng::derive(seed_, "height-maps/uniform", s, static_cast<std::uint64_t>(res));
+    SubsetFit confidence(o_, m, draw_subset(o_, m, observed, true, rng_c));
+    SubsetFit uniform(o_, m, draw_subset(o_, m, observed, false, rng_u));
+    Problem problem{o_, m, observed, x_obs, y_obs, all, x_all, confidence, uniform};
+
+    const MeanVariance train = stats_of(y_obs);
+    std::vector<std::uint8_t> obs_mask(n, 0);
+    for (auto c : observed) obs_mask[c] = 1;
+    TrialOutput out;
+    std::vector<std::pair<std::string, std::vector<double>>> example;
+    for (const auto& method : o_.gp.methods) {
+      MethodOutcome mo = run_method(method, problem);
+      const std::vector<double>& mean = mo.prediction.mean;
+      const bool ok = mo.prediction.status == "ok" && mean.size() == n;
+      const bool has_var = ok && mo.noisy_variance.size() == n && train.variance > 0;
+      const SubsetFit& subset = mo.prediction.fit ? *mo.prediction.fit : confidence;
+      Row row = this->row();
+      row["method"] = method;
+      row["method_status"] = mo.status;
+      row["n_cells"] = static_cast<std::int64_t>(n);
+      row["n_observed"] = static_cast<std::int64_t>(observed.size());
+      row["n_train"] = static_cast<std::int64_t>(subset.cells().size());
+      row["smse_obs_truth"] = number_cell(smse(m.truth, m.mean, obs_mask));
+      if (ok) {
+        row["coverage"] = number_cell(static_cast<double>(finite_count(mean)) / n);
+        row["smse_pred_obs"] = number_cell(smse(m.mean, mean, obs_mask));
+        row["smse_pred_truth_observed"] = number_cell(smse(m.truth, mean, obs_mask));
+        row["smse_pred_truth_all"] = number_cell(smse(m.truth, mean));
+      }
+      if (has_var) {
+        row["msll_all"] =
+            number_cell(msll(m.truth, mean, mo.noisy_variance, train.mean, train.variance));
+        row["msll_observed"] = number_cell(
+            msll(m.truth, mean, mo.noisy_variance, train.mean, train.variance, obs_mask));
+      }
+      if (const gp::GpRegressor* h = mo.hyperparameters) {
+        row["log_ell"] = number_cell(h->kernel().params()(0));
+        row["log_sf"] = number_cell(h->kernel().params()(1));
+        row["log_noise"] = number_cell(std::log(h->noise_std()));
+      }
+      out.rows.push_back(row.cells());
+      Row t = timing_row();
+      t["method"] = method;
+      t["predict_s"] = mo.seconds;
+      out.timing_rows.push_back(t.cells());
+      if (ok) example.emplace_back(method, std::move(mo.prediction.mean));
+    }
+    if (static_cast<int>(s) == o_.example_scene && r == 0 &&
+        g + 1 == o_.fusion.recognition.size())
+      out.artifacts["example/example_map.csv"] = example_table(m, example).to_csv();
+    return out;
+  }
+
+ private:
+  // Every cell of the example scene: truth, fused map, its variance, and each method's mean.
+  static Table example_table(
+      const FusedMap& m, const std::vector<std::pair<std::string, std::vector<double>>>& preds) {
+    std::vector<std::string> cols{"w", "v", "truth", "fused", "fused_variance", "known"};
+    for (const auto& [name, v] : preds) cols.push_back("pred_" + name);
+    Table t(cols);
+    for (std::size_t c = 0; c < m.truth.size(); ++c) {
+      std::vector<Cell> row{static_cast<std::int64_t>(c % m.cols),
+                            static_cast<std::int64_t>(c / m.cols),
+                            m.truth[c],
+                            number_cell(m.mean[c]),
+                            number_cell(m.variance[c]),
+                            static_cast<std::int64_t>(m.known[c])};
+      for (const auto& [name, v] : preds) row.push_back(number_cell(v[c]));
+      t.add_row(std::move(row));
+    }
+    return t;
+  }
+
+  Options o_;
+  std::uint64_t seed_;
+};
+
+// ---------------------------------------------------------------- recorded clouds
+struct RecordedScene {
+  std::string name;
+  FusedMap map;  // truth left empty: there is no ground truth for a real scene
+};
+
+std::vector<Cell> scene_names(const std::vector<RecordedScene>& scenes) {
+  std::vector<Cell> v;
+  for (const auto& s : scenes) v.emplace_back(s.name);
+  return v;
+}
+
+// One method's held-out predictions, pooled over the folds.
+struct Pool {
+  std::vector<double> truth, mean, var;
+  double seconds = 0;
+  std::size_t predicted = 0, queried = 0;
+  std::string status = "ok";
+};
+
+class RecordedPlan final : public harness::GridPlan {
+ public:
+  RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
+      : GridPlan(TrialGrid().add("scene", scene_names(scenes)),
+                 {.inner_keys = {"method"},
+                  .results = {"method_status", "n_cells", "n_observed", "folds",
+                              "coverage_heldout", "smse_heldout", "msll_heldout"},
+                  .timings = {"method", "predict_s"}}),
+        o_(o),
+        seed_(env.seed),
+        scenes_(std::move(scenes)) {}
+
+  TrialOutput run_trial(std::size_t i) const override {
+    const FusedMap& m = scenes_[i].map;
+    const std::vector<std::size_t> observed = known_cells(m);
+    const int folds = o_.recorded.folds;
+    Rng fold_rng = Rng::derive(seed_, "height-maps/folds", i);
+    const std::vector<int> fold_of = recorded::fold_assignment(observed.size(), folds, fold_rng);
+    std::vector<Pool> pools(o_.gp.methods.size());
+    double train_mean = 0, train_var = 0;  // the trivial model's, averaged over the folds
+    for (int fold = 0; fold < folds; ++fold) {
+      std::vector<std::size_t> train, held;
+      for (std::size_t j = 0; j < observed.size(); ++j)
+        (fold_of[j] == fold ? held : train).push_back(observed[j]);
+      FusedMap view = m;  // the held-out cells become unknown for training
+      for (auto c : held) view.known[c] = 0;
+      const Eigen::MatrixXd x_train = cell_centres(view, train), x_held = cell_centres(view, held);
+      const Eigen::VectorXd y_train = heights(m, train);
+      const MeanVariance mv = stats_of(y_train);
+      train_mean += mv.mean / folds;
+      train_var += mv.variance / folds;
+      const auto f = static_cast<std::uint64_t>(fold);
+      Rng rng_c = Rng::derive(seed_, "height-maps/recorded-confidence", i, f);
+      Rng rng_u = Rng::derive(seed_, "height-maps/recorded-uniform", i, f);
+      SubsetFit confidence(o_, view, draw_subset(o_, view, train, true, rng_c));
+      SubsetFit uniform(o_, view, draw_subset(o_, view, train, false, rng_u));
+      Problem problem{o_, view, train, x_train, y_train, held, x_held, confidence, uniform};
+      for (std::size_t k = 0; k < pools.size(); ++k) {
+        Pool& pool = pools[k];
+        if (pool.status != "ok") continue;  // a method that failed on a fold is not scored
+        const MethodOutcome mo = run_method(o_.gp.methods[k], problem);
+        pool.seconds += mo.seconds;
+        if (mo.prediction.status != "ok") {
+          pool.status = mo.status;
+          continue;
+        }
+        for (std::size_t q = 0; q < held.size(); ++q) {
+          pool.truth.push_back(m.mean[held[q]]);
+          pool.mean.push_back(mo.prediction.mean[q]);
+          pool.var.push_back(mo.noisy_variance.empty() ? NAN : mo.noisy_variance[q]);
+        }
+        pool.predicted += finite_count(mo.prediction.mean);
+        pool.queried += held.size();
+      }
+    }
+    TrialOutput out;
+    for (std::size_t k = 0; k < pools.size(); ++k) {
+      const Pool& pool = pools[k];
+      const bool ok = pool.status == "ok";
+      Row row = this->row();
+      row["method"] = o_.gp.methods[k];
+      row["method_status"] = pool.status;
+      row["n_cells"] = static_cast<std::int64_t>(m.known.size());
+      row["n_observed"] = static_cast<std::int64_t>(observed.size());
+      row["folds"] = static_cast<std::int64_t>(folds);
+      if (ok && pool.queried)
+        row["coverage_heldout"] = number_cell(static_cast<double>(pool.predicted) / pool.queried);
+      if (ok) row["smse_heldout"] = number_cell(smse(pool.truth, pool.mean));
+      if (ok && finite_count(pool.var) > 0 && train_var > 0)
+        row["msll_heldout"] =
+            number_cell(msll(pool.truth, pool.mean, pool.var, train_mean, train_var));
+      out.rows.push_back(row.cells());
+      Row t = timing_row();
+      t["method"] = o_.gp.methods[k];
+      t["predict_s"] = pool.seconds / folds;
+      out.timing_rows.push_back(t.cells());
+    }
+    return out;
+  }
+
+ private:
+  Options o_;
+  std::uint64_t seed_;
+  std::vector<RecordedScene> scenes_;
+};
+
+std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
+                                         const harness::RunEnv& env) {
+  std::vector<RecordedScene> scenes;
+  for (const auto& file : recorded::files(o.recorded.folder, env, p))
+    scenes.push_back(
+        {file.filename().string(),
+         fuse_recorded(o, recorded::load_table_scene(file, o.recorded.plane_inlier_distance_m,
+                                                     env.seed))});
+  return scenes;
+}
+
+}  // namespace
+
+std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
+                                              const harness::RunEnv& env) {
+  if (o.source == Source::kRecorded)
+    return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
+  return std::make_unique<SyntheticPlan>(o, env);
+}
+
+}  // namespace tabletop::studies::height_maps
