@@ -104,10 +104,15 @@ tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tablet
   tabletop::studies_recorded)
 tabletop_study_library(height_maps DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)
+tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tabletop::io
+  tabletop::studies_objects)
+tabletop_study_library(icp_recognition DEPS tabletop::registration tabletop::shape tabletop::synth
+  tabletop::io tabletop::segment tabletop::studies_objects tabletop::studies_recorded)
 tabletop_module(studies DEPS tabletop::core tabletop::harness tabletop::gp tabletop::maps tabletop::synth tabletop::io
   tabletop::segment tabletop::shape tabletop::registration tabletop::grasp
   tabletop::studies_recorded tabletop::studies_objects tabletop::studies_occupancy_kernels
-  tabletop::studies_height_maps
+  tabletop::studies_height_maps tabletop::studies_shape_completion
+  tabletop::studies_icp_recognition
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_executable(tabletop src/app/main.cpp)

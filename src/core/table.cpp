@@ -43,6 +43,12 @@ Cell number_cell(double v) {
   return v;
 }
 
+std::string number_label(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::string format_cell(const Cell& cell) {
   return std::visit(
       [](const auto& x) -> std::string {

@@ -3,12 +3,12 @@
 #include <boost/version.hpp>
 
 #include "height_maps/study.hpp"
+#include "icp_recognition/study.hpp"
 #include "occupancy_kernels/study.hpp"
+#include "shape_completion/study.hpp"
 #include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/io/pcd.hpp"
-#include "tabletop/studies/icp_recognition.hpp"
-#include "tabletop/studies/shape_completion.hpp"
 #include "tabletop/studies/shape_context.hpp"
 
 namespace tabletop::studies {
@@ -18,8 +18,8 @@ const harness::Registry& registry() {
     harness::Registry r;
     r.add(occupancy_kernels::make_study());
     r.add(height_maps::make_study());
-    r.add(make_shape_completion_study());
-    r.add(make_icp_recognition_study());
+    r.add(shape_completion::make_study());
+    r.add(icp_recognition::make_study());
     r.add(make_shape_context_study());
     // Trials run in parallel, each with one BLAS thread; the manifest records the libraries.
     r.on_run([](Manifest& m) {

@@ -3,6 +3,7 @@
 // a hand-made trial table.
 #include <gtest/gtest.h>
 
+#include "aggregation_util.hpp"
 #include "occupancy_kernels/aggregate.hpp"
 #include "occupancy_kernels/options.hpp"
 #include "occupancy_kernels/plan.hpp"
@@ -112,18 +113,14 @@ harness::TrialTables hand_made() {
   return tt;
 }
 
-const Table& table(const harness::Aggregation& agg, const std::string& name) {
-  for (const auto& t : agg.tables)
-    if (t.name == name) return t.table;
-  throw std::logic_error("no table " + name);
-}
+using testing::table_named;
 
 TEST(OccupancyAggregate, HandMadeTrialsGiveHandComputedTables) {
   Options o;
   o.gp.kernels = {"SE", "NN"};
   o.gp.free_samples = {100};
   const harness::Aggregation agg = aggregate(o, hand_made());
-  const Table& auc = table(agg, "auc");
+  const Table& auc = table_named(agg, "auc");
   // Rows: (SE, NN, camera) x (all, unobserved).
   ASSERT_EQ(auc.size(), 6u);
   EXPECT_EQ(auc.text(0, "method") + "/" + auc.text(0, "subset"), "SE/all");
@@ -131,26 +128,26 @@ TEST(OccupancyAggregate, HandMadeTrialsGiveHandComputedTables) {
   EXPECT_EQ(*auc.number(1, "n"), 1);  // NN failed on scene 1
   EXPECT_EQ(auc.text(2, "method"), "camera");
   EXPECT_NEAR(*auc.number(2, "mean"), 0.65, 1e-15);  // the camera of SE's trials
-  const Table& layout = table(agg, "kernel_table");
+  const Table& layout = table_named(agg, "kernel_table");
   EXPECT_EQ(layout.text(0, "free_100"), "0.700 ± 0.141");  // SE: 0.8, 0.6
   EXPECT_EQ(layout.text(1, "free_100"), "0.600 ± 0.000");
-  const Table& cam = table(agg, "camera_vs_gp");
+  const Table& cam = table_named(agg, "camera_vs_gp");
   // SE over all cells: differences 0.2, 0.1 -> mean 0.15, both scenes won.
   EXPECT_NEAR(*cam.number(0, "mean_difference"), 0.15, 1e-15);
   EXPECT_EQ(*cam.number(0, "gp_wins"), 2);
-  const Table& pairs = table(agg, "paired_kernels");
+  const Table& pairs = table_named(agg, "paired_kernels");
   ASSERT_EQ(pairs.size(), 1u);
   EXPECT_EQ(*pairs.number(0, "n_pairs"), 1);  // only scene 0 has both kernels
   EXPECT_NEAR(*pairs.number(0, "median_difference"), 0.2, 1e-15);
-  const Table& opt = table(agg, "optimizer");
+  const Table& opt = table_named(agg, "optimizer");
   EXPECT_EQ(opt.to_csv(),
             "kernel,n_free,trials,ok,convergence,no_convergence,failure,laplace_not_converged\n"
             "SE,100,2,2,2,0,0,0\nNN,100,2,1,0,1,0,0\n");
-  const Table& hyp = table(agg, "hyperparameters");
+  const Table& hyp = table_named(agg, "hyperparameters");
   ASSERT_EQ(hyp.size(), 2u);
   EXPECT_EQ(hyp.text(0, "parameter"), "log_sf");
   EXPECT_NEAR(*hyp.number(0, "mean"), 0.25, 1e-15);  // SE: 0 and 0.5
-  const Table& roc = table(agg, "roc_mean");
+  const Table& roc = table_named(agg, "roc_mean");
   ASSERT_EQ(roc.size(), 2u);
   EXPECT_NEAR(*roc.number(0, "tpr"), 0.1, 1e-15);  // (0 + 0.2) / 2 at fpr 0
   EXPECT_EQ(*roc.number(1, "tpr"), 1.0);

@@ -1,17 +1,17 @@
 #pragma once
-// What the shape-completion and ICP-recognition studies share (internal): the object catalogue
-// (procedural household shapes, the YCB scans, mesh files), the partial-view keys and the
-// symmetry completion's keys, and the conversions from parameters to their structs.
+// What the shape-completion and ICP-recognition studies share: the object catalogue (procedural
+// household shapes, the YCB scans, mesh files) and its key, the partial-view keys (study 5's
+// camera and noise), the symmetry completion's keys, and the view as the symmetry search sees it.
 #include <string>
 #include <vector>
 
 #include "tabletop/core/mesh.hpp"
-#include "tabletop/core/params.hpp"
-#include "tabletop/shape/completion.hpp"
+#include "tabletop/core/options.hpp"
 #include "tabletop/harness/study.hpp"
+#include "tabletop/shape/completion.hpp"
 #include "tabletop/synth/object_view.hpp"
 
-namespace tabletop::studies::detail {
+namespace tabletop::studies::objects {
 
 struct Object {
   std::string name;    // the trials' object column
@@ -19,27 +19,89 @@ struct Object {
   TriangleMesh mesh;   // object frame as given
 };
 
-/// A condition under which keys apply (ParamSchema::only_if); empty key: always.
-struct AppliesWhen {
-  std::string key, value;
-};
+/// Every name the `objects` key accepts besides mesh paths.
+std::vector<std::string> catalogue();
+inline const char* kObjectsDoc =
+    "Objects: procedural (box_cereal, box_cereal_lying, box_tea, can, can_lying, bottle, "
+    "bottle_lying, cup, mug), the YCB scans by name (YcbBanana, YcbCrackerBox, ... read from "
+    "<data root>/ycb_meshes/<name>/mesh.obj), or a mesh file path (.obj, .ply, .stl, .off, "
+    "metres; relative to the working directory).";
 
-/// The `objects` key: procedural names, YCB scan names and mesh paths (no default).
-void add_objects_key(ParamSchema& s, const AppliesWhen& when = {});
-/// The objects listed in `objects`, loaded and checked (DataError naming the entry for a bad
-/// mesh or a missing data root; a config error for an unknown name or a duplicate).
-std::vector<Object> load_objects(const Params& p, const harness::RunEnv& env);
+/// `objects`, filling the std::vector<std::string> at `path` (names or mesh paths; its default,
+/// the field's, is the whole catalogue).
+template <class O, class... Path>
+void add_objects_key(OptionSchema<O>& s, Path... path) {
+  s.add("objects", kObjectsDoc, path...);
+}
 
-/// view.*: the partial stereo view of one object (study 5's camera and noise).
-void add_view_keys(ParamSchema& s, const AppliesWhen& when = {});
-synth::ObjectViewParams view_params(const Params& p);
+/// The listed objects, loaded and checked (DataError naming the entry for a bad mesh or a
+/// missing data root; Params::fail on `objects` for an unknown name or a duplicate).
+std::vector<Object> load(const std::vector<std::string>& entries, const harness::RunEnv& env,
+                         const Params& p);
 
-/// symmetry.*: the symmetry search; and the completion's outlier and normal keys under
-/// `prefix` (shape-completion: "mesh.", icp-recognition: "completion.").
-void add_completion_keys(ParamSchema& s, const std::string& prefix);
-shape::CompletionParams completion_params(const Params& p, const std::string& prefix);
+/// view.*: the partial stereo view of one object, filling the ObjectViewParams at `path`.
+template <class O, class... Path>
+void add_view_keys(OptionSchema<O>& s, Path... path) {
+  using V = synth::ObjectViewParams;
+  s.add("view.distance_m", {0.2, 5.0}, "Camera centre to the object's bounding-box centre [m].",
+        path..., &V::distance_m);
+  s.add("view.elevation_deg", {1, 89},
+        "Camera elevation above the table plane, seen from the object [deg].", path...,
+        &V::elevation_deg);
+  s.add("view.baseline_m", {0.01, 1.0}, "Stereo baseline [m] (noise model only).", path...,
+        &V::stereo, &synth::StereoParams::baseline_m);
+  s.add("view.disparity_noise_px", {0.0, 10.0},
+        "Std of the Gaussian disparity noise [px] (study 3's model).", path..., &V::stereo,
+        &synth::StereoParams::disparity_noise_px);
+  s.add("view.outlier_fraction", {0.0, 1.0}, "Object pixels with a stereo mismatch (an outlier).",
+        path..., &V::outlier_fraction);
+  s.add("view.outlier_disparity_px", {0.0, 100.0},
+        "A mismatch adds a disparity error uniform in +-this [px].", path...,
+        &V::outlier_disparity_px);
+  s.add("view.cloud_stride", {1, 16}, "Every k-th pixel in u and v goes into the cloud.", path...,
+        &V::cloud_stride);
+}
+
+/// symmetry.* (the search, not its shift-only switch) and the completion's outlier and normal
+/// keys under `prefix` ("mesh." or "completion."), filling the CompletionParams at `path`.
+template <class O, class... Path>
+void add_completion_keys(OptionSchema<O>& s, const std::string& prefix, Path... path) {
+  using C = shape::CompletionParams;
+  using Sy = shape::SymmetryParams;
+  s.add("symmetry.orientations", {1, 361},
+        "Orientation hypotheses alpha_i, evenly over [-max, max].", path..., &C::symmetry,
+        &Sy::orientations);
+  s.add("symmetry.max_orientation_deg", {0, 90}, "Largest |alpha| [deg].", path..., &C::symmetry,
+        &Sy::max_orientation_deg);
+  s.add("symmetry.shifts", {1, 10001}, "Shift hypotheses d_j, evenly over [-max, max].", path...,
+        &C::symmetry, &Sy::shifts);
+  s.add("symmetry.max_shift_m", {0.0, 1.0},
+        "Largest |d| [m], from the footprint centroid along the plane normal.", path...,
+        &C::symmetry, &Sy::max_shift_m);
+  s.add("symmetry.plaus_max", {0.5, 1.0},
+        "Plausibility of a point exactly where it should be (and of the originals).", path...,
+        &C::symmetry, &Sy::plaus_max);
+  s.add("symmetry.delta_max_m", {1e-4, 1.0},
+        "Depth difference at which the plausibility bottoms out [m].", path..., &C::symmetry,
+        &Sy::delta_max_m);
+  s.add(prefix + "outlier_k", {1, 500}, "Neighbours of the statistical outlier removal.", path...,
+        &C::outlier_k);
+  s.add(prefix + "outlier_std", {0.0, 100.0},
+        "Outlier threshold: mean + this many stds of the neighbour distance.", path...,
+        &C::outlier_std);
+  s.add(prefix + "normal_k", {3, 500}, "Neighbours of the normals' plane fit.", path...,
+        &C::normal_k);
+}
+
+/// The studies' completion defaults: 33 shifts over +-8 cm (the module's are 21 over +-5 cm).
+inline shape::CompletionParams default_completion() {
+  shape::CompletionParams c;
+  c.symmetry.shifts = 33;
+  c.symmetry.max_shift_m = 0.08;
+  return c;
+}
 
 /// The view as the symmetry search sees it: intrinsics, camera, depth and mask.
 shape::ViewGeometry view_geometry(const synth::ObjectView& view);
 
-}  // namespace tabletop::studies::detail
+}  // namespace tabletop::studies::objects

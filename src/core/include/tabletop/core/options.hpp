@@ -63,7 +63,7 @@ template <class O>
 class OptionSchema {
  public:
   /// A field of type bool, an integer, float/double, std::string, or a std::vector of
-  /// std::int64_t/int or double; `bounds` apply to numbers and numeric lists.
+  /// std::string, std::int64_t/int or double; `bounds` apply to numbers and numeric lists.
   template <class... Path>
     requires options_detail::is_path<Path...>
   OptionSchema& add(const std::string& key, Bounds bounds, const std::string& doc, Path... path) {
@@ -81,6 +81,9 @@ class OptionSchema {
     } else if constexpr (std::is_same_v<T, std::string>) {
       schema_.add_string(key, def, doc);
       read(key, [key](const Params& p, T& f) { f = p.get_string(key); }, path...);
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {  // any texts
+      schema_.add_choice_list(key, def, {}, doc);
+      read(key, [key](const Params& p, T& f) { f = p.get_string_list(key); }, path...);
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       schema_.add_double_list(key, def, bounds.min, bounds.max, doc);
       read(key, [key](const Params& p, T& f) { f = p.get_double_list(key); }, path...);

@@ -17,6 +17,8 @@ using Cell = std::variant<std::monostate, std::int64_t, double, std::string>;
 /// A double that is NaN or infinite becomes a missing cell.
 Cell number_cell(double v);
 std::string format_cell(const Cell& cell);
+/// A number as a label or a file-name part: the stream's default text ("45", "0.02", "-2.5").
+std::string number_label(double v);
 
 /// A row under construction for a table whose columns are fixed in one place (a study plan's
 /// result columns), set by column name: nothing is matched by position. An unknown column is a

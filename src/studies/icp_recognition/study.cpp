@@ -1,0 +1,20 @@
+#include "icp_recognition/study.hpp"
+
+#include "icp_recognition/aggregate.hpp"
+#include "icp_recognition/options.hpp"
+#include "icp_recognition/plan.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::studies::icp_recognition {
+
+std::unique_ptr<harness::Study> make_study() {
+  return harness::make_study<Options>(
+      {.name = "icp-recognition",
+       .title = "ICP and weighted ICP of known models to partial and completed clouds: pose and "
+                "recognition",
+       .options = &options,
+       .plan = &make_plan,
+       .aggregate = &aggregate});
+}
+
+}  // namespace tabletop::studies::icp_recognition

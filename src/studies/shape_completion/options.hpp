@@ -1,0 +1,44 @@
+#pragma once
+// The options of study 5 (shape-completion): every configuration key is a field here, declared
+// once in options.cpp with its doc and range; its default is the field's initial value.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "objects/object_views.hpp"
+#include "tabletop/core/options.hpp"
+#include "tabletop/shape/completion.hpp"
+#include "tabletop/shape/surface.hpp"
+#include "tabletop/synth/object_view.hpp"
+
+namespace tabletop::studies::shape_completion {
+
+struct MeshOptions {
+  std::vector<std::int64_t> poisson_depths{5, 7};
+  std::vector<std::string> plausibility{"without", "with"};  // as Poisson confidence
+  double poisson_samples_per_node = 1.0;                     // PCL's default
+};
+
+struct EvalOptions {
+  int samples = 20000;  // uniform samples of the true surface per mesh (MeshDev)
+  int example_object = 0;
+  int example_orientation = 0;
+};
+
+struct Options {
+  std::vector<std::string> objects = objects::catalogue();  // names or mesh paths
+  std::vector<double> orientations_deg{0, 45, 90, 135, 180, 225, 270, 315};
+  synth::ObjectViewParams view;
+  std::vector<std::string> searches{"shift", "shift_orientation"};
+  shape::CompletionParams completion = objects::default_completion();
+  MeshOptions mesh;
+  shape::DelaunayParams delaunay;
+  EvalOptions eval;
+  bool write_meshes = false;
+};
+
+const OptionSchema<Options>& options();
+/// Cross-key checks (Params::fail naming the key).
+void check(const Options& o, const Params& p);
+
+}  // namespace tabletop::studies::shape_completion
