@@ -108,12 +108,12 @@ tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tab
   tabletop::studies_objects)
 tabletop_study_library(icp_recognition DEPS tabletop::registration tabletop::shape tabletop::synth
   tabletop::io tabletop::segment tabletop::studies_objects tabletop::studies_recorded)
-tabletop_module(studies DEPS tabletop::core tabletop::harness tabletop::gp tabletop::maps tabletop::synth tabletop::io
-  tabletop::segment tabletop::shape tabletop::registration tabletop::grasp
-  tabletop::studies_recorded tabletop::studies_objects tabletop::studies_occupancy_kernels
+tabletop_study_library(shape_context DEPS tabletop::grasp tabletop::synth tabletop::io
+  tabletop::studies_recorded)
+tabletop_module(studies DEPS tabletop::harness tabletop::studies_occupancy_kernels
   tabletop::studies_height_maps tabletop::studies_shape_completion
-  tabletop::studies_icp_recognition
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  tabletop::studies_icp_recognition tabletop::studies_shape_context
+  PRIVATE_DEPS tabletop::gp tabletop::io)
 
 add_executable(tabletop src/app/main.cpp)
 target_link_libraries(tabletop PRIVATE tabletop::studies CLI11::CLI11 nlohmann_json::nlohmann_json)

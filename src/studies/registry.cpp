@@ -6,10 +6,10 @@
 #include "icp_recognition/study.hpp"
 #include "occupancy_kernels/study.hpp"
 #include "shape_completion/study.hpp"
+#include "shape_context/study.hpp"
 #include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/io/pcd.hpp"
-#include "tabletop/studies/shape_context.hpp"
 
 namespace tabletop::studies {
 
@@ -20,7 +20,7 @@ const harness::Registry& registry() {
     r.add(height_maps::make_study());
     r.add(shape_completion::make_study());
     r.add(icp_recognition::make_study());
-    r.add(make_shape_context_study());
+    r.add(shape_context::make_study());
     // Trials run in parallel, each with one BLAS thread; the manifest records the libraries.
     r.on_run([](Manifest& m) {
       gp::use_single_threaded_blas();

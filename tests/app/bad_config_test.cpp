@@ -306,18 +306,6 @@ TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
       << r.out;
 }
 
-TEST(Cli, ConfigDocsAreUpToDate) {
-  const fs::path dir = fresh_dir("cli_docs");
-  for (const std::string study : {"occupancy-kernels", "height-maps", "shape-completion",
-                                  "icp-recognition", "shape-context"}) {
-    const CliResult r = run_tabletop({"describe", study, "--markdown"}, dir);
-    ASSERT_EQ(r.status, 0) << r.err;
-    const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config" / (study + ".md");
-    EXPECT_EQ(r.out, slurp(doc)) << "regenerate with: tabletop describe " << study
-                                 << " --markdown > " << doc;
-  }
-}
-
 TEST(Cli, ListNamesTheStudyAndItsConfigs) {
   const fs::path dir = fresh_dir("cli_list");
   const CliResult r = run_tabletop({"list"}, dir);

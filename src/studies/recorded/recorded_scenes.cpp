@@ -5,8 +5,7 @@
 
 #include "tabletop/core/error.hpp"
 
-namespace tabletop::studies {
-namespace recorded {
+namespace tabletop::studies::recorded {
 
 std::filesystem::path resolve_dir(const std::string& dir, const std::string& key,
                                   const harness::RunEnv& env, const Params& p) {
@@ -58,18 +57,4 @@ std::vector<int> fold_assignment(std::size_t n, int folds, Rng& rng) {
   return fold_of;
 }
 
-}  // namespace recorded
-
-std::filesystem::path recorded_dir(const Params& p, const harness::RunEnv& env) {
-  return recorded::resolve_dir(p.get_string("recorded.dir"), "recorded.dir", env, p);
-}
-
-std::vector<std::filesystem::path> recorded_files(const Params& p, const harness::RunEnv& env) {
-  recorded::Folder f;
-  f.dir = p.get_string("recorded.dir");
-  f.max_scenes = static_cast<int>(p.get_int("recorded.max_scenes"));
-  if (p.has("recorded.file")) f.file = p.get_string("recorded.file");
-  return recorded::files(f, env, p);
-}
-
-}  // namespace tabletop::studies
+}  // namespace tabletop::studies::recorded

@@ -71,11 +71,3 @@ TableScene load_table_scene(const std::filesystem::path& file, double inlier_dis
 std::vector<int> fold_assignment(std::size_t n, int folds, Rng& rng);
 
 }  // namespace tabletop::studies::recorded
-
-namespace tabletop::studies {
-// Transitional, for the studies not yet moved to typed options.
-std::filesystem::path recorded_dir(const Params& p, const harness::RunEnv& env);
-std::vector<std::filesystem::path> recorded_files(const Params& p, const harness::RunEnv& env);
-using recorded::load_table_scene;
-using recorded::TableScene;
-}  // namespace tabletop::studies

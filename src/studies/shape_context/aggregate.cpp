@@ -1,0 +1,105 @@
+#include "shape_context/aggregate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "tabletop/core/table_ops.hpp"
+#include "tabletop/harness/stage_clock.hpp"
+
+namespace tabletop::studies::shape_context {
+namespace {
+
+using harness::Aggregation;
+using Json = nlohmann::ordered_json;
+
+// Every ok row's repeatability, where it was measured.
+Table repeatability_table(const Table& t) {
+  Table out(std::vector<std::string>{"training_set", "model", "h", "h_trained", "h_untrained",
+                                     "points", "h_per_point"});
+  for (auto r : rows_where(t, {.present = {"repeat_h"}}))
+    out.add_row({t.text(r, "training_set"), t.text(r, "model"),
+                 number_cell(*t.number(r, "repeat_h")),
+                 number_cell(*t.number(r, "repeat_h_trained")),
+                 number_cell(*t.number(r, "repeat_h_untrained")),
+                 t.rows()[r][t.column("repeat_points")],
+                 number_cell(*t.number(r, "repeat_h_per_point"))});
+  return out;
+}
+
+// One row per ok trial row and degraded mask (robust_1..3 in robust.levels' order).
+Table robustness_table(const Options& o, const Table& t) {
+  Table out(std::vector<std::string>{"training_set", "model", "level", "deviation"});
+  for (auto r : rows_where(t, {}))
+    for (std::size_t l = 0; l < o.robust_levels.size(); ++l)
+      if (const auto v = t.number(r, "robust_" + std::to_string(l + 1)))
+        out.add_row({t.text(r, "training_set"), t.text(r, "model"), o.robust_levels[l],
+                     number_cell(*v)});
+  return out;
+}
+
+void add_figures(const Options& o, const Table& t, Aggregation& agg) {
+  const auto sets = distinct_values(t, "training_set");
+  for (const auto& s : sets) {
+    Json f{{"kind", "roc"},
+           {"table", "curves.csv"},
+           {"series", "model"},
+           {"filter", {{"training_set", s}}},
+           {"title", "ROC of the grasping-point models, training set " + s}};
+    agg.figures.push_back({"roc_" + s,
+                           "ROC over the test patches that show the object, one curve per model "
+                           "(training set " +
+                               s + ").",
+                           f.dump()});
+  }
+  if (o.map_images_per_class == 0 || o.repeat_images_per_class == 0) return;
+  for (const auto& s : sets) {
+    Json f{{"kind", "grasp_maps"},
+           {"maps", "example/maps_" + s + ".json"},
+           {"title", "Grasp probability and the best points, training set " + s}};
+    agg.figures.push_back({"maps_" + s,
+                           "Each model's grasp probability per patch (colour) and its best "
+                           "points (crosses) on one image per class; the true grasp region is "
+                           "tinted magenta (training set " +
+                               s + ").",
+                           f.dump()});
+  }
+}
+
+}  // namespace
+
+Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
+  const Table& t = tt.trials;
+  Aggregation agg;
+  agg.tables.push_back({"best_accuracy",
+                        "Best accuracy over thresholds on the test patches (thesis table 7.2 "
+                        "layout: rows training sets, columns models)",
+                        pivot(t, {"training_set"}, {"model"}, {first("", "best_accuracy")})});
+  agg.tables.push_back({"auc", "Area under the ROC curve on the test patches",
+                        pivot(t, {"training_set"}, {"model"}, {first("", "auc")})});
+  agg.tables.push_back({"robustness",
+                        "Deviation of the best points under each degraded mask from those under "
+                        "the true mask: per image the mean over its points of the distance to "
+                        "the nearest reference point over the image diagonal (both in patches), "
+                        "averaged over the repeatability images (our reading of eq. 7.18-7.19); "
+                        "0 = unchanged, lower is more robust",
+                        robustness_table(o, t)});
+  agg.tables.push_back({"repeatability",
+                        "Repeatability h = sum over images and best points of exp(-d^2 / 2), d the "
+                        "distance to the nearest grasp label's border over twice its major axis "
+                        "(0 inside; points beyond 3 sigma count 0), split into the training set's "
+                        "classes and the others; higher is better",
+                        repeatability_table(t)});
+  agg.tables.push_back({"timing", "Wall time per stage and training set [s]",
+                        harness::stage_timing_table(tt.timings), false});
+  add_figures(o, t, agg);
+  agg.notes_markdown =
+      "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`), "
+      "per-patch shape-context and filter-bank descriptors standardised with the training "
+      "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
+      "regression; the test set is images drawn separately. A patch is positive when enough of "
+      "it is grasp region; every patch that shows the object is scored. Repeatability: the best "
+      "local maxima of each model's probability map on images of all 8 classes; robustness: how "
+      "far those points move when the true mask is replaced by degraded ones.";
+  return agg;
+}
+
+}  // namespace tabletop::studies::shape_context

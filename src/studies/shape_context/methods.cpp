@@ -1,0 +1,34 @@
+#include "shape_context/methods.hpp"
+
+#include "shape_context/options.hpp"
+
+namespace tabletop::studies::shape_context {
+
+const harness::MethodTable<TrainingSet>& training_sets() {
+  static const harness::MethodTable<TrainingSet> table{
+      {"pencils", {{"pencil"}}},
+      {"mugs_cups", {{"mug", "cup"}}},
+      {"pencils_erasers_martini", {{"pencil", "eraser", "martini_glass"}}},
+      {"pencils_mugs", {{"pencil", "mug"}}}};
+  return table;
+}
+
+const harness::MethodTable<Model>& models() {
+  static const harness::MethodTable<Model> table{{"SCOrigSVM", {true, true, true}},
+                                                 {"SCSVM", {true, false, true}},
+                                                 {"OrigSVM", {false, true, true}},
+                                                 {"OrigLog", {false, true, false}}};
+  return table;
+}
+
+const std::vector<std::string>& training_set_names() {
+  static const std::vector<std::string> names = training_sets().names();
+  return names;
+}
+
+const std::vector<std::string>& model_names() {
+  static const std::vector<std::string> names = models().names();
+  return names;
+}
+
+}  // namespace tabletop::studies::shape_context

@@ -1,0 +1,385 @@
+// Study 7's trials (thesis sec. 7.4): grasping points from global shape against local
+// appearance. A trial is one training set: synthetic labelled images of its classes (training
+// and test images drawn separately, or the Jacquard views as the test set), per-patch
+// shape-context and filter-bank descriptors, the four models trained on balanced patch samples,
+// and each scored on every test patch that shows the object (ROC, AUC, the best accuracy over
+// thresholds); then the repeatability of each model's best points on images of all 8 classes,
+// and how far those points move under degraded masks.
+#include "shape_context/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "recorded/recorded_scenes.hpp"
+#include "shape_context/images.hpp"
+#include "shape_context/methods.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+#include "tabletop/grasp/repeatability.hpp"
+#include "tabletop/harness/stage_clock.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::studies::shape_context {
+namespace {
+
+using harness::StageClock;
+using harness::TrialOutput;
+using Json = nlohmann::ordered_json;
+
+// A repeatability image: of any class, trained or not, with its grasp labels and the features
+// under each degraded mask.
+struct RepeatImage {
+  ImageFeatures f;
+  Mask grasp;
+  std::vector<grasp::GraspLabel> labels;
+  bool trained = false;
+  std::string cls;
+  std::int64_t index = 0;
+  std::vector<ImageFeatures> degraded;  // one per robust.levels entry
+};
+
+struct Images {
+  std::vector<ImageFeatures> train, test;
+  std::vector<RepeatImage> repeat;
+};
+
+// Patches (image, patch) with their labels.
+struct Patches {
+  std::vector<std::pair<std::size_t, std::size_t>> at;
+  std::vector<int> y;
+  std::int64_t positives = 0;
+};
+
+// A model trained on standardised features: p(grasp) of a raw feature row.
+struct Fitted {
+  Eigen::RowVectorXd mean, sd;  // the training statistics (constant features: sd 1)
+  grasp::LogisticModel logistic;
+  grasp::SvmModel svm;
+  bool use_svm = true;
+  Cell c, gamma, cv_accuracy;  // the SVM's grid-search optimum
+  double probability(const Eigen::VectorXd& standardised) const {
+    return use_svm ? svm.probability(standardised) : logistic.probability(standardised);
+  }
+};
+
+// The feature matrix of patches for a model.
+Eigen::MatrixXd design(const std::vector<ImageFeatures>& imgs, const Patches& p, const Model& m) {
+  std::vector<double> flat;
+  for (const auto& [img, q] : p.at) append_row(imgs[img], q, m.shape_context, m.filter_bank, &flat);
+  const Eigen::Index d = p.at.empty() ? 0 : static_cast<Eigen::Index>(flat.size() / p.at.size());
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(p.at.size()), d);
+  for (Eigen::Index r = 0; r < x.rows(); ++r)
+    for (Eigen::Index c = 0; c < d; ++c) x(r, c) = flat[static_cast<std::size_t>(r * d + c)];
+  return x;
+}
+
+// The best accuracy over thresholds (sweeping the sorted scores) and its threshold.
+std::pair<double, double> best_accuracy(const std::vector<double>& score, const std::vector<int>& y,
+                                        std::int64_t positives) {
+  std::vector<std::size_t> order(score.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return score[a] > score[b]; });
+  const double n = static_cast<double>(score.size());
+  double tp = 0, fp = 0, best = (n - positives) / n, threshold = INFINITY;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    (y[order[k]] ? tp : fp) += 1;
+    if (k + 1 < order.size() && score[order[k + 1]] == score[order[k]]) continue;
+    const double acc = (tp + (n - positives - fp)) / n;
+    if (acc > best) best = acc, threshold = score[order[k]];
+  }
+  return {best, threshold};
+}
+
+// Repeatability (thesis sec. 7.4.4) and robustness (our reading of eq. 7.18-7.19) of a model.
+struct Repeatability {
+  double h = 0, h_trained = 0, h_untrained = 0;
+  std::int64_t points = 0;
+  std::vector<double> deviation;  // per level, mean over the images it could be measured on
+  std::vector<int> images;
+};
+
+std::vector<Cell> training_set_keys(const Options& o) {
+  return std::vector<Cell>(o.training_sets.begin(), o.training_sets.end());
+}
+
+class ScPlan final : public harness::GridPlan {
+ public:
+  ScPlan(const Options& o, const harness::RunEnv& env, std::vector<io::LabelledImage> jacquard)
+      : GridPlan(TrialGrid().add("training_set", training_set_keys(o)),
+                 {.inner_keys = {"model"},
+                  .results = {"dim", "train_patches", "test_patches", "test_positives", "auc",
+                              "best_accuracy", "best_threshold", "svm_c", "svm_gamma",
+                              "svm_cv_accuracy", "repeat_h", "repeat_h_trained",
+                              "repeat_h_untrained", "repeat_points", "repeat_h_per_point",
+                              "robust_1", "robust_2", "robust_3"},
+                  .curves = {"model", "fpr", "tpr"},
+                  .timings = {"stage", "seconds"}},
+                 // libsvm draws from the C library's rand() (seeded per call): one trial per
+                 // process.
+                 false),
+        o_(o),
+        seed_(env.seed),
+        jacquard_(std::move(jacquard)) {}
+
+  TrialOutput run_trial(std::size_t i) const override {
+    TrialOutput out;
+    StageClock clock(out);
+    const std::string& set = o_.training_sets[i];
+    const Images im = render(training_sets().at(set).classes, out);
+    clock.lap("render_and_describe");
+    const Patches train = balanced_sample(i, im.train);
+    Patches test;
+    for (std::size_t m = 0; m < im.test.size(); ++m)
+      for (std::size_t q = 0; q < im.test[m].label.size(); ++q)
+        if (im.test[m].label[q] >= 0) {
+          test.at.emplace_back(m, q);
+          test.y.push_back(im.test[m].label[q]);
+          test.positives += im.test[m].label[q];
+        }
+    Json maps = Json::object();
+    for (const auto& name : o_.models) {
+      const Model& model = models().at(name);
+      const Eigen::MatrixXd x = design(im.train, train, model);
+      Eigen::MatrixXd xt = design(im.test, test, model);
+      const Fitted f = fit(model, x, train.y, i);
+      xt = (xt.rowwise() - f.mean).array().rowwise() / f.sd.array();
+      std::vector<double> score(static_cast<std::size_t>(xt.rows()));
+      for (Eigen::Index r = 0; r < xt.rows(); ++r)
+        score[static_cast<std::size_t>(r)] = f.probability(xt.row(r).transpose());
+      clock.lap("fit_" + name);
+      const auto [acc, threshold] = best_accuracy(score, test.y, test.positives);
+      const Repeatability rep = repeatability(name, model, f, im.repeat, maps);
+      Row r = row();
+      r["model"] = name;
+      r["dim"] = static_cast<std::int64_t>(x.cols());
+      r["train_patches"] = static_cast<std::int64_t>(x.rows());
+      r["test_patches"] = static_cast<std::int64_t>(xt.rows());
+      r["test_positives"] = test.positives;
+      r["auc"] = number_cell(auc(score, test.y));
+      r["best_accuracy"] = number_cell(acc);
+      r["best_threshold"] = number_cell(threshold);
+      r["svm_c"] = f.c;
+      r["svm_gamma"] = f.gamma;
+      r["svm_cv_accuracy"] = f.cv_accuracy;
+      set_repeatability(r, rep, !im.repeat.empty());
+      out.rows.push_back(r.cells());
+      for (const auto& pt : roc_curve(score, test.y)) {
+        Row c = curve_row();
+        c["model"] = name;
+        c["fpr"] = number_cell(pt.fpr);
+        c["tpr"] = number_cell(pt.tpr);
+        out.curves.push_back(c.cells());
+      }
+    }
+    if (!maps.empty())
+      out.artifacts["example/maps_" + set + ".json"] =
+          Json{{"training_set", set}, {"images", maps}}.dump() + "\n";
+    return out;
+  }
+
+ private:
+  // The training and test images of the set's classes (image k of a class is the same in every
+  // training set: its own seed; test images come from a separate stream), and the
+  // repeatability images of every class.
+  Images render(const std::vector<std::string>& classes, TrialOutput& out) const {
+    const synth::GraspImageParams gp;
+    auto images = [&](const std::string& split, int per_class) {
+      std::vector<ImageFeatures> v;
+      for (const auto& c : classes)
+        for (int k = 0; k < per_class; ++k) {
+          Rng rng =
+              Rng::derive(seed_, "shape-context/" + split + "/" + c, static_cast<std::uint64_t>(k));
+          const synth::Rendering r = synth::random_grasp_image(synth::grasp_class(c), gp, rng);
+          v.push_back(features_of(r, o_, rng));
+        }
+      return v;
+    };
+    Images im;
+    im.train = images("train", o_.train_per_class);
+    if (jacquard_.empty()) {
+      im.test = images("test", o_.test_per_class);
+    } else {
+      for (std::size_t k = 0; k < jacquard_.size(); ++k) {
+        Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
+        im.test.push_back(features_of(jacquard_rendering(jacquard_[k]), o_, rng));
+      }
+    }
+    for (const auto& c : synth::grasp_class_names())
+      for (int k = 0; k < o_.repeat_images_per_class; ++k) {
+        Rng rng = Rng::derive(seed_, "shape-context/repeat/" + c, static_cast<std::uint64_t>(k));
+        const synth::Rendering r = synth::random_grasp_image(synth::grasp_class(c), gp, rng);
+        RepeatImage ri;
+        ri.f = features_of(r, o_, rng);
+        for (const auto& level : o_.robust_levels) {
+          synth::Rendering d = r;
+          d.object = degraded(r.object, level, o_.robust_dilate_px, rng);
+          ri.degraded.push_back(features_of(d, o_, rng));
+        }
+        ri.grasp = r.grasp;
+        ri.labels = grasp::grasp_labels(r.grasp);
+        ri.trained = std::find(classes.begin(), classes.end(), c) != classes.end();
+        ri.cls = c;
+        ri.index = k;
+        if (k < o_.map_images_per_class)
+          out.artifacts["example/images/" + c + "_" + std::to_string(k) + ".ppm"] =
+              half_size_ppm(r.image, r.grasp);
+        im.repeat.push_back(std::move(ri));
+      }
+    return im;
+  }
+
+  // Balanced training sample: up to max positives per image, negatives_per_positive as many
+  // negatives (uniformly among the image's scored negatives).
+  Patches balanced_sample(std::size_t i, const std::vector<ImageFeatures>& train) const {
+    Rng rng = Rng::derive(seed_, "shape-context/sample", i);
+    Patches p;
+    for (std::size_t m = 0; m < train.size(); ++m) {
+      std::vector<std::size_t> pos, neg;
+      for (std::size_t q = 0; q < train[m].label.size(); ++q) {
+        if (train[m].label[q] == 1) pos.push_back(q);
+        if (train[m].label[q] == 0) neg.push_back(q);
+      }
+      auto take = [&](std::vector<std::size_t> v, std::size_t n, int label) {
+        for (std::size_t k = 0; k < std::min(n, v.size()); ++k) {
+          std::swap(v[k], v[k + rng.uniform_index(v.size() - k)]);
+          p.at.emplace_back(m, v[k]);
+          p.y.push_back(label);
+        }
+      };
+      const std::size_t np =
+          std::min(static_cast<std::size_t>(o_.patches.max_positives_per_image), pos.size());
+      take(pos, np, 1);
+      take(neg, np * static_cast<std::size_t>(o_.patches.negatives_per_positive), 0);
+    }
+    return p;
+  }
+
+  // Standardise with the training statistics (constant features left at 0), then logistic
+  // regression, or an SVM with C and gamma from the cross-validated grid search.
+  Fitted fit(const Model& model, Eigen::MatrixXd x, const std::vector<int>& y,
+             std::size_t i) const {
+    Fitted f;
+    f.mean = x.colwise().mean();
+    f.sd = ((x.rowwise() - f.mean).array().square().colwise().sum() /
+            std::max<Eigen::Index>(1, x.rows() - 1))
+               .sqrt();
+    for (Eigen::Index c = 0; c < f.sd.size(); ++c)
+      if (!(f.sd(c) > 0)) f.sd(c) = 1;
+    x = (x.rowwise() - f.mean).array().rowwise() / f.sd.array();
+    f.use_svm = model.svm;
+    if (!model.svm) {
+      f.logistic = grasp::fit_logistic(x, y, o_.logistic);
+      return f;
+    }
+    grasp::SvmGridParams g = o_.svm;
+    g.seed = seed_ + i;
+    const grasp::SvmGridResult best = grasp::grid_search_svm(x, y, g);
+    f.svm = grasp::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
+    f.c = number_cell(best.c), f.gamma = number_cell(best.gamma);
+    f.cv_accuracy = number_cell(best.accuracy);
+    return f;
+  }
+
+  // The model's probability map of an image (NaN where a patch is not scored).
+  std::vector<double> probability_map(const ImageFeatures& img, const Model& model,
+                                      const Fitted& f) const {
+    std::vector<double> map(img.label.size(), NAN), row;
+    for (std::size_t q = 0; q < map.size(); ++q) {
+      if (img.label[q] < 0) continue;
+      row.clear();
+      append_row(img, q, model.shape_context, model.filter_bank, &row);
+      Eigen::VectorXd v =
+          Eigen::Map<const Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size()));
+      v = (v.transpose() - f.mean).array() / f.sd.array();
+      map[q] = f.probability(v);
+    }
+    return map;
+  }
+
+  // The best local maxima of each repeatability image's probability map scored against its
+  // grasp labels; the robustness of those points: the mean over an image's best points under a
+  // degraded mask of the distance to the nearest best point under the true mask, in patches,
+  // over K = the image diagonal in patches, averaged over the images. The first
+  // eval.map_images_per_class images of each class go to the probability-map figure.
+  Repeatability repeatability(const std::string& name, const Model& model, const Fitted& f,
+                              const std::vector<RepeatImage>& repeat, Json& maps) const {
+    Repeatability rep;
+    rep.deviation.assign(o_.robust_levels.size(), 0.0);
+    rep.images.assign(o_.robust_levels.size(), 0);
+    const auto n_points = static_cast<std::size_t>(o_.repeat_points);
+    const int pp = o_.shape_context.patch_px;
+    for (const auto& ri : repeat) {
+      const std::vector<double> map = probability_map(ri.f, model, f);
+      const int cols = ri.f.sc.cols, rows = ri.f.sc.rows;
+      const auto reference = grasp::best_maxima(map, cols, rows, n_points);
+      for (std::size_t l = 0; l < o_.robust_levels.size(); ++l) {
+        const auto found =
+            grasp::best_maxima(probability_map(ri.degraded[l], model, f), cols, rows, n_points);
+        if (reference.empty() || found.empty()) continue;
+        double sum = 0;
+        for (const auto a : found) {
+          double best = INFINITY;
+          for (const auto b : reference)
+            best = std::min(best, std::hypot(double(a % cols) - double(b % cols),
+                                             double(a / cols) - double(b / cols)));
+          sum += best / std::hypot(cols, rows);
+        }
+        rep.deviation[l] += sum / static_cast<double>(found.size());
+        ++rep.images[l];
+      }
+      const bool shown = ri.index < o_.map_images_per_class;
+      Json top = Json::array();
+      for (const auto q : reference) {
+        const Eigen::Vector2d centre((static_cast<double>(q % static_cast<std::size_t>(cols)) + 0.5) * pp,
+                                     (static_cast<double>(q / static_cast<std::size_t>(cols)) + 0.5) * pp);
+        if (shown) top.push_back({centre.x(), centre.y()});
+        const double term = grasp::repeat_term(centre, ri.grasp, ri.labels);
+        rep.h += term;
+        (ri.trained ? rep.h_trained : rep.h_untrained) += term;
+        ++rep.points;
+      }
+      if (!shown) continue;
+      Json pm = Json::array();
+      for (double v : map) pm.push_back(std::isnan(v) ? Json(nullptr) : Json(v));
+      Json& entry = maps[ri.cls + "_" + std::to_string(ri.index)];
+      entry["class"] = ri.cls;
+      entry["image"] = "example/images/" + ri.cls + "_" + std::to_string(ri.index) + ".ppm";
+      entry["cols"] = cols;
+      entry["rows"] = rows;
+      entry["patch_px"] = pp;
+      entry["models"][name] = {{"p", pm}, {"top", top}};
+    }
+    return rep;
+  }
+
+  static void set_repeatability(Row& r, const Repeatability& rep, bool measured) {
+    if (measured) {
+      r["repeat_h"] = number_cell(rep.h);
+      r["repeat_h_trained"] = number_cell(rep.h_trained);
+      r["repeat_h_untrained"] = number_cell(rep.h_untrained);
+    }
+    r["repeat_points"] = rep.points;
+    if (rep.points) r["repeat_h_per_point"] = number_cell(rep.h / static_cast<double>(rep.points));
+    for (std::size_t l = 0; l < rep.deviation.size(); ++l)
+      if (rep.images[l])
+        r["robust_" + std::to_string(l + 1)] = number_cell(rep.deviation[l] / rep.images[l]);
+  }
+
+  Options o_;
+  std::uint64_t seed_;
+  std::vector<io::LabelledImage> jacquard_;  // the test images with test_images: jacquard
+};
+
+}  // namespace
+
+std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
+                                              const harness::RunEnv& env) {
+  std::vector<io::LabelledImage> jacquard;
+  if (o.test_images == TestImages::kJacquard)
+    jacquard = io::load_jacquard(recorded::resolve_dir(o.jacquard_dir, "jacquard.dir", env, p));
+  return std::make_unique<ScPlan>(o, env, std::move(jacquard));
+}
+
+}  // namespace tabletop::studies::shape_context
