@@ -2,6 +2,7 @@
 
 #include <boost/version.hpp>
 
+#include "example/study.hpp"
 #include "height_maps/study.hpp"
 #include "icp_recognition/study.hpp"
 #include "occupancy_kernels/study.hpp"
@@ -21,6 +22,7 @@ const harness::Registry& registry() {
     r.add(shape_completion::make_study());
     r.add(icp_recognition::make_study());
     r.add(shape_context::make_study());
+    r.add(example::make_study());  // the template, last
     // Trials run in parallel, each with one BLAS thread; the manifest records the libraries.
     r.on_run([](Manifest& m) {
       gp::use_single_threaded_blas();

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: occupancy\nseed: 1\n",
                   {},
                   "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps, "
-                  "shape-completion, icp-recognition, shape-context"},
+                  "shape-completion, icp-recognition, shape-context, example"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -321,7 +321,7 @@ TEST(Cli, UnknownStudyForDescribe) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
-            "height-maps, shape-completion, icp-recognition, shape-context\n");
+            "height-maps, shape-completion, icp-recognition, shape-context, example\n");
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#include "example/study.hpp"
+
+#include "example/aggregate.hpp"
+#include "example/options.hpp"
+#include "example/plan.hpp"
+#include "tabletop/harness/typed_study.hpp"
+
+namespace tabletop::studies::example {
+
+std::unique_ptr<harness::Study> make_study() {
+  return harness::make_study<Options>(
+      {.name = "example",
+       .title = "Template study: unseen heights of a 1-D table-top profile (not from the thesis)",
+       .options = &options,
+       .check = &check,
+       .plan = &make_plan,
+       .aggregate = &aggregate});
+}
+
+}  // namespace tabletop::studies::example
