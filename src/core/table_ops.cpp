@@ -55,8 +55,8 @@ std::vector<double> values(const Table& t, const std::string& col, const Where& 
   return values(t, col, rows_where(t, where));
 }
 
-std::vector<Group> group_by(const Table& t, const std::vector<std::string>& by,
-                            const Where& where, const GroupOptions& options) {
+std::vector<Group> group_by(const Table& t, const std::vector<std::string>& by, const Where& where,
+                            const GroupOptions& options) {
   const std::vector<std::size_t> rows = rows_where(t, where);
   std::vector<Group> groups;
   if (options.order == GroupOrder::kFirstAppearance) {
@@ -147,7 +147,8 @@ Cell stat_cell(const Summary& s, Stat stat) {
 
 std::vector<Cell> summary_cells(const Summary& s) {
   std::vector<Cell> out;
-  for (Stat st : {Stat::kN, Stat::kMean, Stat::kStd, Stat::kCi95Low, Stat::kCi95High, Stat::kMedian})
+  for (Stat st :
+       {Stat::kN, Stat::kMean, Stat::kStd, Stat::kCi95Low, Stat::kCi95High, Stat::kMedian})
     out.push_back(stat_cell(s, st));
   return out;
 }
@@ -188,8 +189,8 @@ Column count(std::string name, Where within) {
 }
 
 Column first(std::string name, std::string metric) {
-  return {std::move(name), [metric = std::move(metric)](const Table& t,
-                                                         const std::vector<std::size_t>& rows) {
+  return {std::move(name),
+          [metric = std::move(metric)](const Table& t, const std::vector<std::size_t>& rows) {
             const auto v = values(t, metric, rows);
             return v.empty() ? Cell{} : number_cell(v.front());
           }};

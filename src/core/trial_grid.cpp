@@ -117,8 +117,8 @@ std::vector<Cell> TrialGrid::key(std::size_t trial) const {
   if (order_.empty()) return cells;
   std::vector<Cell> out;
   for (const auto& n : order_)
-    out.push_back(cells[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) -
-                                                 names.begin())]);
+    out.push_back(
+        cells[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin())]);
   return out;
 }
 

@@ -91,11 +91,12 @@ Eigen::VectorXd inducing_axis(double lo, double hi, int count) {
   return u;
 }
 
-GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation approximation,
-                                const VectorXd& lattice_x, const VectorXd& lattice_y,
-                                const std::vector<std::size_t>& cells, const VectorXd& y,
-                                const VectorXd& inducing_x, const VectorXd& inducing_y,
-                                const JitterOptions& jitter) {
+namespace {
+
+void check_grid_inputs(const GridSeParams& params, const VectorXd& lattice_x,
+                       const VectorXd& lattice_y, const std::vector<std::size_t>& cells,
+                       const VectorXd& y, const VectorXd& inducing_x, const VectorXd& inducing_y,
+                       const JitterOptions& jitter) {
   require_positive("params.length_scale_x", params.length_scale_x);
   require_positive("params.length_scale_y", params.length_scale_y);
   require_positive("params.signal_std", params.signal_std);
@@ -118,7 +119,62 @@ GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation ap
   if (!(jitter.first_relative > 0) || !(jitter.max_relative >= 0) ||
       !(jitter.min_pivot_relative >= 0))
     throw std::invalid_argument(std::string(kFn) + ": jitter options must be >= 0 (first > 0)");
+}
 
+// The data grouped by lattice column w: per data column, vec(G_w) with G_w = Z Z' and
+// Z = [vy_v / sqrt(lambda)], h_w = sum_v y / lambda vy_v, and vx_w; and y' Lambda^-1 y and
+// log |Lambda| over all data.
+struct ColumnSums {
+  MatrixXd g_rows, h, vx_data;
+  double y_over_lambda_y = 0, log_lambda = 0;
+};
+
+ColumnSums column_sums(GridApproximation approximation, const std::vector<std::size_t>& cells,
+                       const VectorXd& y, Index nx, const MatrixXd& vx, const MatrixXd& vy,
+                       const VectorXd& qx, const VectorXd& qy, double sf2, double noise2) {
+  const Index gx = vx.rows(), gy = vy.rows();
+  std::vector<std::vector<std::size_t>> by_column(static_cast<std::size_t>(nx));
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    by_column[cells[k] % static_cast<std::size_t>(nx)].push_back(k);
+  std::vector<Index> columns;
+  for (Index w = 0; w < nx; ++w)
+    if (!by_column[static_cast<std::size_t>(w)].empty()) columns.push_back(w);
+  const Index nc = static_cast<Index>(columns.size());
+  ColumnSums cs{MatrixXd(nc, gy * gy), MatrixXd(gy, nc), MatrixXd(gx, nc)};
+  for (Index c = 0; c < nc; ++c) {
+    const Index w = columns[static_cast<std::size_t>(c)];
+    const auto& ks = by_column[static_cast<std::size_t>(w)];
+    MatrixXd z(gy, static_cast<Index>(ks.size()));
+    VectorXd hw = VectorXd::Zero(gy);
+    for (std::size_t j = 0; j < ks.size(); ++j) {
+      const std::size_t k = ks[j];
+      const Index v = static_cast<Index>(cells[k] / static_cast<std::size_t>(nx));
+      const double lambda = approximation == GridApproximation::kFitc
+                                ? std::max(sf2 - qx(w) * qy(v), 0.0) + noise2
+                                : noise2;
+      z.col(static_cast<Index>(j)) = vy.col(v) / std::sqrt(lambda);
+      hw += (y(static_cast<Index>(k)) / lambda) * vy.col(v);
+      cs.y_over_lambda_y += y(static_cast<Index>(k)) * y(static_cast<Index>(k)) / lambda;
+      cs.log_lambda += std::log(lambda);
+    }
+    const MatrixXd gw = multiply(z, false, z, true);
+    cs.g_rows.row(c) = Eigen::Map<const Eigen::RowVectorXd>(gw.data(), gy * gy);
+    cs.h.col(c) = hw;
+    cs.vx_data.col(c) = vx.col(w);
+  }
+  return cs;
+}
+
+}  // namespace
+
+GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation approximation,
+                                const VectorXd& lattice_x, const VectorXd& lattice_y,
+                                const std::vector<std::size_t>& cells, const VectorXd& y,
+                                const VectorXd& inducing_x, const VectorXd& inducing_y,
+                                const JitterOptions& jitter) {
+  check_grid_inputs(params, lattice_x, lattice_y, cells, y, inducing_x, inducing_y, jitter);
+  const Index nx = lattice_x.size(), ny = lattice_y.size();
+  const std::size_t lattice_cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   GridGpResult out;
   const double sf2 = params.signal_std * params.signal_std;
   const double noise2 = params.noise_std * params.noise_std;
@@ -145,48 +201,15 @@ GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation ap
   const VectorXd qx = vx.colwise().squaredNorm().transpose();
   const VectorXd qy = vy.colwise().squaredNorm().transpose();
 
-  // The data grouped by lattice column w.
-  std::vector<std::vector<std::size_t>> by_column(static_cast<std::size_t>(nx));
-  for (std::size_t k = 0; k < cells.size(); ++k)
-    by_column[cells[k] % static_cast<std::size_t>(nx)].push_back(k);
-  std::vector<Index> columns;
-  for (Index w = 0; w < nx; ++w)
-    if (!by_column[static_cast<std::size_t>(w)].empty()) columns.push_back(w);
-  const Index nc = static_cast<Index>(columns.size());
-
-  // Per data column: G_w = Z Z' with Z = [vy_v / sqrt(lambda)], h_w = sum_v y / lambda vy_v.
-  MatrixXd g_rows(nc, gy * gy);  // vec(G_w)
-  MatrixXd h(gy, nc);
-  MatrixXd vx_data(gx, nc);
-  double y_over_lambda_y = 0, log_lambda = 0;
-  for (Index c = 0; c < nc; ++c) {
-    const Index w = columns[static_cast<std::size_t>(c)];
-    const auto& ks = by_column[static_cast<std::size_t>(w)];
-    MatrixXd z(gy, static_cast<Index>(ks.size()));
-    VectorXd hw = VectorXd::Zero(gy);
-    for (std::size_t j = 0; j < ks.size(); ++j) {
-      const std::size_t k = ks[j];
-      const Index v = static_cast<Index>(cells[k] / static_cast<std::size_t>(nx));
-      const double lambda = approximation == GridApproximation::kFitc
-                                ? std::max(sf2 - qx(w) * qy(v), 0.0) + noise2
-                                : noise2;
-      z.col(static_cast<Index>(j)) = vy.col(v) / std::sqrt(lambda);
-      hw += (y(static_cast<Index>(k)) / lambda) * vy.col(v);
-      y_over_lambda_y += y(static_cast<Index>(k)) * y(static_cast<Index>(k)) / lambda;
-      log_lambda += std::log(lambda);
-    }
-    const MatrixXd gw = multiply(z, false, z, true);
-    g_rows.row(c) = Eigen::Map<const Eigen::RowVectorXd>(gw.data(), gy * gy);
-    h.col(c) = hw;
-    vx_data.col(c) = vx.col(w);
-  }
+  const ColumnSums cs = column_sums(approximation, cells, y, nx, vx, vy, qx, qy, sf2, noise2);
 
   // B = I + sum_w (vx_w vx_w') (x) G_w, inducing index b + gy a (a over x, b over y).
-  const MatrixXd s = multiply(outer_rows(vx_data), true, g_rows, false);  // (a + gx a', b + gy b')
+  const MatrixXd s =
+      multiply(outer_rows(cs.vx_data), true, cs.g_rows, false);  // (a + gx a', b + gy b')
   MatrixXd b = MatrixXd::Identity(m, m);
   b += regrouped(s, gx, gy, /*to_inducing=*/true);
   // r = V Lambda^-1 y = sum_w vx_w (x) h_w: as a gy x gx matrix, vec index b + gy a.
-  const MatrixXd r_mat = multiply(h, false, vx_data, true);
+  const MatrixXd r_mat = multiply(cs.h, false, cs.vx_data, true);
   MatrixXd beta = Eigen::Map<const VectorXd>(r_mat.data(), m);
   MatrixXd chol_b = b;
   if (!cholesky_lower(chol_b) || !chol_b.allFinite()) {
@@ -194,8 +217,8 @@ GridGpResult grid_gp_regression(const GridSeParams& params, GridApproximation ap
     return out;
   }
   solve_lower(chol_b, beta);  // L_B^-1 r
-  out.log_marginal_likelihood = -0.5 * (y_over_lambda_y - beta.col(0).squaredNorm()) -
-                                0.5 * log_lambda - chol_b.diagonal().array().log().sum() -
+  out.log_marginal_likelihood = -0.5 * (cs.y_over_lambda_y - beta.col(0).squaredNorm()) -
+                                0.5 * cs.log_lambda - chol_b.diagonal().array().log().sum() -
                                 0.5 * static_cast<double>(cells.size()) * kLog2Pi;
   solve_lower_transposed(chol_b, beta);  // B^-1 r
 

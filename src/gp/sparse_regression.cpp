@@ -392,9 +392,11 @@ const char* to_string(SparseSolveStatus status) {
   return "failed";
 }
 
-CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_std,
-                                      const MatrixXd& x, const VectorXd& y, const MatrixXd& x_star,
-                                      const CompactGpOptions& options) {
+namespace {
+
+void check_compact_inputs(const CompactKernel& kernel, double noise_std, const MatrixXd& x,
+                          const VectorXd& y, const MatrixXd& x_star,
+                          const CompactGpOptions& options) {
   const std::string who = "compact_gp_regression";
   if (!(noise_std >= 0) || !std::isfinite(noise_std))
     throw std::invalid_argument(who + ": noise_std must be finite and >= 0, got " + num(noise_std));
@@ -418,13 +420,14 @@ CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_
   check_finite(x, who, "x");
   check_finite(y, who, "y");
   check_finite(x_star, who, "x_star");
+}
 
-  const Eigen::Index n = x.rows(), s = x_star.rows();
-  const double radius = kernel.support_radius(), sf2 = kernel.signal_variance();
-  const CellGrid grid(x, radius, who.c_str());
-  CompactGpResult result;
-
-  // Lower triangle of K + sigma^2 I: every pair (i, j), j < i, closer than the support radius.
+// The lower triangle of K + sigma^2 I as a CHOLMOD sparse matrix in `cm`: every pair (i, j),
+// j < i, closer than the support radius. "" on success, else what failed.
+std::string assemble_lower(const CompactKernel& kernel, double noise_std, const MatrixXd& x,
+                           const CellGrid& grid, Cholmod& cm, std::size_t& nnz_lower) {
+  const Eigen::Index n = x.rows();
+  const double sf2 = kernel.signal_variance();
   std::vector<SuiteSparse_long> rows, cols;
   std::vector<double> vals;
   rows.reserve(static_cast<std::size_t>(n));
@@ -442,36 +445,30 @@ CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_
       vals.push_back(kernel.at_distance(r));
     });
   }
-  result.nnz_lower = vals.size();
-
-  Cholmod cm;
+  nnz_lower = vals.size();
   cholmod_common* c = cm.common();
-  {
-    cholmod_triplet* t = cholmod_l_allocate_triplet(static_cast<std::size_t>(n),
-                                                    static_cast<std::size_t>(n), vals.size(),
-                                                    /*stype=*/-1, CHOLMOD_REAL, c);
-    if (!t) {
-      result.message = cholmod_status_message(c->status) + " (allocating the triplet matrix)";
-      return result;
-    }
-    std::copy(rows.begin(), rows.end(), static_cast<SuiteSparse_long*>(t->i));
-    std::copy(cols.begin(), cols.end(), static_cast<SuiteSparse_long*>(t->j));
-    std::copy(vals.begin(), vals.end(), static_cast<double*>(t->x));
-    t->nnz = vals.size();
-    cm.matrix() = cholmod_l_triplet_to_sparse(t, vals.size(), c);
-    cholmod_l_free_triplet(&t, c);
-  }
-  rows = {};
-  cols = {};
-  vals = {};
-  if (!cm.matrix()) {
-    result.message = cholmod_status_message(c->status) + " (assembling K + sigma^2 I)";
-    return result;
-  }
+  cholmod_triplet* t = cholmod_l_allocate_triplet(static_cast<std::size_t>(n),
+                                                  static_cast<std::size_t>(n), vals.size(),
+                                                  /*stype=*/-1, CHOLMOD_REAL, c);
+  if (!t) return cholmod_status_message(c->status) + " (allocating the triplet matrix)";
+  std::copy(rows.begin(), rows.end(), static_cast<SuiteSparse_long*>(t->i));
+  std::copy(cols.begin(), cols.end(), static_cast<SuiteSparse_long*>(t->j));
+  std::copy(vals.begin(), vals.end(), static_cast<double*>(t->x));
+  t->nnz = vals.size();
+  cm.matrix() = cholmod_l_triplet_to_sparse(t, vals.size(), c);
+  cholmod_l_free_triplet(&t, c);
+  if (!cm.matrix()) return cholmod_status_message(c->status) + " (assembling K + sigma^2 I)";
+  return "";
+}
+
+// The sparse Cholesky factor of the assembled matrix; the result's status and message say why
+// when there is none.
+bool factorize(Cholmod& cm, CompactGpResult& result) {
+  cholmod_common* c = cm.common();
   cm.factor() = cholmod_l_analyze(cm.matrix(), c);
   if (!cm.factor()) {
     result.message = cholmod_status_message(c->status) + " (cholmod_l_analyze)";
-    return result;
+    return false;
   }
   result.nnz_factor = c->lnz;
   const int ok = cholmod_l_factorize(cm.matrix(), cm.factor(), c);
@@ -479,12 +476,61 @@ CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_
     result.status = SparseSolveStatus::kNotPositiveDefinite;
     result.message = "K + sigma^2 I is not positive definite (non-positive pivot at column " +
                      std::to_string(cm.factor()->minor) + " of the permuted matrix)";
-    return result;
+    return false;
   }
   if (!ok || c->status < CHOLMOD_OK) {
     result.message = cholmod_status_message(c->status) + " (cholmod_l_factorize)";
-    return result;
+    return false;
   }
+  return true;
+}
+
+// var = k** - ||L^-1 P k*||^2 with P A P' = L L', batching queries per dense right-hand side.
+// "" on success, else what failed.
+std::string predictive_variance(const CompactKernel& kernel, const MatrixXd& x_star,
+                                const CellGrid& grid, Eigen::Index n, Eigen::Index batch,
+                                Cholmod& cm, VectorXd& variance) {
+  cholmod_common* c = cm.common();
+  const Eigen::Index s = x_star.rows();
+  const double sf2 = kernel.signal_variance();
+  variance.resize(s);
+  for (Eigen::Index first = 0; first < s; first += batch) {
+    const Eigen::Index count = std::min<Eigen::Index>(batch, s - first);
+    Cholmod::Dense rhs = cm.zeros(static_cast<std::size_t>(n), static_cast<std::size_t>(count));
+    if (!rhs) return cholmod_status_message(c->status) + " (allocating k*)";
+    double* bx = static_cast<double*>(rhs->x);
+    for (Eigen::Index col = 0; col < count; ++col) {
+      const auto xq = row_of(x_star, first + col);
+      grid.for_each_within(xq.data(), [&](Eigen::Index j, double r) {
+        bx[col * static_cast<Eigen::Index>(rhs->d) + j] = kernel.at_distance(r);
+      });
+    }
+    Cholmod::Dense permuted = cm.solve(CHOLMOD_P, rhs.get());
+    Cholmod::Dense forward;
+    if (permuted) forward = cm.solve(CHOLMOD_L, permuted.get());
+    if (!forward) return cholmod_status_message(c->status) + " (variance solves)";
+    const Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>> z(
+        static_cast<const double*>(forward->x), n, count,
+        Eigen::OuterStride<>(static_cast<Eigen::Index>(forward->d)));
+    variance.segment(first, count) =
+        (sf2 - z.colwise().squaredNorm().transpose().array()).cwiseMax(0.0).matrix();
+  }
+  return "";
+}
+
+}  // namespace
+
+CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_std,
+                                      const MatrixXd& x, const VectorXd& y, const MatrixXd& x_star,
+                                      const CompactGpOptions& options) {
+  check_compact_inputs(kernel, noise_std, x, y, x_star, options);
+  const Eigen::Index n = x.rows(), s = x_star.rows();
+  const CellGrid grid(x, kernel.support_radius(), "compact_gp_regression");
+  CompactGpResult result;
+  Cholmod cm;
+  cholmod_common* c = cm.common();
+  result.message = assemble_lower(kernel, noise_std, x, grid, cm, result.nnz_lower);
+  if (!result.message.empty() || !factorize(cm, result)) return result;
 
   // alpha = (K + sigma^2 I)^-1 y.
   Cholmod::Dense b = cm.zeros(static_cast<std::size_t>(n), 1);
@@ -510,40 +556,13 @@ CompactGpResult compact_gp_regression(const CompactKernel& kernel, double noise_
                          [&](Eigen::Index j, double r) { m += kernel.at_distance(r) * alpha(j); });
     result.mean(q) = m;
   }
-
   if (options.with_variance) {
-    // var = k** - ||L^-1 P k*||^2 with P A P' = L L', batch queries per dense right-hand side.
-    result.variance.resize(s);
-    for (Eigen::Index first = 0; first < s; first += options.variance_batch) {
-      const Eigen::Index count = std::min<Eigen::Index>(options.variance_batch, s - first);
-      Cholmod::Dense rhs = cm.zeros(static_cast<std::size_t>(n), static_cast<std::size_t>(count));
-      if (!rhs) {
-        result.message = cholmod_status_message(c->status) + " (allocating k*)";
-        result.mean.resize(0);
-        result.variance.resize(0);
-        return result;
-      }
-      double* bx = static_cast<double*>(rhs->x);
-      for (Eigen::Index col = 0; col < count; ++col) {
-        const auto xq = row_of(x_star, first + col);
-        grid.for_each_within(xq.data(), [&](Eigen::Index j, double r) {
-          bx[col * static_cast<Eigen::Index>(rhs->d) + j] = kernel.at_distance(r);
-        });
-      }
-      Cholmod::Dense permuted = cm.solve(CHOLMOD_P, rhs.get());
-      Cholmod::Dense forward;
-      if (permuted) forward = cm.solve(CHOLMOD_L, permuted.get());
-      if (!forward) {
-        result.message = cholmod_status_message(c->status) + " (variance solves)";
-        result.mean.resize(0);
-        result.variance.resize(0);
-        return result;
-      }
-      const Eigen::Map<const MatrixXd, 0, Eigen::OuterStride<>> z(
-          static_cast<const double*>(forward->x), n, count,
-          Eigen::OuterStride<>(static_cast<Eigen::Index>(forward->d)));
-      result.variance.segment(first, count) =
-          (sf2 - z.colwise().squaredNorm().transpose().array()).cwiseMax(0.0).matrix();
+    result.message =
+        predictive_variance(kernel, x_star, grid, n, options.variance_batch, cm, result.variance);
+    if (!result.message.empty()) {
+      result.mean.resize(0);
+      result.variance.resize(0);
+      return result;
     }
   }
   result.status = SparseSolveStatus::kOk;

@@ -5,11 +5,11 @@
 namespace tabletop::harness {
 
 Table stage_timing_table(const Table& timings) {
-  return summarise(timings, {"stage"},
-                   {stat("n", "seconds", Stat::kN), stat("mean_s", "seconds", Stat::kMean),
-                    stat("median_s", "seconds", Stat::kMedian),
-                    stat("max_s", "seconds", Stat::kMax)},
-                   Where::all(), {.order = GroupOrder::kFirstAppearance});
+  return summarise(
+      timings, {"stage"},
+      {stat("n", "seconds", Stat::kN), stat("mean_s", "seconds", Stat::kMean),
+       stat("median_s", "seconds", Stat::kMedian), stat("max_s", "seconds", Stat::kMax)},
+      Where::all(), {.order = GroupOrder::kFirstAppearance});
 }
 
 }  // namespace tabletop::harness

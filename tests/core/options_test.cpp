@@ -32,8 +32,7 @@ const OptionSchema<Options>& schema() {
                "Where the scenes come from.", &Options::source);
     s.when("source", "synthetic", [&] {
       s.add("scenes", {1, 1000}, "Number of scenes.", &Options::scenes);
-      s.add("camera.fov_deg", {1, 179}, "Field of view [deg].", &Options::camera,
-            &Camera::fov_deg);
+      s.add("camera.fov_deg", {1, 179}, "Field of view [deg].", &Options::camera, &Camera::fov_deg);
       s.add("camera.observations", {1, 20}, "Observations.", &Options::camera,
             &Camera::observations);
     });
@@ -105,8 +104,7 @@ TEST(OptionSchema, BadValuesAreTheParsersConfigErrors) {
 
 TEST(OptionSchema, NestedConditionsAreALogicError) {
   OptionSchema<Options> s;
-  EXPECT_THROW(s.when("source", "synthetic",
-                      [&] { s.when("optimise", "true", [] {}); }),
+  EXPECT_THROW(s.when("source", "synthetic", [&] { s.when("optimise", "true", [] {}); }),
                std::logic_error);
 }
 

@@ -12,20 +12,20 @@ Table trials() {
   Table t(std::vector<std::string>{"scene", "resolution", "method", "status", "smse", "faces"});
   t.add_row({std::int64_t{0}, std::int64_t{250}, std::string("sr"), std::string("ok"), 0.4,
              std::int64_t{10}});
-  t.add_row({std::int64_t{0}, std::int64_t{250}, std::string("nearest"), std::string("ok"), 0.6,
-             Cell{}});
+  t.add_row(
+      {std::int64_t{0}, std::int64_t{250}, std::string("nearest"), std::string("ok"), 0.6, Cell{}});
   t.add_row({std::int64_t{0}, std::int64_t{500}, std::string("sr"), std::string("ok"), 0.8,
              std::int64_t{12}});
-  t.add_row({std::int64_t{0}, std::int64_t{500}, std::string("nearest"), std::string("ok"), 0.9,
-             Cell{}});
+  t.add_row(
+      {std::int64_t{0}, std::int64_t{500}, std::string("nearest"), std::string("ok"), 0.9, Cell{}});
   t.add_row({std::int64_t{1}, std::int64_t{250}, std::string("sr"), std::string("ok"), 0.2,
              std::int64_t{14}});
   t.add_row({std::int64_t{1}, std::int64_t{250}, std::string("nearest"), std::string("error"),
              Cell{}, Cell{}});
   t.add_row({std::int64_t{1}, std::int64_t{500}, std::string("sr"), std::string("ok"), Cell{},
              std::int64_t{16}});
-  t.add_row({std::int64_t{1}, std::int64_t{500}, std::string("nearest"), std::string("ok"), 0.7,
-             Cell{}});
+  t.add_row(
+      {std::int64_t{1}, std::int64_t{500}, std::string("nearest"), std::string("ok"), 0.7, Cell{}});
   return t;
 }
 
@@ -115,11 +115,11 @@ TEST(SummariseLong, OneRowPerGroupAndMetricWithoutEmptyOnes) {
   const Table s = summarise_long(trials(), {"resolution", "method"}, {"smse", "faces"});
   std::vector<std::string> got;
   for (std::size_t r = 0; r < s.size(); ++r)
-    got.push_back(s.text(r, "resolution") + "/" + s.text(r, "method") + "/" +
-                  s.text(r, "metric") + "/" + s.text(r, "n"));
-  EXPECT_EQ(got, (std::vector<std::string>{"250/sr/smse/2", "250/sr/faces/2", "250/nearest/smse/1",
-                                           "500/sr/smse/1", "500/sr/faces/2",
-                                           "500/nearest/smse/2"}));
+    got.push_back(s.text(r, "resolution") + "/" + s.text(r, "method") + "/" + s.text(r, "metric") +
+                  "/" + s.text(r, "n"));
+  EXPECT_EQ(got,
+            (std::vector<std::string>{"250/sr/smse/2", "250/sr/faces/2", "250/nearest/smse/1",
+                                      "500/sr/smse/1", "500/sr/faces/2", "500/nearest/smse/2"}));
 }
 
 TEST(Pivot, ColumnsPerValueOfTheAcrossColumns) {

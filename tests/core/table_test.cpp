@@ -170,7 +170,6 @@ TEST(TableTest, MarkdownHasHeaderRuleAndRoundedRows) {
             "| c | 1.235e+06 |  |\n");
 }
 
-
 TEST(Row, SetsCellsByNameAndLeavesTheRestMissing) {
   Table t(std::vector<std::string>{"method", "auc", "n"});
   Row r(t.columns());

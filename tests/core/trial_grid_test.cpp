@@ -53,8 +53,8 @@ TEST(TrialGrid, ACompoundFactorHasSeveralKeyColumns) {
   g.add("target", std::vector<std::string>{"original", "completed"});
   ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g.columns(), (std::vector<std::string>{"object", "frame", "target"}));
-  EXPECT_EQ(g.key(3), (std::vector<Cell>{std::string("can"), std::string("0002"),
-                                         std::string("completed")}));
+  EXPECT_EQ(g.key(3),
+            (std::vector<Cell>{std::string("can"), std::string("0002"), std::string("completed")}));
   EXPECT_EQ(g.factor("frame"), 0u);
   EXPECT_EQ(g.factor("target"), 1u);
   EXPECT_THROW(g.add_compound({"x", "y"}, {{std::string("only one")}}), std::logic_error);

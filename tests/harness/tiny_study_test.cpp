@@ -44,7 +44,9 @@ const OptionSchema<TinyOptions>& tiny_options() {
 class TinyPlan final : public GridPlan {
  public:
   TinyPlan(const TinyOptions& o, std::uint64_t seed)
-      : GridPlan(TrialGrid().add_count("scene", static_cast<std::size_t>(o.scenes)).add("draws", o.draws),
+      : GridPlan(TrialGrid()
+                     .add_count("scene", static_cast<std::size_t>(o.scenes))
+                     .add("draws", o.draws),
                  {.inner_keys = {"method"}, .results = {"estimate", "abs_error"}}),
         o_(o),
         seed_(seed) {}
@@ -95,8 +97,8 @@ const Registry& tiny_registry() {
          .check =
              [](const TinyOptions& o, const Params& p) {
                for (auto d : o.draws)
-                 if (d < 2 && std::find(o.methods.begin(), o.methods.end(), "midrange") !=
-                                  o.methods.end())
+                 if (d < 2 &&
+                     std::find(o.methods.begin(), o.methods.end(), "midrange") != o.methods.end())
                    p.fail("draws", std::to_string(d) + " draw: the midrange needs two");
              },
          .plan = [](const TinyOptions& o, const Params&, const RunEnv& env)

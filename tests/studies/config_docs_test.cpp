@@ -22,8 +22,8 @@ TEST(ConfigDocs, EveryRegisteredStudyHasItsCurrentPage) {
     const fs::path doc = fs::path(TABLETOP_SOURCE_DIR) / "docs/config" / (study->name() + ".md");
     ASSERT_TRUE(fs::exists(doc)) << "no page for " << study->name() << ": run tabletop describe "
                                  << study->name() << " --markdown > " << doc;
-    EXPECT_EQ(out.str(), slurp(doc)) << "regenerate with: tabletop describe " << study->name()
-                                     << " --markdown > " << doc;
+    EXPECT_EQ(out.str(), slurp(doc))
+        << "regenerate with: tabletop describe " << study->name() << " --markdown > " << doc;
   }
 }
 

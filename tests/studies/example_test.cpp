@@ -76,12 +76,20 @@ TEST(ExampleAggregate, HandMadeTrialsGiveHandComputedTables) {
   harness::TrialTables tt;
   tt.trials = Table(std::vector<std::string>{"trial", "scene", "camera_height_m", "method",
                                              "status", "error", "rmse_hidden_m", "rmse_all_m"});
-  tt.trials.add({{"trial", std::int64_t{0}}, {"scene", std::int64_t{0}},
-                 {"camera_height_m", 0.3}, {"method", std::string("gp")},
-                 {"status", std::string("ok")}, {"rmse_hidden_m", 0.02}, {"rmse_all_m", 0.01}});
-  tt.trials.add({{"trial", std::int64_t{1}}, {"scene", std::int64_t{1}},
-                 {"camera_height_m", 0.3}, {"method", std::string("gp")},
-                 {"status", std::string("ok")}, {"rmse_hidden_m", 0.04}, {"rmse_all_m", 0.03}});
+  tt.trials.add({{"trial", std::int64_t{0}},
+                 {"scene", std::int64_t{0}},
+                 {"camera_height_m", 0.3},
+                 {"method", std::string("gp")},
+                 {"status", std::string("ok")},
+                 {"rmse_hidden_m", 0.02},
+                 {"rmse_all_m", 0.01}});
+  tt.trials.add({{"trial", std::int64_t{1}},
+                 {"scene", std::int64_t{1}},
+                 {"camera_height_m", 0.3},
+                 {"method", std::string("gp")},
+                 {"status", std::string("ok")},
+                 {"rmse_hidden_m", 0.04},
+                 {"rmse_all_m", 0.03}});
   tt.timings = Table(std::vector<std::string>{"trial", "method", "predict_s"});
   const harness::Aggregation agg = aggregate(Options(), tt);
   const Table& s = testing::table_named(agg, "summary");

@@ -19,9 +19,9 @@ Params resolve(const std::string& yaml) {
 }
 
 TEST(HeightMapsOptions, ParseIntoTheTypedStruct) {
-  const Options o = options().parse(
-      resolve("scenes: 3\ngrid:\n  resolutions: [60]\nvotes:\n  backend: octomap\n"
-              "camera:\n  baseline_m: 0.12\ngp:\n  methods: [sr, nearest]\n"));
+  const Options o =
+      options().parse(resolve("scenes: 3\ngrid:\n  resolutions: [60]\nvotes:\n  backend: octomap\n"
+                              "camera:\n  baseline_m: 0.12\ngp:\n  methods: [sr, nearest]\n"));
   EXPECT_EQ(o.scenes, 3);
   EXPECT_EQ(o.resolutions, std::vector<std::int64_t>{60});
   EXPECT_EQ(o.votes.backend, maps::VoxelBackend::kOctoMap);
@@ -38,10 +38,9 @@ TEST(HeightMapsPlan, TheGridIsScenesByResolutionsByRecognition) {
   const Params p = resolve("scenes: 2\ngrid:\n  resolutions: [40, 80]\n");
   const auto plan = make_plan(options().parse(p), p, {});
   ASSERT_EQ(plan->num_trials(), 2u * 2u * 2u);
-  EXPECT_EQ(plan->key_columns(),
-            (std::vector<std::string>{"scene", "resolution", "recognition"}));
-  EXPECT_EQ(plan->trial_key(5), (std::vector<Cell>{std::int64_t{1}, std::int64_t{40},
-                                                   std::string("with")}));
+  EXPECT_EQ(plan->key_columns(), (std::vector<std::string>{"scene", "resolution", "recognition"}));
+  EXPECT_EQ(plan->trial_key(5),
+            (std::vector<Cell>{std::int64_t{1}, std::int64_t{40}, std::string("with")}));
   EXPECT_EQ(plan->inner_key_columns(), std::vector<std::string>{"method"});
 }
 
@@ -72,7 +71,8 @@ struct PlaneProblem {
     x_train = cell_centres(map, train);
     x_held = cell_centres(map, held);
     y_train.resize(static_cast<Eigen::Index>(train.size()));
-    for (std::size_t k = 0; k < train.size(); ++k) y_train(static_cast<Eigen::Index>(k)) = height(train[k]);
+    for (std::size_t k = 0; k < train.size(); ++k)
+      y_train(static_cast<Eigen::Index>(k)) = height(train[k]);
   }
 };
 
@@ -83,8 +83,8 @@ TEST(HeightMapsMethods, EveryPredictorRecoversAPlaneBetweenItsSamples) {
   SubsetFit uniform(pp.o, pp.map, draw_subset(pp.o, pp.map, pp.train, false, ru));
   // Every height is above fusion.occupied_height_m (1 cm): the subset is 60 occupied cells.
   EXPECT_EQ(confidence.cells().size(), 60u);
-  Problem problem{pp.o, pp.map, pp.train, pp.x_train, pp.y_train, pp.held, pp.x_held,
-                  confidence, uniform};
+  Problem problem{pp.o,    pp.map,    pp.train,   pp.x_train, pp.y_train,
+                  pp.held, pp.x_held, confidence, uniform};
   for (const auto& name : predictors().names()) {
     const MethodOutcome mo = run_method(name, problem);
     ASSERT_EQ(mo.status, "ok") << name;
@@ -110,8 +110,8 @@ TEST(HeightMapsMethods, WithoutObservationsTheGpsReportNoData) {
   PlaneProblem pp;
   const std::vector<std::size_t> none;
   SubsetFit confidence(pp.o, pp.map, none), uniform(pp.o, pp.map, none);
-  Problem problem{pp.o, pp.map, pp.train, pp.x_train, pp.y_train, pp.held, pp.x_held,
-                  confidence, uniform};
+  Problem problem{pp.o,    pp.map,    pp.train,   pp.x_train, pp.y_train,
+                  pp.held, pp.x_held, confidence, uniform};
   EXPECT_EQ(run_method("sr", problem).status, "no_data: no observed cells to train on");
   EXPECT_EQ(run_method("sod_uniform", problem).status, "no_data: no observed cells to train on");
   EXPECT_EQ(run_method("nearest", problem).status, "ok");

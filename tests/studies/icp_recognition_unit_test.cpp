@@ -54,12 +54,12 @@ TEST(IcpMethods, TargetsShareTheCompletedSubsetAndWeighByPlausibility) {
 // Two views (can, can_lying) x two models x one target, from the true pose.
 harness::TrialTables hand_made() {
   harness::TrialTables tt;
-  tt.trials = Table(std::vector<std::string>{
-      "trial", "object", "orientation_deg", "target", "init", "model", "status", "error",
-      "init_kind", "true_model", "mse_m2", "rot_err_deg", "trans_err_m", "add_m", "adds_m",
-      "diameter_m", "pose_ok"});
-  auto add = [&](std::int64_t trial, const char* object, const char* model, double mse,
-                 bool truth, double adds) {
+  tt.trials = Table(std::vector<std::string>{"trial", "object", "orientation_deg", "target", "init",
+                                             "model", "status", "error", "init_kind", "true_model",
+                                             "mse_m2", "rot_err_deg", "trans_err_m", "add_m",
+                                             "adds_m", "diameter_m", "pose_ok"});
+  auto add = [&](std::int64_t trial, const char* object, const char* model, double mse, bool truth,
+                 double adds) {
     tt.trials.add({{"trial", trial},
                    {"object", std::string(object)},
                    {"orientation_deg", 0.0},
@@ -77,9 +77,9 @@ harness::TrialTables hand_made() {
                    {"diameter_m", 0.1},
                    {"pose_ok", truth ? Cell{std::int64_t{adds < 0.01}} : Cell{}}});
   };
-  add(0, "can", "can", 1e-6, true, 0.002);          // recognised
+  add(0, "can", "can", 1e-6, true, 0.002);  // recognised
   add(0, "can", "can_lying", 2e-6, false, 0);
-  add(1, "can_lying", "can", 1e-6, false, 0);       // recognised as its upright variant
+  add(1, "can_lying", "can", 1e-6, false, 0);  // recognised as its upright variant
   add(1, "can_lying", "can_lying", 3e-6, true, 0.02);
   return tt;
 }
@@ -102,8 +102,8 @@ TEST(IcpAggregate, RecognitionByLowestErrorWithMergedVariants) {
   const Table& pose = table_named(agg, "pose");
   ASSERT_EQ(pose.size(), 1u);
   EXPECT_NEAR(*pose.number(0, "mse_mm2_mean"), 2.0, 1e-9);  // (1 + 3) / 2 mm^2
-  EXPECT_EQ(*pose.number(0, "pose_ok"), 1);  // ADD-S 2 mm < 10 mm; 20 mm is not
-  EXPECT_EQ(*pose.number(0, "add_ok"), 1);   // ADD 4 mm < 10 mm; 40 mm is not
+  EXPECT_EQ(*pose.number(0, "pose_ok"), 1);                 // ADD-S 2 mm < 10 mm; 20 mm is not
+  EXPECT_EQ(*pose.number(0, "add_ok"), 1);                  // ADD 4 mm < 10 mm; 40 mm is not
   EXPECT_EQ(*pose.number(0, "rate"), 0.5);
   // Wilson 95% interval of 1 of 2: 0.0945 .. 0.9055.
   EXPECT_NEAR(*pose.number(0, "rate_ci95_low"), 0.0945, 1e-4);

@@ -18,10 +18,10 @@ Params resolve(const std::string& yaml) {
 }
 
 TEST(OccupancyOptions, ParseIntoTheTypedStruct) {
-  const Options o = options().parse(resolve(
-      "scenes: 4\nscene:\n  cols: 40\ncamera:\n  fov_deg: 60\n"
-      "gp:\n  kernels: [SE, NN]\n  free_samples: [100]\n  optimise: false\n"
-      "  init:\n    nn_sigma_per_cell: 0.1\n"));
+  const Options o =
+      options().parse(resolve("scenes: 4\nscene:\n  cols: 40\ncamera:\n  fov_deg: 60\n"
+                              "gp:\n  kernels: [SE, NN]\n  free_samples: [100]\n  optimise: false\n"
+                              "  init:\n    nn_sigma_per_cell: 0.1\n"));
   EXPECT_EQ(o.source, Source::kSynthetic);
   EXPECT_EQ(o.scenes, 4);
   EXPECT_EQ(o.scene.cols, 40);
@@ -55,18 +55,19 @@ TEST(OccupancyOptions, CrossKeyChecksNameTheKey) {
 }
 
 TEST(OccupancyPlan, TheGridIsScenesByFreeSamplesByKernels) {
-  const Params p = resolve("scenes: 2\ngp:\n  kernels: [SE, NN, RQ]\n  free_samples: [100, 200]\n"
-                           "eval:\n  example_free_samples: 100\n");
+  const Params p = resolve(
+      "scenes: 2\ngp:\n  kernels: [SE, NN, RQ]\n  free_samples: [100, 200]\n"
+      "eval:\n  example_free_samples: 100\n");
   const auto plan = make_plan(options().parse(p), p, {});
   ASSERT_EQ(plan->num_trials(), 2u * 2u * 3u);
   EXPECT_EQ(plan->key_columns(), (std::vector<std::string>{"scene", "kernel", "n_free"}));
   // The kernel varies fastest, then the sample count, then the scene.
-  EXPECT_EQ(plan->trial_key(0), (std::vector<Cell>{std::int64_t{0}, std::string("SE"),
-                                                   std::int64_t{100}}));
-  EXPECT_EQ(plan->trial_key(4), (std::vector<Cell>{std::int64_t{0}, std::string("NN"),
-                                                   std::int64_t{200}}));
-  EXPECT_EQ(plan->trial_key(11), (std::vector<Cell>{std::int64_t{1}, std::string("RQ"),
-                                                    std::int64_t{200}}));
+  EXPECT_EQ(plan->trial_key(0),
+            (std::vector<Cell>{std::int64_t{0}, std::string("SE"), std::int64_t{100}}));
+  EXPECT_EQ(plan->trial_key(4),
+            (std::vector<Cell>{std::int64_t{0}, std::string("NN"), std::int64_t{200}}));
+  EXPECT_EQ(plan->trial_key(11),
+            (std::vector<Cell>{std::int64_t{1}, std::string("RQ"), std::int64_t{200}}));
   const auto cols = plan->result_columns();
   EXPECT_EQ(cols.front(), "n_cells");
   EXPECT_EQ(cols.back(), "log_sigma");
@@ -76,10 +77,18 @@ TEST(OccupancyPlan, TheGridIsScenesByFreeSamplesByKernels) {
 // Two scenes, two kernels, one sample count; kernel NN fails on scene 1.
 harness::TrialTables hand_made() {
   harness::TrialTables tt;
-  std::vector<std::string> cols{"trial",          "scene",          "kernel",
-                                "n_free",         "status",         "error",
-                                "auc_all",        "auc_unobserved", "camera_auc_all",
-                                "camera_auc_unobserved", "optimizer_status", "laplace_converged"};
+  std::vector<std::string> cols{"trial",
+                                "scene",
+                                "kernel",
+                                "n_free",
+                                "status",
+                                "error",
+                                "auc_all",
+                                "auc_unobserved",
+                                "camera_auc_all",
+                                "camera_auc_unobserved",
+                                "optimizer_status",
+                                "laplace_converged"};
   for (const auto& h : hyperparameter_columns()) cols.push_back(h);
   tt.trials = Table(cols);
   auto add = [&](std::int64_t trial, std::int64_t scene, const char* kernel, const char* status,
@@ -105,11 +114,11 @@ harness::TrialTables hand_made() {
                                              "subset", "fpr", "tpr"});
   for (std::int64_t trial : {0, 2})
     for (double fpr : {0.0, 1.0})
-      tt.curves.add_row({trial, trial / 2, std::string("SE"), std::int64_t{100},
-                         std::string("SE"), std::string("all"), fpr,
+      tt.curves.add_row({trial, trial / 2, std::string("SE"), std::int64_t{100}, std::string("SE"),
+                         std::string("all"), fpr,
                          fpr == 0 ? 0.1 * static_cast<double>(trial) : 1.0});
-  tt.timings = Table(std::vector<std::string>{"trial", "scene", "kernel", "n_free", "fit_s",
-                                              "predict_s"});
+  tt.timings =
+      Table(std::vector<std::string>{"trial", "scene", "kernel", "n_free", "fit_s", "predict_s"});
   return tt;
 }
 

@@ -17,7 +17,7 @@ Params resolve(const std::string& yaml) {
 
 TEST(ShapeCompletionOptions, ParseIntoTheTypedStruct) {
   const Options d = options().parse(resolve("orientations_deg: [0]\n"));
-  EXPECT_EQ(d.objects, objects::catalogue());  // every catalogued object by default
+  EXPECT_EQ(d.objects, objects::catalogue());   // every catalogued object by default
   EXPECT_EQ(d.completion.symmetry.shifts, 33);  // the studies' default, not the module's 21
   EXPECT_EQ(d.completion.symmetry.max_shift_m, 0.08);
   const Options o = options().parse(

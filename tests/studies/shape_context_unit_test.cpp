@@ -57,11 +57,19 @@ TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
   tt.trials = Table(std::vector<std::string>{"trial", "training_set", "model", "status", "error",
                                              "auc", "best_accuracy", "repeat_h", "robust_1",
                                              "robust_2", "robust_3"});
-  tt.trials.add({{"trial", std::int64_t{0}}, {"training_set", std::string("pencils")},
-                 {"model", std::string("SCSVM")}, {"status", std::string("ok")}, {"auc", 0.9},
-                 {"best_accuracy", 0.8}, {"robust_1", 0.1}, {"robust_3", 0.3}});
-  tt.trials.add({{"trial", std::int64_t{1}}, {"training_set", std::string("mugs_cups")},
-                 {"model", std::string("OrigLog")}, {"status", std::string("ok")}, {"auc", 0.7},
+  tt.trials.add({{"trial", std::int64_t{0}},
+                 {"training_set", std::string("pencils")},
+                 {"model", std::string("SCSVM")},
+                 {"status", std::string("ok")},
+                 {"auc", 0.9},
+                 {"best_accuracy", 0.8},
+                 {"robust_1", 0.1},
+                 {"robust_3", 0.3}});
+  tt.trials.add({{"trial", std::int64_t{1}},
+                 {"training_set", std::string("mugs_cups")},
+                 {"model", std::string("OrigLog")},
+                 {"status", std::string("ok")},
+                 {"auc", 0.7},
                  {"best_accuracy", 0.6}});
   const harness::Aggregation agg = aggregate(Options(), tt);
   EXPECT_EQ(table_named(agg, "auc").to_csv(),

@@ -13,8 +13,8 @@ namespace tabletop::studies::example {
 const std::vector<std::string>& method_names();
 
 struct ProfileOptions {
-  int cells = 100;          // along the 1 m line
-  int boxes = 3;            // per scene
+  int cells = 100;  // along the 1 m line
+  int boxes = 3;    // per scene
   double max_height_m = 0.2;
 };
 
@@ -22,7 +22,7 @@ struct Options {
   int scenes = 20;
   ProfileOptions profile;
   std::vector<double> camera_heights_m{0.3, 0.6};  // a factor of the trial grid
-  double noise_m = 0.005;                            // std of the height measurements
+  double noise_m = 0.005;                          // std of the height measurements
   std::vector<std::string> methods = method_names();
 };
 

@@ -75,8 +75,9 @@ class ExamplePlan final : public harness::GridPlan {
     Eigen::VectorXd query(static_cast<Eigen::Index>(truth.size()));
     for (std::size_t c = 0; c < truth.size(); ++c) {
       query(static_cast<Eigen::Index>(c)) = (static_cast<double>(c) + 0.5) / truth.size();
-      if (seen[c]) xs.push_back(query(static_cast<Eigen::Index>(c))),
-          ys.push_back(truth[c] + noise_rng.normal(0, o_.noise_m));
+      if (seen[c])
+        xs.push_back(query(static_cast<Eigen::Index>(c))),
+            ys.push_back(truth[c] + noise_rng.normal(0, o_.noise_m));
     }
     const Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(xs.data(), xs.size());
     const Eigen::VectorXd y = Eigen::Map<Eigen::VectorXd>(ys.data(), ys.size());

@@ -68,13 +68,13 @@ Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
        summarise_long(t, {"resolution", "recognition", "method"},
                       {"smse_pred_truth_all", "smse_pred_truth_observed", "smse_pred_obs",
                        "smse_obs_truth", "msll_all", "msll_observed", "coverage"})});
-  agg.tables.push_back({"method_table",
-                        "Prediction of every cell against the ground truth: mean ± std across "
-                        "scenes of SMSE and MSLL per method, resolution and recognition (lower "
-                        "is better)",
-                        pivot(t, {"method"}, {"resolution", "recognition"},
-                              {mean_std("smse_all", "smse_pred_truth_all"),
-                               mean_std("msll_all", "msll_all")})});
+  agg.tables.push_back(
+      {"method_table",
+       "Prediction of every cell against the ground truth: mean ± std across "
+       "scenes of SMSE and MSLL per method, resolution and recognition (lower "
+       "is better)",
+       pivot(t, {"method"}, {"resolution", "recognition"},
+             {mean_std("smse_all", "smse_pred_truth_all"), mean_std("msll_all", "msll_all")})});
   agg.tables.push_back({"timing",
                         "Wall time per prediction of the whole map (including the method's fit) "
                         "[s], one BLAS thread",

@@ -13,8 +13,8 @@ namespace tabletop::studies::height_maps {
 struct FusedMap {
   int cols = 0, rows = 0;
   double cell_m = 0;
-  std::vector<double> truth;            // every cell (empty for a recorded scene)
-  std::vector<double> mean, variance;   // fused height and its variance (NaN where unknown)
+  std::vector<double> truth;           // every cell (empty for a recorded scene)
+  std::vector<double> mean, variance;  // fused height and its variance (NaN where unknown)
   std::vector<std::uint8_t> known;
 };
 

@@ -59,11 +59,10 @@ Prediction sod_uniform(Problem& p) {
 Prediction sr(Problem& p) {
   const gp::GpRegressor* g = p.confidence.gp();
   if (!g) return no_data(&p.confidence);
-  const gp::SrPosterior post = gp::sr_posterior(g->kernel(), g->noise_std(),
-                                                p.confidence.inducing(), p.x_train, p.y_train);
+  const gp::SrPosterior post =
+      gp::sr_posterior(g->kernel(), g->noise_std(), p.confidence.inducing(), p.x_train, p.y_train);
   if (!post.ok) return failed("not_pd", "SR system not positive definite", &p.confidence);
-  return from(gp::sr_predict(g->kernel(), p.confidence.inducing(), post, p.x_query),
-              &p.confidence);
+  return from(gp::sr_predict(g->kernel(), p.confidence.inducing(), post, p.x_query), &p.confidence);
 }
 
 Prediction fitc(Problem& p) {
@@ -91,8 +90,8 @@ Prediction fitc_grid(Problem& p) {
   const auto inducing = [&](int n) {
     const double extent = n * m.cell_m;
     const double wanted = std::ceil(extent / (p.o.gp.grid_spacing * ell));
-    const int count = static_cast<int>(
-        std::clamp(wanted, 2.0, static_cast<double>(p.o.gp.grid_max_per_axis)));
+    const int count =
+        static_cast<int>(std::clamp(wanted, 2.0, static_cast<double>(p.o.gp.grid_max_per_axis)));
     return gp::inducing_axis(0.0, extent, count);
   };
   const gp::GridSeParams params{.length_scale_x = ell,
@@ -157,8 +156,8 @@ const std::vector<std::string>& method_names() {
 }
 
 std::vector<std::size_t> draw_subset(const Options& o, const FusedMap& m,
-                                     const std::vector<std::size_t>& candidates,
-                                     bool by_confidence, Rng& rng) {
+                                     const std::vector<std::size_t>& candidates, bool by_confidence,
+                                     Rng& rng) {
   std::vector<double> w_free(candidates.size(), 0.0), w_occ(candidates.size(), 0.0);
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const std::size_t c = candidates[k];

@@ -20,8 +20,8 @@ namespace tabletop::studies::height_maps {
 /// The training subset: free and occupied cells of `candidates` drawn separately (a fused height
 /// above fusion.occupied_height_m is occupied), by confidence (weight 1 / variance) or uniformly.
 std::vector<std::size_t> draw_subset(const Options& o, const FusedMap& m,
-                                     const std::vector<std::size_t>& candidates,
-                                     bool by_confidence, Rng& rng);
+                                     const std::vector<std::size_t>& candidates, bool by_confidence,
+                                     Rng& rng);
 
 /// An SE GP on a training subset, its hyperparameters learned by the exact GP; fitted when a
 /// method first asks for it and shared by the methods that use it.
@@ -77,10 +77,10 @@ const harness::MethodTable<Predictor>& predictors();
 /// One method's prediction with its cost and what the scores need.
 struct MethodOutcome {
   Prediction prediction;
-  std::string status;                   // "ok", or the outcome and its message
-  std::vector<double> noisy_variance;   // + the noise variance: the predictive variance of y
+  std::string status;                  // "ok", or the outcome and its message
+  std::vector<double> noisy_variance;  // + the noise variance: the predictive variance of y
   const gp::GpRegressor* hyperparameters = nullptr;
-  double seconds = 0;                   // the prediction and the subset fit it used
+  double seconds = 0;  // the prediction and the subset fit it used
 };
 /// Runs `method` on the problem; an exception is the outcome "error".
 MethodOutcome run_method(const std::string& method, Problem& problem);

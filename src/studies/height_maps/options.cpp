@@ -74,8 +74,7 @@ void declare(OptionSchema<O>& s) {
         &G::init_length_scale_m);
   s.add("gp.init.signal_std_m", {1e-4, 10.0}, "Initial SE signal std [m].", &O::gp,
         &G::init_signal_std_m);
-  s.add("gp.init.noise_std_m", {1e-5, 1.0}, "Initial noise std [m].", &O::gp,
-        &G::init_noise_std_m);
+  s.add("gp.init.noise_std_m", {1e-5, 1.0}, "Initial noise std [m].", &O::gp, &G::init_noise_std_m);
   s.add("gp.max_iterations", {1, 10000}, "L-BFGS iterations of the hyperparameter fit.", &O::gp,
         &G::max_iterations);
   s.add("gp.compact_support_factor", {0.5, 20.0},
@@ -85,8 +84,8 @@ void declare(OptionSchema<O>& s) {
         "fitc_grid: spacing of the inducing grid in learned SE length scales.", &O::gp,
         &G::grid_spacing);
   s.add("gp.grid_max_per_axis", {2, 128},
-        "fitc_grid: at most this many inducing inputs per axis (the grid has its square).",
-        &O::gp, &G::grid_max_per_axis);
+        "fitc_grid: at most this many inducing inputs per axis (the grid has its square).", &O::gp,
+        &G::grid_max_per_axis);
   s.add("gp.compact_variance", "Compute the compact GP's predictive variance (slow on large maps).",
         &O::gp, &G::compact_variance);
   s.when("source", "synthetic", [&] {

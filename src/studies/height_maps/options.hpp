@@ -32,9 +32,9 @@ struct CameraOptions {
 struct FusionOptions {
   double sigma1_m = 0.01;  // stereo height std at cost 1
   std::vector<std::string> recognition{"without", "with"};
-  double sigma2_m = 0.01;             // recognition height std scale
-  double footprint_sigma_m = 0.005;   // std of the recognition footprint's blur
-  double occupied_height_m = 0.01;    // a fused height above this counts as occupied (sampling)
+  double sigma2_m = 0.01;            // recognition height std scale
+  double footprint_sigma_m = 0.005;  // std of the recognition footprint's blur
+  double occupied_height_m = 0.01;   // a fused height above this counts as occupied (sampling)
 };
 
 struct GpOptions {

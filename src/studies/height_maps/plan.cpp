@@ -108,8 +108,7 @@ class SyntheticPlan final : public harness::GridPlan {
       out.timing_rows.push_back(t.cells());
       if (ok) example.emplace_back(method, std::move(mo.prediction.mean));
     }
-    if (static_cast<int>(s) == o_.example_scene && r == 0 &&
-        g + 1 == o_.fusion.recognition.size())
+    if (static_cast<int>(s) == o_.example_scene && r == 0 && g + 1 == o_.fusion.recognition.size())
       out.artifacts["example/example_map.csv"] = example_table(m, example).to_csv();
     return out;
   }
@@ -163,8 +162,8 @@ class RecordedPlan final : public harness::GridPlan {
   RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
       : GridPlan(TrialGrid().add("scene", scene_names(scenes)),
                  {.inner_keys = {"method"},
-                  .results = {"method_status", "n_cells", "n_observed", "folds",
-                              "coverage_heldout", "smse_heldout", "msll_heldout"},
+                  .results = {"method_status", "n_cells", "n_observed", "folds", "coverage_heldout",
+                              "smse_heldout", "msll_heldout"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed),
@@ -248,10 +247,9 @@ std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
                                          const harness::RunEnv& env) {
   std::vector<RecordedScene> scenes;
   for (const auto& file : recorded::files(o.recorded.folder, env, p))
-    scenes.push_back(
-        {file.filename().string(),
-         fuse_recorded(o, recorded::load_table_scene(file, o.recorded.plane_inlier_distance_m,
-                                                     env.seed))});
+    scenes.push_back({file.filename().string(),
+                      fuse_recorded(o, recorded::load_table_scene(
+                                           file, o.recorded.plane_inlier_distance_m, env.seed))});
   return scenes;
 }
 

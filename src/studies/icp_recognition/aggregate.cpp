@@ -92,8 +92,8 @@ Table pose_table(const Options& o, const Table& t) {
     cols.push_back(std::move(c));
   const Outcome add = add_outcome(o.success_adds);
   cols.push_back(count("add_ok", {.test = [add](const Table& t, std::size_t r) {
-                                    return add(t, r).value_or(false);
-                                  }}));
+                         return add(t, r).value_or(false);
+                       }}));
   cols.push_back({"add_rate", [add](const Table& t, const std::vector<std::size_t>& rows) {
                     std::size_t k = 0, n = 0;
                     for (auto r : rows) {
@@ -119,8 +119,7 @@ Table per_orientation_table(const Table& t, const std::string& view_col) {
   };
   for (auto r : rows_where(t, {.equal = {{"true_model", "1"}, {"init_kind", "condition"}}}))
     out.add_row({t.text(r, "target"), t.text(r, "init"), t.text(r, "object"), t.text(r, view_col),
-                 scaled(r, "mse_m2", 1e6), scaled(r, "adds_m", 1e3),
-                 scaled(r, "rot_err_deg", 1)});
+                 scaled(r, "mse_m2", 1e6), scaled(r, "adds_m", 1e3), scaled(r, "rot_err_deg", 1)});
   return out;
 }
 
@@ -158,10 +157,10 @@ struct RecognitionTables {
   Table rates{std::vector<std::string>{"init", "target", "correct", "n", "rate", "ci95_low",
                                        "ci95_high", "correct_merged", "n_merged", "rate_merged",
                                        "merged_ci95_low", "merged_ci95_high"}};
-  Table layout, confusion{std::vector<std::string>{"target", "init", "true_object", "predicted",
-                                                   "count"}};
-  Table f1{std::vector<std::string>{"target", "init", "class", "support", "predicted",
-                                    "precision", "recall", "f1"}};
+  Table layout,
+      confusion{std::vector<std::string>{"target", "init", "true_object", "predicted", "count"}};
+  Table f1{std::vector<std::string>{"target", "init", "class", "support", "predicted", "precision",
+                                    "recall", "f1"}};
   Table mcnemar{std::vector<std::string>{"init", "a", "b", "only_a", "only_b", "p_value"}};
 };
 
@@ -282,9 +281,9 @@ void add_recognition(const Options& o, const Table& t, const std::string& view_c
 // order), initial yaw and shift.
 void add_basin(const Options& o, const Table& t, Aggregation& agg) {
   const auto targets = distinct_values(t, "target");
-  auto groups = group_by(t, {"target", "init_yaw_deg", "init_shift_m"},
-                         {.equal = {{"init_kind", "sweep"}}},
-                         {.order = GroupOrder::kFirstAppearance});
+  auto groups =
+      group_by(t, {"target", "init_yaw_deg", "init_shift_m"}, {.equal = {{"init_kind", "sweep"}}},
+               {.order = GroupOrder::kFirstAppearance});
   if (groups.empty()) return;
   auto rank = [&](const Group& g) {
     const std::string tg = format_cell(g.key[0]);

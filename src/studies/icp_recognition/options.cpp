@@ -23,9 +23,8 @@ void declare(OptionSchema<O>& s) {
   });
   s.when("source", "recorded", [&] {
     using R = RecordedOptions;
-    s.add("recorded.dir",
-          "YCB-Video folder with frames/ and models/ (relative: to the data root).", &O::recorded,
-          &R::dir);
+    s.add("recorded.dir", "YCB-Video folder with frames/ and models/ (relative: to the data root).",
+          &O::recorded, &R::dir);
     s.add("recorded.max_views", {0, 100000},
           "Use the first this many labelled objects of the frames (0: all).", &O::recorded,
           &R::max_views);
@@ -48,8 +47,7 @@ void declare(OptionSchema<O>& s) {
         "completed and weighted targets (0: all).",
         &O::data_points);
   using I = registration::IcpParams;
-  s.add("icp.max_iterations", {1, 100000}, "ICP iterations at most.", &O::icp,
-        &I::max_iterations);
+  s.add("icp.max_iterations", {1, 100000}, "ICP iterations at most.", &O::icp, &I::max_iterations);
   s.add("icp.relative_tolerance", {0.0, 1.0},
         "ICP stops when an iteration lowers the (weighted) mean squared error by less than this "
         "fraction.",

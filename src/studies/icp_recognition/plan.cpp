@@ -79,10 +79,9 @@ class IcpPlan : public harness::GridPlan {
   IcpPlan(const Options& o, const harness::RunEnv& env, TrialGrid grid)
       : GridPlan(std::move(grid),
                  {.inner_keys = {"target", "init", "model"},
-                  .results = {"init_kind", "init_yaw_deg", "init_shift_m", "true_model",
-                              "points", "mse_m2", "iterations", "converged", "queries",
-                              "rot_err_deg", "trans_err_m", "add_m", "adds_m", "diameter_m",
-                              "pose_ok"},
+                  .results = {"init_kind", "init_yaw_deg", "init_shift_m", "true_model", "points",
+                              "mse_m2", "iterations", "converged", "queries", "rot_err_deg",
+                              "trans_err_m", "add_m", "adds_m", "diameter_m", "pose_ok"},
                   .timings = {"stage", "seconds", "registrations", "queries"}}),
         o_(o),
         seed_(env.seed) {}
@@ -98,8 +97,10 @@ class IcpPlan : public harness::GridPlan {
     }
     if (o_.write_clouds) write_cloud(i, pv, out);
     const shape::Completion& c = pv.completion;
-    const std::vector<std::size_t> original = subset(c.original.size(), "icp-recognition/subset-original", i);
-    const std::vector<std::size_t> completed = subset(c.points.size(), "icp-recognition/subset-completed", i);
+    const std::vector<std::size_t> original =
+        subset(c.original.size(), "icp-recognition/subset-original", i);
+    const std::vector<std::size_t> completed =
+        subset(c.points.size(), "icp-recognition/subset-completed", i);
     // The model indices (built per trial: nothing mutable is shared between threads).
     std::map<std::size_t, registration::ModelIndex> index;
     for (std::size_t k = 0; k < models_.size(); ++k)
@@ -151,8 +152,9 @@ class IcpPlan : public harness::GridPlan {
 
   // Every model from every condition, then the true model from every sweep pose (each in a
   // seeded random shift direction).
-  std::vector<Start> initial_poses(std::size_t i, const PreparedView& pv,
-                                   const std::map<std::size_t, registration::ModelIndex>& index) const {
+  std::vector<Start> initial_poses(
+      std::size_t i, const PreparedView& pv,
+      const std::map<std::size_t, registration::ModelIndex>& index) const {
     std::vector<Start> starts;
     for (double cond : o_.init_yaw_deg)
       for (const auto& [k, unused] : index)
@@ -175,8 +177,9 @@ class IcpPlan : public harness::GridPlan {
                    const PreparedView& pv, const registration::ModelIndex& index) const {
     const Model& m = models_[s.model];
     const Eigen::Isometry3d initial =
-        turn_about(pv.centre, s.yaw_deg * kPi / 180,
-                   s.shift_m * Eigen::Vector2d(std::cos(s.direction_rad), std::sin(s.direction_rad))) *
+        turn_about(
+            pv.centre, s.yaw_deg * kPi / 180,
+            s.shift_m * Eigen::Vector2d(std::cos(s.direction_rad), std::sin(s.direction_rad))) *
         pv.base[s.model];
     const registration::IcpResult res =
         registration::icp(index, target.points, target.weights, initial, o_.icp);
@@ -237,8 +240,9 @@ class SyntheticPlan final : public IcpPlan {
  public:
   SyntheticPlan(const Options& o, const harness::RunEnv& env, std::vector<objects::Object> objs)
       : IcpPlan(o, env,
-                TrialGrid().add("object", object_names(objs)).add("orientation_deg",
-                                                                   o.orientations_deg)),
+                TrialGrid()
+                    .add("object", object_names(objs))
+                    .add("orientation_deg", o.orientations_deg)),
         objects_(std::move(objs)) {
     for (std::size_t k = 0; k < objects_.size(); ++k) {
       Rng rng = Rng::derive(seed_, "icp-recognition/model", k);
@@ -295,7 +299,8 @@ Frames read_frames(const Options& o, const Params& p, const harness::RunEnv& env
   for (const auto& id : io::ycb_video_frame_ids(dir / "frames")) {
     f.frames.push_back(io::read_ycb_video_frame(dir / "frames", id, names));
     for (std::size_t k = 0; k < f.frames.back().objects.size(); ++k)
-      if (max_views == 0 || f.views.size() < max_views) f.views.emplace_back(f.frames.size() - 1, k);
+      if (max_views == 0 || f.views.size() < max_views)
+        f.views.emplace_back(f.frames.size() - 1, k);
   }
   return f;
 }

@@ -45,7 +45,8 @@ Table auc_table(const Table& t, const std::vector<Subset>& subs) {
   const auto kernels = distinct_values(t, "kernel");
   for (const auto& s : subs)
     for (const auto& f : distinct_values(t, "n_free")) {
-      for (const auto& k : kernels) add_summary(out, {k, f, s.name}, values(t, s.gp_metric, at(k, f)));
+      for (const auto& k : kernels)
+        add_summary(out, {k, f, s.name}, values(t, s.gp_metric, at(k, f)));
       if (!kernels.empty())
         add_summary(out, {std::string("camera"), f, s.name},
                     values(t, s.camera_metric, at(kernels.front(), f)));
@@ -67,9 +68,9 @@ Table camera_vs_gp(const Table& t, const std::vector<Subset>& subs) {
         const Summary sd = summarize(d);
         const PairedTest w = wilcoxon_signed_rank(g, c);
         out.add_row({k, f, s.name, static_cast<std::int64_t>(sd.n), number_cell(summarize(c).mean),
-                     number_cell(summarize(g).mean), number_cell(sd.mean),
-                     number_cell(sd.ci95_low), number_cell(sd.ci95_high),
-                     static_cast<std::int64_t>(w.wins_a), number_cell(w.p_value)});
+                     number_cell(summarize(g).mean), number_cell(sd.mean), number_cell(sd.ci95_low),
+                     number_cell(sd.ci95_high), static_cast<std::int64_t>(w.wins_a),
+                     number_cell(w.p_value)});
       }
   return out;
 }
@@ -104,12 +105,12 @@ Table paired_kernels(const Table& t, const std::string& metric) {
 // How the optimiser ended, per kernel and sample count (every trial counted).
 Table optimizer_table(const Table& t) {
   auto status = [](const char* s) { return Where{.equal = {{"optimizer_status", s}}}; };
-  return summarise(t, {"kernel", "n_free"},
-                   {count("trials"), count("ok", Where{}), count("convergence", status("CONVERGENCE")),
-                    count("no_convergence", status("NO_CONVERGENCE")),
-                    count("failure", status("FAILURE")),
-                    count("laplace_not_converged", {.equal = {{"laplace_converged", "0"}}})},
-                   Where::all(), {.keep_empty = true});
+  return summarise(
+      t, {"kernel", "n_free"},
+      {count("trials"), count("ok", Where{}), count("convergence", status("CONVERGENCE")),
+       count("no_convergence", status("NO_CONVERGENCE")), count("failure", status("FAILURE")),
+       count("laplace_not_converged", {.equal = {{"laplace_converged", "0"}}})},
+      Where::all(), {.keep_empty = true});
 }
 
 // Vertically averaged ROC curves over the ok trials (Fawcett 2006).
@@ -126,13 +127,13 @@ Table roc_mean(const harness::TrialTables& tt) {
 }
 
 Table timing_table(const Table& timings) {
-  return summarise(timings, {"kernel", "n_free"},
-                   {stat("n", "fit_s", Stat::kN), stat("fit_s_mean", "fit_s", Stat::kMean),
-                    stat("fit_s_std", "fit_s", Stat::kStd),
-                    stat("fit_s_median", "fit_s", Stat::kMedian),
-                    stat("predict_s_mean", "predict_s", Stat::kMean),
-                    stat("predict_s_median", "predict_s", Stat::kMedian)},
-                   Where::all(), {.keep_empty = true});
+  return summarise(
+      timings, {"kernel", "n_free"},
+      {stat("n", "fit_s", Stat::kN), stat("fit_s_mean", "fit_s", Stat::kMean),
+       stat("fit_s_std", "fit_s", Stat::kStd), stat("fit_s_median", "fit_s", Stat::kMedian),
+       stat("predict_s_mean", "predict_s", Stat::kMean),
+       stat("predict_s_median", "predict_s", Stat::kMedian)},
+      Where::all(), {.keep_empty = true});
 }
 
 void add_figures(const Options& o, harness::Aggregation& agg) {
@@ -140,10 +141,13 @@ void add_figures(const Options& o, harness::Aggregation& agg) {
   const std::string ex_free = std::to_string(example_free_samples(o));
   const std::string ex_kernel = example_kernel(o);
   const std::string metric = main_metric(o);
-  Json roc_k{{"kind", "roc"},         {"table", "tables/roc_mean.csv"},
-             {"series", "method"},    {"filter", {{"n_free", ex_free}}},
-             {"facet", "subset"},
-             {"title", "ROC of every kernel and the camera-only grid, " + ex_free + " free samples"}};
+  Json roc_k{
+      {"kind", "roc"},
+      {"table", "tables/roc_mean.csv"},
+      {"series", "method"},
+      {"filter", {{"n_free", ex_free}}},
+      {"facet", "subset"},
+      {"title", "ROC of every kernel and the camera-only grid, " + ex_free + " free samples"}};
   agg.figures.push_back({"roc_kernels",
                          "Mean ROC curves of all kernels and of the camera-only grid at " +
                              ex_free + " free samples.",
@@ -159,12 +163,9 @@ void add_figures(const Options& o, harness::Aggregation& agg) {
       {"roc_samples",
        "Mean ROC curves of " + ex_kernel + " for each number of free training samples.",
        roc_s.dump()});
-  Json box{{"kind", "box"},
-           {"table", "trials.csv"},
-           {"value", metric},
-           {"group", "kernel"},
-           {"hue", "n_free"},
-           {"title", metric + " per kernel and free-sample count"},
+  Json box{{"kind", "box"},   {"table", "trials.csv"},
+           {"value", metric}, {"group", "kernel"},
+           {"hue", "n_free"}, {"title", metric + " per kernel and free-sample count"},
            {"ylabel", "AUC"}};
   agg.figures.push_back(
       {"auc_box",
@@ -206,9 +207,8 @@ std::string notes(const Options& o) {
          "trials.csv is the mean predicted p(occ) of the occluded cells. The camera-only "
          "baseline gives a held-out cell p = 0.5, hence AUC 0.5.";
   } else {
-    n << "Synthetic scenes: " << o.scenes << " scenes of " << o.scene.cols << " x "
-      << o.scene.rows << " cells with " << o.scene.objects << " objects, "
-      << o.camera.observations
+    n << "Synthetic scenes: " << o.scenes << " scenes of " << o.scene.cols << " x " << o.scene.rows
+      << " cells with " << o.scene.objects << " objects, " << o.camera.observations
       << " camera observations from the left. `auc_all` is over every cell, "
          "`auc_unobserved` over the cells the camera gave no evidence for (the camera-only "
          "grid has p = 0.5 there, so its AUC on them is 0.5 by construction).";

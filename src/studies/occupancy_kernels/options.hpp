@@ -18,10 +18,10 @@ namespace tabletop::studies::occupancy_kernels {
 enum class Source { kSynthetic, kRecorded };
 
 struct CameraOptions {
-  int observations = 3;          // all from one position
-  double offset_cells = 10.0;    // distance to the left of the grid's left column [cells]
-  double max_heading_deg = 30.0; // viewing directions uniform in +/- this about the x axis [deg]
-  maps::BeamSensorParams beam;   // field of view, beams, range noise, inverse sensor model
+  int observations = 3;           // all from one position
+  double offset_cells = 10.0;     // distance to the left of the grid's left column [cells]
+  double max_heading_deg = 30.0;  // viewing directions uniform in +/- this about the x axis [deg]
+  maps::BeamSensorParams beam;    // field of view, beams, range noise, inverse sensor model
 };
 
 struct GpOptions {

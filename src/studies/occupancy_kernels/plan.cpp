@@ -86,8 +86,7 @@ class KernelPlan : public harness::GridPlan {
   }
 
   TrainingSet draw_training(const std::vector<Eigen::Vector2d>& coords,
-                            const std::vector<double>& prob, std::int64_t n_free,
-                            Rng& rng) const {
+                            const std::vector<double>& prob, std::int64_t n_free, Rng& rng) const {
     const auto sel = maps::select_training_cells(
         prob, static_cast<std::size_t>(o_.gp.max_occupied_samples),
         static_cast<std::size_t>(n_free), rng, o_.gp.sampling == "confidence");
@@ -153,10 +152,9 @@ class SyntheticPlan final : public KernelPlan {
  public:
   SyntheticPlan(const Options& o, const harness::RunEnv& env)
       : KernelPlan(o, env, scene_numbers(o.scenes),
-                   {"n_cells", "n_observed", "n_unobserved", "n_occupied",
-                    "n_occupied_unobserved", "n_train", "n_train_occupied", "n_train_free",
-                    "auc_all", "auc_unobserved", "auc_observed", "camera_auc_all",
-                    "camera_auc_unobserved"}),
+                   {"n_cells", "n_observed", "n_unobserved", "n_occupied", "n_occupied_unobserved",
+                    "n_train", "n_train_occupied", "n_train_free", "auc_all", "auc_unobserved",
+                    "auc_observed", "camera_auc_all", "camera_auc_unobserved"}),
         example_kernel_(example_kernel(o)),
         example_free_(example_free_samples(o)) {}
 
@@ -185,7 +183,8 @@ class SyntheticPlan final : public KernelPlan {
         Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(n_free));
     const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
     Eigen::MatrixXd all(static_cast<Eigen::Index>(n), 2);
-    for (std::size_t c = 0; c < n; ++c) all.row(static_cast<Eigen::Index>(c)) = coords[c].transpose();
+    for (std::size_t c = 0; c < n; ++c)
+      all.row(static_cast<Eigen::Index>(c)) = coords[c].transpose();
     const GpOutcome gp = fit_and_predict(kernel, train.x, train.y, all);
 
     std::vector<int> truth(scene.occupied.begin(), scene.occupied.end());
@@ -402,10 +401,10 @@ std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
   for (const auto& file : recorded::files(o.recorded.folder, env, p)) {
     const recorded::TableScene ts =
         recorded::load_table_scene(file, o.recorded.plane_inlier_distance_m, env.seed);
-    scenes.push_back({file.filename().string(),
-                      maps::project_cloud_to_grid(ts.cloud.points, ts.cloud.sensor_origin,
-                                                  ts.plane.normal, ts.plane.offset,
-                                                  ts.plane.inliers, o.recorded.grid)});
+    scenes.push_back(
+        {file.filename().string(),
+         maps::project_cloud_to_grid(ts.cloud.points, ts.cloud.sensor_origin, ts.plane.normal,
+                                     ts.plane.offset, ts.plane.inliers, o.recorded.grid)});
   }
   return scenes;
 }

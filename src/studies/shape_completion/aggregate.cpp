@@ -26,23 +26,24 @@ Column mesh_stat(std::string name, std::string metric, Stat s, bool mm = false) 
 Table summary_table(const Table& t) {
   Column empty{"empty", [](const Table& t, const std::vector<std::size_t>& rows) {
                  std::int64_t n = 0;
-                 for (auto r : rows) n += !(kMeshOk.matches(t, r) && t.number(r, "centroid_error_pct"));
+                 for (auto r : rows)
+                   n += !(kMeshOk.matches(t, r) && t.number(r, "centroid_error_pct"));
                  return Cell{n};
                }};
-  return summarise(t, {"search", "method"},
-                   {count("meshes"), empty,
-                    mesh_stat("median_dev_mm_mean", "dev_median_m", Stat::kMean, true),
-                    mesh_stat("ci95_low", "dev_median_m", Stat::kCi95Low, true),
-                    mesh_stat("ci95_high", "dev_median_m", Stat::kCi95High, true),
-                    mesh_stat("median_dev_mm_median", "dev_median_m", Stat::kMedian, true),
-                    mesh_stat("mean_dev_mm_mean", "dev_mean_m", Stat::kMean, true),
-                    mesh_stat("q3_dev_mm_mean", "dev_q3_m", Stat::kMean, true),
-                    mesh_stat("max_dev_mm_mean", "dev_max_m", Stat::kMean, true),
-                    mesh_stat("faces_mean", "faces", Stat::kMean),
-                    mesh_stat("centroid_error_pct_mean", "centroid_error_pct", Stat::kMean),
-                    mesh_stat("centroid_ci95_low", "centroid_error_pct", Stat::kCi95Low),
-                    mesh_stat("centroid_ci95_high", "centroid_error_pct", Stat::kCi95High)},
-                   {.present = {"bbox_diagonal_m"}});
+  return summarise(
+      t, {"search", "method"},
+      {count("meshes"), empty, mesh_stat("median_dev_mm_mean", "dev_median_m", Stat::kMean, true),
+       mesh_stat("ci95_low", "dev_median_m", Stat::kCi95Low, true),
+       mesh_stat("ci95_high", "dev_median_m", Stat::kCi95High, true),
+       mesh_stat("median_dev_mm_median", "dev_median_m", Stat::kMedian, true),
+       mesh_stat("mean_dev_mm_mean", "dev_mean_m", Stat::kMean, true),
+       mesh_stat("q3_dev_mm_mean", "dev_q3_m", Stat::kMean, true),
+       mesh_stat("max_dev_mm_mean", "dev_max_m", Stat::kMean, true),
+       mesh_stat("faces_mean", "faces", Stat::kMean),
+       mesh_stat("centroid_error_pct_mean", "centroid_error_pct", Stat::kMean),
+       mesh_stat("centroid_ci95_low", "centroid_error_pct", Stat::kCi95Low),
+       mesh_stat("centroid_ci95_high", "centroid_error_pct", Stat::kCi95High)},
+      {.present = {"bbox_diagonal_m"}});
 }
 
 // The searches that have a panel: every one but "none" (Delaunay and the cloud appear in each).
@@ -82,9 +83,9 @@ Table per_object_table(const Table& t) {
       for (const auto& m : distinct_values(t, "method")) {
         if (m == "cloud") continue;
         const std::string s = m == "delaunay" ? "none" : panel;
-        std::vector<double> v = values(
-            t, "dev_median_m",
-            {.equal = {{"search", s}, {"method", m}, {"object", o}, {"mesh_status", "ok"}}});
+        std::vector<double> v =
+            values(t, "dev_median_m",
+                   {.equal = {{"search", s}, {"method", m}, {"object", o}, {"mesh_status", "ok"}}});
         for (auto& x : v) x *= 1000;
         const Summary sm = summarize(v);
         if (sm.n == 0) continue;
@@ -112,9 +113,9 @@ PlausibilityFit plausibility_fit(const Options& o, const Table& t) {
       poisson_name(static_cast<int>(*std::max_element(depths.begin(), depths.end())), false);
   for (const auto& s : panels_of(t)) {
     std::vector<double> x, y;
-    for (auto r : rows_where(t, {.equal = {{"search", s}, {"method", pf.method},
-                                           {"mesh_status", "ok"}},
-                                 .present = {"plausibility", "dev_median_norm"}})) {
+    for (auto r :
+         rows_where(t, {.equal = {{"search", s}, {"method", pf.method}, {"mesh_status", "ok"}},
+                       .present = {"plausibility", "dev_median_norm"}})) {
       x.push_back(*t.number(r, "plausibility"));
       y.push_back(*t.number(r, "dev_median_norm"));
       pf.scatter.add_row({s, t.text(r, "object"), t.text(r, "orientation_deg"),
@@ -230,17 +231,16 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
                         "Per object: the mean over its orientations of the median deviation "
                         "[mm] with a 95% Student-t interval",
                         per_object_table(t)});
-  agg.tables.push_back(
-      {"faces", "Faces per mesh: mean with a 95% Student-t interval",
-       summarise(t, {"search", "method"},
-                 {stat("n", "faces", Stat::kN), stat("mean", "faces", Stat::kMean),
-                  stat("ci95_low", "faces", Stat::kCi95Low),
-                  stat("ci95_high", "faces", Stat::kCi95High)},
-                 {.equal = {{"mesh_status", "ok"}},
-                  .present = {"faces"},
-                  .test = [](const Table& t, std::size_t r) {
-                    return t.text(r, "method") != "cloud";
-                  }})});
+  agg.tables.push_back({"faces", "Faces per mesh: mean with a 95% Student-t interval",
+                        summarise(t, {"search", "method"},
+                                  {stat("n", "faces", Stat::kN), stat("mean", "faces", Stat::kMean),
+                                   stat("ci95_low", "faces", Stat::kCi95Low),
+                                   stat("ci95_high", "faces", Stat::kCi95High)},
+                                  {.equal = {{"mesh_status", "ok"}},
+                                   .present = {"faces"},
+                                   .test = [](const Table& t, std::size_t r) {
+                                     return t.text(r, "method") != "cloud";
+                                   }})});
   const PlausibilityFit pf = plausibility_fit(o, t);
   agg.tables.push_back(
       {"plausibility_fit",

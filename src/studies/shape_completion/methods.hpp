@@ -22,9 +22,9 @@ struct MeshInput {
 };
 
 struct Mesher {
-  std::string name;   // the `method` column: delaunay, poisson<depth>, poisson<depth>_plaus
-  bool completed;     // meshes the completed cloud (once per search), else the seen points
-  int depth = 0;      // Poisson's octree depth
+  std::string name;  // the `method` column: delaunay, poisson<depth>, poisson<depth>_plaus
+  bool completed;    // meshes the completed cloud (once per search), else the seen points
+  int depth = 0;     // Poisson's octree depth
   std::function<TriangleMesh(const MeshInput&)> mesh;
 };
 

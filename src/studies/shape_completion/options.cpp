@@ -26,14 +26,14 @@ void declare(OptionSchema<O>& s) {
         "Poisson: minimum samples per octree node (PCL's default 1).", &O::mesh,
         &M::poisson_samples_per_node);
   using D = shape::DelaunayParams;
-  s.add("delaunay.samples", {3, 1000000}, "Original points sampled for the baseline.",
-        &O::delaunay, &D::samples);
-  s.add_enum("delaunay.back",
-             {{"contour_cap", shape::DelaunayBack::kContourCap},
-              {"table", shape::DelaunayBack::kTable}},
-             "Baseline's back side: the contour triangulated again through its points (the "
-             "thesis), or the seen surface extruded down to the table (a stronger prior).",
-             &O::delaunay, &D::back);
+  s.add("delaunay.samples", {3, 1000000}, "Original points sampled for the baseline.", &O::delaunay,
+        &D::samples);
+  s.add_enum(
+      "delaunay.back",
+      {{"contour_cap", shape::DelaunayBack::kContourCap}, {"table", shape::DelaunayBack::kTable}},
+      "Baseline's back side: the contour triangulated again through its points (the "
+      "thesis), or the seen surface extruded down to the table (a stronger prior).",
+      &O::delaunay, &D::back);
   s.add("delaunay.edge_factor", {0.1, 100.0},
         "Baseline: triangles with an edge over this times the median edge are dropped.",
         &O::delaunay, &D::edge_factor);

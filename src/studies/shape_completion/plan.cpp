@@ -51,14 +51,20 @@ std::vector<Cell> object_names(const std::vector<objects::Object>& objs) {
 class ShapePlan final : public harness::GridPlan {
  public:
   ShapePlan(const Options& o, const harness::RunEnv& env, std::vector<objects::Object> objs)
-      : GridPlan(TrialGrid().add("object", object_names(objs)).add("orientation_deg",
-                                                                    o.orientations_deg),
+      : GridPlan(TrialGrid()
+                     .add("object", object_names(objs))
+                     .add("orientation_deg", o.orientations_deg),
                  {.inner_keys = {"search", "method"},
-                  .results = {"mesh_status", "points", "outliers", "outliers_removed", "mirrored",
-                              "faces", "vertices", "dev_min_m", "dev_q1_m", "dev_median_m",
-                              "dev_q3_m", "dev_max_m", "dev_mean_m", "dev_median_norm",
-                              "plausibility", "mean_plausibility_mirrored", "alpha_deg",
-                              "shift_m", "centroid_error_pct", "bbox_diagonal_m"},
+                  .results = {"mesh_status",        "points",
+                              "outliers",           "outliers_removed",
+                              "mirrored",           "faces",
+                              "vertices",           "dev_min_m",
+                              "dev_q1_m",           "dev_median_m",
+                              "dev_q3_m",           "dev_max_m",
+                              "dev_mean_m",         "dev_median_norm",
+                              "plausibility",       "mean_plausibility_mirrored",
+                              "alpha_deg",          "shift_m",
+                              "centroid_error_pct", "bbox_diagonal_m"},
                   .timings = {"stage", "seconds"}},
                  // PCL's Poisson keeps its octree allocators in static members: one
                  // reconstruction per process.
@@ -74,13 +80,15 @@ class ShapePlan final : public harness::GridPlan {
     const double yaw_deg = o_.orientations_deg[orientation];
     TrialOutput out;
     harness::StageClock clock(out);
-    const TriangleMesh truth_mesh = transformed(obj.mesh, synth::table_pose(obj.mesh, yaw_deg * kPi / 180));
+    const TriangleMesh truth_mesh =
+        transformed(obj.mesh, synth::table_pose(obj.mesh, yaw_deg * kPi / 180));
     Rng view_rng = Rng::derive(seed_, "shape-completion/view", i);
     const synth::ObjectView view = synth::render_object_view(truth_mesh, o_.view, view_rng);
     clock.lap("render");
     Truth truth;
     Rng eval_rng = Rng::derive(seed_, "shape-completion/eval", i);
-    truth.samples = shape::sample_surface(truth_mesh, static_cast<std::size_t>(o_.eval.samples), eval_rng);
+    truth.samples =
+        shape::sample_surface(truth_mesh, static_cast<std::size_t>(o_.eval.samples), eval_rng);
     truth.centroid = surface_centroid(truth_mesh);
     truth.diagonal = bounding_box(truth_mesh).diagonal().norm();
     for (auto q : view.is_outlier) truth.view_outliers += q;
@@ -98,8 +106,8 @@ class ShapePlan final : public harness::GridPlan {
 
     out.rows.push_back(cloud_row(view, truth).cells());
     // The seen points after the outlier removal every method starts from.
-    const std::vector<std::size_t> kept = shape::remove_outliers(
-        view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
+    const std::vector<std::size_t> kept =
+        shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
     std::vector<Eigen::Vector3d> original;
     for (auto k : kept) original.push_back(view.cloud[k]);
     clock.lap("outliers");

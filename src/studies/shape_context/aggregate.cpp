@@ -16,12 +16,11 @@ Table repeatability_table(const Table& t) {
   Table out(std::vector<std::string>{"training_set", "model", "h", "h_trained", "h_untrained",
                                      "points", "h_per_point"});
   for (auto r : rows_where(t, {.present = {"repeat_h"}}))
-    out.add_row({t.text(r, "training_set"), t.text(r, "model"),
-                 number_cell(*t.number(r, "repeat_h")),
-                 number_cell(*t.number(r, "repeat_h_trained")),
-                 number_cell(*t.number(r, "repeat_h_untrained")),
-                 t.rows()[r][t.column("repeat_points")],
-                 number_cell(*t.number(r, "repeat_h_per_point"))});
+    out.add_row(
+        {t.text(r, "training_set"), t.text(r, "model"), number_cell(*t.number(r, "repeat_h")),
+         number_cell(*t.number(r, "repeat_h_trained")),
+         number_cell(*t.number(r, "repeat_h_untrained")), t.rows()[r][t.column("repeat_points")],
+         number_cell(*t.number(r, "repeat_h_per_point"))});
   return out;
 }
 
@@ -31,8 +30,8 @@ Table robustness_table(const Options& o, const Table& t) {
   for (auto r : rows_where(t, {}))
     for (std::size_t l = 0; l < o.robust_levels.size(); ++l)
       if (const auto v = t.number(r, "robust_" + std::to_string(l + 1)))
-        out.add_row({t.text(r, "training_set"), t.text(r, "model"), o.robust_levels[l],
-                     number_cell(*v)});
+        out.add_row(
+            {t.text(r, "training_set"), t.text(r, "model"), o.robust_levels[l], number_cell(*v)});
   return out;
 }
 

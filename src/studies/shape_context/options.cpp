@@ -43,11 +43,10 @@ void declare(OptionSchema<O>& s) {
         "Training negatives sampled per positive (balanced training sets).", &O::patches,
         &P::negatives_per_positive);
   s.add("patches.max_positives_per_image", {1, 10000},
-        "At most this many positive training patches per image (uniformly sampled).",
-        &O::patches, &P::max_positives_per_image);
+        "At most this many positive training patches per image (uniformly sampled).", &O::patches,
+        &P::max_positives_per_image);
   using SC = grasp::ShapeContextParams;
-  s.add("shape_context.samples", {10, 5000}, "Contour points N.", &O::shape_context,
-        &SC::samples);
+  s.add("shape_context.samples", {10, 5000}, "Contour points N.", &O::shape_context, &SC::samples);
   s.add("shape_context.angle_bins", {1, 72}, "Angle bins of the log-polar histogram.",
         &O::shape_context, &SC::angle_bins);
   s.add("shape_context.radius_bins", {1, 20}, "Log-radius bins.", &O::shape_context,
@@ -63,8 +62,8 @@ void declare(OptionSchema<O>& s) {
         "Grid of log2 gamma (gamma = 1 / (2 sigma^2), standardised features).", &O::svm,
         &G::log2_gamma);
   s.add("svm.folds", {2, 20}, "Cross-validation folds of the grid search.", &O::svm, &G::folds);
-  s.add("logistic.c", {1e-6, 1e6}, "Inverse L2 strength of the logistic regression.",
-        &O::logistic, &grasp::LogisticParams::c);
+  s.add("logistic.c", {1e-6, 1e6}, "Inverse L2 strength of the logistic regression.", &O::logistic,
+        &grasp::LogisticParams::c);
   s.add("repeat.images_per_class", {0, 10000},
         "Repeatability images per class, all 8 classes (trained or not); 0: skip.",
         &O::repeat_images_per_class);
@@ -75,8 +74,7 @@ void declare(OptionSchema<O>& s) {
                "3; results in robust_1..3): the mask dilated, eroded with a ragged outline, the "
                "bounding box.",
                &O::robust_levels);
-  s.add("robust.dilate_px", {1, 100}, "Dilation of the `dilated` mask [px].",
-        &O::robust_dilate_px);
+  s.add("robust.dilate_px", {1, 100}, "Dilation of the `dilated` mask [px].", &O::robust_dilate_px);
   s.add("eval.map_images_per_class", {0, 100},
         "Repeatability images per class shown in the probability-map figures (0: none).",
         &O::map_images_per_class);

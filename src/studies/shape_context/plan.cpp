@@ -107,18 +107,18 @@ std::vector<Cell> training_set_keys(const Options& o) {
 class ScPlan final : public harness::GridPlan {
  public:
   ScPlan(const Options& o, const harness::RunEnv& env, std::vector<io::LabelledImage> jacquard)
-      : GridPlan(TrialGrid().add("training_set", training_set_keys(o)),
-                 {.inner_keys = {"model"},
-                  .results = {"dim", "train_patches", "test_patches", "test_positives", "auc",
-                              "best_accuracy", "best_threshold", "svm_c", "svm_gamma",
-                              "svm_cv_accuracy", "repeat_h", "repeat_h_trained",
-                              "repeat_h_untrained", "repeat_points", "repeat_h_per_point",
-                              "robust_1", "robust_2", "robust_3"},
-                  .curves = {"model", "fpr", "tpr"},
-                  .timings = {"stage", "seconds"}},
-                 // libsvm draws from the C library's rand() (seeded per call): one trial per
-                 // process.
-                 false),
+      : GridPlan(
+            TrialGrid().add("training_set", training_set_keys(o)),
+            {.inner_keys = {"model"},
+             .results = {"dim", "train_patches", "test_patches", "test_positives", "auc",
+                         "best_accuracy", "best_threshold", "svm_c", "svm_gamma", "svm_cv_accuracy",
+                         "repeat_h", "repeat_h_trained", "repeat_h_untrained", "repeat_points",
+                         "repeat_h_per_point", "robust_1", "robust_2", "robust_3"},
+             .curves = {"model", "fpr", "tpr"},
+             .timings = {"stage", "seconds"}},
+            // libsvm draws from the C library's rand() (seeded per call): one trial per
+            // process.
+            false),
         o_(o),
         seed_(env.seed),
         jacquard_(std::move(jacquard)) {}
@@ -332,8 +332,9 @@ class ScPlan final : public harness::GridPlan {
       const bool shown = ri.index < o_.map_images_per_class;
       Json top = Json::array();
       for (const auto q : reference) {
-        const Eigen::Vector2d centre((static_cast<double>(q % static_cast<std::size_t>(cols)) + 0.5) * pp,
-                                     (static_cast<double>(q / static_cast<std::size_t>(cols)) + 0.5) * pp);
+        const Eigen::Vector2d centre(
+            (static_cast<double>(q % static_cast<std::size_t>(cols)) + 0.5) * pp,
+            (static_cast<double>(q / static_cast<std::size_t>(cols)) + 0.5) * pp);
         if (shown) top.push_back({centre.x(), centre.y()});
         const double term = grasp::repeat_term(centre, ri.grasp, ri.labels);
         rep.h += term;

@@ -10,7 +10,8 @@
 //   OptionSchema<MyOptions> s;
 //   s.add("scenes", {1, 100000}, "Number of scenes.", &MyOptions::scenes);
 //   s.when("source", "synthetic", [&] {
-//     s.add("scene.cols", {8, 1000}, "Grid width [cells].", &MyOptions::scene, &SceneOptions::cols);
+//     s.add("scene.cols", {8, 1000}, "Grid width [cells].", &MyOptions::scene,
+//     &SceneOptions::cols);
 //   });
 #include <cstdint>
 #include <functional>
@@ -51,8 +52,7 @@ constexpr bool is_integer = std::is_integral_v<T> && !std::is_same_v<T, bool>;
 
 /// The type of the field a path of member pointers leads to from an O.
 template <class O, class... Path>
-using field_t =
-    std::remove_cvref_t<decltype(follow(std::declval<O&>(), std::declval<Path>()...))>;
+using field_t = std::remove_cvref_t<decltype(follow(std::declval<O&>(), std::declval<Path>()...))>;
 
 template <class... Path>
 constexpr bool is_path = (std::is_member_object_pointer_v<Path> && ...) && sizeof...(Path) > 0;
@@ -65,28 +65,35 @@ class OptionSchema {
   /// A field of type bool, an integer, float/double, std::string, or a std::vector of
   /// std::string, std::int64_t/int or double; `bounds` apply to numbers and numeric lists.
   template <class... Path>
-    requires options_detail::is_path<Path...>
-  OptionSchema& add(const std::string& key, Bounds bounds, const std::string& doc, Path... path) {
+  requires options_detail::is_path<Path...> OptionSchema& add(const std::string& key, Bounds bounds,
+                                                              const std::string& doc,
+                                                              Path... path) {
     using T = options_detail::field_t<O, Path...>;
     const T& def = options_detail::follow(defaults_, path...);
     if constexpr (std::is_same_v<T, bool>) {
       schema_.add_bool(key, def, doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_bool(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_bool(key); }, path...);
     } else if constexpr (options_detail::is_integer<T>) {
       schema_.add_int(key, static_cast<std::int64_t>(def), bounds.min, bounds.max, doc);
-      read(key, [key](const Params& p, T& f) { f = static_cast<T>(p.get_int(key)); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = static_cast<T>(p.get_int(key)); }, path...);
     } else if constexpr (std::is_floating_point_v<T>) {
       schema_.add_double(key, static_cast<double>(def), bounds.min, bounds.max, doc);
-      read(key, [key](const Params& p, T& f) { f = static_cast<T>(p.get_double(key)); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = static_cast<T>(p.get_double(key)); }, path...);
     } else if constexpr (std::is_same_v<T, std::string>) {
       schema_.add_string(key, def, doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_string(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_string(key); }, path...);
     } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {  // any texts
       schema_.add_choice_list(key, def, {}, doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_string_list(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_string_list(key); }, path...);
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       schema_.add_double_list(key, def, bounds.min, bounds.max, doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_double_list(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_double_list(key); }, path...);
     } else if constexpr (options_detail::is_vector<T>::value &&
                          options_detail::is_integer<typename T::value_type>) {
       schema_.add_int_list(key, std::vector<std::int64_t>(def.begin(), def.end()), bounds.min,
@@ -105,24 +112,27 @@ class OptionSchema {
   }
   /// The same without bounds (flags, texts, unconstrained numbers).
   template <class... Path>
-    requires options_detail::is_path<Path...>
-  OptionSchema& add(const std::string& key, const std::string& doc, Path... path) {
+  requires options_detail::is_path<Path...> OptionSchema& add(const std::string& key,
+                                                              const std::string& doc,
+                                                              Path... path) {
     return add(key, Bounds{}, doc, path...);
   }
 
   /// A std::string that is one of `allowed`, or a std::vector<std::string> of them (no repeats).
   template <class... Path>
-    requires options_detail::is_path<Path...>
-  OptionSchema& add_choice(const std::string& key, std::vector<std::string> allowed,
-                           const std::string& doc, Path... path) {
+  requires options_detail::is_path<Path...> OptionSchema& add_choice(
+      const std::string& key, std::vector<std::string> allowed, const std::string& doc,
+      Path... path) {
     using T = options_detail::field_t<O, Path...>;
     const T& def = options_detail::follow(defaults_, path...);
     if constexpr (std::is_same_v<T, std::string>) {
       schema_.add_choice(key, def, std::move(allowed), doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_string(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_string(key); }, path...);
     } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
       schema_.add_choice_list(key, def, std::move(allowed), doc);
-      read(key, [key](const Params& p, T& f) { f = p.get_string_list(key); }, path...);
+      read(
+          key, [key](const Params& p, T& f) { f = p.get_string_list(key); }, path...);
     } else {
       static_assert(sizeof(T) == 0, "OptionSchema::add_choice: a std::string or a list of them");
     }
@@ -131,8 +141,7 @@ class OptionSchema {
 
   /// An enum field, written in configs by the names of `names` (in that order in the docs).
   template <class... Path>
-    requires options_detail::is_path<Path...>
-  OptionSchema& add_enum(
+  requires options_detail::is_path<Path...> OptionSchema& add_enum(
       const std::string& key,
       std::vector<std::pair<std::string, options_detail::field_t<O, Path...>>> names,
       const std::string& doc, Path... path) {
@@ -209,7 +218,8 @@ const OptionSchema<O>& declared_once(void (*declare)(OptionSchema<O>&)) {
 inline void check_index(const Params& p, const std::string& key, std::int64_t index,
                         std::int64_t count, const std::string& what,
                         const std::string& count_text) {
-  if (index >= count) p.fail(key, std::to_string(index) + " is not " + what + " (" + count_text + ")");
+  if (index >= count)
+    p.fail(key, std::to_string(index) + " is not " + what + " (" + count_text + ")");
 }
 
 }  // namespace tabletop

@@ -14,8 +14,7 @@ namespace tabletop::harness {
 template <class Method>
 class MethodTable {
  public:
-  MethodTable(std::initializer_list<std::pair<std::string, Method>> methods)
-      : methods_(methods) {}
+  MethodTable(std::initializer_list<std::pair<std::string, Method>> methods) : methods_(methods) {}
 
   /// The method of that name; std::logic_error when there is none (the schema's choices come
   /// from names(), so a config cannot name a missing one).

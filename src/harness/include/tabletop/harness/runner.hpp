@@ -48,8 +48,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
                        const TrialStore* store = nullptr);
 
 /// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
-void report_run(const Registry& registry, const std::filesystem::path& run_dir,
-                bool quiet = false);
+void report_run(const Registry& registry, const std::filesystem::path& run_dir, bool quiet = false);
 
 struct CompareOptions {
   double rtol = 1e-9, atol = 1e-12;
