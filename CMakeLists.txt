@@ -72,6 +72,10 @@ target_compile_options(tabletop_harness PRIVATE ${TABLETOP_DESIGNATED_INIT})
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
 tabletop_module(synth DEPS tabletop::core tabletop::maps PRIVATE_DEPS CGAL::CGAL)
+# Haptic exploration (study 2): the tactile sensor, spanning-tree coverage, the roadmap and the
+# incremental GP map; Boost.Graph (header-only) behind plain edge lists.
+find_package(Boost REQUIRED)
+tabletop_module(explore DEPS tabletop::core tabletop::gp tabletop::maps PRIVATE_DEPS Boost::boost)
 tabletop_module(maps DEPS tabletop::core PRIVATE_DEPS ${OCTOMAP_LIBRARIES} CGAL::CGAL)
 target_include_directories(tabletop_maps PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

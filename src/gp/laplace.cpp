@@ -90,18 +90,14 @@ Likelihood parse_likelihood(const std::string& name) {
 
 std::string to_string(Likelihood l) { return l == Likelihood::kProbit ? "probit" : "logistic"; }
 
-LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y, Likelihood lik,
-                       bool with_gradient, const WarmStart* warm, const LaplaceOptions& options) {
-  const Eigen::Index n = x.rows();
-  if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
-  MatrixXd k;
-  std::vector<MatrixXd> dk;
-  if (with_gradient)
-    kernel.matrix_and_gradients(x, k, dk);
-  else
-    k = kernel.matrix(x);
-  LaplaceFit fit;
-  MatrixXd l;
+namespace {
+
+// Alg. 3.1 on the Gram matrix k: the mode, W and B's factor in `fit`; the final likelihood
+// terms in `t`, the objective Psi in `psi`. False when B is not positive definite at the mode.
+bool find_mode(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmStart* warm,
+               const LaplaceOptions& options, LaplaceFit& fit, LikTerms& t, double& psi,
+               MatrixXd& l) {
+  const Eigen::Index n = k.rows();
   // Newton step from f (alg. 3.1 lines 4-8): the new a, or nothing when B is not PD.
   auto newton_step = [&](const VectorXd& f_from, const LikTerms& t_from, VectorXd& a_out) {
     const VectorXd sw = t_from.w.array().sqrt().matrix();
@@ -123,8 +119,8 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   // do, while alpha = K^-1 f can change a lot).
   VectorXd a = VectorXd::Zero(n);
   VectorXd f = VectorXd::Zero(n);
-  LikTerms t = likelihood_terms(lik, y, f);
-  double psi = t.log_p;
+  t = likelihood_terms(lik, y, f);
+  psi = t.log_p;
   if (warm && warm->alpha.size() == n && warm->f.size() == n) {
     VectorXd f_w;
     LikTerms t_w;
@@ -166,11 +162,43 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   if (!factor_b(k, fit.sqrt_w, l)) {
     fit.converged = false;
     fit.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
-    return fit;
+    return false;
   }
   fit.chol_b = l;
   fit.log_marginal_likelihood = psi - l.diagonal().array().log().sum();
-  if (!with_gradient) return fit;
+  return true;
+}
+
+}  // namespace
+
+LaplaceFit laplace_fit_gram(const MatrixXd& k, const VectorXd& y, Likelihood lik,
+                            const WarmStart* warm, const LaplaceOptions& options) {
+  if (k.rows() != k.cols() || y.size() != k.rows())
+    throw std::invalid_argument("laplace_fit_gram: labels and Gram matrix differ in size");
+  LaplaceFit fit;
+  LikTerms t;
+  double psi = 0;
+  MatrixXd l;
+  find_mode(k, y, lik, warm, options, fit, t, psi, l);
+  return fit;
+}
+
+LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& y, Likelihood lik,
+                       bool with_gradient, const WarmStart* warm, const LaplaceOptions& options) {
+  const Eigen::Index n = x.rows();
+  if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
+  MatrixXd k;
+  std::vector<MatrixXd> dk;
+  if (with_gradient)
+    kernel.matrix_and_gradients(x, k, dk);
+  else
+    k = kernel.matrix(x);
+  LaplaceFit fit;
+  LikTerms t;
+  double psi = 0;
+  MatrixXd l;
+  if (!find_mode(k, y, lik, warm, options, fit, t, psi, l) || !with_gradient) return fit;
+  const VectorXd& a = fit.alpha;
 
   // Alg. 5.1 with R = sW B^-1 sW from one inverse (instead of two triangular solves with n
   // right-hand sides). diag((K^-1 + W)^-1) = (1 - diag(B^-1)) / W, from

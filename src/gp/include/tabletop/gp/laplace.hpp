@@ -47,6 +47,12 @@ LaplaceFit laplace_fit(const Kernel& kernel, const Eigen::MatrixXd& x, const Eig
                        Likelihood likelihood, bool with_gradient, const WarmStart* warm = nullptr,
                        const LaplaceOptions& options = {});
 
+/// The same on a given Gram matrix K (no gradient): for callers that keep K and grow it as data
+/// arrive, instead of recomputing it (incremental exploration).
+LaplaceFit laplace_fit_gram(const Eigen::MatrixXd& k, const Eigen::VectorXd& y,
+                            Likelihood likelihood, const WarmStart* warm = nullptr,
+                            const LaplaceOptions& options = {});
+
 struct LaplacePrediction {
   Eigen::VectorXd mean;         // latent predictive mean
   Eigen::VectorXd variance;     // latent predictive variance
