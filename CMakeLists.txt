@@ -104,8 +104,9 @@ function(tabletop_study_library folder)
 endfunction()
 tabletop_study_library(recorded DEPS tabletop::io tabletop::segment)
 tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
+tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth)
 tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth
-  tabletop::studies_recorded)
+  tabletop::studies_grid_scenes tabletop::studies_recorded)
 tabletop_study_library(height_maps DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)
 tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tabletop::io

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <deque>
-#include <string>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "tabletop/explore/graphs.hpp"
 
@@ -79,7 +79,8 @@ StcPlan plan_stc(const CoverageGrid& g, std::size_t start) {
   std::vector<std::uint8_t> in_graph(n_coarse, 0);
   for (std::size_t c = 0; c < n_coarse; ++c) {
     bool all = true, any = false;
-    for (int k = 0; k < 4; ++k) all = all && g.traversable[tool(c, k)], any = any || g.unknown[tool(c, k)];
+    for (int k = 0; k < 4; ++k)
+      all = all && g.traversable[tool(c, k)], any = any || g.unknown[tool(c, k)];
     in_graph[c] = all && any;
   }
   // The root: the coarse cell with a tool cell nearest the start.
@@ -116,7 +117,8 @@ StcPlan plan_stc(const CoverageGrid& g, std::size_t start) {
   // The successor of a corner: the next corner counter-clockwise in its coarse cell, unless a
   // tree edge leaves that side, in which case the path crosses into the neighbour (the tree
   // stays on the left).
-  const long long neighbour_offset[4] = {-static_cast<long long>(cc), 1, static_cast<long long>(cc), -1};
+  const long long neighbour_offset[4] = {-static_cast<long long>(cc), 1, static_cast<long long>(cc),
+                                         -1};
   const int enter_corner[4] = {kNW, kSW, kSE, kNE};  // entering the S, E, N, W neighbour
   auto next = [&](std::size_t c, int corner) -> std::pair<std::size_t, int> {
     if (link[c][static_cast<std::size_t>(corner)])  // corner k's side: SW->S, SE->E, NE->N, NW->W

@@ -11,8 +11,9 @@
 namespace tabletop::explore {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
+using Graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 
 Graph make_graph(std::size_t vertices, const std::vector<WeightedEdge>& edges, std::size_t root,
                  const char* who) {
@@ -66,10 +67,10 @@ ShortestPaths shortest_paths(std::size_t vertices, const std::vector<WeightedEdg
   sp.predecessor.assign(vertices, 0);
   boost::dijkstra_shortest_paths(
       g, source,
-      boost::predecessor_map(
-          boost::make_iterator_property_map(sp.predecessor.begin(), boost::get(boost::vertex_index, g)))
-          .distance_map(
-              boost::make_iterator_property_map(sp.distance.begin(), boost::get(boost::vertex_index, g))));
+      boost::predecessor_map(boost::make_iterator_property_map(sp.predecessor.begin(),
+                                                               boost::get(boost::vertex_index, g)))
+          .distance_map(boost::make_iterator_property_map(sp.distance.begin(),
+                                                          boost::get(boost::vertex_index, g))));
   for (auto& d : sp.distance)
     if (d == std::numeric_limits<double>::max()) d = std::numeric_limits<double>::infinity();
   return sp;

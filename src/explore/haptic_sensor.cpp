@@ -72,10 +72,11 @@ HapticSensor::HapticSensor(const HapticParams& params, Rng& rng)
     for (Eigen::Index j = 0; j < k; ++j) {
       const auto& a = taxels_[static_cast<std::size_t>(i)];
       const auto& b = taxels_[static_cast<std::size_t>(j)];
-      true_cov_(i, j) = a.matrix != b.matrix
-                            ? 0.0
-                            : np.noise_std * np.noise_std *
-                                  std::pow(np.correlation, std::abs(a.col - b.col) + std::abs(a.row - b.row));
+      true_cov_(i, j) =
+          a.matrix != b.matrix
+              ? 0.0
+              : np.noise_std * np.noise_std *
+                    std::pow(np.correlation, std::abs(a.col - b.col) + std::abs(a.row - b.row));
     }
   true_chol_ = Eigen::LLT<Eigen::MatrixXd>(true_cov_).matrixL();
   std::vector<Eigen::VectorXd> calibration;
@@ -92,8 +93,10 @@ Eigen::VectorXd HapticSensor::read(bool touching, Rng& rng) const {
   if (!touching) return r;
   // The edge: a line across the distal matrix through a random point, at a random angle.
   const TactileLayout layout;
-  const double cx = rng.uniform(0, layout.distal_cols - 1), cy = rng.uniform(0, layout.distal_rows - 1);
-  const double angle = rng.uniform(0, M_PI), peak = params_.noise.edge_pressure * rng.uniform(0.5, 1.5);
+  const double cx = rng.uniform(0, layout.distal_cols - 1),
+               cy = rng.uniform(0, layout.distal_rows - 1);
+  const double angle = rng.uniform(0, M_PI),
+               peak = params_.noise.edge_pressure * rng.uniform(0.5, 1.5);
   const double nx = -std::sin(angle), ny = std::cos(angle);
   const double w = params_.noise.edge_width;
   for (Eigen::Index i = 0; i < k; ++i) {

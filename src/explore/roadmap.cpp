@@ -85,7 +85,8 @@ RoadmapPlan plan_roadmap(const CoverageGrid& g, const std::vector<double>& varia
   std::sort(plan.nodes.begin() + 1, plan.nodes.end());  // sampled cells in index order
   // Edges: node pairs within the radius whose segment crosses traversable cells only.
   auto xy = [&](std::size_t c) {
-    return std::pair<double, double>(static_cast<double>(c % g.cols), static_cast<double>(c / g.cols));
+    return std::pair<double, double>(static_cast<double>(c % g.cols),
+                                     static_cast<double>(c / g.cols));
   };
   for (std::size_t a = 0; a < plan.nodes.size(); ++a)
     for (std::size_t b = a + 1; b < plan.nodes.size(); ++b) {
@@ -94,7 +95,8 @@ RoadmapPlan plan_roadmap(const CoverageGrid& g, const std::vector<double>& varia
       const double len = std::hypot(xb - xa, yb - ya);
       if (len > params.connect_radius) continue;
       bool free = true;
-      for (auto c : line_cells(g.cols, plan.nodes[a], plan.nodes[b])) free = free && g.traversable[c];
+      for (auto c : line_cells(g.cols, plan.nodes[a], plan.nodes[b]))
+        free = free && g.traversable[c];
       if (free) plan.edges.push_back({a, b, len});
     }
   const ShortestPaths sp = shortest_paths(plan.nodes.size(), plan.edges, 0);
@@ -108,7 +110,8 @@ RoadmapPlan plan_roadmap(const CoverageGrid& g, const std::vector<double>& varia
   plan.utility = utilities(params, variance, cell_paths, sp.distance);
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 1; k < plan.nodes.size(); ++k)
-    if (std::isfinite(plan.utility[k]) && plan.utility[k] > best) best = plan.utility[k], plan.goal = k;
+    if (std::isfinite(plan.utility[k]) && plan.utility[k] > best)
+      best = plan.utility[k], plan.goal = k;
   if (plan.goal == 0) return plan;
   plan.route = sp.path_to(plan.goal);
   plan.path = cell_paths[plan.goal];

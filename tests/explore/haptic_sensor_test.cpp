@@ -31,7 +31,8 @@ TEST(Tactile, TheLearnedProfileConvergesToTheGeneratingOne) {
   // The estimates' squared error falls as 1/n: 16 times the readings, about 1/16 the error.
   // Averaged over seeds, a factor above 8 leaves room for sampling spread.
   double small = 0, large = 0;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) small += profile_error(500, seed), large += profile_error(8000, seed);
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    small += profile_error(500, seed), large += profile_error(8000, seed);
   EXPECT_GT(small / large, 8.0);
   EXPECT_LT(small / large, 32.0);
 }

@@ -16,7 +16,9 @@ constexpr double kModeTolerance = 1e-4;
 
 TEST(IncrementalGpc, AfterKAddedBatchesEqualsAFitFromScratch) {
   Rng rng(11);
-  auto label = [](double x, double y) { return (x - 5) * (x - 5) + (y - 5) * (y - 5) < 9 ? 1.0 : -1.0; };
+  auto label = [](double x, double y) {
+    return (x - 5) * (x - 5) + (y - 5) * (y - 5) < 9 ? 1.0 : -1.0;
+  };
   auto batch = [&](int m, Eigen::MatrixXd& x, Eigen::VectorXd& y) {
     x.resize(m, 2);
     y.resize(m);

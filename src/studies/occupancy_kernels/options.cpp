@@ -7,48 +7,12 @@ namespace tabletop::studies::occupancy_kernels {
 namespace {
 
 using O = Options;
-using maps::BeamSensorParams;
 
 // scenes, scene.* and camera.*: the synthetic scenes and their camera.
 void declare_scene_and_camera(OptionSchema<O>& s) {
   s.add("scenes", {1, 100000}, "Number of synthetic scenes.", &O::scenes);
-  using Sc = synth::Scene2DParams;
-  s.add("scene.cols", {8, 1000}, "Grid width [cells].", &O::scene, &Sc::cols);
-  s.add("scene.rows", {8, 1000}, "Grid height [cells].", &O::scene, &Sc::rows);
-  s.add("scene.objects", {0, 200}, "Objects per scene (overlaps allowed).", &O::scene,
-        &Sc::objects);
-  s.add("scene.min_size_cells", {0.5, 500}, "Smallest semi-axis / half side of an object [cells].",
-        &O::scene, &Sc::min_size_cells);
-  s.add("scene.max_size_cells", {0.5, 500}, "Largest semi-axis / half side of an object [cells].",
-        &O::scene, &Sc::max_size_cells);
-  s.add("scene.max_aspect", {1.0, 20.0}, "Largest aspect ratio of ellipses and rectangles.",
-        &O::scene, &Sc::max_aspect);
-  using C = CameraOptions;
-  s.add("camera.observations", {1, 100}, "Camera observations per scene, all from one position.",
-        &O::camera, &C::observations);
-  s.add("camera.offset_cells", {0.0, 1000},
-        "Camera distance to the left of the grid's left column [cells].", &O::camera,
-        &C::offset_cells);
-  s.add("camera.max_heading_deg", {0.0, 89.0},
-        "Viewing directions are uniform in +/- this angle about the grid's x axis [deg].",
-        &O::camera, &C::max_heading_deg);
-  s.add("camera.fov_deg", {1.0, 179.0}, "Horizontal field of view [deg].", &O::camera, &C::beam,
-        &BeamSensorParams::fov_deg);
-  s.add("camera.beam_spacing_deg", {0.01, 10.0}, "Angle between neighbouring beams [deg].",
-        &O::camera, &C::beam, &BeamSensorParams::beam_spacing_deg);
-  s.add("camera.range_noise_cells", {0.01, 20.0}, "Std of the Gaussian range noise [cells].",
-        &O::camera, &C::beam, &BeamSensorParams::range_noise_cells);
-  s.add("camera.max_range_cells", {1.0, 10000}, "Range of a beam with no return [cells].",
-        &O::camera, &C::beam, &BeamSensorParams::max_range_cells);
-  s.add("camera.p_hit", {0.5, 0.999},
-        "Inverse sensor model: p(occ) at the measured range on the beam axis.", &O::camera,
-        &C::beam, &BeamSensorParams::p_hit);
-  s.add("camera.p_free", {0.001, 0.5},
-        "Inverse sensor model: p(occ) in front of the hit on the beam axis.", &O::camera, &C::beam,
-        &BeamSensorParams::p_free);
-  s.add("camera.angular_sigma_deg", {0.001, 10.0},
-        "Gaussian fall-off of the evidence away from a beam's axis [deg].", &O::camera, &C::beam,
-        &BeamSensorParams::angular_sigma_deg);
+  grid_scenes::add_scene_keys(s, &O::scene);
+  grid_scenes::add_camera_keys(s, &O::camera);
 }
 
 // recorded.*: the recorded clouds and their grids.
@@ -99,17 +63,7 @@ void declare(OptionSchema<O>& s) {
         &O::gp, &G::fit, &gp::HyperFitOptions::optimise);
   s.add("gp.max_iterations", {1, 10000}, "L-BFGS iterations of the hyperparameter fit.", &O::gp,
         &G::fit, &gp::HyperFitOptions::max_iterations);
-  using K = gp::KernelInit;
-  s.add("gp.init.length_scale_cells", {1e-3, 1e4},
-        "Initial length scale of SE, SEARD, Matern and RQ [cells].", &O::gp, &G::init,
-        &K::length_scale);
-  s.add("gp.init.signal_std", {1e-3, 1e3}, "Initial signal standard deviation sf.", &O::gp,
-        &G::init, &K::signal_std);
-  s.add("gp.init.rq_alpha", {1e-3, 1e3}, "Initial RQ shape alpha.", &O::gp, &G::init, &K::rq_alpha);
-  s.add("gp.init.nn_sigma0", {1e-3, 1e3}, "Initial NN bias-weight std sigma0.", &O::gp, &G::init,
-        &K::nn_sigma0);
-  s.add("gp.init.nn_sigma_per_cell", {1e-5, 1e3}, "Initial NN input-weight std sigma [1/cells].",
-        &O::gp, &G::init, &K::nn_sigma);
+  grid_scenes::add_kernel_init_keys(s, &O::gp, &G::init);
   using E = EvalOptions;
   s.add("eval.roc_points", {3, 10001}, "False-positive rates at which each ROC curve is sampled.",
         &O::eval, &E::roc_points);

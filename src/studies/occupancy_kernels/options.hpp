@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "grid_scenes/grid_scenes.hpp"
 #include "recorded/recorded_scenes.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/gp/classifier.hpp"
@@ -16,13 +17,6 @@
 namespace tabletop::studies::occupancy_kernels {
 
 enum class Source { kSynthetic, kRecorded };
-
-struct CameraOptions {
-  int observations = 3;           // all from one position
-  double offset_cells = 10.0;     // distance to the left of the grid's left column [cells]
-  double max_heading_deg = 30.0;  // viewing directions uniform in +/- this about the x axis [deg]
-  maps::BeamSensorParams beam;    // field of view, beams, range noise, inverse sensor model
-};
 
 struct GpOptions {
   std::vector<std::string> kernels = gp::kernel_names();
@@ -54,7 +48,7 @@ struct Options {
   Source source = Source::kSynthetic;
   int scenes = 100;
   synth::Scene2DParams scene;
-  CameraOptions camera;
+  grid_scenes::CameraOptions camera;
   GpOptions gp;
   EvalOptions eval;
   RecordedOptions recorded;

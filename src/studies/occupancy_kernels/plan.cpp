@@ -42,12 +42,7 @@ struct GpOutcome {
   double fit_s = 0, predict_s = 0;
 };
 
-// Training set from candidate cells (coordinates and p(occ)).
-struct TrainingSet {
-  Eigen::MatrixXd x;
-  Eigen::VectorXd y;
-  std::size_t occupied = 0, free = 0;
-};
+using grid_scenes::TrainingSet;
 
 // What the synthetic and recorded plans share: the trial grid (scene x n_free x kernel, keyed
 // scene, kernel, n_free), the GP fit, the training draw, and the fit's columns and ROC curves.
@@ -87,21 +82,9 @@ class KernelPlan : public harness::GridPlan {
 
   TrainingSet draw_training(const std::vector<Eigen::Vector2d>& coords,
                             const std::vector<double>& prob, std::int64_t n_free, Rng& rng) const {
-    const auto sel = maps::select_training_cells(
-        prob, static_cast<std::size_t>(o_.gp.max_occupied_samples),
-        static_cast<std::size_t>(n_free), rng, o_.gp.sampling == "confidence");
-    std::vector<std::size_t> cells = sel.occupied;
-    cells.insert(cells.end(), sel.free.begin(), sel.free.end());
-    TrainingSet t;
-    t.occupied = sel.occupied.size();
-    t.free = sel.free.size();
-    t.x.resize(static_cast<Eigen::Index>(cells.size()), 2);
-    t.y.resize(static_cast<Eigen::Index>(cells.size()));
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      t.x.row(static_cast<Eigen::Index>(k)) = coords[cells[k]].transpose();
-      t.y(static_cast<Eigen::Index>(k)) = prob[cells[k]] > 0.5 ? 1.0 : -1.0;
-    }
-    return t;
+    return grid_scenes::draw_training(
+        coords, prob, static_cast<std::size_t>(o_.gp.max_occupied_samples),
+        static_cast<std::size_t>(n_free), o_.gp.sampling == "confidence", rng);
   }
 
   // The optimiser's outcome and the learned log hyperparameters of `fit`.
@@ -164,9 +147,10 @@ class SyntheticPlan final : public KernelPlan {
     const std::string& kernel = o_.gp.kernels[k];
     // The scene and its observation depend on the scene only; the training draw on the scene
     // and the sample count: every kernel sees the same data (paired comparisons).
-    Rng scene_rng = Rng::derive(seed_, "occupancy-kernels/scene", s);
-    const synth::Scene2D scene = synth::generate_scene2d(o_.scene, scene_rng);
-    const maps::OccupancyGrid camera = observe(scene, scene_rng);
+    const grid_scenes::GridScene gs =
+        grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_, "occupancy-kernels/scene", s);
+    const synth::Scene2D& scene = gs.scene;
+    const maps::OccupancyGrid& camera = gs.camera;
     const std::size_t n = camera.size();
     std::vector<Eigen::Vector2d> coords(n), cand_coords;
     std::vector<double> prob(n), cand_prob;
@@ -234,19 +218,6 @@ class SyntheticPlan final : public KernelPlan {
   }
 
  private:
-  maps::OccupancyGrid observe(const synth::Scene2D& scene, Rng& rng) const {
-    maps::OccupancyGrid grid(scene.cols, scene.rows);
-    const double max_heading = o_.camera.max_heading_deg * M_PI / 180.0;
-    maps::CameraPose2D pose;
-    pose.position = Eigen::Vector2d(-o_.camera.offset_cells, 0.5 * (scene.rows - 1));
-    for (int obs = 0; obs < o_.camera.observations; ++obs) {
-      pose.heading_rad = rng.uniform(-max_heading, max_heading);
-      maps::integrate_scan(grid, synth::simulate_scan(scene, pose, o_.camera.beam, rng),
-                           o_.camera.beam);
-    }
-    return grid;
-  }
-
   // Every cell of the example scene: truth, camera grid, GP prediction and training labels.
   static Table example_table(const maps::OccupancyGrid& camera, const std::vector<int>& truth,
                              const GpOutcome& gp, const TrainingSet& train,

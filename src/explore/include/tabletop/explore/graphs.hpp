@@ -17,8 +17,8 @@ struct SpanningTree {
   /// parent[v] of every vertex reached from the root (the root's parent is itself); vertices
   /// not connected to the root have parent kNone.
   std::vector<std::size_t> parent;
-  double weight = 0;       // total weight of the tree's edges
-  std::size_t edges = 0;   // edges in the tree (reached vertices - 1)
+  double weight = 0;      // total weight of the tree's edges
+  std::size_t edges = 0;  // edges in the tree (reached vertices - 1)
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 };
 /// Prim's minimum spanning tree of the component of `root` in an undirected graph of
@@ -28,7 +28,7 @@ SpanningTree minimum_spanning_tree(std::size_t vertices, const std::vector<Weigh
                                    std::size_t root);
 
 struct ShortestPaths {
-  std::vector<double> distance;         // infinity where unreachable
+  std::vector<double> distance;          // infinity where unreachable
   std::vector<std::size_t> predecessor;  // predecessor[v] on a shortest path; v itself at the
                                          // source and where unreachable
   /// The vertices from the source to `target` (empty when unreachable).

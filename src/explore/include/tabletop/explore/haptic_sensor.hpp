@@ -33,12 +33,12 @@ struct TactileLayout {
 
 /// How the simulated sensor behaves (the generating model; the detector never sees it).
 struct TactileNoiseParams {
-  double baseline = 20.0;      // mean no-contact reading [counts]
-  double bias_std = 2.0;       // spread of the per-taxel offsets of the baseline [counts]
-  double noise_std = 1.5;      // per-reading noise [counts]
-  double correlation = 0.3;    // of the noise of neighbouring taxels (rho^Manhattan distance)
-  double edge_pressure = 30.0; // peak pressure of a touched edge [counts], times U[0.5, 1.5]
-  double edge_width = 1.0;     // Gaussian half width of the edge's pressure line [taxels]
+  double baseline = 20.0;       // mean no-contact reading [counts]
+  double bias_std = 2.0;        // spread of the per-taxel offsets of the baseline [counts]
+  double noise_std = 1.5;       // per-reading noise [counts]
+  double correlation = 0.3;     // of the noise of neighbouring taxels (rho^Manhattan distance)
+  double edge_pressure = 30.0;  // peak pressure of a touched edge [counts], times U[0.5, 1.5]
+  double edge_width = 1.0;      // Gaussian half width of the edge's pressure line [taxels]
 };
 
 struct HapticParams {

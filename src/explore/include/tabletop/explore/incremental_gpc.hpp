@@ -15,9 +15,9 @@ namespace tabletop::explore {
 
 /// What an update cost and how it ended (recorded per step by the study).
 struct GpUpdate {
-  std::size_t points = 0;      // training points after the update
-  int newton_iterations = 0;   // B factorisations spent on the mode
-  bool converged = false;      // Newton's objective change fell below the tolerance
+  std::size_t points = 0;         // training points after the update
+  int newton_iterations = 0;      // B factorisations spent on the mode
+  bool converged = false;         // Newton's objective change fell below the tolerance
   bool positive_definite = true;  // B factored at the mode (it always is with W >= 0)
   double seconds = 0;
 };

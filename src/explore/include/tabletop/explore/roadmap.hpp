@@ -21,20 +21,20 @@ enum class Utility {
 };
 
 struct RoadmapParams {
-  int samples = 100;            // roadmap nodes besides the arm
-  double connect_radius = 10;   // [cells] neighbours joined by a straight segment
+  int samples = 100;           // roadmap nodes besides the arm
+  double connect_radius = 10;  // [cells] neighbours joined by a straight segment
   Utility utility = Utility::kDiscounted;
-  double alpha = 0.5;           // U2's weight of the variance
-  double delta = 0.9;           // U3's discount per cell
+  double alpha = 0.5;  // U2's weight of the variance
+  double delta = 0.9;  // U3's discount per cell
 };
 
 struct RoadmapPlan {
-  std::vector<std::size_t> nodes;       // tool cells; nodes[0] is the arm's
-  std::vector<WeightedEdge> edges;      // between node indices, Euclidean length [cells]
-  std::vector<double> utility;          // per node (NaN: the arm, or unreachable)
-  std::size_t goal = 0;                 // node index of the chosen goal (0: none reachable)
-  std::vector<std::size_t> route;       // node indices from the arm to the goal
-  std::vector<std::size_t> path;        // tool cells from the arm (excluded) to the goal
+  std::vector<std::size_t> nodes;   // tool cells; nodes[0] is the arm's
+  std::vector<WeightedEdge> edges;  // between node indices, Euclidean length [cells]
+  std::vector<double> utility;      // per node (NaN: the arm, or unreachable)
+  std::size_t goal = 0;             // node index of the chosen goal (0: none reachable)
+  std::vector<std::size_t> route;   // node indices from the arm to the goal
+  std::vector<std::size_t> path;    // tool cells from the arm (excluded) to the goal
 };
 
 /// The tool cells of a straight segment between two cell centres, 4-connected (a corner
