@@ -107,6 +107,8 @@ tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io
 tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth)
 tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_grid_scenes tabletop::studies_recorded)
+tabletop_study_library(haptic_exploration DEPS tabletop::explore tabletop::gp tabletop::maps
+  tabletop::synth tabletop::studies_grid_scenes)
 tabletop_study_library(height_maps DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)
 tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tabletop::io
@@ -117,6 +119,7 @@ tabletop_study_library(shape_context DEPS tabletop::grasp tabletop::synth tablet
   tabletop::studies_recorded)
 tabletop_study_library(example DEPS tabletop::gp)
 tabletop_module(studies DEPS tabletop::harness tabletop::studies_occupancy_kernels
+  tabletop::studies_haptic_exploration
   tabletop::studies_height_maps tabletop::studies_shape_completion
   tabletop::studies_icp_recognition tabletop::studies_shape_context
   tabletop::studies_example

@@ -25,7 +25,8 @@ Keys shared by several kinds:
 
 ``filter`` (optional)
     Object column -> value; keep rows whose cell text equals ``str(value)``
-    (so ``1`` matches ``1`` but not ``1.0``).
+    (so ``1`` matches ``1`` but not ``1.0``); a list of values keeps rows
+    matching any of them.
 ``series`` / ``group`` / ``hue`` / ``facet``
     Column names; each distinct cell text gives one line / x category /
     side-by-side colour / subplot, in order of first appearance.
@@ -75,6 +76,24 @@ Kinds (keys required unless marked optional):
     [cols x rows values, null = not scored], "top": [[x, y], ...]}}}}}``),
     ``title``.  One row per image, one column per model: the image, the
     probabilities as a translucent colour map, the best points as crosses.
+``curves``: ``table``, ``x``, ``y``, ``series``, ``title``, ``xlabel``,
+    ``ylabel``; optional ``low`` and ``high`` (columns of a band drawn around
+    each line), ``facet`` (one panel per value, side by side, shared axes),
+    ``filter``.  One line per series over x (points sorted by x).
+``exploration_plan``: ``plan`` (JSON: ``{"kind": "stc", "coarse_cols",
+    "coarse_rows", "tree_edges": [[a, b], ...] coarse-cell indices,
+    "entry", "path": [cell, ...]}`` or ``{"kind": "prm", "nodes": [cell, ...],
+    "edges": [[i, j], ...] node indices, "utility": [number or null, ...],
+    "route": [node, ...], "path": [cell, ...]}``), ``frames`` (the frames
+    JSON below; its first frame is the map the plan was made on), ``title``.
+    The map with the spanning tree and its circumnavigation, or the roadmap,
+    its nodes coloured by utility and the chosen path.
+``exploration_frames``: ``frames`` (JSON ``{"cols", "rows", "truth": [0/1
+    per cell], "camera_unknown": [0/1], "frames": [{"step", "p": [p(occ) per
+    cell], "visited": [cell, ...], "plan": [cell, ...]}, ...]}``, cell index =
+    row * cols + column), ``title``; optional ``gif`` (boolean: also write
+    ``<name>.gif``, one frame per step).  A strip of the maps with the
+    touched cells and the plan ahead, and the ground truth.
 ``confusion``: ``table`` (columns ``true_object``, ``predicted``,
     ``count``), ``title``; optional ``facet``, ``filter``.  One matrix per
     facet value over the union of the classes (sorted): rows true, columns
@@ -201,13 +220,17 @@ class Table:
         return points
 
     def select(self, conditions):
-        """Rows whose cells equal str(value) for every column -> value."""
+        """Rows whose cells equal str(value) for every column -> value (a list of
+        values: any of them)."""
         self.check_columns(conditions)
-        wanted = {column: str(value) for column, value in conditions.items()}
+        wanted = {
+            column: {str(v) for v in value} if isinstance(value, list) else {str(value)}
+            for column, value in conditions.items()
+        }
         return [
             row
             for row in self.rows
-            if all(row.cells[c] == text for c, text in wanted.items())
+            if all(row.cells[c] in texts for c, texts in wanted.items())
         ]
 
 
@@ -837,6 +860,161 @@ def draw_confusion(run, spec):
     return fig
 
 
+def draw_curves(run, spec):
+    """Lines of y over x per series (with an optional band), optionally faceted."""
+    series, facet = spec["series"], spec.get("facet")
+    low, high = spec.get("low"), spec.get("high")
+    table, rows = run.select(spec, [spec["x"], spec["y"], series, facet, low, high])
+    colors = {value: color(i) for i, value in enumerate(group_rows(rows, series))}
+    facets = group_rows(rows, facet) if facet else {None: rows}
+    fig = Figure(figsize=(4.6 * len(facets) + 0.6, 4.2), layout="constrained")
+    axes = fig.subplots(1, len(facets), sharex=True, sharey=True, squeeze=False)
+    for ax, (facet_value, facet_rows) in zip(axes[0], facets.items()):
+        for value, series_rows in group_rows(facet_rows, series).items():
+            points = sorted(
+                (table.number(r, spec["x"]), table.number(r, spec["y"]),
+                 table.number(r, low) if low else None,
+                 table.number(r, high) if high else None)
+                for r in series_rows
+                if table.number(r, spec["x"]) is not None
+                and table.number(r, spec["y"]) is not None)
+            xs = [p[0] for p in points]
+            ax.plot(xs, [p[1] for p in points], color=colors[value], label=value)
+            band = [(p[0], p[2], p[3]) for p in points if p[2] is not None and p[3] is not None]
+            if band:
+                ax.fill_between([b[0] for b in band], [b[1] for b in band],
+                                [b[2] for b in band], color=colors[value], alpha=0.15,
+                                linewidth=0)
+        ax.set_xlabel(spec["xlabel"])
+        ax.grid(True, linewidth=0.3)
+        ax.legend(fontsize="small")
+        if facet:
+            ax.set_title(str(facet_value))
+    axes[0][0].set_ylabel(spec["ylabel"])
+    fig.suptitle(spec["title"])
+    return fig
+
+
+def read_json(run, spec, key):
+    """The JSON file named by the figure's ``key``."""
+    path = os.path.join(run.run_dir, spec[key])
+    try:
+        with open(path, encoding="utf-8") as stream:
+            return json.load(stream)
+    except OSError as error:
+        raise SpecError(path, error.strerror or str(error)) from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise SpecError(path, f"invalid JSON: {error}") from None
+
+
+def frame_grid(frames, values):
+    """A cols x rows image (origin lower) of per-cell values."""
+    cols, rows = frames["cols"], frames["rows"]
+    return np.asarray(values, dtype=float).reshape(rows, cols)
+
+
+def cell_xy(frames, cells):
+    """Column and row coordinates of cell indices."""
+    cols = frames["cols"]
+    return [c % cols for c in cells], [c // cols for c in cells]
+
+
+def draw_map(ax, frames, p, title):
+    """p(occ) as an image with the truth's outline."""
+    image = ax.imshow(frame_grid(frames, p), origin="lower", cmap="gray_r", vmin=0.0,
+                      vmax=1.0, interpolation="nearest")
+    ax.contour(frame_grid(frames, frames["truth"]), levels=[0.5], colors="tab:red",
+               linewidths=0.6)
+    ax.set(title=title, xticks=[], yticks=[])
+    return image
+
+
+def draw_exploration_plan(run, spec):
+    """The first plan over the map it was made on."""
+    plan, frames = read_json(run, spec, "plan"), read_json(run, spec, "frames")
+    if not frames.get("frames"):
+        raise SpecError(spec["frames"], "no frames")
+    fig = Figure(figsize=(5.6, 5.2), layout="constrained")
+    ax = fig.add_subplot()
+    image = draw_map(ax, frames, frames["frames"][0]["p"], spec["title"])
+    fig.colorbar(image, ax=ax, shrink=0.8, label="p(occ)")
+    if plan.get("kind") == "stc":
+        cc = plan["coarse_cols"]
+        for a, b in plan["tree_edges"]:
+            ax.plot([2 * (a % cc) + 0.5, 2 * (b % cc) + 0.5],
+                    [2 * (a // cc) + 0.5, 2 * (b // cc) + 0.5], color="tab:green",
+                    linewidth=1.2)
+        xs, ys = cell_xy(frames, plan["path"])
+        ax.plot(xs, ys, color="tab:blue", linewidth=0.7, label="circumnavigation")
+    elif plan.get("kind") == "prm":
+        nodes = plan["nodes"]
+        xs, ys = cell_xy(frames, nodes)
+        for i, j in plan["edges"]:
+            ax.plot([xs[i], xs[j]], [ys[i], ys[j]], color="tab:gray", linewidth=0.3)
+        utility = [u if u is not None else np.nan for u in plan["utility"]]
+        marks = ax.scatter(xs, ys, c=utility, cmap="viridis", s=14, zorder=3)
+        fig.colorbar(marks, ax=ax, shrink=0.8, label="utility")
+        px, py = cell_xy(frames, [nodes[0]] + plan["path"])
+        ax.plot(px, py, color="tab:blue", linewidth=1.5, label="chosen path")
+    else:
+        raise SpecError(spec["plan"], "kind must be stc or prm")
+    ax.plot(*cell_xy(frames, [plan.get("entry", plan.get("nodes", [0])[0])]), marker="o",
+            color="tab:orange", label="arm")
+    ax.legend(loc="upper right", fontsize="small")
+    return fig
+
+
+def draw_exploration_frames(run, spec):
+    """A strip of map frames; optionally also an animated GIF."""
+    frames = read_json(run, spec, "frames")
+    shots = frames.get("frames", [])
+    if not shots:
+        raise SpecError(spec["frames"], "no frames")
+    columns = min(len(shots) + 1, 6)
+    rows = (len(shots) + 1 + columns - 1) // columns
+    fig = Figure(figsize=(2.6 * columns, 2.7 * rows), layout="constrained")
+    for k, shot in enumerate(shots):
+        ax = fig.add_subplot(rows, columns, k + 1)
+        draw_map(ax, frames, shot["p"], f"step {shot['step']}")
+        if shot["visited"]:
+            ax.plot(*cell_xy(frames, shot["visited"]), ".", color="tab:blue", markersize=2)
+        if shot["plan"]:
+            ax.plot(*cell_xy(frames, shot["plan"]), color="tab:orange", linewidth=0.8)
+    ax = fig.add_subplot(rows, columns, len(shots) + 1)
+    ax.imshow(frame_grid(frames, frames["truth"]), origin="lower", cmap="gray_r",
+              interpolation="nearest")
+    ax.set(title="ground truth", xticks=[], yticks=[])
+    fig.suptitle(spec["title"] + " (grey: p(occ); red: true outline; blue: touched; "
+                 "orange: plan ahead)")
+    if spec.get("gif"):
+        write_gif(run, spec, frames, shots)
+    return fig
+
+
+def write_gif(run, spec, frames, shots):
+    """<name>.gif: one frame per shot."""
+    from matplotlib.animation import PillowWriter
+    import matplotlib.pyplot as plt
+    out = os.path.join(run.run_dir, "figures", spec["name"] + ".gif")
+    fig, ax = plt.subplots(figsize=(4.2, 4.2))
+    writer = PillowWriter(fps=2)
+    try:
+        with writer.saving(fig, out, dpi=80):
+            for shot in shots:
+                ax.clear()
+                draw_map(ax, frames, shot["p"], f"{spec['title']}: step {shot['step']}")
+                if shot["visited"]:
+                    ax.plot(*cell_xy(frames, shot["visited"]), ".", color="tab:blue",
+                            markersize=3)
+                if shot["plan"]:
+                    ax.plot(*cell_xy(frames, shot["plan"]), color="tab:orange", linewidth=1)
+                writer.grab_frame()
+    except OSError as error:
+        raise SpecError(out, error.strerror or str(error)) from None
+    finally:
+        plt.close(fig)
+
+
 # kind -> (drawing function, required keys, optional keys)
 KINDS = {
     "roc": (draw_roc, {"table", "series", "title"},
@@ -854,8 +1032,12 @@ KINDS = {
                            {"points", "meshes", "title"}, set()),
     "grasp_maps": (draw_grasp_maps, {"maps", "title"}, set()),
     "confusion": (draw_confusion, {"table", "title"}, {"facet", "filter"}),
+    "curves": (draw_curves, {"table", "x", "y", "series", "title", "xlabel", "ylabel"},
+               {"low", "high", "facet", "filter"}),
+    "exploration_plan": (draw_exploration_plan, {"plan", "frames", "title"}, set()),
+    "exploration_frames": (draw_exploration_frames, {"frames", "title"}, {"gif"}),
 }
-KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool}
+KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool, "gif": bool}
 TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",
               bool: "a boolean"}
 
@@ -884,8 +1066,10 @@ def check_figure(run, spec):
         if not has_type(value, expected):
             raise run.error(spec, f"key '{key}' must be {TYPE_NAMES[expected]}")
     for column, value in spec.get("filter", {}).items():
-        if not isinstance(value, (str, int, float)):
-            raise run.error(spec, f"filter value for '{column}' must be a scalar")
+        values = value if isinstance(value, list) else [value]
+        if not values or not all(isinstance(v, (str, int, float)) for v in values):
+            raise run.error(spec, f"filter value for '{column}' must be a scalar "
+                            "or a list of scalars")
 
 
 def load_spec(run):

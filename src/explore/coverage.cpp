@@ -54,15 +54,24 @@ constexpr int kCornerDv[4] = {0, 0, 1, 1};
 
 }  // namespace
 
-std::vector<std::size_t> grid_path(const CoverageGrid& g, std::size_t from, std::size_t to) {
-  check(g, from, "grid_path");
-  std::vector<std::size_t> pred;
-  const auto dist = bfs(g, from, &pred);
-  if (to >= dist.size() || dist[to] == kNone || to == from) return {};
+GridTree grid_tree(const CoverageGrid& g, std::size_t from) {
+  check(g, from, "grid_tree");
+  GridTree t;
+  t.root = from;
+  t.distance = bfs(g, from, &t.predecessor);
+  return t;
+}
+
+std::vector<std::size_t> GridTree::path_to(std::size_t to) const {
+  if (to >= distance.size() || distance[to] == kNone || to == root) return {};
   std::vector<std::size_t> path{to};
-  while (pred[path.back()] != from) path.push_back(pred[path.back()]);
+  while (predecessor[path.back()] != root) path.push_back(predecessor[path.back()]);
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<std::size_t> grid_path(const CoverageGrid& g, std::size_t from, std::size_t to) {
+  return grid_tree(g, from).path_to(to);
 }
 
 StcPlan plan_stc(const CoverageGrid& g, std::size_t start) {

@@ -7,28 +7,11 @@
 
 #include "tabletop/maps/training_samples.hpp"
 
-namespace tabletop::explore {
+namespace {
+constexpr std::size_t kUnreached = std::numeric_limits<std::size_t>::max();
+}  // namespace
 
-std::vector<std::size_t> line_cells(int cols, std::size_t from, std::size_t to) {
-  int w = static_cast<int>(from % cols), v = static_cast<int>(from / cols);
-  const int w1 = static_cast<int>(to % cols), v1 = static_cast<int>(to / cols);
-  const int sw = w1 > w ? 1 : -1, sv = v1 > v ? 1 : -1;
-  const double dw = std::abs(w1 - w), dv = std::abs(v1 - v);
-  // Amanatides & Woo between the cell centres: the parameter t at which the segment crosses the
-  // next vertical (w) and horizontal (v) cell border.
-  double t_w = dw > 0 ? 0.5 / dw : INFINITY, t_v = dv > 0 ? 0.5 / dv : INFINITY;
-  const double step_w = dw > 0 ? 1.0 / dw : INFINITY, step_v = dv > 0 ? 1.0 / dv : INFINITY;
-  std::vector<std::size_t> cells;
-  while (w != w1 || v != v1) {
-    if (t_w <= t_v) {
-      w += sw, t_w += step_w;
-    } else {
-      v += sv, t_v += step_v;
-    }
-    cells.push_back(static_cast<std::size_t>(v) * cols + w);
-  }
-  return cells;
-}
+namespace tabletop::explore {
 
 std::vector<double> utilities(const RoadmapParams& params, const std::vector<double>& variance,
                               const std::vector<std::vector<std::size_t>>& cell_paths,
@@ -83,33 +66,38 @@ RoadmapPlan plan_roadmap(const CoverageGrid& g, const std::vector<double>& varia
                                                  rng, true))
     plan.nodes.push_back(c);
   std::sort(plan.nodes.begin() + 1, plan.nodes.end());  // sampled cells in index order
-  // Edges: node pairs within the radius whose segment crosses traversable cells only.
-  auto xy = [&](std::size_t c) {
-    return std::pair<double, double>(static_cast<double>(c % g.cols),
-                                     static_cast<double>(c / g.cols));
-  };
-  for (std::size_t a = 0; a < plan.nodes.size(); ++a)
-    for (std::size_t b = a + 1; b < plan.nodes.size(); ++b) {
-      const auto [xa, ya] = xy(plan.nodes[a]);
-      const auto [xb, yb] = xy(plan.nodes[b]);
-      const double len = std::hypot(xb - xa, yb - ya);
-      if (len > params.connect_radius) continue;
-      bool free = true;
-      for (auto c : line_cells(g.cols, plan.nodes[a], plan.nodes[b]))
-        free = free && g.traversable[c];
-      if (free) plan.edges.push_back({a, b, len});
-    }
-  const ShortestPaths sp = shortest_paths(plan.nodes.size(), plan.edges, 0);
-  std::vector<std::vector<std::size_t>> cell_paths(plan.nodes.size());
-  for (std::size_t k = 1; k < plan.nodes.size(); ++k) {
+  // The local planner: a breadth-first tree from every node; each node is joined to the nodes
+  // within the radius and to its `neighbours` nearest (by path length), each pair once.
+  const std::size_t n_nodes = plan.nodes.size();
+  std::vector<GridTree> trees;
+  for (auto c : plan.nodes) trees.push_back(grid_tree(g, c));
+  std::vector<std::vector<char>> join(n_nodes, std::vector<char>(n_nodes, 0));
+  for (std::size_t a = 0; a < n_nodes; ++a) {
+    std::vector<std::size_t> order;
+    for (std::size_t b = 0; b < n_nodes; ++b)
+      if (b != a && trees[a].distance[plan.nodes[b]] != kUnreached) order.push_back(b);
+    std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) {
+      return trees[a].distance[plan.nodes[x]] < trees[a].distance[plan.nodes[y]];
+    });
+    for (std::size_t r = 0; r < order.size(); ++r)
+      if (static_cast<double>(trees[a].distance[plan.nodes[order[r]]]) <= params.connect_radius ||
+          r < static_cast<std::size_t>(params.neighbours))
+        join[std::min(a, order[r])][std::max(a, order[r])] = 1;
+  }
+  for (std::size_t a = 0; a < n_nodes; ++a)
+    for (std::size_t b = a + 1; b < n_nodes; ++b)
+      if (join[a][b])
+        plan.edges.push_back({a, b, static_cast<double>(trees[a].distance[plan.nodes[b]])});
+  const ShortestPaths sp = shortest_paths(n_nodes, plan.edges, 0);
+  std::vector<std::vector<std::size_t>> cell_paths(n_nodes);
+  for (std::size_t k = 1; k < n_nodes; ++k) {
     const auto route = sp.path_to(k);
     for (std::size_t r = 1; r < route.size(); ++r)
-      for (auto c : line_cells(g.cols, plan.nodes[route[r - 1]], plan.nodes[route[r]]))
-        cell_paths[k].push_back(c);
+      for (auto c : trees[route[r - 1]].path_to(plan.nodes[route[r]])) cell_paths[k].push_back(c);
   }
   plan.utility = utilities(params, variance, cell_paths, sp.distance);
   double best = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k < plan.nodes.size(); ++k)
+  for (std::size_t k = 1; k < n_nodes; ++k)
     if (std::isfinite(plan.utility[k]) && plan.utility[k] > best)
       best = plan.utility[k], plan.goal = k;
   if (plan.goal == 0) return plan;

@@ -3,6 +3,7 @@
 #include <boost/version.hpp>
 
 #include "example/study.hpp"
+#include "haptic_exploration/study.hpp"
 #include "height_maps/study.hpp"
 #include "icp_recognition/study.hpp"
 #include "occupancy_kernels/study.hpp"
@@ -18,6 +19,7 @@ const harness::Registry& registry() {
   static const harness::Registry r = [] {
     harness::Registry r;
     r.add(occupancy_kernels::make_study());
+    r.add(haptic_exploration::make_study());
     r.add(height_maps::make_study());
     r.add(shape_completion::make_study());
     r.add(icp_recognition::make_study());

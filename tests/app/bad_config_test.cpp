@@ -130,8 +130,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"unknown_study",
                   "study: occupancy\nseed: 1\n",
                   {},
-                  "FILE: study: 'occupancy' is not one of occupancy-kernels, height-maps, "
-                  "shape-completion, icp-recognition, shape-context, example"},
+                  "FILE: study: 'occupancy' is not one of occupancy-kernels, haptic-exploration, "
+                  "height-maps, shape-completion, icp-recognition, shape-context, example"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -223,6 +223,30 @@ INSTANTIATE_TEST_SUITE_P(
                   {},
                   "FILE:2: training_sets: 'teapots' is not one of pencils, mugs_cups, "
                   "pencils_erasers_martini, pencils_mugs"},
+        BadConfig{"haptic_unknown_strategy",
+                  "study: haptic-exploration\nstrategies: [stc, prm_u4]\n",
+                  {},
+                  "FILE:2: strategies: 'prm_u4' is not one of stc, prm_u1, prm_u2, prm_u3"},
+        BadConfig{"haptic_delta_zero",
+                  "study: haptic-exploration\nroadmap:\n  delta: 0\n",
+                  {},
+                  "FILE:3: roadmap.delta: 0 is not in (0, 1]"},
+        BadConfig{"haptic_delta_above_one",
+                  "study: haptic-exploration\nroadmap:\n  delta: 1.5\n",
+                  {},
+                  "FILE:3: roadmap.delta: 1.5 is out of range [0, 1]"},
+        BadConfig{"haptic_budget_zero",
+                  "study: haptic-exploration\nbudget: 0\n",
+                  {},
+                  "FILE:2: budget: 0 is out of range [1, 100000]"},
+        BadConfig{"haptic_report_step_beyond_budget",
+                  "study: haptic-exploration\nbudget: 100\neval:\n  report_steps: [50, 200]\n",
+                  {},
+                  "FILE:4: eval.report_steps: 200 is beyond the budget (100)"},
+        BadConfig{"haptic_kernel_not_offered",
+                  "study: haptic-exploration\ngp:\n  kernels: [SE, NN]\n",
+                  {},
+                  "FILE:3: gp.kernels: 'NN' is not one of SE, SEARD"},
         BadConfig{"grasp_unknown_model",
                   "study: shape-context\nmodels: [SCSVM, SCLog]\n",
                   {},
@@ -321,7 +345,8 @@ TEST(Cli, UnknownStudyForDescribe) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
-            "height-maps, shape-completion, icp-recognition, shape-context, example\n");
+            "haptic-exploration, height-maps, shape-completion, icp-recognition, shape-context, "
+            "example\n");
 }
 
 }  // namespace

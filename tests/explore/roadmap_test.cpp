@@ -1,6 +1,6 @@
-// The roadmap planner: straight segments as 4-connected cells, the utilities' limiting cases
-// (U2 with alpha = 1 and U3 with delta = 0 rank goals as U1 does), and a plan that reaches the
-// best goal over traversable cells.
+// The roadmap planner: the utilities' limiting cases (U2 with alpha = 1 and U3 with delta = 0
+// rank goals as U1 does), a plan that reaches the best goal over traversable cells one cell at a
+// time around a wall, and the nearest-neighbour edges that keep a lonely arm connected.
 #include "tabletop/explore/roadmap.hpp"
 
 #include <gtest/gtest.h>
@@ -19,27 +19,6 @@ std::vector<std::size_t> ranking(const std::vector<double>& u) {
     if (!std::isnan(u[k])) order.push_back(k);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return u[a] > u[b]; });
   return order;
-}
-
-TEST(Roadmap, SegmentsAreFourConnectedFromStartToEnd) {
-  const int cols = 20;
-  for (const auto& [a, b] : std::vector<std::pair<std::size_t, std::size_t>>{
-           {0, 19}, {0, 20 * 7 + 13}, {20 * 9 + 2, 5}, {44, 44 + 3 * 20 + 3}}) {
-    const auto cells = line_cells(cols, a, b);
-    ASSERT_FALSE(cells.empty());
-    EXPECT_EQ(cells.back(), b);
-    const int dw = std::abs(static_cast<int>(b % cols) - static_cast<int>(a % cols));
-    const int dv = std::abs(static_cast<int>(b / cols) - static_cast<int>(a / cols));
-    EXPECT_EQ(cells.size(), static_cast<std::size_t>(dw + dv));  // one axis step per cell
-    std::size_t prev = a;
-    for (auto c : cells) {
-      const int sw = std::abs(static_cast<int>(c % cols) - static_cast<int>(prev % cols));
-      const int sv = std::abs(static_cast<int>(c / cols) - static_cast<int>(prev / cols));
-      EXPECT_EQ(sw + sv, 1);
-      prev = c;
-    }
-  }
-  EXPECT_TRUE(line_cells(cols, 7, 7).empty());
 }
 
 TEST(Roadmap, LimitingUtilitiesRankGoalsAsTheVarianceDoes) {
@@ -78,24 +57,51 @@ TEST(Roadmap, PlansToTheBestReachableGoalOverFreeCells) {
   RoadmapParams params;
   params.samples = 150;
   params.connect_radius = 8;
+  params.neighbours = 0;  // the radius alone: every edge within it
   Rng rng(7);
   const RoadmapPlan plan = plan_roadmap(g, variance, g.index(2, 2), params, rng);
   ASSERT_NE(plan.goal, 0u);
   ASSERT_FALSE(plan.path.empty());
   EXPECT_EQ(plan.path.back(), plan.nodes[plan.goal]);
-  for (auto c : plan.path) EXPECT_TRUE(g.traversable[c]) << c;
+  std::size_t prev = g.index(2, 2);
+  for (auto c : plan.path) {
+    EXPECT_TRUE(g.traversable[c]) << c;
+    const int dw = std::abs(static_cast<int>(c % 30) - static_cast<int>(prev % 30));
+    const int dv = std::abs(static_cast<int>(c / 30) - static_cast<int>(prev / 30));
+    EXPECT_EQ(dw + dv, 1);
+    prev = c;
+  }
   // The chosen goal has the highest utility of all reachable nodes.
   for (std::size_t k = 1; k < plan.nodes.size(); ++k)
     if (!std::isnan(plan.utility[k])) {
       EXPECT_LE(plan.utility[k], plan.utility[plan.goal]);
     }
-  // Every roadmap edge is a collision-free segment no longer than the radius.
+  // Every roadmap edge is a shortest free path no longer than the radius.
   for (const auto& e : plan.edges) {
     EXPECT_LE(e.weight, params.connect_radius);
-    for (auto c : line_cells(g.cols, plan.nodes[e.a], plan.nodes[e.b])) {
-      EXPECT_TRUE(g.traversable[c]);
-    }
+    EXPECT_EQ(static_cast<double>(grid_path(g, plan.nodes[e.a], plan.nodes[e.b]).size()), e.weight);
   }
+}
+
+TEST(Roadmap, TheNearestNeighboursConnectALonelyArm) {
+  CoverageGrid g;
+  g.cols = g.rows = 40;
+  g.traversable.assign(1600, 1);
+  g.unknown.assign(1600, 0);
+  std::vector<double> variance(1600, 0.0);
+  for (int v = 30; v < 40; ++v)
+    for (int w = 30; w < 40; ++w) variance[g.index(w, v)] = 0.2;  // far from the arm
+  RoadmapParams params;
+  params.samples = 20;
+  params.connect_radius = 5;
+  Rng rng(3);
+  params.neighbours = 0;
+  EXPECT_EQ(plan_roadmap(g, variance, 0, params, rng).goal, 0u);  // no node within 5 cells
+  params.neighbours = 4;
+  Rng rng2(3);
+  const RoadmapPlan plan = plan_roadmap(g, variance, 0, params, rng2);
+  ASSERT_NE(plan.goal, 0u);
+  EXPECT_EQ(plan.path.back(), plan.nodes[plan.goal]);
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ TEST_P(CiReference, MatchesTheCommittedReferenceResults) {
 
 INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference,
                          ::testing::Values("occupancy-kernels", "height-maps", "shape-completion",
-                                           "icp-recognition", "shape-context", "example"),
+                                           "icp-recognition", "shape-context", "haptic-exploration",
+                                           "example"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (auto& c : name)

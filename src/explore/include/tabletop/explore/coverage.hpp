@@ -23,6 +23,16 @@ struct CoverageGrid {
 /// cells (breadth first), `to` included and `from` not; empty when unreachable or equal.
 std::vector<std::size_t> grid_path(const CoverageGrid& g, std::size_t from, std::size_t to);
 
+/// Breadth-first distances [cells] from `from` over traversable cells (SIZE_MAX: unreachable)
+/// and the predecessor of every reached cell: a shortest-path tree.
+struct GridTree {
+  std::size_t root = 0;
+  std::vector<std::size_t> distance, predecessor;
+  /// The cells from the root (excluded) to `to` (included); empty when unreachable.
+  std::vector<std::size_t> path_to(std::size_t to) const;
+};
+GridTree grid_tree(const CoverageGrid& g, std::size_t from);
+
 struct StcPlan {
   /// The tool cells to visit in order: the transit from the start to the tree (when the start
   /// is not in it), then the whole circumnavigation back to the tree's entry cell.

@@ -1,8 +1,9 @@
 #pragma once
 // The probabilistic roadmap of active exploration (thesis ch. 4.1.4): cells sampled by their
-// predictive variance, connected to their neighbours within a radius by collision-free straight
-// segments, Dijkstra's shortest paths from the arm, and the utility of every reachable sample
-// as a goal; the path to the best goal, as tool cells to visit.
+// predictive variance, each joined to its neighbours by the local planner (a shortest
+// 4-connected path over traversable cells, so obstacles are walked around), Dijkstra's shortest
+// paths over the roadmap from the arm, and the utility of every reachable sample as a goal; the
+// path to the best goal, as tool cells to visit.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -22,7 +23,8 @@ enum class Utility {
 
 struct RoadmapParams {
   int samples = 100;           // roadmap nodes besides the arm
-  double connect_radius = 10;  // [cells] neighbours joined by a straight segment
+  double connect_radius = 10;  // [cells of path] neighbours joined by the local planner ...
+  int neighbours = 6;          // ... and each node's this many nearest, however far
   Utility utility = Utility::kDiscounted;
   double alpha = 0.5;  // U2's weight of the variance
   double delta = 0.9;  // U3's discount per cell
@@ -30,16 +32,12 @@ struct RoadmapParams {
 
 struct RoadmapPlan {
   std::vector<std::size_t> nodes;   // tool cells; nodes[0] is the arm's
-  std::vector<WeightedEdge> edges;  // between node indices, Euclidean length [cells]
+  std::vector<WeightedEdge> edges;  // between node indices, path length [cells]
   std::vector<double> utility;      // per node (NaN: the arm, or unreachable)
   std::size_t goal = 0;             // node index of the chosen goal (0: none reachable)
   std::vector<std::size_t> route;   // node indices from the arm to the goal
   std::vector<std::size_t> path;    // tool cells from the arm (excluded) to the goal
 };
-
-/// The tool cells of a straight segment between two cell centres, 4-connected (a corner
-/// crossing steps along w first), `to` included and `from` not.
-std::vector<std::size_t> line_cells(int cols, std::size_t from, std::size_t to);
 
 /// The utility of every goal in `routes` (node paths from the arm) given the per-cell variance,
 /// the route lengths and the roadmap's cells (exposed for tests).
@@ -48,8 +46,9 @@ std::vector<double> utilities(const RoadmapParams& params, const std::vector<dou
                               const std::vector<double>& distance);
 
 /// Samples the roadmap (cells drawn without replacement with probability proportional to
-/// `variance` among the traversable cells with variance > 0), connects it, and plans from tool
-/// cell `start` to the goal of highest utility (ties: the earlier sample).
+/// `variance` among the traversable cells with variance > 0), joins every node to the nodes
+/// within the radius and to its nearest ones (by path length), and plans from tool cell `start`
+/// to the goal of highest utility (ties: the earlier sample).
 RoadmapPlan plan_roadmap(const CoverageGrid& g, const std::vector<double>& variance,
                          std::size_t start, const RoadmapParams& params, Rng& rng);
 

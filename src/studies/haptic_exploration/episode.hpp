@@ -1,0 +1,65 @@
+#pragma once
+// One exploration of one scene: from the camera's map, the finger moves cell by cell along the
+// strategy's plans, each move one haptic measurement; the map (the occupancy grid, or the GP map
+// on its evidence) is updated after every measurement and scored every eval.every steps.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid_scenes/grid_scenes.hpp"
+#include "haptic_exploration/methods.hpp"
+#include "haptic_exploration/options.hpp"
+#include "tabletop/explore/coverage.hpp"
+#include "tabletop/explore/roadmap.hpp"
+
+namespace tabletop::studies::haptic_exploration {
+
+/// The map's state at one step count.
+struct Checkpoint {
+  int step = 0;
+  double auc_all = 0, auc_unknown = 0;  // against the truth; unknown: cells unseen by the camera
+  double variance_sum = 0;              // sum over cells of p (1 - p) of the map
+  double latent_variance_sum = 0;       // the GP model's sum of latent variances (NaN for og)
+  int path_length = 0, replans = 0, contacts = 0, plans = 0;
+};
+
+/// A snapshot of the example scene's exploration for the figures.
+struct Frame {
+  int step = 0;
+  std::vector<double> p;             // map p(occ) per cell
+  std::vector<std::size_t> visited;  // cells the finger measured so far, in order
+  std::vector<std::size_t> plan;     // the current plan's remaining cells
+};
+
+struct Episode {
+  std::vector<Checkpoint> checkpoints;  // step 0 (the camera's map), then every eval.every
+  int steps = 0;                        // measurements made (< budget when it stopped early)
+  std::string stop = "budget";          // budget | covered (nothing unknown) | unreachable (STC) |
+                                        // no_reachable_goal (roadmap)
+  int false_alarms = 0;                 // contacts at free cells
+  int gp_updates = 0, newton_iterations = 0, gp_points = 0;
+  double fit_s = 0, update_s = 0, predict_s = 0, plan_s = 0;
+  std::vector<double> log_hyperparameters;  // the one-off fit's (GP model)
+  std::vector<std::string> hyperparameter_names;
+  std::vector<Frame> frames;    // example scene only
+  std::string first_plan_json;  // example scene only: the first plan, for its figure
+};
+
+struct EpisodeSetup {
+  const Options& options;
+  const grid_scenes::GridScene& scene;
+  const Strategy& strategy;
+  bool gp_model = false;
+  std::string kernel;      // GP model's kernel
+  std::uint64_t seed = 1;  // the run's master seed
+  std::size_t scene_index = 0, trial = 0;
+  bool example = false;  // record frames and the first plan
+};
+
+Episode explore_scene(const EpisodeSetup& setup);
+
+/// The arm's cell at the start: the observed free cell nearest the middle of the grid's left
+/// column, beside the camera.
+std::size_t start_cell(const maps::OccupancyGrid& camera);
+
+}  // namespace tabletop::studies::haptic_exploration
