@@ -104,13 +104,14 @@ function(tabletop_study_library folder)
 endfunction()
 tabletop_study_library(recorded DEPS tabletop::io tabletop::segment)
 tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
-tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth)
+tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth
+  tabletop::studies_recorded)
 tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_grid_scenes tabletop::studies_recorded)
 tabletop_study_library(haptic_exploration DEPS tabletop::explore tabletop::gp tabletop::maps
   tabletop::synth tabletop::studies_grid_scenes)
-tabletop_study_library(height_maps DEPS tabletop::gp tabletop::maps tabletop::synth
-  tabletop::studies_recorded)
+tabletop_study_library(height_maps DEPS tabletop::explore tabletop::gp tabletop::maps
+  tabletop::synth tabletop::studies_recorded)
 tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tabletop::io
   tabletop::studies_objects)
 tabletop_study_library(icp_recognition DEPS tabletop::registration tabletop::shape tabletop::synth
@@ -139,6 +140,8 @@ if(TABLETOP_BUILD_BENCHMARKS)
   target_link_libraries(tabletop_bench_grasp PRIVATE tabletop::grasp benchmark::benchmark)
   add_executable(tabletop_bench_shape bench/shape_bench.cpp)
   target_link_libraries(tabletop_bench_shape PRIVATE tabletop::shape tabletop::synth benchmark::benchmark)
+  add_executable(tabletop_bench_explore bench/explore_bench.cpp)
+  target_link_libraries(tabletop_bench_explore PRIVATE tabletop::explore benchmark::benchmark)
   add_executable(tabletop_bench_registration bench/registration_bench.cpp)
   target_link_libraries(tabletop_bench_registration PRIVATE tabletop::registration tabletop::shape
     tabletop::synth benchmark::benchmark)

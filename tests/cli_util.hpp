@@ -41,8 +41,10 @@ inline CliResult run_tabletop(const std::vector<std::string>& args,
   if (!env.empty()) cmd = "env ";
   for (const auto& e : env) cmd += shell_quote(e) + " ";
   cmd += shell_quote(TABLETOP_BINARY);
-  for (const auto& a : args) cmd += " " + shell_quote(a);
-  cmd += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string&&.
+  for (const auto& a : args) cmd.append(" ").append(shell_quote(a));
+  cmd.append(" >").append(shell_quote(out.string()));
+  cmd.append(" 2>").append(shell_quote(err.string())).append(" </dev/null");
   const int rc = std::system(cmd.c_str());
   CliResult r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;

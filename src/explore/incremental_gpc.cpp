@@ -53,6 +53,15 @@ GpUpdate IncrementalGpc::add(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   return u;
 }
 
+IncrementalGpc::IncrementalGpc(const IncrementalGpc& o)
+    : kernel_(o.kernel_->clone()),
+      likelihood_(o.likelihood_),
+      options_(o.options_),
+      x_(o.x_),
+      k_(o.k_),
+      y_(o.y_),
+      fit_(o.fit_) {}
+
 gp::LaplacePrediction IncrementalGpc::predict(const Eigen::MatrixXd& x_star) const {
   return gp::laplace_predict(*kernel_, x_, fit_, x_star, likelihood_);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 #include "aggregation_util.hpp"
 #include "haptic_exploration/aggregate.hpp"
 #include "haptic_exploration/episode.hpp"
@@ -80,7 +81,7 @@ TEST(HapticEpisode, ScoresEveryTenStepsAndSpendsTheBudget) {
     EXPECT_EQ(last.path_length + last.contacts, ep.steps) << name;
     EXPECT_LE(ep.false_alarms, last.contacts);
   }
-  EXPECT_EQ(start_cell(gs.camera) % 20 < 5, true);  // beside the camera, on the left
+  EXPECT_EQ(start_cell(gs.camera, gs.arm_anchor) % 20 < 5, true);  // beside the camera, on the left
 }
 
 TEST(HapticAggregate, PairedTestOfPrmU3ByHand) {
@@ -154,6 +155,61 @@ TEST(HapticCi, IsByteIdenticalAtOneAndTwoJobs) {
             testing::slurp(testing::run_ci_config("haptic-exploration", 2) / "trials.csv"));
   EXPECT_EQ(testing::slurp(testing::run_ci_config("haptic-exploration", 1) / "curves.csv"),
             testing::slurp(testing::run_ci_config("haptic-exploration", 2) / "curves.csv"));
+}
+
+namespace fs = std::filesystem;
+
+TEST(HapticRecorded, AMosdSceneBecomesAGridWithFootprintsAndCameraEvidence) {
+  const fs::path file = tabletop::testing::test_data_root() / "mosd/learn/learn0.pcd";
+  if (!fs::exists(file)) GTEST_SKIP() << "recorded data absent (" << file << "); set TABLETOP_DATA";
+  const Options o;  // recorded defaults: 2 cm cells
+  const grid_scenes::RecordedGridScene r = grid_scenes::load_recorded_grid_scene(
+      file, o.recorded.grid, o.recorded.plane_inlier_distance_m, o.recorded.p_point_occupied,
+      o.recorded.p_point_free, 2011);
+  const auto& truth = r.scene.scene.occupied;
+  const auto& cam = r.scene.camera;
+  ASSERT_EQ(truth.size(), cam.size());
+  EXPECT_GE(r.objects, 1u);
+  std::size_t occupied = 0, cam_occupied = 0, cam_occupied_in_truth = 0, unknown = 0;
+  for (std::size_t c = 0; c < cam.size(); ++c) {
+    occupied += truth[c];
+    unknown += !cam.observed(c);
+    if (cam.observed(c) && cam.probability(c) > 0.5)
+      ++cam_occupied, cam_occupied_in_truth += truth[c];
+  }
+  EXPECT_GT(occupied, 0u);
+  EXPECT_LT(occupied, truth.size() / 2);  // table tops, not walls
+  EXPECT_GT(unknown, 0u);                 // occluded or unseen cells to explore
+  EXPECT_GT(cam_occupied, 0u);
+  // The footprints line up with the camera's object cells (same table frame): most of those
+  // hold labelled objects' points (the rest: unlabelled clutter).
+  EXPECT_GT(2 * cam_occupied_in_truth, cam_occupied);
+  // The arm starts on a cell the camera saw free.
+  const std::size_t arm = start_cell(cam, r.scene.arm_anchor);
+  EXPECT_TRUE(cam.observed(arm) && cam.probability(arm) < 0.5);
+}
+
+TEST(HapticRecorded, RunsOnAMosdSceneAndSaysTheTouchIsSimulated) {
+  const fs::path data = tabletop::testing::test_data_root();
+  if (!fs::exists(data / "mosd/learn/learn0.pcd"))
+    GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
+  const fs::path root = testing::fresh_dir("haptic_recorded");
+  const testing::CliResult r = testing::run_tabletop(
+      {"run",
+       (fs::path(TABLETOP_SOURCE_DIR) / "experiments/haptic-exploration/recorded.yaml").string(),
+       "--out", (root / "out").string(), "--data-root", data.string(), "-q", "--set",
+       "recorded.max_scenes=1", "--set", "budget=20", "--set", "eval.report_steps=[20]", "--set",
+       "gp.kernels=[SE]", "--set", "strategies=[stc, prm_u3]"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = root / "out/haptic-exploration/recorded";
+  const Table t = Table::from_csv(testing::slurp(dir / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 2u * 2u);  // strategies x (og, gp SE)
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    EXPECT_EQ(t.text(row, "status"), "ok") << t.text(row, "error");
+    EXPECT_EQ(t.text(row, "scene"), "learn0.pcd");
+  }
+  EXPECT_NE(testing::slurp(dir / "report.md").find("The touch is simulated"), std::string::npos);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ GridScene synthetic_scene(const synth::Scene2DParams& params, const CameraOption
   GridScene g;
   g.scene = synth::generate_scene2d(params, rng);
   g.camera = observe(g.scene, camera, rng);
+  g.arm_anchor = Eigen::Vector2d(0, params.rows / 2);
   return g;
 }
 

@@ -90,8 +90,11 @@ maps::OccupancyGrid observe(const synth::Scene2D& scene, const CameraOptions& ca
 /// A synthetic scene and its camera grid, the same for every study that uses stream `stream`
 /// (study 1's scenes: "occupancy-kernels/scene").
 struct GridScene {
-  synth::Scene2D scene;
+  synth::Scene2D scene;  // the truth: scene.occupied (recorded scenes have no shapes)
   maps::OccupancyGrid camera;
+  // Where the arm starts, beside the camera, in cell coordinates (cell (w, v) at (w, v)): the
+  // middle of the left column (synthetic), the sensor's projection on the table (recorded).
+  Eigen::Vector2d arm_anchor = Eigen::Vector2d::Zero();
 };
 GridScene synthetic_scene(const synth::Scene2DParams& params, const CameraOptions& camera,
                           std::uint64_t seed, const char* stream, std::size_t index);

@@ -5,6 +5,7 @@
 
 #include "tabletop/core/stats.hpp"
 #include "tabletop/core/table_ops.hpp"
+#include "tabletop/harness/figure_specs.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 
 namespace tabletop::studies::haptic_exploration {
@@ -88,45 +89,35 @@ Table exploration_table(const Table& t) {
        stat("newton_per_update_mean", "newton_per_update", Stat::kMean)});
 }
 
-Json curves_figure(const std::string& metric, const std::string& title, const std::string& ylabel,
-                   const Json& strategies) {
-  Json f{{"kind", "curves"},
-         {"table", "tables/over_steps.csv"},
-         {"x", "step"},
-         {"y", "mean"},
-         {"low", "ci95_low"},
-         {"high", "ci95_high"},
-         {"series", "strategy"},
-         {"facet", "panel"},
-         {"filter", {{"metric", metric}}},
-         {"title", title},
-         {"xlabel", "measurement steps"},
-         {"ylabel", ylabel}};
-  if (!strategies.is_null()) f["filter"]["strategy"] = strategies;
-  return f;
+std::string curves(const std::string& metric, const std::string& title, const std::string& ylabel,
+                   std::vector<std::string> strategies = {}) {
+  harness::CurvesFigure f{.table = "tables/over_steps.csv",
+                          .series = "strategy",
+                          .facet = "panel",
+                          .metric = metric,
+                          .title = title,
+                          .xlabel = "measurement steps",
+                          .ylabel = ylabel};
+  if (!strategies.empty()) f.filter.emplace_back("strategy", std::move(strategies));
+  return harness::curves_figure(f);
 }
 
 void add_figures(const Options& o, const Table& t, Aggregation& agg) {
-  agg.figures.push_back(
-      {"auc_unknown_over_steps",
-       "AUC of the map on the cells the camera did not see, over the "
-       "measurement steps, per strategy (mean and 95% interval across scenes); "
-       "one panel per scene model.",
-       curves_figure("auc_unknown", "AUC on the cells unseen by the camera", "AUC", Json())
-           .dump()});
+  agg.figures.push_back({"auc_unknown_over_steps",
+                         "AUC of the map on the cells the camera did not see, over the "
+                         "measurement steps, per strategy (mean and 95% interval across scenes); "
+                         "one panel per scene model.",
+                         curves("auc_unknown", "AUC on the cells unseen by the camera", "AUC")});
   agg.figures.push_back({"auc_all_over_steps",
                          "AUC of the map on every cell over the measurement steps.",
-                         curves_figure("auc_all", "AUC on every cell", "AUC", Json()).dump()});
+                         curves("auc_all", "AUC on every cell", "AUC")});
+  agg.figures.push_back({"stc_vs_prm_u3",
+                         "Spanning-tree coverage against the roadmap with the discounted utility.",
+                         curves("auc_unknown", "STC against PRM-U3 (cells unseen by the camera)",
+                                "AUC", {"stc", "prm_u3"})});
   agg.figures.push_back(
-      {"stc_vs_prm_u3", "Spanning-tree coverage against the roadmap with the discounted utility.",
-       curves_figure("auc_unknown", "STC against PRM-U3 (cells unseen by the camera)", "AUC",
-                     Json::array({"stc", "prm_u3"}))
-           .dump()});
-  agg.figures.push_back({"variance_over_steps",
-                         "Uncertainty left in the map: the sum over cells of p (1 - p).",
-                         curves_figure("variance_sum", "Uncertainty left in the map",
-                                       "sum of p (1 - p) over cells", Json())
-                             .dump()});
+      {"variance_over_steps", "Uncertainty left in the map: the sum over cells of p (1 - p).",
+       curves("variance_sum", "Uncertainty left in the map", "sum of p (1 - p) over cells")});
   if (o.eval.frames == 0) return;
   // The example scene's plans and frames: coverage on the grid, the roadmap on the GP map.
   const std::string gp = o.gp.kernels.empty() ? "" : "gp_" + o.gp.kernels.front();
@@ -206,10 +197,20 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
                         "the map predictions, the planning, and the whole trial",
                         harness::stage_timing_table(tt.timings), false});
   add_figures(o, t, agg);
+  const std::string scenes =
+      o.source == Source::kSynthetic
+          ? "Study 1's synthetic scenes and camera map (scene s is study 1's scene s of the same "
+            "seed), then "
+          : "Recorded table tops (" + o.recorded.folder.dir +
+                "): each cloud's table plane, its points' evidence on a grid of " +
+                format_value(o.recorded.grid.cell_size_m) +
+                " m cells as the camera map, and as the truth the footprints of the labelled "
+                "objects (the convex hull of each object's points on the table). **The touch is "
+                "simulated**: the finger's contacts come from those footprints and its tactile "
+                "readings from the simulated sensor; nothing here was touched by a real hand. "
+                "Then ";
   agg.notes_markdown =
-      "Study 1's synthetic scenes and camera map (scene s is study 1's scene s of the same seed), "
-      "then " +
-      std::to_string(o.budget) +
+      scenes + std::to_string(o.budget) +
       " haptic measurements: the finger moves one cell per step along the strategy's plan and "
       "reads its two tactile matrices (simulated); a contact stops the motion and the plan is "
       "made again. The occupancy grid takes every reading's evidence (eq. 4.2-4.6); the GP map "

@@ -169,15 +169,18 @@ std::vector<std::size_t> next_plan(const EpisodeSetup& s, MapModel& model, std::
 
 }  // namespace
 
-std::size_t start_cell(const maps::OccupancyGrid& camera) {
-  // The observed free cell nearest the middle of the left column (ties: the lower index).
-  const double w0 = 0, v0 = camera.rows / 2;
-  std::size_t best = static_cast<std::size_t>(camera.rows / 2) * camera.cols;
+std::size_t start_cell(const maps::OccupancyGrid& camera, const Eigen::Vector2d& anchor) {
+  // The observed free cell nearest the anchor (ties: the lower index); none: the cell nearest it.
+  const auto clamped = [](double x, int n) {
+    return static_cast<std::size_t>(std::clamp(static_cast<int>(std::lround(x)), 0, n - 1));
+  };
+  std::size_t best =
+      clamped(anchor.y(), camera.rows) * camera.cols + clamped(anchor.x(), camera.cols);
   double best_d = INFINITY;
   for (std::size_t c = 0; c < camera.size(); ++c) {
     if (!camera.observed(c) || camera.probability(c) >= 0.5) continue;
-    const double d = std::hypot(static_cast<double>(c % camera.cols) - w0,
-                                static_cast<double>(c / camera.cols) - v0);
+    const double d = std::hypot(static_cast<double>(c % camera.cols) - anchor.x(),
+                                static_cast<double>(c / camera.cols) - anchor.y());
     if (d < best_d) best_d = d, best = c;
   }
   return best;
@@ -219,7 +222,7 @@ Episode explore_scene(const EpisodeSetup& s) {
       ep.frames.push_back({step, p, visited, remaining});
   };
   score(0);
-  std::size_t arm = start_cell(camera);
+  std::size_t arm = start_cell(camera, s.scene.arm_anchor);
   while (ep.steps < o.budget) {
     nlohmann::json first;
     plan = next_plan(s, model, arm, plan_rng, ep, s.example && now.plans == 0 ? &first : nullptr);

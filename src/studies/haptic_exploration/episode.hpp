@@ -58,8 +58,8 @@ struct EpisodeSetup {
 
 Episode explore_scene(const EpisodeSetup& setup);
 
-/// The arm's cell at the start: the observed free cell nearest the middle of the grid's left
-/// column, beside the camera.
-std::size_t start_cell(const maps::OccupancyGrid& camera);
+/// The arm's cell at the start: the observed free cell nearest `anchor` (the scene's arm anchor,
+/// beside the camera; cell (w, v) at (w, v)), or the cell nearest it when none is free.
+std::size_t start_cell(const maps::OccupancyGrid& camera, const Eigen::Vector2d& anchor);
 
 }  // namespace tabletop::studies::haptic_exploration

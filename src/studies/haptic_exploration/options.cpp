@@ -59,11 +59,24 @@ void declare_haptic(OptionSchema<O>& s) {
         &N::edge_width);
 }
 
+void declare_recorded(OptionSchema<O>& s) {
+  using R = RecordedOptions;
+  grid_scenes::add_cloud_grid_keys<R>(s, &O::recorded);
+  grid_scenes::add_point_evidence_keys<R>(s, &O::recorded);
+}
+
 void declare(OptionSchema<O>& s) {
-  s.add("scenes", {1, 100000}, "Number of synthetic scenes (study 1's scenes of the same seed).",
-        &O::scenes);
-  grid_scenes::add_scene_keys(s, &O::scene);
-  grid_scenes::add_camera_keys(s, &O::camera);
+  s.add_enum("source", {{"synthetic", Source::kSynthetic}, {"recorded", Source::kRecorded}},
+             "Study 1's synthetic scenes with the simulated camera, or recorded table-top clouds "
+             "with object labels (mOSD; the touch is simulated on the labelled footprints).",
+             &O::source);
+  s.when("source", "synthetic", [&] {
+    s.add("scenes", {1, 100000}, "Number of synthetic scenes (study 1's scenes of the same seed).",
+          &O::scenes);
+    grid_scenes::add_scene_keys(s, &O::scene);
+    grid_scenes::add_camera_keys(s, &O::camera);
+  });
+  s.when("source", "recorded", [&] { declare_recorded(s); });
   declare_exploration(s);
   declare_haptic(s);
   using G = GpOptions;
@@ -91,8 +104,10 @@ void declare(OptionSchema<O>& s) {
   s.add("eval.report_steps", {0, 100000},
         "Step counts of the tables and paired tests (multiples of eval.every, up to budget).",
         &O::eval, &E::report_steps);
-  s.add("eval.example_scene", {0, 100000}, "Scene of the plan snapshots and map frames.", &O::eval,
-        &E::example_scene);
+  s.add("eval.example_scene", {0, 100000},
+        "Scene of the plan snapshots and map frames (recorded: the index in the folder's file "
+        "order).",
+        &O::eval, &E::example_scene);
   s.add("eval.frames", {0, 100}, "Map frames of the example scene (0: none).", &O::eval,
         &E::frames);
 }
@@ -112,8 +127,9 @@ void check(const Options& o, const Params& p) {
       p.fail("eval.report_steps", std::to_string(step) + " is not a multiple of eval.every (" +
                                       std::to_string(o.eval.every) + ")");
   }
-  check_index(p, "eval.example_scene", o.eval.example_scene, o.scenes, "a scene",
-              "scenes: " + std::to_string(o.scenes));
+  if (o.source == Source::kSynthetic)
+    check_index(p, "eval.example_scene", o.eval.example_scene, o.scenes, "a scene",
+                "scenes: " + std::to_string(o.scenes));
 }
 
 }  // namespace tabletop::studies::haptic_exploration

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grid_scenes/grid_scenes.hpp"
+#include "grid_scenes/recorded_grid.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/explore/haptic_sensor.hpp"
 #include "tabletop/explore/roadmap.hpp"
@@ -36,7 +37,20 @@ struct EvalOptions {
   int frames = 10;  // map snapshots of the example scene (0: none)
 };
 
+enum class Source { kSynthetic, kRecorded };
+
+/// The recorded table tops (mOSD clouds with object labels) and their grids. The cell is the
+/// finger's width: the distal matrix is 6 taxels of 3.4 mm across, about 2 cm.
+struct RecordedOptions {
+  recorded::Folder folder;
+  maps::CloudGridParams grid{.cell_size_m = 0.02, .max_cells_per_side = 300};
+  double plane_inlier_distance_m = 0.01;
+  double p_point_occupied = 0.7;  // study 1's evidence of one object point ...
+  double p_point_free = 0.4;      // ... and of one table point
+};
+
 struct Options {
+  Source source = Source::kSynthetic;
   int scenes = 100;
   synth::Scene2DParams scene;
   grid_scenes::CameraOptions camera;
@@ -47,6 +61,7 @@ struct Options {
   explore::HapticParams haptic;
   GpOptions gp;
   EvalOptions eval;
+  RecordedOptions recorded;
 };
 
 const OptionSchema<Options>& options();

@@ -59,11 +59,20 @@ Json frames_json(const EpisodeSetup& s, const Episode& ep) {
           {"frames", frames}};
 }
 
+// The scene dimension: study 1's scene indices, or the recorded files' names.
+TrialGrid scene_grid(const Options& o, const std::vector<grid_scenes::RecordedGridScene>& rec) {
+  if (o.source == Source::kSynthetic)
+    return TrialGrid().add_count("scene", static_cast<std::size_t>(o.scenes));
+  std::vector<Cell> names;
+  for (const auto& r : rec) names.emplace_back(r.name);
+  return TrialGrid().add("scene", std::move(names));
+}
+
 class ExplorationPlan final : public harness::GridPlan {
  public:
-  ExplorationPlan(const Options& o, const harness::RunEnv& env)
-      : GridPlan(TrialGrid()
-                     .add_count("scene", static_cast<std::size_t>(o.scenes))
+  ExplorationPlan(const Options& o, const harness::RunEnv& env,
+                  std::vector<grid_scenes::RecordedGridScene> recorded)
+      : GridPlan(scene_grid(o, recorded)
                      .add("strategy", o.strategies)
                      .add_compound({"model", "kernel"}, model_keys(o)),
                  {.results = {"method",
@@ -93,7 +102,8 @@ class ExplorationPlan final : public harness::GridPlan {
                              "latent_variance_sum", "path_length", "replans", "contacts", "plans"},
                   .timings = {"stage", "seconds"}}),
         o_(o),
-        seed_(env.seed) {}
+        seed_(env.seed),
+        recorded_(std::move(recorded)) {}
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto [scene, strategy, model] = grid().split<3>(i);
@@ -102,7 +112,9 @@ class ExplorationPlan final : public harness::GridPlan {
     const std::string model_name = std::get<std::string>(key[2]);
     const std::string kernel = std::get<std::string>(key[3]);
     const grid_scenes::GridScene gs =
-        grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_, "occupancy-kernels/scene", scene);
+        recorded_.empty() ? grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_,
+                                                         "occupancy-kernels/scene", scene)
+                          : recorded_[scene].scene;
     const EpisodeSetup setup{o_,
                              gs,
                              strategies().at(strategy_name),
@@ -189,13 +201,30 @@ class ExplorationPlan final : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
+  std::vector<grid_scenes::RecordedGridScene> recorded_;  // empty: synthetic scenes
 };
+
+// The recorded table tops of the folder, each with its camera map and object footprints.
+std::vector<grid_scenes::RecordedGridScene> load_recorded(const Options& o, const Params& p,
+                                                          const harness::RunEnv& env) {
+  std::vector<grid_scenes::RecordedGridScene> scenes;
+  if (o.source != Source::kRecorded) return scenes;
+  for (const auto& file : recorded::files(o.recorded.folder, env, p))
+    scenes.push_back(grid_scenes::load_recorded_grid_scene(
+        file, o.recorded.grid, o.recorded.plane_inlier_distance_m, o.recorded.p_point_occupied,
+        o.recorded.p_point_free, env.seed));
+  if (scenes.empty()) p.fail("recorded.dir", "'" + o.recorded.folder.dir + "' holds no PCD file");
+  check_index(p, "eval.example_scene", o.eval.example_scene,
+              static_cast<std::int64_t>(scenes.size()), "a scene",
+              std::to_string(scenes.size()) + " recorded scenes");
+  return scenes;
+}
 
 }  // namespace
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
-  return std::make_unique<ExplorationPlan>(o, env);
+  return std::make_unique<ExplorationPlan>(o, env, load_recorded(o, p, env));
 }
 
 }  // namespace tabletop::studies::haptic_exploration

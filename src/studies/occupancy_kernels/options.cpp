@@ -18,27 +18,9 @@ void declare_scene_and_camera(OptionSchema<O>& s) {
 // recorded.*: the recorded clouds and their grids.
 void declare_recorded(OptionSchema<O>& s) {
   using R = RecordedOptions;
-  using Grid = maps::CloudGridParams;
-  recorded::add_folder_keys(s, &O::recorded, &R::folder);
-  s.add("recorded.cell_size_m", {0.001, 1.0}, "Grid cell edge [m].", &O::recorded, &R::grid,
-        &Grid::cell_size_m);
-  s.add("recorded.min_height_m", {0.0, 1.0},
-        "Points higher than this above the table are object points [m].", &O::recorded, &R::grid,
-        &Grid::min_height_m);
-  s.add("recorded.max_height_m", {0.01, 5.0}, "Points higher than this are ignored [m].",
-        &O::recorded, &R::grid, &Grid::max_height_m);
-  s.add("recorded.table_band_m", {0.0, 0.2},
-        "Points within this of the plane are table surface [m].", &O::recorded, &R::grid,
-        &Grid::table_band_m);
-  recorded::add_plane_key(s, &O::recorded, &R::plane_inlier_distance_m);
-  s.add("recorded.max_cells_per_side", {8, 5000}, "Refuse grids larger than this per side.",
-        &O::recorded, &R::grid, &Grid::max_cells_per_side);
+  grid_scenes::add_cloud_grid_keys<R>(s, &O::recorded);
   recorded::add_folds_key(s, &O::recorded, &R::folds);
-  s.add("recorded.p_point_occupied", {0.5001, 0.999},
-        "Evidence of one object point for its cell's occupancy.", &O::recorded,
-        &R::p_point_occupied);
-  s.add("recorded.p_point_free", {0.001, 0.4999}, "Evidence of one table point (p(occ) < 0.5).",
-        &O::recorded, &R::p_point_free);
+  grid_scenes::add_point_evidence_keys<R>(s, &O::recorded);
 }
 
 void declare(OptionSchema<O>& s) {

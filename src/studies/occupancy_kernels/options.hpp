@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grid_scenes/grid_scenes.hpp"
+#include "grid_scenes/recorded_grid.hpp"
 #include "recorded/recorded_scenes.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/gp/classifier.hpp"

@@ -341,18 +341,15 @@ class RecordedPlan final : public KernelPlan {
 
  private:
   RecordedCells classify(const maps::CloudGrid& g) const {
-    const auto log_odds = [](double p) { return std::log(p / (1 - p)); };
-    const double l_occ = log_odds(o_.recorded.p_point_occupied);
-    const double l_free = log_odds(o_.recorded.p_point_free);
+    // Evidence of the points in the cell, combined as independent measurements.
+    const std::vector<double> l =
+        grid_scenes::point_log_odds(g, o_.recorded.p_point_occupied, o_.recorded.p_point_free);
     RecordedCells cells;
     for (std::size_t c = 0; c < g.evidence.size(); ++c) {
       const auto e = g.evidence[c];
       if (e == maps::CellEvidence::kOccupied || e == maps::CellEvidence::kFree) {
         cells.observed.push_back(c);
-        // Evidence of the points in the cell, combined as independent measurements.
-        const double l = e == maps::CellEvidence::kOccupied ? g.object_points[c] * l_occ
-                                                            : g.table_points[c] * l_free;
-        cells.prob.push_back(1.0 / (1.0 + std::exp(-l)));
+        cells.prob.push_back(1.0 / (1.0 + std::exp(-l[c])));
         cells.occupied += e == maps::CellEvidence::kOccupied;
       } else if (e == maps::CellEvidence::kOccluded) {
         cells.occluded.push_back(c);

@@ -27,6 +27,11 @@ class IncrementalGpc {
   /// `kernel` holds the hyperparameters (learned beforehand); they are never changed.
   IncrementalGpc(std::unique_ptr<gp::Kernel> kernel, gp::Likelihood likelihood,
                  gp::LaplaceOptions options = {});
+  /// A copy holding its own kernel (the same hyperparameters): the map before a step, kept.
+  IncrementalGpc(const IncrementalGpc& other);
+  IncrementalGpc& operator=(const IncrementalGpc&) = delete;
+  IncrementalGpc(IncrementalGpc&&) = default;
+  IncrementalGpc& operator=(IncrementalGpc&&) = default;
 
   /// Adds labelled points (labels -1 / +1) and finds the mode again. `warm` false: from f = 0
   /// (the from-scratch fit, for comparison).
