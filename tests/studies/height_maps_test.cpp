@@ -48,6 +48,64 @@ TEST(HeightMapsCi, IsByteIdenticalAtOneAndTwoJobs) {
 
 fs::path data_root() { return tabletop::testing::test_data_root(); }
 
+// Mode exploration on the CI config's scenes: 20 haptic measurements, re-predicted every 10.
+fs::path run_exploration(int jobs) {
+  const std::string j = std::to_string(jobs);
+  const fs::path root =
+      fs::path(::testing::TempDir()) / "tabletop_height_exploration" / std::to_string(::getpid());
+  const fs::path out = root / ("jobs" + j), dir = out / "height-maps/exploration";
+  if (!fs::exists(dir / "trials.csv")) {
+    const CliResult r = run_tabletop(
+        {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/height-maps/ci.yaml").string(),
+         "--out", out.string(), "--name", "exploration", "--jobs", j, "-q", "--set",
+         "mode=exploration", "--set", "exploration.budget=20", "--set", "exploration.every=10",
+         "--set", "gp.methods=[sod_confidence, sr, nearest, natural, trivial]"},
+        root / ("io" + j));
+    EXPECT_EQ(r.status, 0) << r.err;
+  }
+  return dir;
+}
+
+TEST(HeightMapsExploration, ScoresEveryMethodEveryRoundAndTheCameraMapAsThePredictionMode) {
+  const fs::path dir = run_exploration(1);
+  const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 2u * 2u * 5u);  // scenes x recognition x methods
+  const Table c = Table::from_csv(slurp(dir / "curves.csv"), "curves.csv");
+  ASSERT_EQ(c.size(), t.size() * 3u);  // steps 0, 10, 20
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.text(r, "status"), "ok") << t.text(r, "error");
+    EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
+    EXPECT_EQ(*t.number(r, "steps"), 20);
+    EXPECT_EQ(*t.number(r, "path_length"), 20);  // one cell per measurement
+    // Touch adds at most one known cell per measurement.
+    EXPECT_GE(*t.number(r, "n_known_final"), *t.number(r, "n_seen"));
+    EXPECT_LE(*t.number(r, "n_known_final"), *t.number(r, "n_seen") + 20);
+  }
+  // Step 0 is the camera's map: the interpolators (no random subset) score exactly what the
+  // prediction mode scores on the same scenes.
+  const Table pred = Table::from_csv(slurp(run_ci(1) / "trials.csv"), "trials.csv");
+  int matched = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::string m = t.text(r, "method");
+    if (m != "nearest" && m != "natural" && m != "trivial") continue;
+    for (std::size_t q = 0; q < pred.size(); ++q)
+      if (pred.text(q, "method") == m && pred.text(q, "scene") == t.text(r, "scene") &&
+          pred.text(q, "recognition") == t.text(r, "recognition")) {
+        EXPECT_DOUBLE_EQ(*t.number(r, "smse_all_camera"), *pred.number(q, "smse_pred_truth_all"))
+            << m;
+        ++matched;
+      }
+  }
+  EXPECT_EQ(matched, 2 * 2 * 3);
+  for (const char* f : {"tables/over_steps.csv", "tables/method_table.md", "tables/exploration.md"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+TEST(HeightMapsExploration, IsByteIdenticalAtOneAndTwoJobs) {
+  EXPECT_EQ(slurp(run_exploration(1) / "trials.csv"), slurp(run_exploration(2) / "trials.csv"));
+  EXPECT_EQ(slurp(run_exploration(1) / "curves.csv"), slurp(run_exploration(2) / "curves.csv"));
+}
+
 TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
   const fs::path mug = data_root() / "pcl/table_scene_mug_stereo_textured.pcd";
   if (!fs::exists(mug)) GTEST_SKIP() << "recorded data absent (" << mug << "); set TABLETOP_DATA";

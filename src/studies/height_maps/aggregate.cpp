@@ -5,6 +5,8 @@
 
 #include "tabletop/core/stats.hpp"
 #include "tabletop/core/table_ops.hpp"
+#include "tabletop/harness/figure_specs.hpp"
+#include "tabletop/harness/stage_clock.hpp"
 
 namespace tabletop::studies::height_maps {
 namespace {
@@ -119,10 +121,81 @@ Aggregation recorded(const harness::TrialTables& tt) {
   return agg;
 }
 
+// Mode exploration: every method's map over the haptic measurements.
+Aggregation exploration(const Options& o, const harness::TrialTables& tt) {
+  Aggregation agg;
+  const std::vector<std::string> metrics{"smse_all", "msll_all", "smse_unseen", "msll_unseen"};
+  agg.tables.push_back(
+      {"over_steps",
+       "Every method's map after each round of haptic measurements, per resolution, recognition "
+       "and step: SMSE and MSLL against the truth on every cell and on the cells the camera left "
+       "unknown (unseen), mean, std and 95% Student-t interval across scenes",
+       summarise_long(tt.curves, {"resolution", "recognition", "method", "step"}, metrics)});
+  agg.tables.push_back(
+      {"method_table",
+       "Every cell against the truth from the camera's map (step 0) and after the last "
+       "measurement: mean ± std across scenes of SMSE and MSLL per method, resolution and "
+       "recognition (lower is better)",
+       pivot(tt.trials, {"method"}, {"resolution", "recognition"},
+             {mean_std("smse_camera", "smse_all_camera"), mean_std("smse_final", "smse_all_final"),
+              mean_std("msll_camera", "msll_all_camera"),
+              mean_std("msll_final", "msll_all_final")})});
+  agg.tables.push_back(
+      {"exploration",
+       "The exploration per resolution and recognition (one method's rows: the measurements "
+       "are the same for every method): cells known after the camera and at the end, steps, "
+       "plans, trials stopped early",
+       summarise(
+           tt.trials, {"resolution", "recognition"},
+           {count("trials"), stat("n_seen_mean", "n_seen", Stat::kMean),
+            stat("n_known_final_mean", "n_known_final", Stat::kMean),
+            stat("steps_mean", "steps", Stat::kMean), stat("plans_mean", "plans", Stat::kMean),
+            count("stopped_early",
+                  {.test = [](const Table& t,
+                              std::size_t r) { return t.text(r, "stop") != "budget"; }})},
+           {.equal = {{"method", o.gp.methods.front()}}})});
+  agg.tables.push_back({"timing",
+                        "Wall time per trial and stage [s]: each method's predictions summed over "
+                        "the rounds, the planner's variance field, the planning, the trial",
+                        harness::stage_timing_table(tt.timings), false});
+  for (const auto& [name, metric, label] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"smse_over_steps", "smse_all", "SMSE, every cell"},
+           {"msll_over_steps", "msll_all", "MSLL, every cell"},
+           {"smse_unseen_over_steps", "smse_unseen", "SMSE, cells unseen by the camera"}}) {
+    const std::string f = harness::curves_figure({.table = "tables/over_steps.csv",
+                                                  .series = "method",
+                                                  .facet = "recognition",
+                                                  .metric = metric,
+                                                  .title = label + " over the haptic measurements",
+                                                  .xlabel = "haptic measurements",
+                                                  .ylabel = metric});
+    agg.figures.push_back({name,
+                           label + " of every method's map over the haptic measurements (mean "
+                                   "and 95% interval across scenes), without and with recognition.",
+                           f});
+  }
+  agg.notes_markdown =
+      "Height maps over exploration time: the synthetic table top's fused map (stereo, with or "
+      "without recognition), then " +
+      std::to_string(o.exploration.budget) + " haptic height measurements (simulated, std " +
+      format_value(o.exploration.haptic_std_m) +
+      " m): the finger moves one cell per step along the roadmap's path to the goal of best "
+      "discounted utility U3 (study 2's planner, `explore/`), measures the height of each cell "
+      "it reaches (Kalman-fused like every other measurement) and plans again at the goal; the "
+      "planner's variance is the confidence-subset GP's, conditioned exactly on each "
+      "measurement. Every " +
+      std::to_string(o.exploration.every) +
+      " measurements every method predicts the whole map again (new training subsets, "
+      "hyperparameters learned again). Unseen cells: unknown after the camera (and recognition).";
+  return agg;
+}
+
 }  // namespace
 
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
-  return o.source == Source::kRecorded ? recorded(tt) : synthetic(o, tt);
+  if (o.source == Source::kRecorded) return recorded(tt);
+  return o.mode == Mode::kExploration ? exploration(o, tt) : synthetic(o, tt);
 }
 
 }  // namespace tabletop::studies::height_maps

@@ -41,6 +41,7 @@ FusedMap to_map(const maps::HeightFusion& fusion, int cols, int rows, double cel
   m.variance.assign(m.known.size(), NAN);
   for (std::size_t c = 0; c < m.known.size(); ++c)
     if (m.known[c]) m.mean[c] = fusion.mean(c), m.variance[c] = fusion.variance(c);
+  m.fusion = fusion;
   return m;
 }
 
@@ -132,6 +133,13 @@ FusedMap fuse_recorded(const Options& o, const recorded::TableScene& ts) {
   spec.size_x_m = grid.cols * cell;
   spec.size_y_m = grid.rows * cell;
   return to_map(fuse_votes(o, {table_cloud}, spec, cell).fusion, grid.cols, grid.rows, cell);
+}
+
+void fuse_measurement(FusedMap& m, std::size_t cell, double z_m, double variance_m2) {
+  m.fusion->update(cell, z_m, variance_m2);
+  m.known[cell] = 1;
+  m.mean[cell] = m.fusion->mean(cell);
+  m.variance[cell] = m.fusion->variance(cell);
 }
 
 std::vector<std::size_t> known_cells(const FusedMap& m) {

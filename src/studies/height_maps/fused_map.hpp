@@ -3,10 +3,12 @@
 // per cell by Kalman filters, which cells are known, and the truth where there is one.
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "height_maps/options.hpp"
 #include "recorded/recorded_scenes.hpp"
+#include "tabletop/maps/kalman_height.hpp"
 
 namespace tabletop::studies::height_maps {
 
@@ -16,7 +18,11 @@ struct FusedMap {
   std::vector<double> truth;           // every cell (empty for a recorded scene)
   std::vector<double> mean, variance;  // fused height and its variance (NaN where unknown)
   std::vector<std::uint8_t> known;
+  std::optional<maps::HeightFusion> fusion;  // the filters behind mean and variance
 };
+
+/// One more measurement of `cell` (a haptic height) fused by the cell's Kalman filter.
+void fuse_measurement(FusedMap& m, std::size_t cell, double z_m, double variance_m2);
 
 /// Synthetic scene `scene` at `resolution` cells per side: rendered by the stereo head from
 /// `camera.observations` fixations, voted into voxels, fused per cell, with the recognition

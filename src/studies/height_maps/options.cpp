@@ -6,11 +6,40 @@ namespace {
 
 using O = Options;
 
+// exploration.*: the haptic height measurements and the planner that chooses them.
+void declare_exploration(OptionSchema<O>& s) {
+  using E = ExplorationOptions;
+  using R = explore::RoadmapParams;
+  s.add("exploration.budget", {1, 100000}, "Haptic height measurements per trial.", &O::exploration,
+        &E::budget);
+  s.add("exploration.every", {1, 100000},
+        "Every method re-predicts the map after this many measurements.", &O::exploration,
+        &E::every);
+  s.add("exploration.haptic_std_m", {1e-5, 0.1},
+        "Std of a haptic height measurement (R3 = its square) [m].", &O::exploration,
+        &E::haptic_std_m);
+  s.add("exploration.roadmap.samples", {1, 10000}, "Roadmap nodes drawn by predictive variance.",
+        &O::exploration, &E::roadmap, &R::samples);
+  s.add("exploration.roadmap.connect_radius_cells", {1.0, 1000.0},
+        "Nodes closer than this are joined [cells].", &O::exploration, &E::roadmap,
+        &R::connect_radius);
+  s.add("exploration.roadmap.neighbours", {0, 1000},
+        "Each node is also joined to this many nearest nodes, however far.", &O::exploration,
+        &E::roadmap, &R::neighbours);
+  s.add("exploration.roadmap.delta", {0.0, 1.0}, "U3: the discount per path cell, in (0, 1].",
+        &O::exploration, &E::roadmap, &R::delta);
+}
+
 void declare(OptionSchema<O>& s) {
   s.add_enum("source", {{"synthetic", Source::kSynthetic}, {"recorded", Source::kRecorded}},
              "Synthetic table tops, or recorded clouds scored on held-out observed cells.",
              &O::source);
   s.when("source", "synthetic", [&] {
+    s.add_enum("mode", {{"prediction", Mode::kPrediction}, {"exploration", Mode::kExploration}},
+               "Predict the camera's map once (prediction), or explore it by haptic height "
+               "measurements chosen by the roadmap with U3, re-predicting every "
+               "exploration.every measurements (exploration; study 2's planner).",
+               &O::mode);
     s.add("scenes", {1, 100000}, "Number of synthetic scenes.", &O::scenes);
     using Sc = SceneOptions;
     s.add("scene.table_size_m", {0.1, 10.0}, "Side of the square table [m].", &O::scene,
@@ -34,6 +63,7 @@ void declare(OptionSchema<O>& s) {
           "(one hit, log-odds 0.85, does not pass l_occ = 0.85).",
           &O::camera, &C::cloud_stride);
   });
+  s.when("mode", "exploration", [&] { declare_exploration(s); });
   using V = maps::VoxelVoteParams;
   s.add("votes.l_free", {-10.0, 0.0}, "Voxel log-odds below this vote free (-1).", &O::votes,
         &V::l_free);
@@ -110,6 +140,15 @@ void check(const Options& o, const Params& p) {
   if (o.source == Source::kSynthetic)
     check_index(p, "eval.example_scene", o.example_scene, o.scenes, "a scene",
                 "scenes: " + std::to_string(o.scenes));
+  if (o.mode == Mode::kExploration) {
+    if (!(o.exploration.roadmap.delta > 0))
+      p.fail("exploration.roadmap.delta",
+             format_value(p.value("exploration.roadmap.delta")) + " is not in (0, 1]");
+    if (o.exploration.budget % o.exploration.every != 0)
+      p.fail("exploration.budget", std::to_string(o.exploration.budget) +
+                                       " is not a multiple of exploration.every (" +
+                                       std::to_string(o.exploration.every) + ")");
+  }
 }
 
 }  // namespace tabletop::studies::height_maps

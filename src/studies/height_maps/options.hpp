@@ -7,12 +7,17 @@
 
 #include "recorded/recorded_scenes.hpp"
 #include "tabletop/core/options.hpp"
+#include "tabletop/explore/roadmap.hpp"
 #include "tabletop/maps/height_map.hpp"
 #include "tabletop/synth/stereo_camera.hpp"
 
 namespace tabletop::studies::height_maps {
 
 enum class Source { kSynthetic, kRecorded };
+/// prediction: every method predicts the camera's map once (the prediction study);
+/// exploration: the map is explored by haptic height measurements chosen by the roadmap planner
+/// with U3, and every method re-predicts every `exploration.every` measurements.
+enum class Mode { kPrediction, kExploration };
 
 /// The names of the predictors of the method table (methods.cpp), in its order.
 const std::vector<std::string>& method_names();
@@ -58,8 +63,17 @@ struct RecordedOptions {
   double plane_inlier_distance_m = 0.01;
 };
 
+/// Height maps over exploration time (study 2's planner on study 3's maps).
+struct ExplorationOptions {
+  int budget = 300;                // haptic height measurements per trial
+  int every = 50;                  // re-predict every this many measurements
+  double haptic_std_m = 0.002;     // R3 = haptic_std_m^2: the arm's kinematics, about 2 mm
+  explore::RoadmapParams roadmap;  // U3 (the utility is not a choice here)
+};
+
 struct Options {
   Source source = Source::kSynthetic;
+  Mode mode = Mode::kPrediction;
   int scenes = 50;
   SceneOptions scene;
   std::vector<std::int64_t> resolutions{250, 500};
@@ -69,6 +83,7 @@ struct Options {
   GpOptions gp;
   int example_scene = 0;
   RecordedOptions recorded;
+  ExplorationOptions exploration;
 };
 
 const OptionSchema<Options>& options();

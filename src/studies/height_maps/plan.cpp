@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "height_maps/exploration.hpp"
 #include "height_maps/fused_map.hpp"
 #include "height_maps/methods.hpp"
 #include "tabletop/core/regression_metrics.hpp"
@@ -259,6 +260,7 @@ std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kRecorded)
     return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
+  if (o.mode == Mode::kExploration) return make_exploration_plan(o, env);
   return std::make_unique<SyntheticPlan>(o, env);
 }
 
