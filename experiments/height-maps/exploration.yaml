@@ -1,13 +1,16 @@
-# Height maps over exploration time at the protocol's scale: 100 x 100 cells from the dense stereo
-# clouds, with and without recognition, 300 haptic measurements chosen by the roadmap with U3
-# (study 2's planner), every method re-predicting the whole map every 50 measurements. 20 scenes
-# (of the prediction study's 50): each trial predicts the map 7 times with every method.
+# Height maps over exploration time at the protocol's scale: the prediction study's 50 scenes at
+# 100 x 100 cells from the dense stereo clouds, with and without recognition, 300 haptic
+# measurements chosen by the roadmap with U3 (study 2's planner), every method re-predicting the
+# whole map every 50 measurements (7 predictions per trial). Every predictor but the compact GP,
+# as paper.yaml: it alone would triple the run (about 7 s per prediction at 100 x 100).
 study: height-maps
 seed: 2011
 mode: exploration
-scenes: 20
+scenes: 50
 grid:
   resolutions: [100]
+gp:
+  methods: [sod_confidence, sod_uniform, sr, fitc, fitc_grid, nearest, natural, trivial]
 exploration:
   budget: 300
   every: 50

@@ -119,6 +119,13 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
       {"variance_over_steps", "Uncertainty left in the map: the sum over cells of p (1 - p).",
        curves("variance_sum", "Uncertainty left in the map", "sum of p (1 - p) over cells")});
   if (o.eval.frames == 0) return;
+  // The example scene by its index (synthetic) or its file's name (recorded).
+  std::string scene = std::to_string(o.eval.example_scene);
+  if (o.source == Source::kRecorded) {
+    const auto names = distinct_values(t, "scene");
+    const auto k = static_cast<std::size_t>(o.eval.example_scene);
+    if (k < names.size()) scene = names[k];
+  }
   // The example scene's plans and frames: coverage on the grid, the roadmap on the GP map.
   const std::string gp = o.gp.kernels.empty() ? "" : "gp_" + o.gp.kernels.front();
   for (const auto& [strategy, model] :
@@ -132,23 +139,20 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
     Json plan{{"kind", "exploration_plan"},
               {"plan", stem + "_plan.json"},
               {"frames", stem + "_frames.json"},
-              {"title", "First plan of " + strategy + " (" + model + "), scene " +
-                            std::to_string(o.eval.example_scene)}};
+              {"title", "First plan of " + strategy + " (" + model + "), scene " + scene}};
     agg.figures.push_back({"plan_" + strategy + "_" + model,
                            "The first plan over the camera's map: the spanning tree and its "
                            "circumnavigation, or the roadmap, the utilities and the chosen path.",
                            plan.dump()});
-    Json frames{
-        {"kind", "exploration_frames"},
-        {"frames", stem + "_frames.json"},
-        {"gif", true},
-        {"title", strategy + " (" + model + "), scene " + std::to_string(o.eval.example_scene)}};
+    Json frames{{"kind", "exploration_frames"},
+                {"frames", stem + "_frames.json"},
+                {"gif", true},
+                {"title", strategy + " (" + model + "), scene " + scene}};
     agg.figures.push_back({"frames_" + strategy + "_" + model,
                            "The map being explored: p(occ) at evenly spaced steps, the cells "
                            "touched so far and the plan ahead (also as an animated GIF).",
                            frames.dump()});
   }
-  (void)t;
 }
 
 }  // namespace
