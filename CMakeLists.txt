@@ -23,7 +23,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(MPI COMPONENTS C)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters surface)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters surface segmentation)
 # OpenBLAS is linked directly (not the libblas alternative) so the dense GP algebra always gets its
 # runtime-dispatched kernels; the trials run one BLAS thread each.
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
@@ -78,16 +78,18 @@ find_package(Boost REQUIRED)
 tabletop_module(explore DEPS tabletop::core tabletop::gp tabletop::maps PRIVATE_DEPS Boost::boost)
 tabletop_module(maps DEPS tabletop::core PRIVATE_DEPS ${OCTOMAP_LIBRARIES} CGAL::CGAL)
 target_include_directories(tabletop_maps PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES} assimp::assimp ${OpenCV_LIBS})
 target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-tabletop_module(segment DEPS tabletop::core)
+find_library(SVM_LIBRARY NAMES svm REQUIRED)
+tabletop_module(learn DEPS tabletop::core PRIVATE_DEPS ${SVM_LIBRARY})
+tabletop_module(segment DEPS tabletop::core tabletop::learn PRIVATE_DEPS ${PCL_LIBRARIES} ${OpenCV_LIBS} Boost::boost)
+target_include_directories(tabletop_segment PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 tabletop_module(shape DEPS tabletop::core PRIVATE_DEPS CGAL::CGAL ${PCL_LIBRARIES})
 target_include_directories(tabletop_shape PRIVATE ${PCL_INCLUDE_DIRS})
 tabletop_module(registration DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES})
 target_include_directories(tabletop_registration PRIVATE ${PCL_INCLUDE_DIRS})
-find_library(SVM_LIBRARY NAMES svm REQUIRED)
-tabletop_module(grasp DEPS tabletop::core PRIVATE_DEPS ${OpenCV_LIBS} ${SVM_LIBRARY})
+tabletop_module(grasp DEPS tabletop::core PRIVATE_DEPS ${OpenCV_LIBS})
 target_include_directories(tabletop_grasp PRIVATE ${OpenCV_INCLUDE_DIRS})
 # Studies: one library per folder src/studies/<folder>/ (its headers included as
 # "<folder>/x.hpp"), on the harness and the algorithm modules it uses; `recorded` and `objects`
@@ -116,7 +118,7 @@ tabletop_study_library(shape_completion DEPS tabletop::shape tabletop::synth tab
   tabletop::studies_objects)
 tabletop_study_library(icp_recognition DEPS tabletop::registration tabletop::shape tabletop::synth
   tabletop::io tabletop::segment tabletop::studies_objects tabletop::studies_recorded)
-tabletop_study_library(shape_context DEPS tabletop::grasp tabletop::synth tabletop::io
+tabletop_study_library(shape_context DEPS tabletop::grasp tabletop::learn tabletop::synth tabletop::io
   tabletop::studies_recorded)
 tabletop_study_library(example DEPS tabletop::gp)
 tabletop_module(studies DEPS tabletop::harness tabletop::studies_occupancy_kernels

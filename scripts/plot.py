@@ -94,6 +94,11 @@ Kinds (keys required unless marked optional):
     row * cols + column), ``title``; optional ``gif`` (boolean: also write
     ``<name>.gif``, one frame per step).  A strip of the maps with the
     touched cells and the plan ahead, and the ground truth.
+``segmentation_example``: ``dir`` (a folder with one CSV per method,
+    ``<method>.csv``, columns ``u``, ``v`` (image pixel), ``x``, ``y``,
+    ``object`` (true object, -1 none) and ``hypothesis`` (-1 none)),
+    ``methods`` (a list of method names), ``title``.  One panel for the truth
+    and one per method: the points in the image plane, coloured by label.
 ``confusion``: ``table`` (columns ``true_object``, ``predicted``,
     ``count``), ``title``; optional ``facet``, ``filter``.  One matrix per
     facet value over the union of the classes (sorted): rows true, columns
@@ -817,6 +822,38 @@ def draw_grasp_maps(run, spec):
     return fig
 
 
+def draw_segmentation_example(run, spec):
+    """The example scene's points in the image plane: truth, then each method."""
+    methods = spec["methods"]
+    if not isinstance(methods, list) or not methods:
+        raise run.error(spec, "methods must be a non-empty list")
+    tables = {}
+    for method in methods:
+        table = run.table({"table": os.path.join(spec["dir"], f"{method}.csv")})
+        table.check_columns(("u", "v", "object", "hypothesis"))
+        tables[method] = table
+    first = tables[methods[0]]
+    panels = [("truth", first, "object")] + [(m, tables[m], "hypothesis") for m in methods]
+    fig = Figure(figsize=(3.4 * len(panels), 3.2), layout="constrained")
+    cmap = matplotlib.colormaps["tab10"]
+    for k, (title, table, column) in enumerate(panels):
+        ax = fig.add_subplot(1, len(panels), k + 1)
+        us = [table.number(r, "u") for r in table.rows]
+        vs = [table.number(r, "v") for r in table.rows]
+        labels = [table.number(r, column) for r in table.rows]
+        distinct = sorted({lab for lab in labels if lab is not None and lab >= 0})
+        index = {lab: i for i, lab in enumerate(distinct)}
+        colours = [cmap(index[lab] % 10) if lab is not None and lab >= 0 else (0.7, 0.7, 0.7, 1)
+                   for lab in labels]
+        ax.scatter(us, vs, c=colours, s=1.5, marker="s", linewidths=0)
+        ax.invert_yaxis()
+        ax.set_aspect("equal")
+        ax.set(xticks=[], yticks=[])
+        ax.set_title(f"{title} ({len(distinct)} labels)", fontsize="small")
+    fig.suptitle(spec["title"])
+    return fig
+
+
 def draw_confusion(run, spec):
     """Confusion matrices (rows: true class, columns: predicted; colour: share
     of the row, text: count), one panel per facet value."""
@@ -1032,14 +1069,16 @@ KINDS = {
                            {"points", "meshes", "title"}, set()),
     "grasp_maps": (draw_grasp_maps, {"maps", "title"}, set()),
     "confusion": (draw_confusion, {"table", "title"}, {"facet", "filter"}),
+    "segmentation_example": (draw_segmentation_example, {"dir", "methods", "title"}, set()),
     "curves": (draw_curves, {"table", "x", "y", "series", "title", "xlabel", "ylabel"},
                {"low", "high", "facet", "filter"}),
     "exploration_plan": (draw_exploration_plan, {"plan", "frames", "title"}, set()),
     "exploration_frames": (draw_exploration_frames, {"frames", "title"}, {"gif"}),
 }
-KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool, "gif": bool}
+KEY_TYPES = {"filter": dict, "row": int, "logx": bool, "logy": bool, "gif": bool,
+             "methods": list}
 TYPE_NAMES = {str: "a string", dict: "an object", int: "an integer",
-              bool: "a boolean"}
+              bool: "a boolean", list: "a list"}
 
 
 def has_type(value, expected):

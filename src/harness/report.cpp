@@ -139,6 +139,7 @@ void report_run(const Registry& registry, const fs::path& run_dir, bool quiet) {
   const Study& study = registry.find(read_config_study(config), config.string());
   const Params params = resolve_params(config_schema(study), config, {});
   TrialTables tables;
+  tables.dir = run_dir;
   tables.trials =
       Table::from_csv(read_file(run_dir / "trials.csv"), (run_dir / "trials.csv").string());
   if (fs::exists(run_dir / "curves.csv"))

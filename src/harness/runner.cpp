@@ -223,12 +223,13 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
 
   tp = std::chrono::steady_clock::now();
   std::vector<TrialOutput> outputs;
-  const TrialTables tables = run_trials(
+  TrialTables tables = run_trials(
       *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
       &outputs, &store);
   stage("trials", tp);
   for (const auto& o : outputs)
     for (const auto& [path, content] : o.artifacts) run.write(path, content);
+  tables.dir = run.staging();
   run.write("trials.csv", tables.trials.to_csv());
   if (!plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
   if (!plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());

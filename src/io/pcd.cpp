@@ -113,6 +113,24 @@ int checked_field(const pcl::PCLPointCloud2& cloud, const std::string& name,
   return index;
 }
 
+// Index of the packed colour field (`rgb` or `rgba`, 4 bytes), -1 when there is none.
+int colour_field(const pcl::PCLPointCloud2& cloud, const std::filesystem::path& path) {
+  for (const char* name : {"rgba", "rgb"}) {
+    const int index = pcl::getFieldIndex(cloud, name);
+    if (index < 0) continue;
+    const pcl::PCLPointField& field = cloud.fields[static_cast<std::size_t>(index)];
+    if (scalar_size(field.datatype) != 4 || field.count != 1) {
+      fail(path, std::string("field '") + name + "' is not one packed 4-byte colour");
+    }
+    if (field.offset + 4 > cloud.point_step) {
+      fail(path, std::string("field '") + name + "' does not fit in point_step " +
+                     std::to_string(cloud.point_step));
+    }
+    return index;
+  }
+  return -1;
+}
+
 // Splits a file name into runs of digits and non-digits and compares run by run: digit runs by
 // numeric value (leading zeros ignored), other runs by character. Ties fall back to plain order.
 bool natural_less(const std::string& a, const std::string& b) {
@@ -261,6 +279,7 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   const int iz = checked_field(cloud, "z", path, true);
   if (ix < 0 || iy < 0 || iz < 0) fail(path, "no x/y/z fields");
   const int il = checked_field(cloud, "label", path, false);
+  const int ic = colour_field(cloud, path);
 
   const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (n == 0) fail(path, "zero points");
@@ -277,6 +296,7 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   out.sensor_origin = origin.head<3>();
   out.points.resize(n);
   if (il >= 0) out.labels.resize(n);
+  if (ic >= 0) out.colours.resize(n);
 
   const std::uint32_t off_x = cloud.fields[static_cast<std::size_t>(ix)].offset;
   const std::uint32_t off_y = cloud.fields[static_cast<std::size_t>(iy)].offset;
@@ -305,6 +325,11 @@ PointCloud read_pcd(const std::filesystem::path& path) {
         double label = 0.0;
         read_scalar(p + f.offset, f.datatype, label);
         out.labels[i] = label < 0.0 ? 0u : static_cast<std::uint32_t>(label);
+      }
+      if (ic >= 0) {
+        // PCL packs colour as 4 bytes b, g, r, a (little-endian 0xAARRGGBB), as float or uint.
+        const std::uint8_t* c = p + cloud.fields[static_cast<std::size_t>(ic)].offset;
+        out.colours[i] = {c[2], c[1], c[0]};
       }
     }
   }

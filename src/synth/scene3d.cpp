@@ -136,7 +136,7 @@ Object3D Object3D::make_cylinder(const Cylinder3D& cylinder, int id) {
 }
 
 double Object3D::top_height_m() const {
-  return kind == Kind::kBox ? box.size_m.z() : cylinder.height_m;
+  return base_m + (kind == Kind::kBox ? box.size_m.z() : cylinder.height_m);
 }
 
 bool Object3D::covers(double x, double y) const {
@@ -157,7 +157,7 @@ double Scene3D::height_at(double x, double y) const {
   return height;
 }
 
-Scene3D generate_scene3d(const Scene3DParams& p, Rng& rng) {
+void validate_scene3d_params(const Scene3DParams& p) {
   constexpr const char* kFn = "generate_scene3d";
   require_positive(kFn, "Scene3DParams.table_size_x_m", p.table_size_x_m);
   require_positive(kFn, "Scene3DParams.table_size_y_m", p.table_size_y_m);
@@ -189,41 +189,58 @@ Scene3D generate_scene3d(const Scene3DParams& p, Rng& rng) {
     if (p.table_size_y_m < needed_m)
       fail(kFn, "Scene3DParams.table_size_y_m", to_text(p.table_size_y_m), constraint);
   }
+}
 
+Object3D draw_object3d(const Scene3DParams& p, int id, Rng& rng) {
+  const bool cylinder = rng.uniform() < p.p_cylinder;
+  const double height_m = rng.uniform(p.min_height_m, p.max_height_m);
+  if (cylinder) {
+    Cylinder3D c;
+    c.radius_m = rng.uniform(p.min_radius_m, p.max_radius_m);
+    c.height_m = height_m;
+    return Object3D::make_cylinder(c, id);
+  }
+  Box3D b;
+  const double long_side_m = rng.uniform(p.min_side_m, p.max_side_m);
+  const double aspect = rng.uniform(1.0, std::min(p.max_aspect, long_side_m / p.min_side_m));
+  // The max only guards the rounding of long / (long / min_side).
+  const double short_side_m = std::max(p.min_side_m, long_side_m / aspect);
+  b.size_m = Eigen::Vector3d(long_side_m, short_side_m, height_m);
+  b.yaw_rad = rng.uniform(0.0, std::numbers::pi);
+  return Object3D::make_box(b, id);
+}
+
+Eigen::Vector2d Object3D::half_extents_xy() const {
+  if (kind == Kind::kCylinder) return Eigen::Vector2d::Constant(cylinder.radius_m);
+  const double c = std::fabs(std::cos(box.yaw_rad)), s = std::fabs(std::sin(box.yaw_rad));
+  return {0.5 * (c * box.size_m.x() + s * box.size_m.y()),
+          0.5 * (s * box.size_m.x() + c * box.size_m.y())};
+}
+
+Eigen::Vector2d Object3D::center_xy() const {
+  return kind == Kind::kBox ? box.center_xy : cylinder.center_xy;
+}
+
+void Object3D::set_center_xy(const Eigen::Vector2d& c) {
+  if (kind == Kind::kBox)
+    box.center_xy = c;
+  else
+    cylinder.center_xy = c;
+}
+
+Scene3D generate_scene3d(const Scene3DParams& p, Rng& rng) {
+  validate_scene3d_params(p);
   Scene3D scene;
   scene.table_size_x_m = p.table_size_x_m;
   scene.table_size_y_m = p.table_size_y_m;
   for (int k = 0; k < p.objects; ++k) {
-    const bool cylinder = rng.uniform() < p.p_cylinder;
-    const double height_m = rng.uniform(p.min_height_m, p.max_height_m);
-    Object3D object;
-    double half_x_m = 0, half_y_m = 0;  // half extents of the footprint's axis-aligned bound
-    if (cylinder) {
-      Cylinder3D c;
-      c.radius_m = rng.uniform(p.min_radius_m, p.max_radius_m);
-      c.height_m = height_m;
-      object = Object3D::make_cylinder(c, k);
-      half_x_m = half_y_m = c.radius_m;
-    } else {
-      Box3D b;
-      const double long_side_m = rng.uniform(p.min_side_m, p.max_side_m);
-      const double aspect = rng.uniform(1.0, std::min(p.max_aspect, long_side_m / p.min_side_m));
-      // The max only guards the rounding of long / (long / min_side).
-      const double short_side_m = std::max(p.min_side_m, long_side_m / aspect);
-      b.size_m = Eigen::Vector3d(long_side_m, short_side_m, height_m);
-      b.yaw_rad = rng.uniform(0.0, std::numbers::pi);
-      const double c = std::fabs(std::cos(b.yaw_rad)), s = std::fabs(std::sin(b.yaw_rad));
-      half_x_m = 0.5 * (c * long_side_m + s * short_side_m);
-      half_y_m = 0.5 * (s * long_side_m + c * short_side_m);
-      object = Object3D::make_box(b, k);
-    }
-    const Eigen::Vector2d centre(
-        rng.uniform(p.margin_m + half_x_m, p.table_size_x_m - p.margin_m - half_x_m),
-        rng.uniform(p.margin_m + half_y_m, p.table_size_y_m - p.margin_m - half_y_m));
-    if (cylinder)
-      object.cylinder.center_xy = centre;
-    else
-      object.box.center_xy = centre;
+    Object3D object = draw_object3d(p, k, rng);
+    const Eigen::Vector2d half = object.half_extents_xy();
+    // y before x: the order in which the first implementation's compiler (GCC) evaluated the
+    // two draws as constructor arguments; kept so that every scene stays what it was.
+    const double y = rng.uniform(p.margin_m + half.y(), p.table_size_y_m - p.margin_m - half.y());
+    const double x = rng.uniform(p.margin_m + half.x(), p.table_size_x_m - p.margin_m - half.x());
+    object.set_center_xy({x, y});
     scene.objects.push_back(object);
   }
   return scene;
@@ -264,9 +281,11 @@ RayHit cast_ray(const Scene3D& scene, const Ray& ray, double max_range_m) {
   };
   for (const auto& object : scene.objects) {
     Entry entry;
+    // In the object's own frame its bottom face is at z = 0: lift the ray by the object's base.
+    const Eigen::Vector3d ob(o.x(), o.y(), o.z() - object.base_m);
     const bool entered = object.kind == Object3D::Kind::kBox
-                             ? enter_box(object.box, o, d, &entry)
-                             : enter_cylinder(object.cylinder, o, d, &entry);
+                             ? enter_box(object.box, ob, d, &entry)
+                             : enter_cylinder(object.cylinder, ob, d, &entry);
     if (entered) consider(entry, object.id, false);
   }
   // The table plate z = 0 within its rectangle, entered from above or below.

@@ -168,6 +168,7 @@ Cloud3D to_table_cloud(const DepthImage& image, const CameraPose& pose,
           pose.table_from_camera * (depth_m * pixel_direction(intrinsics, u, v));
       cloud.points.push_back(p.cast<float>());
       cloud.object_id.push_back(image.object_id[i]);
+      cloud.pixel.push_back(static_cast<int>(i));
     }
   }
   return cloud;

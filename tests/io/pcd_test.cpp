@@ -126,6 +126,40 @@ TEST_F(PcdFilesTest, ReadsAsciiLabelsViewpointAndInvalidPoints) {
   EXPECT_TRUE(cloud.sensor_origin.isApprox(Eigen::Vector3f(0.5f, -1.0f, 2.0f)));
 }
 
+TEST_F(PcdFilesTest, ReadsPackedColours) {
+  // rgba 0xFF00FF00 = 4278255360 (a ff, r 00, g ff, b 00); 0xFF102030 = 4279246896.
+  const fs::path path = write("colour.pcd",
+                              "VERSION 0.7\n"
+                              "FIELDS x y z rgba\n"
+                              "SIZE 4 4 4 4\n"
+                              "TYPE F F F U\n"
+                              "COUNT 1 1 1 1\n"
+                              "WIDTH 2\n"
+                              "HEIGHT 1\n"
+                              "POINTS 2\n"
+                              "DATA ascii\n"
+                              "0 0 1 4278255360\n"
+                              "0 1 1 4279246896\n");
+  const PointCloud cloud = read_pcd(path);
+  ASSERT_EQ(cloud.colours.size(), 2u);
+  EXPECT_EQ(cloud.colours[0], (Rgb{0, 255, 0}));
+  EXPECT_EQ(cloud.colours[1], (Rgb{0x10, 0x20, 0x30}));
+  EXPECT_TRUE(cloud.labels.empty());
+}
+
+TEST(ReadPcdTest, MosdSceneHasColours) {
+  const fs::path path = data_root() / "mosd" / "learn" / "learn0.pcd";
+  if (!fs::exists(path)) GTEST_SKIP() << "recorded data absent: " << path << " (set TABLETOP_DATA)";
+  const PointCloud cloud = read_pcd(path);
+  ASSERT_EQ(cloud.colours.size(), cloud.points.size());
+  int distinct_red = 0;
+  std::vector<bool> seen(256, false);
+  for (const Rgb& c : cloud.colours) {
+    if (!seen[c.r]) ++distinct_red, seen[c.r] = true;
+  }
+  EXPECT_GT(distinct_red, 100);  // a real image, not one flat colour
+}
+
 TEST_F(PcdFilesTest, CloudWithoutXyzThrows) {
   const fs::path path = write("intensity.pcd",
                               "VERSION 0.7\n"

@@ -21,8 +21,6 @@ std::vector<double> point_log_odds(const maps::CloudGrid& g, double p_point_occu
   return l;
 }
 
-int mosd_object(std::uint32_t label) { return label >= 20 ? static_cast<int>(label / 10) : -1; }
-
 RecordedGridScene load_recorded_grid_scene(const std::filesystem::path& file,
                                            const maps::CloudGridParams& params,
                                            double plane_inlier_distance_m, double p_point_occupied,
@@ -38,7 +36,7 @@ RecordedGridScene load_recorded_grid_scene(const std::filesystem::path& file,
   std::vector<int> object(ts.cloud.labels.size());
   std::set<int> objects;
   for (std::size_t i = 0; i < object.size(); ++i) {
-    object[i] = mosd_object(ts.cloud.labels[i]);
+    object[i] = recorded::mosd_object(ts.cloud.labels[i]);
     if (object[i] >= 0) objects.insert(object[i]);
   }
   if (objects.empty())

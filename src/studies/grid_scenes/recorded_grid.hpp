@@ -58,10 +58,6 @@ struct RecordedGridScene {
   std::size_t objects = 0;
 };
 
-/// The mOSD labelling: label 0 invalid, 1-9 table parts, 10 k + j part j of object k (k >= 2).
-/// The object of a label, or -1 (table, invalid, or unlabelled).
-int mosd_object(std::uint32_t label);
-
 /// Reads a labelled cloud, fits its table, projects it to the grid (DataError naming the file
 /// when it has no `label` field or no labelled object), and makes the scene: the camera's map
 /// from the points' evidence, the truth from the objects' footprints (maps::object_footprints),

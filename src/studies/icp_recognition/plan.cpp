@@ -384,25 +384,13 @@ class RecordedPlan final : public IcpPlan {
   }
 
  private:
-  // Table frame: z = the plane's normal (towards the camera), x = the camera's x axis on the
-  // plane, origin = the object's centroid dropped onto the plane.
+  // Table frame: the plane's, its origin the object's centroid dropped onto the plane.
   static Eigen::Isometry3d table_frame(const segment::PlaneFit& plane,
                                        const std::vector<Eigen::Vector3d>& cam_cloud) {
-    const Eigen::Vector3d n = plane.normal.normalized();
-    Eigen::Vector3d x = Eigen::Vector3d::UnitX() - n.x() * n;
-    if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - n.y() * n;
-    x.normalize();
-    const Eigen::Vector3d y = n.cross(x);
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& q : cam_cloud) centroid += q;
     centroid /= static_cast<double>(cam_cloud.size());
-    const Eigen::Vector3d origin = centroid - (n.dot(centroid) + plane.offset) * n;
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear().row(0) = x.transpose();
-    t.linear().row(1) = y.transpose();
-    t.linear().row(2) = n.transpose();
-    t.translation() = -(t.linear() * origin);
-    return t;
+    return recorded::table_from_camera(plane, centroid);
   }
 
   std::vector<io::YcbVideoFrame> frames_;

@@ -48,6 +48,23 @@ TableScene load_table_scene(const std::filesystem::path& file, double inlier_dis
   return s;
 }
 
+Eigen::Isometry3d table_from_camera(const segment::PlaneFit& plane, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d n = plane.normal.normalized();
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - n.x() * n;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - n.y() * n;
+  x.normalize();
+  const Eigen::Vector3d y = n.cross(x);
+  const Eigen::Vector3d origin = point - (n.dot(point) + plane.offset) * n;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().row(0) = x.transpose();
+  t.linear().row(1) = y.transpose();
+  t.linear().row(2) = n.transpose();
+  t.translation() = -(t.linear() * origin);
+  return t;
+}
+
+int mosd_object(std::uint32_t label) { return label >= 20 ? static_cast<int>(label / 10) : -1; }
+
 std::vector<int> fold_assignment(std::size_t n, int folds, Rng& rng) {
   std::vector<std::size_t> order(n);
   for (std::size_t j = 0; j < n; ++j) order[j] = j;

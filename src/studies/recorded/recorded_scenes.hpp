@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tabletop/core/options.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/harness/study.hpp"
@@ -65,6 +67,15 @@ struct TableScene {
 /// DataError naming the file when there is no plane.
 TableScene load_table_scene(const std::filesystem::path& file, double inlier_distance_m,
                             std::uint64_t seed);
+
+/// The table frame of a fitted plane: z = the plane's normal (towards the camera), x = the
+/// camera's x axis projected on the plane (its y when x is along the normal), the origin `point`
+/// dropped onto the plane. Maps camera-frame points to the table frame.
+Eigen::Isometry3d table_from_camera(const segment::PlaneFit& plane, const Eigen::Vector3d& point);
+
+/// The mOSD labelling: label 0 invalid, 1-9 table parts, 10 k + j part j of object k (k >= 2).
+/// The object of a label, or -1 (table, invalid, or unlabelled).
+int mosd_object(std::uint32_t label);
 
 /// The fold (0 .. folds - 1) of each of n observed cells: a seeded shuffle dealt round-robin, so
 /// the folds differ in size by at most one.

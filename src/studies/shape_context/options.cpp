@@ -55,7 +55,7 @@ void declare(OptionSchema<O>& s) {
   s.add("window_radii", {0, 20},
         "The three scales: windows of (2k+1) x (2k+1) patches around each patch.",
         &O::shape_context, &SC::window_radii);
-  using G = grasp::SvmGridParams;
+  using G = learn::SvmGridParams;
   s.add("svm.log2_c", {-20, 20}, "Grid of log2 C for the SVMs' cross-validated search.", &O::svm,
         &G::log2_c);
   s.add("svm.log2_gamma", {-30, 10},

@@ -7,7 +7,7 @@
 #include "tabletop/core/options.hpp"
 #include "tabletop/grasp/logistic.hpp"
 #include "tabletop/grasp/shape_context.hpp"
-#include "tabletop/grasp/svm.hpp"
+#include "tabletop/learn/svm.hpp"
 
 namespace tabletop::studies::shape_context {
 
@@ -33,7 +33,7 @@ struct Options {
   std::string jacquard_dir = "grasp_images/jacquard";  // relative: under the data root
   PatchOptions patches;
   grasp::ShapeContextParams shape_context;  // contour samples, bins, patch size, window radii
-  grasp::SvmGridParams svm{.log2_c = {-3, -1, 1, 3, 5, 7}, .log2_gamma = {-11, -9, -7, -5, -3}};
+  learn::SvmGridParams svm{.log2_c = {-3, -1, 1, 3, 5, 7}, .log2_gamma = {-11, -9, -7, -5, -3}};
   grasp::LogisticParams logistic;
   int repeat_images_per_class = 10;  // all 8 classes; 0: no repeatability
   int repeat_points = 10;            // best grasping points per image

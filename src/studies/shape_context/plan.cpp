@@ -56,7 +56,7 @@ struct Patches {
 struct Fitted {
   Eigen::RowVectorXd mean, sd;  // the training statistics (constant features: sd 1)
   grasp::LogisticModel logistic;
-  grasp::SvmModel svm;
+  learn::SvmModel svm;
   bool use_svm = true;
   Cell c, gamma, cv_accuracy;  // the SVM's grid-search optimum
   double probability(const Eigen::VectorXd& standardised) const {
@@ -273,10 +273,10 @@ class ScPlan final : public harness::GridPlan {
       f.logistic = grasp::fit_logistic(x, y, o_.logistic);
       return f;
     }
-    grasp::SvmGridParams g = o_.svm;
+    learn::SvmGridParams g = o_.svm;
     g.seed = seed_ + i;
-    const grasp::SvmGridResult best = grasp::grid_search_svm(x, y, g);
-    f.svm = grasp::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
+    const learn::SvmGridResult best = learn::grid_search_svm(x, y, g);
+    f.svm = learn::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
     f.c = number_cell(best.c), f.gamma = number_cell(best.gamma);
     f.cv_accuracy = number_cell(best.accuracy);
     return f;

@@ -8,6 +8,12 @@
 
 namespace tabletop {
 
+/// One 8-bit RGB colour (of a point, a pixel).
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb& o) const { return r == o.r && g == o.g && b == o.b; }
+};
+
 /// 8-bit RGB, three bytes per pixel.
 struct RgbImage {
   int width = 0, height = 0;

@@ -62,6 +62,9 @@ class StudyPlan {
 /// The per-trial tables a run wrote, as read back by `tabletop report`.
 struct TrialTables {
   Table trials, curves, timings;
+  // The run directory with the trials' artifacts (TrialOutput::artifacts) already in it; empty
+  // when there is none (an aggregation then leaves out what it would read from them).
+  std::filesystem::path dir;
 };
 
 struct ReportTable {

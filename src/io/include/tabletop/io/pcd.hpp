@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "tabletop/core/image.hpp"  // Rgb
+
 namespace tabletop::io {
 
 /// A point cloud as read from a file. Every point of the file is kept, in file order (row-major for
@@ -21,6 +23,8 @@ struct PointCloud {
   std::vector<Eigen::Vector3f> points;
   /// Per-point label of the file's `label` field; empty when the file has no `label` field.
   std::vector<std::uint32_t> labels;
+  /// Per-point colour of the file's packed `rgba` or `rgb` field; empty when it has neither.
+  std::vector<Rgb> colours;
   /// Columns and rows; organised (image-like) when height > 1. width * height == points.size().
   std::uint32_t width = 0;
   std::uint32_t height = 1;
@@ -35,7 +39,8 @@ struct PointCloud {
 };
 
 /// Reads a PCD file with PCL's reader. Fields x, y, z (float32 or float64) are required; a field
-/// named `label` (any integer type) is read into `labels` when present; other fields are ignored.
+/// named `label` (any integer type) is read into `labels` and a packed `rgba` / `rgb` field into
+/// `colours` when present; other fields are ignored.
 /// Throws tabletop::DataError("<path>: ...") when the file is missing, cannot be parsed, has no
 /// x/y/z field or holds zero points.
 /// The PCL version this was built with (for run manifests).

@@ -17,7 +17,7 @@ namespace tabletop::synth {
 /// RayHit::object_id of the table surface.
 inline constexpr int kTableId = -1;
 
-/// A box standing on the table: its bottom face lies on z = 0.
+/// A box standing on the table: its bottom face lies on z = 0 (z = Object3D::base_m when stacked).
 struct Box3D {
   Eigen::Vector2d center_xy = Eigen::Vector2d::Zero();  // centre of the footprint [m]
   double yaw_rad = 0.0;  // angle of the box's x axis from the table's +x axis, about +z
@@ -40,14 +40,23 @@ struct Object3D {
   Box3D box;            // the geometry when kind == kBox
   Cylinder3D cylinder;  // the geometry when kind == kCylinder
   int id = 0;           // >= 0; generate_scene3d sets it to the index in Scene3D::objects
+  // Height of the bottom face above the table [m]: 0 for an object standing on the table (every
+  // generate_scene3d object), the top of the object below for one stacked on another. The
+  // geometry (Box3D, Cylinder3D) is then described from that base up.
+  double base_m = 0.0;
 
   static Object3D make_box(const Box3D& box, int id);
   static Object3D make_cylinder(const Cylinder3D& cylinder, int id);
 
-  /// Height of the top face above the table [m].
+  /// Height of the top face above the table [m]: base_m plus the object's height.
   double top_height_m() const;
   /// Whether the footprint (boundary included) contains the table point (x, y) [m].
   bool covers(double x, double y) const;
+  /// Half side lengths of the footprint's axis-aligned bounding rectangle [m].
+  Eigen::Vector2d half_extents_xy() const;
+  /// The footprint's centre (a box's centre, a cylinder's axis) [m], and setting it.
+  Eigen::Vector2d center_xy() const;
+  void set_center_xy(const Eigen::Vector2d& center_xy);
 };
 
 /// Scene generator parameters. The defaults are the household-object ranges of the thesis's
@@ -80,13 +89,22 @@ struct Scene3D {
   double height_at(double x, double y) const;
 };
 
+/// Throws std::invalid_argument (naming the field) for the inconsistent ranges generate_scene3d
+/// rejects.
+void validate_scene3d_params(const Scene3DParams& params);
+
+/// Draws one object's kind, height and size (and a box's yaw) exactly as generate_scene3d does
+/// for each of its objects (the same draws in the same order), centred at the table origin, with
+/// Object3D::id = id. The params are not validated here (see validate_scene3d_params).
+Object3D draw_object3d(const Scene3DParams& params, int id, Rng& rng);
+
 /// Draws a scene. Per object, in this order: the kind (cylinder with probability p_cylinder);
 /// the height uniform in [min_height_m, max_height_m]; a cylinder's radius uniform in
 /// [min_radius_m, max_radius_m], or a box's longer side a uniform in [min_side_m, max_side_m],
 /// its aspect uniform in [1, min(max_aspect, a / min_side_m)] and its yaw uniform in [0, pi); then
 /// the centre uniform over the positions that keep the whole footprint at least margin_m inside
-/// the table. Throws std::invalid_argument for an inconsistent range or a table too small to hold
-/// the largest possible object within the margin.
+/// the table (its y drawn before its x). Throws std::invalid_argument for an inconsistent range or
+/// a table too small to hold the largest possible object within the margin.
 Scene3D generate_scene3d(const Scene3DParams& params, Rng& rng);
 
 /// Ground-truth height map: cell (w, v) holds scene.height_at at its centre

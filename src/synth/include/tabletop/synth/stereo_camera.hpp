@@ -91,8 +91,9 @@ DepthImage render_depth(const RayCaster& cast, const CameraPose& pose, const Ste
                         Rng* noise);
 
 struct Cloud3D {
-  std::vector<Eigen::Vector3f> points;                      // table frame [m]
-  std::vector<int> object_id;                               // per point, from DepthImage::object_id
+  std::vector<Eigen::Vector3f> points;  // table frame [m]
+  std::vector<int> object_id;           // per point, from DepthImage::object_id
+  std::vector<int> pixel;  // per point, the DepthImage index (v * width + u) it came from
   Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero();  // camera centre, table frame [m]
 };
 

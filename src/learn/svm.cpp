@@ -1,4 +1,4 @@
-#include "tabletop/grasp/svm.hpp"
+#include "tabletop/learn/svm.hpp"
 
 #include <libsvm/svm.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace tabletop::grasp {
+namespace tabletop::learn {
 namespace {
 
 void quiet(const char*) {}
@@ -157,4 +157,4 @@ SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& 
   return out;
 }
 
-}  // namespace tabletop::grasp
+}  // namespace tabletop::learn

@@ -1,6 +1,6 @@
 // The libsvm pipeline: a separable toy set is separated perfectly, decisions and Platt
 // probabilities rank alike, the grid search is reproducible and picks a perfect point.
-#include "tabletop/grasp/svm.hpp"
+#include "tabletop/learn/svm.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 
-namespace tabletop::grasp {
+namespace tabletop::learn {
 namespace {
 
 // Two Gaussian blobs in 2D, `gap` apart, n each.
@@ -85,4 +85,4 @@ TEST(Svm, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace tabletop::grasp
+}  // namespace tabletop::learn

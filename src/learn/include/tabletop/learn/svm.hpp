@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-namespace tabletop::grasp {
+namespace tabletop::learn {
 
 struct SvmParams {
   double c = 1.0;
@@ -69,4 +69,4 @@ struct SvmGridResult {
 SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
                               const SvmGridParams& params);
 
-}  // namespace tabletop::grasp
+}  // namespace tabletop::learn

@@ -1,0 +1,117 @@
+#include "tabletop/segment/detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/core/stats.hpp"
+
+namespace tabletop::segment {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw DataError("detection: " + what);
+}
+
+std::vector<double> default_fpr_grid() {
+  std::vector<double> g;
+  for (int k = 0; k <= 100; ++k) g.push_back(k / 100.0);
+  return g;
+}
+
+void shuffle(std::vector<int>& v, Rng& rng) {
+  for (std::size_t i = v.size(); i > 1; --i) {
+    std::swap(v[i - 1], v[rng.uniform_index(i)]);
+  }
+}
+
+Eigen::MatrixXd rows_of(const Eigen::MatrixXd& x, const std::vector<int>& idx) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(idx.size()), x.cols());
+  for (std::size_t r = 0; r < idx.size(); ++r)
+    out.row(static_cast<Eigen::Index>(r)) = x.row(idx[r]);
+  return out;
+}
+
+void check_data(const Eigen::MatrixXd& x, const std::vector<int>& labels) {
+  require(static_cast<std::size_t>(x.rows()) == labels.size(),
+          std::to_string(labels.size()) + " labels for " + std::to_string(x.rows()) + " segments");
+  require(x.allFinite(), "a feature is not finite");
+  for (int l : labels) require(l == 0 || l == 1, "label " + std::to_string(l) + " is not 0 or 1");
+}
+
+}  // namespace
+
+void validate(const DetectionParams& p) {
+  require(p.train_per_class >= 2,
+          "train_per_class = " + std::to_string(p.train_per_class) + " must be at least 2");
+  require(p.splits >= 1, "splits = " + std::to_string(p.splits) + " must be at least 1");
+  for (double f : p.fpr_grid) require(f >= 0 && f <= 1, "an fpr_grid value is outside [0, 1]");
+}
+
+TrainedDetector train_detector(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                               const learn::SvmGridParams& grid, std::uint64_t seed) {
+  check_data(x, labels);
+  learn::SvmGridParams g = grid;
+  g.seed = seed;
+  const learn::SvmGridResult best = learn::grid_search_svm(x, labels, g);
+  TrainedDetector d;
+  d.c = best.c;
+  d.gamma = best.gamma;
+  d.cv_accuracy = best.accuracy;
+  d.model = learn::train_svm(x, labels, {.c = best.c, .gamma = best.gamma, .seed = seed});
+  return d;
+}
+
+DetectionResult evaluate_detection(const Eigen::MatrixXd& x, const std::vector<int>& labels,
+                                   const DetectionParams& p) {
+  validate(p);
+  check_data(x, labels);
+  std::vector<int> cls[2];
+  for (std::size_t i = 0; i < labels.size(); ++i) cls[labels[i]].push_back(static_cast<int>(i));
+  for (int c = 0; c < 2; ++c) {
+    require(static_cast<int>(cls[c].size()) > p.train_per_class,
+            std::to_string(cls[c].size()) + (c ? " incorrect" : " correct") +
+                " segments: a split needs more than train_per_class = " +
+                std::to_string(p.train_per_class));
+  }
+  DetectionResult out;
+  out.fpr_grid = p.fpr_grid.empty() ? default_fpr_grid() : p.fpr_grid;
+  out.mean_tpr.assign(out.fpr_grid.size(), 0.0);
+  for (int k = 0; k < p.splits; ++k) {
+    Rng rng = Rng::derive(p.seed, "detection/split", static_cast<std::uint64_t>(k));
+    std::vector<int> train, test;
+    for (int c = 0; c < 2; ++c) {
+      std::vector<int> v = cls[c];
+      shuffle(v, rng);
+      train.insert(train.end(), v.begin(), v.begin() + p.train_per_class);
+      test.insert(test.end(), v.begin() + p.train_per_class, v.end());
+    }
+    std::sort(test.begin(), test.end());
+    std::vector<int> ytrain, ytest;
+    for (int i : train) ytrain.push_back(labels[i]);
+    for (int i : test) ytest.push_back(labels[i]);
+    const TrainedDetector d =
+        train_detector(rows_of(x, train), ytrain, p.grid, p.seed + static_cast<std::uint64_t>(k));
+    DetectionSplit s;
+    s.c = d.c;
+    s.gamma = d.gamma;
+    s.cv_accuracy = d.cv_accuracy;
+    s.test = test;
+    for (int i : test) {
+      s.decision.push_back(d.model.decision(x.row(i).transpose()));
+      s.probability.push_back(d.model.probability(x.row(i).transpose()));
+      (labels[i] ? s.test_incorrect : s.test_correct) += 1;
+    }
+    s.auc_decision = auc(s.decision, ytest);
+    s.auc_probability = auc(s.probability, ytest);
+    s.tpr = roc_at(roc_curve(s.decision, ytest), out.fpr_grid);
+    for (std::size_t g = 0; g < s.tpr.size(); ++g) out.mean_tpr[g] += s.tpr[g] / p.splits;
+    out.splits.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace tabletop::segment
