@@ -120,10 +120,12 @@ tabletop_study_library(icp_recognition DEPS tabletop::registration tabletop::sha
   tabletop::io tabletop::segment tabletop::studies_objects tabletop::studies_recorded)
 tabletop_study_library(shape_context DEPS tabletop::grasp tabletop::learn tabletop::synth tabletop::io
   tabletop::studies_recorded)
+tabletop_study_library(segment_entropy DEPS tabletop::segment tabletop::learn tabletop::synth
+  tabletop::io tabletop::studies_recorded)
 tabletop_study_library(example DEPS tabletop::gp)
 tabletop_module(studies DEPS tabletop::harness tabletop::studies_occupancy_kernels
   tabletop::studies_haptic_exploration
-  tabletop::studies_height_maps tabletop::studies_shape_completion
+  tabletop::studies_height_maps tabletop::studies_segment_entropy tabletop::studies_shape_completion
   tabletop::studies_icp_recognition tabletop::studies_shape_context
   tabletop::studies_example
   PRIVATE_DEPS tabletop::gp tabletop::io)

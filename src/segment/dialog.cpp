@@ -50,14 +50,6 @@ std::optional<Placement> parse_placement(const std::string& text) {
   return std::nullopt;
 }
 
-std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& points,
-                                    const std::vector<int>& idx) {
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(idx.size());
-  for (int i : idx) out.push_back(points[i]);
-  return out;
-}
-
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3f>& pts) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3f& p : pts) c += p.cast<double>();

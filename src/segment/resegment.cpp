@@ -102,7 +102,8 @@ Mixture fit_colour_mixture(const std::vector<Eigen::Vector3d>& colours,
   cv::Ptr<cv::ml::EM> em = cv::ml::EM::create();
   em->setClustersNumber(k);
   em->setCovarianceMatrixType(cv::ml::EM::COV_MAT_GENERIC);
-  em->setTermCriteria(cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-6));
+  em->setTermCriteria(
+      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, p.em_iterations, 1e-4));
   cv::theRNG().state = p.seed;  // deliberate-seed: EM's k-means start draws from cv::theRNG()
   em->trainEM(samples);
   const cv::Mat means = em->getMeans();
@@ -185,6 +186,7 @@ void validate(const ResegmentParams& p) {
     fail("position_weight", p.position_weight, "must be finite and >= 0");
   }
   if (p.max_iterations < 1) fail("max_iterations", p.max_iterations, "must be at least 1");
+  if (p.em_iterations < 1) fail("em_iterations", p.em_iterations, "must be at least 1");
   if (p.max_sweeps < 1) fail("max_sweeps", p.max_sweeps, "must be at least 1");
 }
 

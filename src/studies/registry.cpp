@@ -7,6 +7,7 @@
 #include "height_maps/study.hpp"
 #include "icp_recognition/study.hpp"
 #include "occupancy_kernels/study.hpp"
+#include "segment_entropy/study.hpp"
 #include "shape_completion/study.hpp"
 #include "shape_context/study.hpp"
 #include "tabletop/gp/classifier.hpp"
@@ -21,6 +22,7 @@ const harness::Registry& registry() {
     r.add(occupancy_kernels::make_study());
     r.add(haptic_exploration::make_study());
     r.add(height_maps::make_study());
+    r.add(segment_entropy::make_study());
     r.add(shape_completion::make_study());
     r.add(icp_recognition::make_study());
     r.add(shape_context::make_study());

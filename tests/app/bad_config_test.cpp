@@ -131,7 +131,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "study: occupancy\nseed: 1\n",
                   {},
                   "FILE: study: 'occupancy' is not one of occupancy-kernels, haptic-exploration, "
-                  "height-maps, shape-completion, icp-recognition, shape-context, example"},
+                  "height-maps, segment-entropy, shape-completion, icp-recognition, shape-context, "
+                  "example"},
         BadConfig{"empty_file", "", {}, "FILE: the config is empty"},
         BadConfig{
             "not_a_mapping", "- study\n- seed\n", {}, "FILE: the config must be a mapping of keys"},
@@ -223,6 +224,24 @@ INSTANTIATE_TEST_SUITE_P(
                   {},
                   "FILE:2: training_sets: 'teapots' is not one of pencils, mugs_cups, "
                   "pencils_erasers_martini, pencils_mugs"},
+        BadConfig{"segment_unknown_repair",
+                  "study: segment-entropy\nrepair:\n  methods: [none, lasso]\n",
+                  {},
+                  "FILE:3: repair.methods: 'lasso' is not one of none, clicks, dialog"},
+        BadConfig{
+            "segment_unknown_placement",
+            "study: segment-entropy\nscene:\n  placements: [beside]\n",
+            {},
+            "FILE:3: scene.placements: 'beside' is not one of next_to, in_front_of, on_top_of"},
+        BadConfig{"segment_grid_not_whole_cells",
+                  "study: segment-entropy\nfeatures:\n  grid_size_m: 0.405\n",
+                  {},
+                  "FILE:3: features.grid_size_m: 0.405 is not a whole number (at most 400) of "
+                  "features.grid_cell_m = 0.01"},
+        BadConfig{"segment_wrong_rate_above_one",
+                  "study: segment-entropy\nrepair:\n  oracle:\n    wrong_rate: 1.5\n",
+                  {},
+                  "FILE:4: repair.oracle.wrong_rate: 1.5 is out of range [0, 1]"},
         BadConfig{"haptic_unknown_strategy",
                   "study: haptic-exploration\nstrategies: [stc, prm_u4]\n",
                   {},
@@ -373,7 +392,8 @@ TEST(Cli, UnknownStudyForDescribe) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "tabletop: error: describe: study: 'kernels' is not one of occupancy-kernels, "
-            "haptic-exploration, height-maps, shape-completion, icp-recognition, shape-context, "
+            "haptic-exploration, height-maps, segment-entropy, shape-completion, icp-recognition, "
+            "shape-context, "
             "example\n");
 }
 

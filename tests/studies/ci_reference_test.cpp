@@ -47,9 +47,9 @@ TEST_P(CiReference, MatchesTheCommittedReferenceResults) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference,
-                         ::testing::Values("occupancy-kernels", "height-maps", "shape-completion",
-                                           "icp-recognition", "shape-context", "haptic-exploration",
-                                           "example"),
+                         ::testing::Values("occupancy-kernels", "height-maps", "segment-entropy",
+                                           "shape-completion", "icp-recognition", "shape-context",
+                                           "haptic-exploration", "example"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (auto& c : name)

@@ -7,6 +7,7 @@
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "aggregation_util.hpp"
+#include "options_util.hpp"
 #include "haptic_exploration/aggregate.hpp"
 #include "haptic_exploration/episode.hpp"
 #include "haptic_exploration/options.hpp"
@@ -16,18 +17,10 @@
 namespace tabletop::studies::haptic_exploration {
 namespace {
 
-Params resolve(const std::string& yaml) {
-  return resolve_params_text(options().params(), yaml, "test.yaml", {});
-}
+Params resolve(const std::string& yaml) { return testing::resolve_options(options(), yaml); }
 
 std::string check_message(const std::string& yaml) {
-  const Params p = resolve(yaml);
-  try {
-    check(options().parse(p), p);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::check_message(options(), &check, yaml);
 }
 
 TEST(HapticOptions, ParseAndCheckAcrossKeys) {

@@ -3,6 +3,7 @@
 // plane, clustered by Euclidean distance (PCL's EuclideanClusterExtraction); touching objects fall
 // into one cluster, which is the error the entropy features are to detect. And the ground-truth
 // kind of a hypothesis by a purity rule.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,15 @@
 #include <Eigen/Core>
 
 namespace tabletop::segment {
+
+/// The elements of `v` at `indices` (a segment's points, colours, labels), in that order.
+template <class T>
+std::vector<T> gather(const std::vector<T>& v, const std::vector<int>& indices) {
+  std::vector<T> out;
+  out.reserve(indices.size());
+  for (int i : indices) out.push_back(v[static_cast<std::size_t>(i)]);
+  return out;
+}
 
 struct ClusterParams {
   double tolerance_m = 0.01;  // two points closer than this join one cluster [m]

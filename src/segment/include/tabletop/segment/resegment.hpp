@@ -19,10 +19,11 @@ namespace tabletop::segment {
 struct ResegmentParams {
   int neighbours = 10;           // k of the k-nearest-neighbour graph over the points
   int colour_components = 3;     // Gaussian components per label's colour model
-  int max_fit_points = 2000;     // at most this many points per label fit its models (strided)
+  int max_fit_points = 500;      // at most this many points per label fit its models (strided)
   double smoothness = 2.0;       // weight of the Potts term
   double position_weight = 1.0;  // weight of the position model's -ln likelihood
-  int max_iterations = 10;       // model-fit / cut rounds
+  int max_iterations = 6;        // model-fit / cut rounds
+  int em_iterations = 30;        // at most this many EM steps per colour-mixture fit
   int max_sweeps = 5;            // alpha-expansion sweeps per round (more than two labels)
   std::uint64_t seed = 1;        // seeds cv::theRNG() before every EM fit (k-means start)
 };
