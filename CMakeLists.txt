@@ -146,6 +146,10 @@ if(TABLETOP_BUILD_BENCHMARKS)
   target_link_libraries(tabletop_bench_shape PRIVATE tabletop::shape tabletop::synth benchmark::benchmark)
   add_executable(tabletop_bench_explore bench/explore_bench.cpp)
   target_link_libraries(tabletop_bench_explore PRIVATE tabletop::explore benchmark::benchmark)
+  add_executable(tabletop_bench_segment bench/segment_bench.cpp)
+  target_link_libraries(tabletop_bench_segment PRIVATE tabletop::segment tabletop::io benchmark::benchmark)
+  target_compile_definitions(tabletop_bench_segment PRIVATE
+    TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}")
   add_executable(tabletop_bench_registration bench/registration_bench.cpp)
   target_link_libraries(tabletop_bench_registration PRIVATE tabletop::registration tabletop::shape
     tabletop::synth benchmark::benchmark)

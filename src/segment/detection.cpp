@@ -12,9 +12,7 @@
 namespace tabletop::segment {
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw DataError("detection: " + what);
-}
+[[noreturn]] void fail_with(const std::string& what) { throw DataError("detection: " + what); }
 
 std::vector<double> default_fpr_grid() {
   std::vector<double> g;
@@ -36,19 +34,22 @@ Eigen::MatrixXd rows_of(const Eigen::MatrixXd& x, const std::vector<int>& idx) {
 }
 
 void check_data(const Eigen::MatrixXd& x, const std::vector<int>& labels) {
-  require(static_cast<std::size_t>(x.rows()) == labels.size(),
-          std::to_string(labels.size()) + " labels for " + std::to_string(x.rows()) + " segments");
-  require(x.allFinite(), "a feature is not finite");
-  for (int l : labels) require(l == 0 || l == 1, "label " + std::to_string(l) + " is not 0 or 1");
+  if (!(static_cast<std::size_t>(x.rows()) == labels.size()))
+    fail_with(std::to_string(labels.size()) + " labels for " + std::to_string(x.rows()) +
+              " segments");
+  if (!(x.allFinite())) fail_with("a feature is not finite");
+  for (int l : labels)
+    if (!(l == 0 || l == 1)) fail_with("label " + std::to_string(l) + " is not 0 or 1");
 }
 
 }  // namespace
 
 void validate(const DetectionParams& p) {
-  require(p.train_per_class >= 2,
-          "train_per_class = " + std::to_string(p.train_per_class) + " must be at least 2");
-  require(p.splits >= 1, "splits = " + std::to_string(p.splits) + " must be at least 1");
-  for (double f : p.fpr_grid) require(f >= 0 && f <= 1, "an fpr_grid value is outside [0, 1]");
+  if (!(p.train_per_class >= 2))
+    fail_with("train_per_class = " + std::to_string(p.train_per_class) + " must be at least 2");
+  if (!(p.splits >= 1)) fail_with("splits = " + std::to_string(p.splits) + " must be at least 1");
+  for (double f : p.fpr_grid)
+    if (!(f >= 0 && f <= 1)) fail_with("an fpr_grid value is outside [0, 1]");
 }
 
 TrainedDetector train_detector(const Eigen::MatrixXd& x, const std::vector<int>& labels,
@@ -72,8 +73,8 @@ DetectionResult evaluate_detection(const Eigen::MatrixXd& x, const std::vector<i
   std::vector<int> cls[2];
   for (std::size_t i = 0; i < labels.size(); ++i) cls[labels[i]].push_back(static_cast<int>(i));
   for (int c = 0; c < 2; ++c) {
-    require(static_cast<int>(cls[c].size()) > p.train_per_class,
-            std::to_string(cls[c].size()) + (c ? " incorrect" : " correct") +
+    if (!(static_cast<int>(cls[c].size()) > p.train_per_class))
+      fail_with(std::to_string(cls[c].size()) + (c ? " incorrect" : " correct") +
                 " segments: a split needs more than train_per_class = " +
                 std::to_string(p.train_per_class));
   }

@@ -15,8 +15,8 @@ namespace {
 // A box side shorter than this is degenerate: its points all go to the middle bin.
 constexpr double kDegenerateSideM = 1e-9;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw DataError("entropy features: " + what);
+[[noreturn]] void fail_with(const std::string& what) {
+  throw DataError("entropy features: " + what);
 }
 
 // Bin of coordinate t in [-side/2, side/2] split into n bins; out-of-range values are clamped.
@@ -51,14 +51,15 @@ double hue_degrees(const Rgb& c) {
 }
 
 double normalized_entropy(const std::vector<double>& counts) {
-  require(counts.size() >= 2,
-          "a histogram needs at least 2 bins, got " + std::to_string(counts.size()));
+  if (!(counts.size() >= 2))
+    fail_with("a histogram needs at least 2 bins, got " + std::to_string(counts.size()));
   double total = 0;
   for (double c : counts) {
-    require(std::isfinite(c) && c >= 0, "histogram count " + std::to_string(c) + " is invalid");
+    if (!(std::isfinite(c) && c >= 0))
+      fail_with("histogram count " + std::to_string(c) + " is invalid");
     total += c;
   }
-  require(total > 0, "the histogram is empty");
+  if (!(total > 0)) fail_with("the histogram is empty");
   double h = 0;
   for (double c : counts) {
     if (c > 0) {
@@ -70,10 +71,10 @@ double normalized_entropy(const std::vector<double>& counts) {
 }
 
 OrientedBox table_aligned_box(const std::vector<Eigen::Vector3f>& points) {
-  require(!points.empty(), "a segment needs at least one point");
+  if (!(!points.empty())) fail_with("a segment needs at least one point");
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const Eigen::Vector3f& p : points) {
-    require(p.allFinite(), "a segment point is not finite");
+    if (!(p.allFinite())) fail_with("a segment point is not finite");
     mean += p.head<2>().cast<double>();
   }
   mean /= static_cast<double>(points.size());
@@ -160,8 +161,9 @@ std::vector<Feature> combined_features() {
 EntropyFeatures entropy_features(const std::vector<Eigen::Vector3f>& points,
                                  const std::vector<Rgb>& colours, const EntropyParams& params) {
   validate(params);
-  require(points.size() == colours.size(), std::to_string(points.size()) + " points but " +
-                                               std::to_string(colours.size()) + " colours");
+  if (!(points.size() == colours.size()))
+    fail_with(std::to_string(points.size()) + " points but " + std::to_string(colours.size()) +
+              " colours");
   EntropyFeatures out;
   out.box = table_aligned_box(points);
   const int nb = params.bb_bins;

@@ -27,9 +27,7 @@ using Graph = boost::adjacency_list<
         boost::property<boost::edge_residual_capacity_t, double,
                         boost::property<boost::edge_reverse_t, Traits::edge_descriptor>>>>;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw DataError("graph cut: " + what);
-}
+[[noreturn]] void fail_with(const std::string& what) { throw DataError("graph cut: " + what); }
 
 // A residual capacity at or below this share of the largest capacity counts as saturated when
 // collecting the source side (floating-point flows leave tiny remainders).
@@ -62,24 +60,26 @@ double binary_edges(const BinaryEnergy& energy, int s, int t, std::vector<FlowEd
   const int n = static_cast<int>(energy.unary.size());
   std::vector<double> c0(n), c1(n);  // cost of x_i = 0, 1 after reparametrisation
   for (int i = 0; i < n; ++i) {
-    require(energy.unary[i].allFinite(), "node " + std::to_string(i) + " has a non-finite cost");
+    if (!(energy.unary[i].allFinite()))
+      fail_with("node " + std::to_string(i) + " has a non-finite cost");
     c0[i] = energy.unary[i][0];
     c1[i] = energy.unary[i][1];
   }
   double constant = 0;
   for (const BinaryEnergy::Pair& p : energy.pairs) {
-    require(p.i >= 0 && p.i < n && p.j >= 0 && p.j < n,
-            "pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) + ") is out of range");
-    require(
-        std::isfinite(p.e00) && std::isfinite(p.e01) && std::isfinite(p.e10) &&
-            std::isfinite(p.e11),
-        "pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) + ") has a non-finite cost");
+    if (!(p.i >= 0 && p.i < n && p.j >= 0 && p.j < n))
+      fail_with("pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) + ") is out of range");
+    if (!(std::isfinite(p.e00) && std::isfinite(p.e01) && std::isfinite(p.e10) &&
+          std::isfinite(p.e11)))
+      fail_with("pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
+                ") has a non-finite cost");
     // E = e00 + (e10 - e00) x_i + (e11 - e10) x_j + (e01 + e10 - e00 - e11) (1 - x_i) x_j.
     const double w = p.e01 + p.e10 - p.e00 - p.e11;
     const double scale =
         std::max({std::abs(p.e00), std::abs(p.e01), std::abs(p.e10), std::abs(p.e11), 1.0});
-    require(w >= -1e-12 * scale, "pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
-                                     ") is not submodular (e01 + e10 < e00 + e11)");
+    if (!(w >= -1e-12 * scale))
+      fail_with("pair (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
+                ") is not submodular (e01 + e10 < e00 + e11)");
     constant += p.e00;
     c1[p.i] += p.e10 - p.e00;
     c1[p.j] += p.e11 - p.e10;
@@ -98,20 +98,22 @@ double binary_edges(const BinaryEnergy& energy, int s, int t, std::vector<FlowEd
 }  // namespace
 
 MaxFlow max_flow(int nodes, const std::vector<FlowEdge>& edges, int source, int sink) {
-  require(nodes >= 2, "a flow network needs at least 2 nodes, got " + std::to_string(nodes));
-  require(source >= 0 && source < nodes && sink >= 0 && sink < nodes && source != sink,
-          "source " + std::to_string(source) + " / sink " + std::to_string(sink) + " invalid for " +
-              std::to_string(nodes) + " nodes");
+  if (!(nodes >= 2))
+    fail_with("a flow network needs at least 2 nodes, got " + std::to_string(nodes));
+  if (!(source >= 0 && source < nodes && sink >= 0 && sink < nodes && source != sink))
+    fail_with("source " + std::to_string(source) + " / sink " + std::to_string(sink) +
+              " invalid for " + std::to_string(nodes) + " nodes");
   Graph g(static_cast<std::size_t>(nodes));
   auto capacity = boost::get(boost::edge_capacity, g);
   auto reverse = boost::get(boost::edge_reverse, g);
   double largest = 0;
   for (const FlowEdge& e : edges) {
-    require(e.from >= 0 && e.from < nodes && e.to >= 0 && e.to < nodes,
-            "edge (" + std::to_string(e.from) + ", " + std::to_string(e.to) + ") is out of range");
-    require(std::isfinite(e.capacity) && e.capacity >= 0,
-            "edge (" + std::to_string(e.from) + ", " + std::to_string(e.to) + ") has capacity " +
-                std::to_string(e.capacity));
+    if (!(e.from >= 0 && e.from < nodes && e.to >= 0 && e.to < nodes))
+      fail_with("edge (" + std::to_string(e.from) + ", " + std::to_string(e.to) +
+                ") is out of range");
+    if (!(std::isfinite(e.capacity) && e.capacity >= 0))
+      fail_with("edge (" + std::to_string(e.from) + ", " + std::to_string(e.to) +
+                ") has capacity " + std::to_string(e.capacity));
     if (e.from == e.to || e.capacity == 0) continue;
     const auto forward = boost::add_edge(e.from, e.to, g).first;
     const auto backward = boost::add_edge(e.to, e.from, g).first;
@@ -165,22 +167,24 @@ namespace {
 void check_potts(const PottsEnergy& energy, const std::vector<int>& initial, int max_sweeps) {
   const int n = static_cast<int>(energy.unary.rows());
   const int k = static_cast<int>(energy.unary.cols());
-  require(k >= 1, "a Potts energy needs at least one label");
-  require(static_cast<int>(initial.size()) == n,
-          std::to_string(initial.size()) + " initial labels for " + std::to_string(n) + " nodes");
-  require(energy.unary.allFinite(), "a unary cost is not finite");
-  require(max_sweeps >= 1, "max_sweeps = " + std::to_string(max_sweeps) + " must be at least 1");
+  if (!(k >= 1)) fail_with("a Potts energy needs at least one label");
+  if (!(static_cast<int>(initial.size()) == n))
+    fail_with(std::to_string(initial.size()) + " initial labels for " + std::to_string(n) +
+              " nodes");
+  if (!(energy.unary.allFinite())) fail_with("a unary cost is not finite");
+  if (!(max_sweeps >= 1))
+    fail_with("max_sweeps = " + std::to_string(max_sweeps) + " must be at least 1");
   for (int i = 0; i < n; ++i) {
-    require(initial[i] >= 0 && initial[i] < k, "initial label " + std::to_string(initial[i]) +
-                                                   " of node " + std::to_string(i) +
-                                                   " is not in [0, " + std::to_string(k) + ")");
+    if (!(initial[i] >= 0 && initial[i] < k))
+      fail_with("initial label " + std::to_string(initial[i]) + " of node " + std::to_string(i) +
+                " is not in [0, " + std::to_string(k) + ")");
   }
   for (const PottsEnergy::Edge& e : energy.edges) {
-    require(e.a >= 0 && e.a < n && e.b >= 0 && e.b < n,
-            "edge (" + std::to_string(e.a) + ", " + std::to_string(e.b) + ") is out of range");
-    require(std::isfinite(e.weight) && e.weight >= 0, "edge (" + std::to_string(e.a) + ", " +
-                                                          std::to_string(e.b) + ") has weight " +
-                                                          std::to_string(e.weight));
+    if (!(e.a >= 0 && e.a < n && e.b >= 0 && e.b < n))
+      fail_with("edge (" + std::to_string(e.a) + ", " + std::to_string(e.b) + ") is out of range");
+    if (!(std::isfinite(e.weight) && e.weight >= 0))
+      fail_with("edge (" + std::to_string(e.a) + ", " + std::to_string(e.b) + ") has weight " +
+                std::to_string(e.weight));
   }
 }
 

@@ -27,9 +27,7 @@ constexpr double kColourVarianceFloor = 1e-4;
 constexpr double kPositionVarianceFloor = 1e-6;
 constexpr double kLog2Pi = 1.8378770664093453;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw DataError("resegment: " + what);
-}
+[[noreturn]] void fail_with(const std::string& what) { throw DataError("resegment: " + what); }
 
 Eigen::Vector3d rgb01(const Rgb& c) { return Eigen::Vector3d(c.r, c.g, c.b) / 255.0; }
 
@@ -187,18 +185,21 @@ void validate(const ResegmentParams& p) {
   }
   if (p.max_iterations < 1) fail("max_iterations", p.max_iterations, "must be at least 1");
   if (p.em_iterations < 1) fail("em_iterations", p.em_iterations, "must be at least 1");
+  if (!(p.settled_share >= 0 && p.settled_share < 1)) {
+    fail("settled_share", p.settled_share, "must be in [0, 1)");
+  }
   if (p.max_sweeps < 1) fail("max_sweeps", p.max_sweeps, "must be at least 1");
 }
 
 std::vector<std::pair<int, int>> knn_graph(const std::vector<Eigen::Vector3f>& points,
                                            int neighbours) {
-  require(neighbours >= 1, "neighbours = " + std::to_string(neighbours) + " must be >= 1");
+  if (!(neighbours >= 1)) fail_with("neighbours = " + std::to_string(neighbours) + " must be >= 1");
   std::vector<std::pair<int, int>> edges;
   if (points.size() < 2) return edges;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(points.size());
   for (const Eigen::Vector3f& p : points) {
-    require(p.allFinite(), "a point is not finite");
+    if (!(p.allFinite())) fail_with("a point is not finite");
     cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
@@ -224,23 +225,23 @@ namespace {
 void check_resegment_input(const std::vector<Eigen::Vector3f>& points,
                            const std::vector<Rgb>& colours, const std::vector<int>& initial,
                            int labels, const std::vector<bool>& fixed) {
-  require(labels >= 1, "labels = " + std::to_string(labels) + " must be at least 1");
-  require(points.size() == colours.size() && points.size() == initial.size(),
-          std::to_string(points.size()) + " points, " + std::to_string(colours.size()) +
+  if (!(labels >= 1)) fail_with("labels = " + std::to_string(labels) + " must be at least 1");
+  if (!(points.size() == colours.size() && points.size() == initial.size()))
+    fail_with(std::to_string(points.size()) + " points, " + std::to_string(colours.size()) +
               " colours, " + std::to_string(initial.size()) + " labels");
-  require(fixed.empty() || fixed.size() == points.size(),
-          std::to_string(fixed.size()) + " fixed flags for " + std::to_string(points.size()) +
+  if (!(fixed.empty() || fixed.size() == points.size()))
+    fail_with(std::to_string(fixed.size()) + " fixed flags for " + std::to_string(points.size()) +
               " points");
   bool any = points.empty();
   for (std::size_t i = 0; i < initial.size(); ++i) {
-    require(initial[i] >= -1 && initial[i] < labels,
-            "initial label " + std::to_string(initial[i]) + " of point " + std::to_string(i) +
+    if (!(initial[i] >= -1 && initial[i] < labels))
+      fail_with("initial label " + std::to_string(initial[i]) + " of point " + std::to_string(i) +
                 " is not in [-1, " + std::to_string(labels) + ")");
-    require(fixed.empty() || !fixed[i] || initial[i] >= 0,
-            "fixed point " + std::to_string(i) + " has no label");
+    if (!(fixed.empty() || !fixed[i] || initial[i] >= 0))
+      fail_with("fixed point " + std::to_string(i) + " has no label");
     any = any || initial[i] >= 0;
   }
-  require(any, "no point has a label");
+  if (!(any)) fail_with("no point has a label");
 }
 
 // Seeds keep their label: cost 0 for it, the vanished-label cost for every other.
@@ -303,7 +304,7 @@ ResegmentResult resegment(const std::vector<Eigen::Vector3f>& points,
     out.labels = cut.labels;
     out.energy.push_back(cut.energy);
     out.changed.push_back(changed);
-    if (changed == 0) {
+    if (changed <= params.settled_share * static_cast<double>(points.size())) {
       out.converged = true;
       break;
     }

@@ -6,7 +6,7 @@
 //        + smoothness * sum_{(i,j) in kNN} exp(-beta |c_i - c_j|^2) [l_i != l_j]
 // with beta = 1 / (2 <|c_i - c_j|^2>) over the graph's edges (GrabCut's contrast term) is
 // minimised by graph cut (two labels) or alpha-expansion (more), the models are fitted again on
-// the new labels, until no label changes or max_iterations.
+// the new labels, until a round changes at most settled_share of the labels, or max_iterations.
 #include <cstdint>
 #include <vector>
 
@@ -19,11 +19,12 @@ namespace tabletop::segment {
 struct ResegmentParams {
   int neighbours = 10;           // k of the k-nearest-neighbour graph over the points
   int colour_components = 3;     // Gaussian components per label's colour model
-  int max_fit_points = 500;      // at most this many points per label fit its models (strided)
+  int max_fit_points = 300;      // at most this many points per label fit its models (strided)
   double smoothness = 2.0;       // weight of the Potts term
   double position_weight = 1.0;  // weight of the position model's -ln likelihood
   int max_iterations = 6;        // model-fit / cut rounds
-  int em_iterations = 30;        // at most this many EM steps per colour-mixture fit
+  int em_iterations = 20;        // at most this many EM steps per colour-mixture fit
+  double settled_share = 0.001;  // a round changing at most this share of the labels ends it
   int max_sweeps = 5;            // alpha-expansion sweeps per round (more than two labels)
   std::uint64_t seed = 1;        // seeds cv::theRNG() before every EM fit (k-means start)
 };
@@ -34,7 +35,7 @@ void validate(const ResegmentParams& params);
 struct ResegmentResult {
   std::vector<int> labels;     // per point, in [0, labels)
   int iterations = 0;          // rounds run
-  bool converged = false;      // the last round changed no label
+  bool converged = false;      // the last round changed at most settled_share of the labels
   std::vector<double> energy;  // E after each round's cut
   std::vector<int> changed;    // labels changed in each round
 };
