@@ -119,7 +119,7 @@ SvmModel train_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
   const svm_parameter param =
       make_param(params.c, params.gamma, params.probability, params.eps, params.cache_mb);
   check(impl->problem->prob, param, "train_svm");
-  std::srand(static_cast<unsigned>(params.seed));
+  std::srand(static_cast<unsigned>(params.seed));  // deliberate-seed: libsvm draws from rand()
   impl->model = svm_train(&impl->problem->prob, &param);
   int order[2] = {0, 0};
   svm_get_labels(impl->model, order);
@@ -145,7 +145,7 @@ SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& 
     for (double lg : params.log2_gamma) {
       const svm_parameter param = make_param(std::exp2(lc), std::exp2(lg), false, 1e-3, 100);
       check(problem->prob, param, "grid_search_svm");
-      std::srand(static_cast<unsigned>(params.seed));
+      std::srand(static_cast<unsigned>(params.seed));  // deliberate-seed: libsvm draws from rand()
       svm_cross_validation(&problem->prob, &param, params.folds, target.data());
       int right = 0;
       for (std::size_t i = 0; i < target.size(); ++i) right += target[i] == problem->y[i];
