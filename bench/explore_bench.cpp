@@ -75,6 +75,23 @@ Eigen::MatrixXd one_cell(int w, int v) {
   return c;
 }
 
+// The k-th benchmark cell (spread over the map) and the data with it appended.
+struct WithCell {
+  int w = 0, v = 0;
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+};
+WithCell with_cell(int k) {
+  WithCell c;
+  c.w = 5 + k % 60;
+  c.v = 5 + (k * 7) % 60;
+  c.x.resize(kPoints + 1, 2);
+  c.x << setup().x, one_cell(c.w, c.v);
+  c.y.resize(kPoints + 1);
+  c.y << setup().y, label(c.w, c.v);
+  return c;
+}
+
 void BM_UpdateIncremental(benchmark::State& state) {
   gp::use_single_threaded_blas();
   const explore::IncrementalGpc base = full_map();
@@ -96,15 +113,10 @@ void BM_UpdateFromScratch(benchmark::State& state) {
   int k = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    const int w = 5 + k % 60, v = 5 + (k * 7) % 60;
-    ++k;
-    Eigen::MatrixXd x(kPoints + 1, 2);
-    x << setup().x, one_cell(w, v);
-    Eigen::VectorXd y(kPoints + 1);
-    y << setup().y, label(w, v);
+    const WithCell c = with_cell(k++);
     state.ResumeTiming();
     explore::IncrementalGpc g(setup().kernel->clone(), gp::Likelihood::kProbit);
-    const explore::GpUpdate u = g.add(x, y, /*warm=*/false);
+    const explore::GpUpdate u = g.add(c.x, c.y, /*warm=*/false);
     state.counters["newton"] = u.newton_iterations;
   }
 }
@@ -162,18 +174,13 @@ void step_prm_u3(benchmark::State& state, bool incremental) {
   for (auto _ : state) {
     state.PauseTiming();
     explore::IncrementalGpc map = base;
-    const int w = 5 + k % 60, v = 5 + (k * 7) % 60;
-    ++k;
-    Eigen::MatrixXd x(kPoints + 1, 2);
-    x << setup().x, one_cell(w, v);
-    Eigen::VectorXd y(kPoints + 1);
-    y << setup().y, label(w, v);
+    const WithCell c = with_cell(k++);
     state.ResumeTiming();
     if (incremental) {
-      map.add(one_cell(w, v), Eigen::VectorXd::Constant(1, label(w, v)));
+      map.add(one_cell(c.w, c.v), Eigen::VectorXd::Constant(1, label(c.w, c.v)));
     } else {
       map = explore::IncrementalGpc(setup().kernel->clone(), gp::Likelihood::kProbit);
-      map.add(x, y, /*warm=*/false);
+      map.add(c.x, c.y, /*warm=*/false);
     }
     const Eigen::VectorXd var = map.predict(n).variance;
     std::vector<double> field(kGrid * kGrid, 0.0);

@@ -381,8 +381,7 @@ class Robot {
       placement = axis == 2 ? Placement::kOnTopOf : Placement::kNextTo;
       say("I will split it across its longest side.");
     }
-    std::vector<Rgb> cols;
-    for (int i : h) cols.push_back(colours_[i]);
+    const std::vector<Rgb> cols = gather(colours_, h);
     const ResegmentResult r =
         resegment(pts, cols, split_halves(pts, *placement, camera_), 2, params_.resegment);
     std::vector<int> part[2];

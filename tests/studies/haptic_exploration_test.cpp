@@ -7,11 +7,11 @@
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "aggregation_util.hpp"
-#include "options_util.hpp"
 #include "haptic_exploration/aggregate.hpp"
 #include "haptic_exploration/episode.hpp"
 #include "haptic_exploration/options.hpp"
 #include "haptic_exploration/plan.hpp"
+#include "options_util.hpp"
 #include "tabletop/core/error.hpp"
 
 namespace tabletop::studies::haptic_exploration {

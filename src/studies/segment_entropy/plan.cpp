@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "segment_entropy/methods.hpp"
@@ -169,7 +170,10 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     const auto key = grid().key(i);
     const std::string source = std::get<std::string>(key[0]);
     const std::string name = std::get<std::string>(key[1]);
-    const SceneData s = load(source, name, i);
+    // A synthetic scene's geometry is drawn once: the robot's view and its objects alone.
+    std::optional<synth::ColouredScene> cs;
+    if (source == "synthetic") cs = synthetic_scene(o_, seed_, "scene", synthetic_index(name));
+    const SceneData s = load(source, name, cs);
     harness::TrialOutput out;
     std::vector<Segment> segments = constructed_segments(s, o_);
     const std::vector<std::vector<int>> clusters = clusters_of(s, o_);
@@ -178,7 +182,7 @@ class SegmentEntropyPlan final : public harness::GridPlan {
           {"cluster", c, segment::hypothesis_truth(c, s.object, o_.purity).kind, -1});
     }
     add_segment_rows(s, segments, out);
-    if (source == "synthetic") add_alone_rows(name, out);
+    if (cs) add_alone_rows(*cs, name, out);
     add_repair_rows(s, source, name, i, clusters, out);
     return out;
   }
@@ -190,7 +194,8 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     return recorded::files(o.recorded.mosd, env, p);
   }
 
-  SceneData load(const std::string& source, const std::string& name, std::size_t i) const {
+  SceneData load(const std::string& source, const std::string& name,
+                 const std::optional<synth::ColouredScene>& cs) const {
     if (source == "mosd") {
       for (const auto& f : mosd_files_) {
         if (f.filename().string() == name) return mosd_scene(f, o_, seed_);
@@ -198,8 +203,8 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     }
     if (source == "ycb_video") return ycb_video_scene(ycb_dir_, name, o_, seed_);
     const std::size_t index = synthetic_index(name);
-    return render_scene(synthetic_scene(o_, seed_, "scene", index), o_,
-                        Rng::derive(seed_, "segment-entropy/render", index).next_u64(), name);
+    return render_scene(*cs, o_, Rng::derive(seed_, "segment-entropy/render", index).next_u64(),
+                        name);
   }
 
   static std::size_t synthetic_index(const std::string& name) {
@@ -226,9 +231,9 @@ class SegmentEntropyPlan final : public harness::GridPlan {
   }
 
   // Every object of the synthetic scene alone at the table's centre, in each orientation.
-  void add_alone_rows(const std::string& name, harness::TrialOutput& out) const {
+  void add_alone_rows(const synth::ColouredScene& cs, const std::string& name,
+                      harness::TrialOutput& out) const {
     const std::size_t index = synthetic_index(name);
-    const synth::ColouredScene cs = synthetic_scene(o_, seed_, "scene", index);
     const int n = o_.alone_orientations;
     std::vector<Segment> segments;
     for (std::size_t obj = 0; obj < cs.scene.objects.size(); ++obj) {

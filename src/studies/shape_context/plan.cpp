@@ -116,7 +116,7 @@ class ScPlan final : public harness::GridPlan {
                          "repeat_h_per_point", "robust_1", "robust_2", "robust_3"},
              .curves = {"model", "fpr", "tpr"},
              .timings = {"stage", "seconds"}},
-            // libsvm draws from the C library's rand() (seeded per call): one trial per
+            // libsvm's rand() is seeded per call (deliberate-seed): one trial per
             // process.
             false),
         o_(o),

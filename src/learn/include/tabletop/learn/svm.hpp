@@ -4,7 +4,7 @@
 // grid search over C and gamma by k-fold cross-validation (the libsvm guide's procedure).
 //
 // libsvm draws its random numbers (the folds of the cross-validation, and those inside Platt
-// scaling) from the C library's rand(): every call here seeds it first with srand(seed), so
+// scaling) from the C library's rand(): every call here seeds it first (deliberate-seed), so
 // results are reproducible, but two calls must not run at once in one process (a study using
 // these says it is not thread-safe, and its trials run in worker processes).
 #include <cstdint>
