@@ -109,6 +109,11 @@ double SvmModel::probability(const Eigen::VectorXd& x) const {
   return p[impl_->one_index];
 }
 
+double SvmModel::platt_slope() const {
+  if (!impl_) throw std::logic_error("SvmModel::platt_slope on an untrained model");
+  return impl_->probability && impl_->model->probA ? impl_->model->probA[0] : NAN;
+}
+
 int SvmModel::support_vectors() const { return impl_ ? impl_->model->l : 0; }
 
 SvmModel train_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,

@@ -2,12 +2,15 @@
 // sources, a synthetic scene as the robot sees it (the fitted table frame, touching pairs from
 // the generator's placements), the repair methods on it, and the CI config end to end (its
 // committed reference is compared in ci_reference_test.cpp).
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "aggregation_util.hpp"
 #include "options_util.hpp"
+#include "segment_entropy/aggregate.hpp"
 #include "segment_entropy/methods.hpp"
 #include "segment_entropy/options.hpp"
 #include "segment_entropy/plan.hpp"
@@ -69,9 +72,10 @@ TEST(SegmentEntropyScene, TheRobotSeesTheObjectsAboveItsFittedTable) {
     const auto pair = std::make_pair(std::min(r.a, r.b), std::max(r.a, r.b));
     const bool seen_a = std::count(s.object.begin(), s.object.end(), r.a) > 50;
     const bool seen_b = std::count(s.object.begin(), s.object.end(), r.b) > 50;
-    if (seen_a && seen_b && r.placement != Placement::kInFrontOf)
+    if (seen_a && seen_b && r.placement != Placement::kInFrontOf) {
       EXPECT_NE(std::find(s.touching.begin(), s.touching.end(), pair), s.touching.end())
           << placement_name(r.placement) << " " << r.a << "-" << r.b;
+    }
   }
 }
 
@@ -96,6 +100,60 @@ TEST(SegmentEntropyCi, RunsWritesTheTablesAndIsByteIdenticalAtOneAndTwoJobs) {
             testing::slurp(testing::run_ci_config("segment-entropy", 2) / "trials.csv"));
   EXPECT_EQ(testing::slurp(dir / "curves.csv"),
             testing::slurp(testing::run_ci_config("segment-entropy", 2) / "curves.csv"));
+}
+
+// Segments whose hue entropy alone tells the classes apart (incorrect: higher), the rest noise.
+void add_segments(Table& curves, const std::string& source, const std::string& kind, int correct,
+                  int incorrect, Rng& rng) {
+  for (int i = 0; i < correct + incorrect; ++i) {
+    const bool wrong = i >= correct;
+    std::vector<Cell> row{std::int64_t{0},
+                          source,
+                          std::string("scene 0"),
+                          std::int64_t{i},
+                          kind,
+                          std::string(wrong ? "incorrect" : "correct"),
+                          std::int64_t{-1},
+                          std::int64_t{500},
+                          (wrong ? 0.6 : 0.2) + 0.1 * rng.uniform()};
+    for (int f = 0; f < 8; ++f) row.push_back(rng.uniform());
+    curves.add_row(row);
+  }
+}
+
+// Too few recorded pairs for splits of their own: trained on synthetic, tested on all of them;
+// a test set with too few of a class is reported as skipped, not scored.
+TEST(SegmentEntropyAggregate, RecordedSegmentsAreScoredByTheSyntheticClassifier) {
+  const Params p = resolve(
+      "sources: [synthetic, mosd]\ndetection:\n  train_per_class: 6\n  splits: 2\n"
+      "  min_test_per_class: 3\n  svm:\n    log2_c: [1]\n    log2_gamma: [-1, 1]\n"
+      "    folds: 3\n");
+  const Options o = options().parse(p);
+  harness::TrialTables tt;
+  tt.curves = Table(std::vector<std::string>{
+      "trial", "source", "scene", "segment", "kind", "truth", "orientation", "n_points", "hue",
+      "bb_voxels", "grid_voxels", "bb_x", "bb_y", "bb_z", "grid_x", "grid_y", "grid_z"});
+  Rng rng(5);
+  add_segments(tt.curves, "synthetic", "object", 12, 10, rng);
+  add_segments(tt.curves, "mosd", "object", 9, 4, rng);   // 4 pairs: no splits of its own
+  add_segments(tt.curves, "mosd", "cluster", 5, 2, rng);  // 2 merged clusters: below 3
+  const harness::Aggregation agg = aggregate(o, tt);
+  const Table& d = testing::table_named(agg, "detection");
+  std::set<std::string> evaluations;
+  for (std::size_t r = 0; r < d.size(); ++r) evaluations.insert(d.text(r, "evaluation"));
+  EXPECT_EQ(evaluations, (std::set<std::string>{"synthetic", "mosd (trained on synthetic)"}));
+  for (std::size_t r = 0; r < d.size(); ++r) {
+    if (d.text(r, "evaluation") != "mosd (trained on synthetic)") continue;
+    EXPECT_EQ(d.number(r, "n_correct"), 9);
+    EXPECT_EQ(d.number(r, "n_incorrect"), 4);
+    if (d.text(r, "feature_set") == "hue") EXPECT_GT(*d.number(r, "auc_decision_mean"), 0.99);
+  }
+  EXPECT_NE(agg.notes_markdown.find("No detection: mosd has 9 correct and 4 incorrect"),
+            std::string::npos);
+  EXPECT_NE(agg.notes_markdown.find("mosd clusters (trained on synthetic): the test set has 5 "
+                                    "correct and 2 incorrect"),
+            std::string::npos)
+      << agg.notes_markdown;
 }
 
 TEST(SegmentEntropyRecorded, AMosdSceneHasObjectsColoursAndTouchingPairs) {

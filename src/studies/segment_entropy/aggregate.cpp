@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/core/table_ops.hpp"
 #include "tabletop/segment/detection.hpp"
@@ -41,75 +42,155 @@ std::vector<FeatureSet> feature_sets() {
   return sets;
 }
 
-// The detection data of a source: the constructed segments (objects, pairs, objects alone) of
-// either class.
-std::vector<std::size_t> detection_rows(const Table& curves, const std::string& source) {
-  return rows_where(
-      curves,
-      {.equal = {{"source", source}}, .ok_only = false, .test = [](const Table& t, std::size_t r) {
-         const std::string kind = t.text(r, "kind");
-         const std::string truth = t.text(r, "truth");
-         return kind != "cluster" && truth != "fragment";
-       }});
+// What a detection evaluation trains on and tests on. Within a source the splits divide its
+// constructed segments; a transfer trains on the synthetic constructed segments and tests on a
+// whole set: a recorded source's constructed segments, or any source's bottom-up clusters (the
+// hypotheses a robot would get; fragments left out).
+struct Evaluation {
+  std::string label;       // the figures' facet and hue
+  std::string source;      // tested on
+  std::string trained_on;  // a source
+  std::string segments;    // constructed | clusters
+};
+
+std::vector<std::size_t> detection_rows(const Table& curves, const std::string& source,
+                                        const std::string& segments) {
+  const bool clusters = segments == "clusters";
+  return rows_where(curves, {.equal = {{"source", source}},
+                             .ok_only = false,
+                             .test = [clusters](const Table& t, std::size_t r) {
+                               return (t.text(r, "kind") == "cluster") == clusters &&
+                                      t.text(r, "truth") != "fragment";
+                             }});
+}
+
+struct Pool {
+  std::vector<std::size_t> rows;
+  std::vector<int> labels;  // 1 = incorrect
+  long incorrect = 0, correct = 0;
+};
+
+Pool pool_of(const Table& curves, const std::string& source, const std::string& segments) {
+  Pool p;
+  p.rows = detection_rows(curves, source, segments);
+  for (std::size_t r : p.rows) p.labels.push_back(curves.text(r, "truth") == "incorrect");
+  p.incorrect = std::count(p.labels.begin(), p.labels.end(), 1);
+  p.correct = static_cast<long>(p.labels.size()) - p.incorrect;
+  return p;
+}
+
+Eigen::MatrixXd features_of(const Table& curves, const Pool& p, const FeatureSet& fs) {
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(p.rows.size()),
+                    static_cast<Eigen::Index>(fs.columns.size()));
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    for (std::size_t c = 0; c < fs.columns.size(); ++c) {
+      x(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
+          curves.number(p.rows[k], fs.columns[c]).value_or(NAN);
+    }
+  }
+  return x;
 }
 
 struct DetectionTables {
   Table summary{std::vector<std::string>{
-      "source", "feature_set", "features", "n_correct", "n_incorrect", "splits",
-      "auc_decision_mean", "auc_decision_std", "auc_decision_ci95_low", "auc_decision_ci95_high",
-      "auc_probability_mean", "auc_probability_std"}};
-  Table splits{std::vector<std::string>{"source", "feature_set", "split", "c", "gamma",
+      "evaluation", "source", "trained_on", "segments", "feature_set", "features", "n_correct",
+      "n_incorrect", "splits", "auc_decision_mean", "auc_decision_std", "auc_decision_ci95_low",
+      "auc_decision_ci95_high", "auc_probability_mean", "auc_probability_std",
+      "platt_inverted_splits"}};
+  Table splits{std::vector<std::string>{"evaluation", "feature_set", "split", "c", "gamma",
                                         "cv_accuracy", "test_correct", "test_incorrect",
-                                        "auc_decision", "auc_probability"}};
-  Table roc{std::vector<std::string>{"source", "feature_set", "fpr", "tpr"}};
-  Table bars{std::vector<std::string>{"source", "feature_set", "mean", "ci95_low", "ci95_high"}};
+                                        "auc_decision", "auc_probability", "platt_inverted"}};
+  Table roc{std::vector<std::string>{"evaluation", "feature_set", "fpr", "tpr"}};
+  Table bars{
+      std::vector<std::string>{"evaluation", "feature_set", "mean", "ci95_low", "ci95_high"}};
+  std::vector<std::string> skipped;  // why an evaluation did not run, for the report
 };
 
-void detect_source(const Table& curves, const std::string& source, const Options& o,
-                   DetectionTables& out) {
-  const std::vector<std::size_t> rows = detection_rows(curves, source);
-  std::vector<int> labels;
-  for (std::size_t r : rows) labels.push_back(curves.text(r, "truth") == "incorrect");
-  const long incorrect = std::count(labels.begin(), labels.end(), 1);
-  const long correct = static_cast<long>(labels.size()) - incorrect;
-  if (incorrect <= o.detection.train_per_class || correct <= o.detection.train_per_class) return;
-  for (const FeatureSet& fs : feature_sets()) {
-    Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()),
-                      static_cast<Eigen::Index>(fs.columns.size()));
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      for (std::size_t c = 0; c < fs.columns.size(); ++c) {
-        x(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
-            curves.number(rows[k], fs.columns[c]).value_or(NAN);
+// The evaluations the sources allow: within each source that has more than train_per_class
+// constructed segments of each class; transfers from synthetic when synthetic has at least that
+// many, to every recorded source's constructed segments and to every source's clusters, where
+// the test set holds both classes.
+std::vector<Evaluation> evaluations(const Table& curves, const Options& o, DetectionTables& out) {
+  const long n = o.detection.train_per_class;
+  auto counts = [](const Pool& p) {
+    return std::to_string(p.correct) + " correct and " + std::to_string(p.incorrect) + " incorrect";
+  };
+  std::vector<Evaluation> evals;
+  for (const std::string& source : o.sources) {
+    const Pool p = pool_of(curves, source, "constructed");
+    if (p.incorrect > n && p.correct > n) {
+      evals.push_back({source, source, source, "constructed"});
+    } else {
+      out.skipped.push_back(source + " has " + counts(p) +
+                            " constructed segments: too few for splits of detection."
+                            "train_per_class = " +
+                            std::to_string(n) + " of each class and a test set");
+    }
+  }
+  const bool synthetic =
+      std::find(o.sources.begin(), o.sources.end(), "synthetic") != o.sources.end();
+  if (!synthetic) return evals;
+  const Pool train = pool_of(curves, "synthetic", "constructed");
+  if (train.incorrect < n || train.correct < n) return evals;
+  for (const std::string& source : o.sources) {
+    for (const std::string segments : {"constructed", "clusters"}) {
+      if (source == "synthetic" && segments == std::string("constructed")) continue;
+      const Pool p = pool_of(curves, source, segments);
+      const std::string label = source + (segments == std::string("clusters") ? " clusters" : "") +
+                                " (trained on synthetic)";
+      const long m = o.detection.min_test_per_class;
+      if (p.incorrect >= m && p.correct >= m) {
+        evals.push_back({label, source, "synthetic", segments});
+      } else {
+        out.skipped.push_back(label + ": the test set has " + counts(p) +
+                              " segments, fewer than detection.min_test_per_class = " +
+                              std::to_string(o.detection.min_test_per_class) + " of a class");
       }
     }
+  }
+  return evals;
+}
+
+void detect(const Table& curves, const Evaluation& e, const Options& o, DetectionTables& out) {
+  const Pool train = pool_of(curves, e.trained_on, "constructed");
+  const bool within = e.trained_on == e.source && e.segments == "constructed";
+  const Pool test = within ? train : pool_of(curves, e.source, e.segments);
+  for (const FeatureSet& fs : feature_sets()) {
     segment::DetectionParams p;
     p.train_per_class = o.detection.train_per_class;
     p.splits = o.detection.splits;
     p.grid = o.detection.svm;
-    p.seed = mix64(std::hash<std::string>{}(source + "/" + fs.name));
-    const segment::DetectionResult r = segment::evaluate_detection(x, labels, p);
+    p.seed = Rng::derive(0, "segment-entropy/detection/" + e.label + "/" + fs.name, 0).next_u64();
+    const Eigen::MatrixXd x = features_of(curves, train, fs);
+    const segment::DetectionResult r =
+        within ? segment::evaluate_detection(x, train.labels, p)
+               : segment::evaluate_transfer(x, train.labels, features_of(curves, test, fs),
+                                            test.labels, p);
     std::vector<double> auc_d, auc_p;
+    std::int64_t inverted = 0;
     for (std::size_t k = 0; k < r.splits.size(); ++k) {
       const segment::DetectionSplit& s = r.splits[k];
       auc_d.push_back(s.auc_decision);
       auc_p.push_back(s.auc_probability);
-      out.splits.add_row({source, fs.name, static_cast<std::int64_t>(k), s.c, s.gamma,
+      inverted += s.platt_inverted;
+      out.splits.add_row({e.label, fs.name, static_cast<std::int64_t>(k), s.c, s.gamma,
                           s.cv_accuracy, static_cast<std::int64_t>(s.test_correct),
                           static_cast<std::int64_t>(s.test_incorrect), s.auc_decision,
-                          s.auc_probability});
+                          s.auc_probability, static_cast<std::int64_t>(s.platt_inverted)});
     }
     const Summary d = summarize(auc_d), pr = summarize(auc_p);
     std::string joined;
     for (const std::string& c : fs.columns) joined += (joined.empty() ? "" : " ") + c;
     out.summary.add_row(
-        {source, fs.name, joined, static_cast<std::int64_t>(correct),
-         static_cast<std::int64_t>(incorrect), static_cast<std::int64_t>(r.splits.size()),
-         stat_cell(d, Stat::kMean), stat_cell(d, Stat::kStd), stat_cell(d, Stat::kCi95Low),
-         stat_cell(d, Stat::kCi95High), stat_cell(pr, Stat::kMean), stat_cell(pr, Stat::kStd)});
-    out.bars.add_row({source, fs.name, stat_cell(d, Stat::kMean), stat_cell(d, Stat::kCi95Low),
+        {e.label, e.source, e.trained_on, e.segments, fs.name, joined,
+         static_cast<std::int64_t>(test.correct), static_cast<std::int64_t>(test.incorrect),
+         static_cast<std::int64_t>(r.splits.size()), stat_cell(d, Stat::kMean),
+         stat_cell(d, Stat::kStd), stat_cell(d, Stat::kCi95Low), stat_cell(d, Stat::kCi95High),
+         stat_cell(pr, Stat::kMean), stat_cell(pr, Stat::kStd), inverted});
+    out.bars.add_row({e.label, fs.name, stat_cell(d, Stat::kMean), stat_cell(d, Stat::kCi95Low),
                       stat_cell(d, Stat::kCi95High)});
     for (std::size_t g = 0; g < r.fpr_grid.size(); ++g) {
-      out.roc.add_row({source, fs.name, r.fpr_grid[g], r.mean_tpr[g]});
+      out.roc.add_row({e.label, fs.name, r.fpr_grid[g], r.mean_tpr[g]});
     }
   }
 }
@@ -223,8 +304,9 @@ std::string transcript_markdown(const std::filesystem::path& dir, const Options&
 }
 
 std::string roc_spec(const std::vector<std::string>& sets, const std::string& title) {
-  return Json{{"kind", "roc"},     {"table", "tables/detection_roc.csv"}, {"series", "feature_set"},
-              {"facet", "source"}, {"filter", {{"feature_set", sets}}},   {"title", title}}
+  return Json{
+      {"kind", "roc"},         {"table", "tables/detection_roc.csv"}, {"series", "feature_set"},
+      {"facet", "evaluation"}, {"filter", {{"feature_set", sets}}},   {"title", title}}
       .dump();
 }
 
@@ -245,7 +327,7 @@ void add_figures(Aggregation& agg, const Options& o, bool detection, bool exampl
          Json{{"kind", "bar_ci"},
               {"table", "tables/detection_auc.csv"},
               {"group", "feature_set"},
-              {"hue", "source"},
+              {"hue", "evaluation"},
               {"title", "AUC per feature"},
               {"ylabel", "AUC"}}
              .dump()});
@@ -286,7 +368,7 @@ void add_figures(Aggregation& agg, const Options& o, bool detection, bool exampl
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   Aggregation agg;
   DetectionTables det;
-  for (const std::string& source : o.sources) detect_source(tt.curves, source, o, det);
+  for (const Evaluation& e : evaluations(tt.curves, o, det)) detect(tt.curves, e, o, det);
   agg.tables.push_back(
       {"segments",
        "Segments per source, kind (object, pair, alone: constructed; cluster: "
@@ -340,11 +422,17 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
       number_label(o.purity.min_share) + " of its points and " +
       std::to_string(o.purity.min_object_points) +
       " points; correct = one object holding at least " + number_label(o.purity.min_coverage) +
-      " of its points). Detection uses the constructed segments (objects whole, touching pairs, "
-      "objects alone); the clusters are counted in `segments`. The person of the dialog is "
+      " of its points). Detection is evaluated within a source on its constructed segments "
+      "(objects whole, touching pairs, objects alone: the splits divide them), and trained on "
+      "the synthetic constructed segments and tested on a recorded source's constructed "
+      "segments or on any source's bottom-up clusters (fragments left out); `segments` counts "
+      "them all. Objects touch when their points come within " +
+      number_label(o.segmentation.touch_distance_m) +
+      " m. The person of the dialog is "
       "scripted from the ground truth (wrong rate " +
       number_label(o.repair.oracle.wrong_rate) + ", vague rate " +
       number_label(o.repair.oracle.vague_rate) + ").";
+  for (const std::string& why : det.skipped) agg.notes_markdown += "\n\nNo detection: " + why + ".";
   const std::string transcript = tt.dir.empty() ? "" : transcript_markdown(tt.dir, o);
   if (!transcript.empty()) agg.notes_markdown += "\n\n" + transcript;
   return agg;

@@ -57,6 +57,11 @@ void declare_camera_and_segmentation(OptionSchema<O>& s) {
         &G::cluster, &K::tolerance_m);
   s.add("segmentation.cluster_min_points", {1, 1000000}, "Smaller clusters are dropped.",
         &O::segmentation, &G::cluster, &K::min_points);
+  s.add("segmentation.touch_distance_m", {0.0, 0.1},
+        "Two objects whose points come closer than this touch: their union is an incorrect "
+        "(constructed) segment [m]. The default is the clustering tolerance: the pairs the "
+        "bottom-up segmenter can merge.",
+        &O::segmentation, &G::touch_distance_m);
   using P = segment::PurityParams;
   s.add("purity.min_share", {1e-3, 0.5},
         "An object is in a hypothesis when it gives at least this share of its points ...",
@@ -84,6 +89,10 @@ void declare_features_and_detection(OptionSchema<O>& s) {
   s.add("detection.train_per_class", {2, 10000}, "Training segments of each class per split.",
         &O::detection, &D::train_per_class);
   s.add("detection.splits", {1, 100}, "Random training / test splits.", &O::detection, &D::splits);
+  s.add("detection.min_test_per_class", {1, 10000},
+        "A transfer (trained on synthetic, tested on a recorded source or on clusters) runs "
+        "only when its test set has at least this many segments of each class.",
+        &O::detection, &D::min_test_per_class);
   using V = learn::SvmGridParams;
   s.add("detection.svm.log2_c", {-20, 20}, "Grid of log2 C of the SVM's grid search.",
         &O::detection, &D::svm, &V::log2_c);
@@ -151,10 +160,6 @@ void declare(OptionSchema<O>& s) {
   s.add("recorded.ycb_video_dir",
         "YCB-Video folder with frames/ and models/; relative: under the data root.", &O::recorded,
         &RO::ycb_video_dir);
-  s.add("recorded.touch_distance_m", {0.0, 0.1},
-        "Two recorded objects whose points come closer than this touch: their union is an "
-        "incorrect segment [m].",
-        &O::recorded, &RO::touch_distance_m);
   s.add("recorded.stride", {1, 16}, "Every stride-th pixel of a recorded image in u and v.",
         &O::recorded, &RO::stride);
   s.add("example_scene", {0, 100000},

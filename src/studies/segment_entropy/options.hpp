@@ -41,18 +41,19 @@ struct SegmentationOptions {
   double min_height_m = 0.02;    // points this far above the plane are object points
   double max_height_m = 0.6;
   segment::ClusterParams cluster{.tolerance_m = 0.02};  // 2 x the depth noise at 1.2 m
+  double touch_distance_m = 0.02;  // objects closer than this touch: the cluster tolerance
 };
 
 struct RecordedOptions {
   recorded::Folder mosd;                    // recorded.dir, recorded.max_scenes: the mOSD clouds
   std::string ycb_video_dir = "ycb_video";  // frames/ and models/ under it
-  double touch_distance_m = 0.01;           // two objects closer than this touch
   int stride = 2;                           // every stride-th pixel in u and v
 };
 
 struct DetectionOptions {
   int train_per_class = 25;
   int splits = 5;
+  int min_test_per_class = 5;  // a transfer's test set needs this many of each class
   learn::SvmGridParams svm{.log2_c = {-1, 1, 3, 5, 7, 9, 11}, .log2_gamma = {-7, -5, -3, -1, 1, 3}};
 };
 

@@ -121,7 +121,7 @@ SceneData render_scene(const synth::ColouredScene& scene, const Options& o, std:
     cam[i] = (camera_from_table * cloud.points[i].cast<double>()).cast<float>();
   }
   to_fitted_table_frame(s, cam, Eigen::Vector3f::Zero(), o, mix64(seed ^ 0x5e9e17));
-  s.touching = segment::touching_objects(s.points, s.object, o.recorded.touch_distance_m);
+  s.touching = segment::touching_objects(s.points, s.object, o.segmentation.touch_distance_m);
   return s;
 }
 
@@ -146,8 +146,8 @@ SceneData mosd_scene(const std::filesystem::path& file, const Options& o, std::u
   }
   keep_finite(cam, s);
   to_fitted_table_frame(s, cam, cloud.sensor_origin, o,
-                        mix64(seed ^ std::hash<std::string>{}(s.name)));
-  s.touching = segment::touching_objects(s.points, s.object, o.recorded.touch_distance_m);
+                        Rng::derive(seed, "segment-entropy/plane/" + s.name, 0).next_u64());
+  s.touching = segment::touching_objects(s.points, s.object, o.segmentation.touch_distance_m);
   return s;
 }
 
@@ -182,8 +182,8 @@ SceneData ycb_video_scene(const std::filesystem::path& dir, const std::string& i
     }
   }
   to_fitted_table_frame(s, cam, Eigen::Vector3f::Zero(), o,
-                        mix64(seed ^ std::hash<std::string>{}(s.name)));
-  s.touching = segment::touching_objects(s.points, s.object, o.recorded.touch_distance_m);
+                        Rng::derive(seed, "segment-entropy/plane/" + s.name, 0).next_u64());
+  s.touching = segment::touching_objects(s.points, s.object, o.segmentation.touch_distance_m);
   return s;
 }
 

@@ -34,6 +34,12 @@ class SvmModel {
   double decision(const Eigen::VectorXd& x) const;
   /// Platt probability of class 1 (requires SvmParams::probability); NaN otherwise.
   double probability(const Eigen::VectorXd& x) const;
+  /// Slope A of Platt's sigmoid p = 1 / (1 + exp(A * decision + B)) on libsvm's own decision
+  /// value (probA); negative when the probability rises with the decision value, as it should.
+  /// libsvm fits it on an unstratified internal 5-fold cross-validation, which can give A > 0
+  /// for a weak, strongly regularised model: the probabilities then rank in reverse. NaN
+  /// without probabilities.
+  double platt_slope() const;
   int support_vectors() const;
 
  private:

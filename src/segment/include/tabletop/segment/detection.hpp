@@ -26,6 +26,7 @@ struct DetectionSplit {
   double c = 0, gamma = 0, cv_accuracy = 0;  // the grid search's choice
   double auc_decision = 0;                   // test AUC of the decision values
   double auc_probability = 0;                // test AUC of the Platt probabilities
+  bool platt_inverted = false;               // libsvm's sigmoid slope came out positive
   int test_correct = 0, test_incorrect = 0;
   std::vector<double> tpr;                    // ROC (decision values) at fpr_grid
   std::vector<double> decision, probability;  // per test segment, in `test` order
@@ -45,6 +46,16 @@ struct DetectionResult {
 /// params.
 DetectionResult evaluate_detection(const Eigen::MatrixXd& features, const std::vector<int>& labels,
                                    const DetectionParams& params);
+
+/// Transfer: split k draws its training segments from (train_features, train_labels) as
+/// evaluate_detection does (train_per_class of each class, at least that many needed) and tests
+/// on every row of test_features, which must hold both classes (e.g. trained on synthetic
+/// segments, tested on recorded ones; `test` then indexes test_features).
+DetectionResult evaluate_transfer(const Eigen::MatrixXd& train_features,
+                                  const std::vector<int>& train_labels,
+                                  const Eigen::MatrixXd& test_features,
+                                  const std::vector<int>& test_labels,
+                                  const DetectionParams& params);
 
 /// A classifier trained on all the given segments (grid search, then Platt): for ranking
 /// hypotheses by their probability of being incorrect.
