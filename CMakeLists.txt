@@ -104,7 +104,7 @@ function(tabletop_study_library folder)
     PRIVATE nlohmann_json::nlohmann_json ${ARG_PRIVATE_DEPS})
   target_compile_options(tabletop_studies_${folder} PRIVATE ${TABLETOP_DESIGNATED_INIT})
 endfunction()
-tabletop_study_library(recorded DEPS tabletop::io tabletop::segment)
+tabletop_study_library(recorded DEPS tabletop::io tabletop::segment tabletop::maps)
 tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
 tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)

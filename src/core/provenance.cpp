@@ -97,6 +97,10 @@ std::string manifest_json(const Manifest& m) {
   nlohmann::ordered_json notes;
   for (const auto& [k, v] : m.notes) notes[k] = v;
   j["notes"] = notes;
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+  for (const InputFile& f : m.inputs)
+    inputs.push_back({{"path", f.path}, {"bytes", f.bytes}, {"sha256", f.sha256}});
+  j["inputs"] = inputs;
   return j.dump(2) + "\n";
 }
 

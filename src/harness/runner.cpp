@@ -192,6 +192,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   manifest.jobs = req.jobs;
   manifest.data_root = env.data_root.string();
   registry.prepare_run(manifest);
+  clear_noted_inputs();  // the readers note every file from here on (manifest.inputs)
 
   auto tp = std::chrono::steady_clock::now();
   const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
@@ -243,6 +244,14 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   stage("report", tp);
   stage("total", t0);
   manifest.end_time = utc_now();
+  manifest.inputs = describe_noted_inputs();
+  if (!env.data_root.empty()) {
+    const fs::path root = fs::absolute(env.data_root).lexically_normal();
+    for (InputFile& f : manifest.inputs) {
+      const fs::path rel = fs::path(f.path).lexically_relative(root);
+      if (!rel.empty() && *rel.begin() != "..") f.path = rel.string();
+    }
+  }
   run.write("manifest.json", manifest_json(manifest));
   log.line("results in " + final_dir.string());
   run.write("log.txt", log.text());

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/inputs.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,6 +27,7 @@ cv::Mat read_any(const fs::path& path, int flags) {
   if (!fs::exists(path)) fail(path, "no such image file");
   const cv::Mat m = cv::imread(path.string(), flags);
   if (m.empty()) fail(path, "cannot read the image (not an image OpenCV can decode)");
+  note_input(path);
   return m;
 }
 
@@ -77,6 +79,7 @@ Mask read_mask_image(const fs::path& path) {
 std::vector<GraspRectangle> read_jacquard_grasps(const fs::path& path) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot open the grasp file");
+  note_input(path);
   std::vector<GraspRectangle> out;
   std::string line;
   std::vector<double> v;
@@ -96,6 +99,7 @@ std::vector<GraspRectangle> read_jacquard_grasps(const fs::path& path) {
 std::vector<GraspRectangle> read_cornell_grasps(const fs::path& path) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot open the grasp file");
+  note_input(path);
   std::vector<Eigen::Vector2d> corners;
   std::string line;
   std::vector<double> v;

@@ -13,6 +13,7 @@
 #include <assimp/Importer.hpp>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/inputs.hpp"
 #include "tabletop/core/run_dir.hpp"
 
 namespace tabletop::io {
@@ -80,6 +81,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw DataError(path.string() + ": no such mesh file");
+  note_input(path);
   if (lower_extension(path) == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   // Points and lines are removed so that only triangles remain after triangulation.

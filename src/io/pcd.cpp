@@ -20,6 +20,7 @@
 #include <pcl/pcl_config.h>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/inputs.hpp"
 
 namespace tabletop::io {
 namespace {
@@ -177,6 +178,7 @@ bool has_pcd_extension(const std::filesystem::path& path) {
 void check_pcd_header(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open the file");
+  note_input(path);
   std::map<std::string, std::vector<std::string>> keys;
   std::string line;
   std::size_t header_bytes = 0, line_no = 0;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/inputs.hpp"
 
 namespace tabletop::io {
 
@@ -46,6 +47,7 @@ cv::Mat read_image(const fs::path& path) {
   if (!fs::exists(path)) throw DataError(path.string() + ": no such file");
   cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (m.empty()) throw DataError(path.string() + ": not an image OpenCV can read");
+  note_input(path);
   return m;
 }
 
@@ -70,6 +72,7 @@ YcbVideoFrame read_ycb_video_frame(const fs::path& frames_dir, const std::string
   {
     std::ifstream in(meta_path);
     if (!in) throw DataError(meta_path.string() + ": no such file");
+    note_input(meta_path);
     try {
       in >> meta;
     } catch (const nlohmann::json::exception& e) {
@@ -161,6 +164,7 @@ YcbVideoFrame read_ycb_video_frame(const fs::path& frames_dir, const std::string
 std::vector<Eigen::Vector3d> read_xyz_points(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw DataError(path.string() + ": no such file");
+  note_input(path);
   std::vector<Eigen::Vector3d> pts;
   std::string line;
   for (int ln = 1; std::getline(in, line); ++ln) {

@@ -1,11 +1,13 @@
 // End-to-end tests of the occupancy-kernels study through the `tabletop` command: the shipped
 // CI config runs, is byte-identical at --jobs 1 and 2, and is re-derived identically by `report`
 // (its committed reference results are checked in ci_reference_test.cpp).
-#include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
+#include "tabletop/core/inputs.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -120,15 +122,22 @@ TEST(RecordedMode, RunsOnTwoMosdScenes) {
   const fs::path mosd = data_root() / "mosd/learn/learn0.pcd";
   if (!fs::exists(mosd)) GTEST_SKIP() << "recorded data absent (" << mosd << "); set TABLETOP_DATA";
   const fs::path root = fresh_dir("study_recorded");
-  const CliResult r = run_tabletop(
-      {"run", (kSource / "experiments/occupancy-kernels/mosd.yaml").string(), "--out",
-       (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
-       "recorded.max_scenes=2", "--set", "gp.kernels=[SE]", "--set", "recorded.folds=2"},
-      root / "io");
+  const CliResult r =
+      run_tabletop({"run", (kSource / "experiments/occupancy-kernels/mosd.yaml").string(), "--out",
+                    (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
+                    "recorded.max_scenes=2", "--set", "recorded.every=10", "--set",
+                    "gp.kernels=[SE]", "--set", "recorded.folds=2"},
+                   root / "io");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string trials = slurp(root / "out/occupancy-kernels/mosd/trials.csv");
   EXPECT_NE(trials.find("learn0.pcd,SE,400,ok,"), std::string::npos) << trials;
-  EXPECT_NE(trials.find("learn1.pcd,SE,400,ok,"), std::string::npos) << trials;
+  EXPECT_NE(trials.find("learn10.pcd,SE,400,ok,"), std::string::npos) << trials;
+  // The manifest names exactly the files read, under the data root, with size and SHA-256.
+  const std::string manifest = slurp(root / "out/occupancy-kernels/mosd/manifest.json");
+  EXPECT_NE(manifest.find("\"path\": \"mosd/learn/learn10.pcd\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"sha256\": \"" + sha256_file(data_root() / "mosd/learn/learn0.pcd")),
+            std::string::npos);
+  EXPECT_EQ(manifest.find("learn1.pcd"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "recorded/recorded_scenes.hpp"
 
+#include <fnmatch.h>
+
 #include <functional>
 #include <string>
 
@@ -30,10 +32,29 @@ std::vector<std::filesystem::path> files(const Folder& folder, const harness::Ru
       p.fail("recorded.file", "'" + folder.file + "' is not in " + dir.string());
     return {dir / folder.file};
   }
-  auto files = io::list_pcd_files(dir);
+  const std::vector<std::filesystem::path> all = io::list_pcd_files(dir);
+  std::vector<std::filesystem::path> chosen;
+  if (folder.files.empty()) {
+    chosen = all;
+  } else {
+    std::vector<bool> take(all.size(), false);
+    for (const std::string& pattern : folder.files) {
+      bool any = false;
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        if (fnmatch(pattern.c_str(), all[i].filename().c_str(), 0) == 0) take[i] = any = true;
+      }
+      if (!any)
+        p.fail("recorded.files", "'" + pattern + "' matches no .pcd file in " + dir.string());
+    }
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (take[i]) chosen.push_back(all[i]);
+  }
+  std::vector<std::filesystem::path> out;
+  for (std::size_t i = 0; i < chosen.size(); i += static_cast<std::size_t>(folder.every))
+    out.push_back(chosen[i]);
   const auto max_scenes = static_cast<std::size_t>(folder.max_scenes);
-  if (max_scenes > 0 && files.size() > max_scenes) files.resize(max_scenes);
-  return files;
+  if (max_scenes > 0 && out.size() > max_scenes) out.resize(max_scenes);
+  return out;
 }
 
 TableScene load_table_scene(const std::filesystem::path& file, double inlier_distance_m,
@@ -61,6 +82,16 @@ Eigen::Isometry3d table_from_camera(const segment::PlaneFit& plane, const Eigen:
   t.linear().row(2) = n.transpose();
   t.translation() = -(t.linear() * origin);
   return t;
+}
+
+std::vector<std::vector<std::uint8_t>> shadow_holdouts(const std::vector<double>& top_m, int cols,
+                                                       int rows, double cell_m,
+                                                       const Eigen::Vector3d& sensor_m,
+                                                       const maps::VirtualViews& views) {
+  std::vector<std::vector<std::uint8_t>> out;
+  for (const Eigen::Vector3d& vp : maps::virtual_viewpoints(cols, rows, cell_m, sensor_m, views))
+    out.push_back(maps::virtual_shadow(top_m, cols, rows, cell_m, vp, views.min_blocker_height_m));
+  return out;
 }
 
 int mosd_object(std::uint32_t label) { return label >= 20 ? static_cast<int>(label / 10) : -1; }

@@ -12,23 +12,41 @@
 #include "tabletop/core/rng.hpp"
 #include "tabletop/harness/study.hpp"
 #include "tabletop/io/pcd.hpp"
+#include "tabletop/maps/virtual_shadow.hpp"
 #include "tabletop/segment/support_plane.hpp"
 
 namespace tabletop::studies::recorded {
 
 /// The recorded clouds of a run.
+/// The selection, in this order: the folder's .pcd files in natural order; those matching any
+/// of `files` (names or shell globs, e.g. learn1*.pcd; empty: all), in natural order; every
+/// `every`-th of them from the first; at most `max_scenes` of those.
 struct Folder {
   std::string dir = "mosd/learn";  // relative: under the data root
-  int max_scenes = 0;              // the first N files in natural order; 0: all
+  std::vector<std::string> files;  // names or globs of files in dir; empty: all
+  int every = 1;                   // every n-th file of the selection
+  int max_scenes = 0;              // the first N of the selection; 0: all
   std::string file;                // only this file of the folder (empty: every file)
 };
 
-/// recorded.dir and recorded.max_scenes, filling the Folder at `path`.
+/// recorded.dir, recorded.files, recorded.every and recorded.max_scenes, filling the Folder at
+/// `path`.
 template <class O, class... Path>
 void add_folder_keys(OptionSchema<O>& s, Path... path) {
   s.add("recorded.dir", "Folder of PCD files (relative paths are under the data root).", path...,
         &Folder::dir);
-  s.add("recorded.max_scenes", {0, 100000}, "Use only the first N files (natural order); 0: all.",
+  s.add("recorded.files",
+        "Only the folder's files with these names or matching these shell globs (e.g. "
+        "[learn1*.pcd, learn3.pcd]), in natural order; a name or glob matching nothing is an "
+        "error. Empty: every file.",
+        path..., &Folder::files);
+  s.add("recorded.every", {1, 100000},
+        "Every n-th file of the selection, from the first (e.g. 5 spreads a run over mOSD's "
+        "categories, which its file order groups).",
+        path..., &Folder::every);
+  s.add("recorded.max_scenes", {0, 100000},
+        "At most the first N files of the selection (after recorded.files and recorded.every); "
+        "0: all.",
         path..., &Folder::max_scenes);
 }
 /// recorded.file.
@@ -48,6 +66,35 @@ template <class O, class... Path>
 void add_folds_key(OptionSchema<O>& s, Path... path) {
   s.add("recorded.folds", {2, 50}, "k of the k-fold evaluation over the observed cells.", path...);
 }
+
+/// recorded.shadow.*: the virtual cameras of the occlusion-shaped hold-out, filling the
+/// maps::VirtualViews at `path`.
+template <class O, class... Path>
+void add_shadow_keys(OptionSchema<O>& s, Path... path) {
+  using V = maps::VirtualViews;
+  s.add("recorded.shadow.azimuths_deg", {-180.0, 180.0},
+        "Occlusion-shaped hold-out: a virtual camera for each of these turns [deg] about the "
+        "vertical through the map's centre, from the direction straight opposite the real "
+        "sensor; the observed cells it would not see behind the real objects are held out.",
+        path..., &V::azimuths_deg);
+  s.add("recorded.shadow.height_m", {0.0, 10.0},
+        "Height of the virtual cameras above the table [m]; 0: the real sensor's (lower: "
+        "longer shadows).",
+        path..., &V::height_m);
+  s.add("recorded.shadow.distance_m", {0.0, 100.0},
+        "Horizontal distance of the virtual cameras from the map's centre [m]; 0: the real "
+        "sensor's.",
+        path..., &V::distance_m);
+  s.add("recorded.shadow.min_blocker_height_m", {0.0, 1.0},
+        "Only cells at least this high hide what is behind them [m] (above the table's noise).",
+        path..., &V::min_blocker_height_m);
+}
+
+/// For each virtual view, the cells of a height field (NaN: unknown) it would not see.
+std::vector<std::vector<std::uint8_t>> shadow_holdouts(const std::vector<double>& top_m, int cols,
+                                                       int rows, double cell_m,
+                                                       const Eigen::Vector3d& sensor_m,
+                                                       const maps::VirtualViews& views);
 
 /// A folder named by a config key: relative ones are under the data root (Params::fail naming
 /// `key` when there is none).

@@ -190,6 +190,11 @@ void check(const Options& o, const Params& p) {
                                        " is not a whole number (at most 400) of "
                                        "features.grid_cell_m = " +
                                        number_label(o.features.grid_cell_m));
+  if (o.detection.svm.folds > 2 * o.detection.train_per_class)
+    p.fail("detection.svm.folds", std::to_string(o.detection.svm.folds) +
+                                      " folds of 2 x detection.train_per_class = " +
+                                      std::to_string(2 * o.detection.train_per_class) +
+                                      " training segments: at most one fold per segment");
   if (o.example_scene >= o.scenes)
     p.fail("example_scene", std::to_string(o.example_scene) + " is not below scenes (" +
                                 std::to_string(o.scenes) + ")");

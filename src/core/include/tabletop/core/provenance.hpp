@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "tabletop/core/inputs.hpp"
+
 namespace tabletop {
 
 struct BuildInfo {
@@ -30,6 +32,7 @@ struct Manifest {
   std::vector<std::pair<std::string, double>> stage_seconds;
   std::vector<std::pair<std::string, std::string>> notes;      // free-form facts of the run
   std::vector<std::pair<std::string, std::string>> libraries;  // beyond build_info()'s
+  std::vector<InputFile> inputs;  // every data file read (paths under data_root relative to it)
 };
 /// manifest.json: the Manifest plus build, git, host and core count.
 std::string manifest_json(const Manifest& m);
