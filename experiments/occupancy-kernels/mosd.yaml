@@ -1,5 +1,7 @@
 # Recorded data: the 45 mOSD table-top scenes (Kinect, learn split) under the data root.
-# Scored on held-out observed cells (5-fold): there is no ground truth behind real occluders.
+# There is no ground truth behind real occluders, so it is scored on the observed cells in the
+# shadows of three virtual cameras on the far side of the table (recorded.shadow.*, the
+# headline), and on random held-out observed cells (5-fold: interpolation).
 study: occupancy-kernels
 seed: 2011
 source: recorded

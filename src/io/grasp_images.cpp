@@ -90,7 +90,8 @@ std::vector<GraspRectangle> read_jacquard_grasps(const fs::path& path) {
     for (double x : v)
       if (!std::isfinite(x)) fail_line(path, n, "a value is not finite: '" + line + "'");
     if (v[3] < 0 || v[4] < 0) fail_line(path, n, "a negative size: '" + line + "'");
-    out.push_back(rectangle({v[0], v[1]}, v[2] * 3.14159265358979323846 / 180, v[3], v[4]));
+    // Jacquard's theta turns clockwise as displayed (image y down); angle_rad counter-clockwise.
+    out.push_back(rectangle({v[0], v[1]}, -v[2] * 3.14159265358979323846 / 180, v[3], v[4]));
   }
   if (out.empty()) fail(path, "no grasps in the file");
   return out;

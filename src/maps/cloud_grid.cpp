@@ -170,11 +170,13 @@ CloudGrid project_cloud_to_grid(const std::vector<Eigen::Vector3f>& points,
   grid.table_from_sensor.translation() = Eigen::Vector3d(-min_x, -min_y, offset);
   const Eigen::Vector3d sensor_table = grid.table_from_sensor * sensor_origin.cast<double>();
   grid.sensor_cell = sensor_table.head<2>() / cell;
+  grid.sensor_m = sensor_table;
 
   const std::size_t n_cells = static_cast<std::size_t>(grid.cols) * grid.rows;
   grid.evidence.assign(n_cells, CellEvidence::kUnknown);
   grid.object_points.assign(n_cells, 0);
   grid.table_points.assign(n_cells, 0);
+  grid.top_height_m.assign(n_cells, std::numeric_limits<double>::quiet_NaN());
 
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
@@ -189,6 +191,7 @@ CloudGrid project_cloud_to_grid(const std::vector<Eigen::Vector3f>& points,
     const double height = q.z();
     if (height > params.min_height_m && height <= params.max_height_m) {
       ++grid.object_points[k];
+      if (!(grid.top_height_m[k] >= height)) grid.top_height_m[k] = height;
     } else if (std::abs(height) < params.table_band_m) {
       ++grid.table_points[k];
     }

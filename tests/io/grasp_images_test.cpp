@@ -39,9 +39,10 @@ TEST(JacquardGrasps, RectangleGeometry) {
   write(d / "g.txt", "100;50;90;40;10\n\n200.5;60;0;20;8\n");
   const auto g = read_jacquard_grasps(d / "g.txt");
   ASSERT_EQ(g.size(), 2u);
-  // Theta 90 degrees counter-clockwise as displayed: the opening runs up the image (-y).
+  // Theta 90 degrees clockwise as displayed: the opening runs down the image (+y).
   EXPECT_NEAR(g[0].centre.x(), 100, 1e-12);
-  EXPECT_NEAR(g[0].corners[1].y() - g[0].corners[0].y(), -40, 1e-9);
+  EXPECT_NEAR(g[0].angle_rad, -3.14159265358979323846 / 2, 1e-12);
+  EXPECT_NEAR(g[0].corners[1].y() - g[0].corners[0].y(), 40, 1e-9);
   EXPECT_NEAR(g[0].corners[1].x() - g[0].corners[0].x(), 0, 1e-9);
   EXPECT_NEAR((g[0].corners[2] - g[0].corners[1]).norm(), 10, 1e-9);
   const Eigen::Vector2d mean =
@@ -102,6 +103,23 @@ TEST(JacquardSample, LoadsEveryViewWithMaskAndGrasps) {
     }
     EXPECT_GT(on, static_cast<int>(v.grasps.size()) / 2) << v.name;
   }
+  // A parallel gripper's jaws close from beside the object: with theta read clockwise as
+  // displayed, both ends of the opening lie off the mask for most grasps (0.80 of the 3,061 in
+  // the shipped sample; 0.50 with the opposite sign).
+  int off = 0, n = 0;
+  for (const auto& v : views) {
+    for (const auto& g : v.grasps) {
+      bool both = true;
+      for (int k : {0, 1}) {
+        const Eigen::Vector2d e = 0.5 * (g.corners[k] + g.corners[3 - k]);  // an end's middle
+        const int x = static_cast<int>(e.x()), y = static_cast<int>(e.y());
+        both =
+            both && !(x >= 0 && y >= 0 && x < v.mask.width && y < v.mask.height && v.mask.at(x, y));
+      }
+      off += both, ++n;
+    }
+  }
+  EXPECT_GT(static_cast<double>(off) / n, 0.7) << off << " of " << n;
 }
 
 TEST(JacquardSample, BadMasksNameTheFile) {

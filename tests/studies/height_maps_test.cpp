@@ -1,5 +1,7 @@
 // The height-maps study through the `tabletop` command: the CI config runs, every method yields
 // a row per scene with finite scores, and the results do not depend on --jobs.
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -130,6 +132,11 @@ TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
       EXPECT_NEAR(s, 1.0, 0.1);
     else
       EXPECT_LT(s, 1.0) << t.text(k, "method");
+    // The virtual cameras' shadows hold out some of the observed cells, and are scored.
+    const double n_shadow = *t.number(k, "n_shadow");
+    EXPECT_GT(n_shadow, 0.0);
+    EXPECT_LT(n_shadow, 3 * *t.number(k, "n_observed"));
+    EXPECT_TRUE(std::isfinite(*t.number(k, "smse_shadow"))) << t.text(k, "method");
   }
 }
 

@@ -8,6 +8,7 @@
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "tabletop/core/inputs.hpp"
+#include "tabletop/core/table.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -132,6 +133,15 @@ TEST(RecordedMode, RunsOnTwoMosdScenes) {
   const std::string trials = slurp(root / "out/occupancy-kernels/mosd/trials.csv");
   EXPECT_NE(trials.find("learn0.pcd,SE,400,ok,"), std::string::npos) << trials;
   EXPECT_NE(trials.find("learn10.pcd,SE,400,ok,"), std::string::npos) << trials;
+  // The occlusion-shaped hold-out scores the cells in the virtual cameras' shadows.
+  const Table t = Table::from_csv(trials, "trials.csv");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_GT(*t.number(k, "n_shadow"), 100.0);
+    const double a = *t.number(k, "auc_shadow");
+    EXPECT_GT(a, 0.5);
+    EXPECT_LE(a, 1.0);
+    EXPECT_EQ(*t.number(k, "baseline_auc_shadow"), 0.5);
+  }
   // The manifest names exactly the files read, under the data root, with size and SHA-256.
   const std::string manifest = slurp(root / "out/occupancy-kernels/mosd/manifest.json");
   EXPECT_NE(manifest.find("\"path\": \"mosd/learn/learn10.pcd\""), std::string::npos) << manifest;

@@ -1,13 +1,21 @@
 // Study 7's code without the CLI: options, the training-set and model tables, the trial grid
 // and the aggregation's layouts on hand-made trials.
+#include <algorithm>
+#include <filesystem>
+
 #include <gtest/gtest.h>
+
+#include "../data_root.hpp"
 
 #include "aggregation_util.hpp"
 #include "shape_context/aggregate.hpp"
+#include "shape_context/images.hpp"
 #include "shape_context/methods.hpp"
 #include "shape_context/options.hpp"
 #include "shape_context/plan.hpp"
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/rng.hpp"
+#include "tabletop/io/grasp_images.hpp"
 
 namespace tabletop::studies::shape_context {
 namespace {
@@ -55,7 +63,8 @@ TEST(ShapeContextPlan, OneTrialPerTrainingSetInWorkerProcesses) {
 TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
   harness::TrialTables tt;
   tt.trials = Table(std::vector<std::string>{"trial", "training_set", "model", "status", "error",
-                                             "auc", "best_accuracy", "repeat_h", "robust_1",
+                                             "auc", "best_accuracy", "majority_accuracy",
+                                             "best_balanced_accuracy", "repeat_h", "robust_1",
                                              "robust_2", "robust_3"});
   tt.trials.add({{"trial", std::int64_t{0}},
                  {"training_set", std::string("pencils")},
@@ -63,6 +72,8 @@ TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
                  {"status", std::string("ok")},
                  {"auc", 0.9},
                  {"best_accuracy", 0.8},
+                 {"majority_accuracy", 0.7},
+                 {"best_balanced_accuracy", 0.75},
                  {"robust_1", 0.1},
                  {"robust_3", 0.3}});
   tt.trials.add({{"trial", std::int64_t{1}},
@@ -74,10 +85,65 @@ TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
   const harness::Aggregation agg = aggregate(Options(), tt);
   EXPECT_EQ(table_named(agg, "auc").to_csv(),
             "training_set,SCSVM,OrigLog\npencils,0.9,\nmugs_cups,,0.7\n");
+  EXPECT_EQ(table_named(agg, "balanced_accuracy").to_csv(),
+            "training_set,balanced_SCSVM,majority_SCSVM,balanced_OrigLog,majority_OrigLog\n"
+            "pencils,0.75,0.7,,\nmugs_cups,,,,\n");
   EXPECT_EQ(table_named(agg, "robustness").to_csv(),
             "training_set,model,level,deviation\npencils,SCSVM,dilated,0.1\n"
             "pencils,SCSVM,box,0.3\n");
   EXPECT_EQ(table_named(agg, "repeatability").size(), 0u);  // not measured
+}
+
+}  // namespace
+}  // namespace tabletop::studies::shape_context
+
+namespace tabletop::studies::shape_context {
+namespace {
+
+// Jacquard labels by hand: the grasp point is a rectangle's centre pixel; the rectangle mode
+// paints the rectangle on the object.
+TEST(ShapeContextJacquard, GraspPointsAndRectanglesAsLabelled) {
+  io::LabelledImage li;
+  li.image = RgbImage{40, 40, std::vector<std::uint8_t>(40 * 40 * 3, 128)};
+  li.mask = Mask(40, 40, 0);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 30; ++x) li.mask.at(x, y) = 1;  // object: x < 30
+  io::GraspRectangle g;
+  g.centre = {25.2, 20.4};
+  g.angle_rad = 0;  // opening along x
+  g.opening_px = 20;
+  g.jaw_px = 10;
+  li.grasps = {g};
+  const synth::Rendering points = jacquard_rendering(li, JacquardLabel::kCentres);
+  int n = 0;
+  for (std::uint8_t v : points.grasp.data) n += v;
+  EXPECT_EQ(n, 1);
+  EXPECT_EQ(points.grasp.at(25, 20), 1);
+  // |x - 25.2| <= 10 and |y - 20.4| <= 5 on the object (x < 30): x 16..29, y 16..25.
+  const synth::Rendering rect = jacquard_rendering(li, JacquardLabel::kRectangles);
+  n = 0;
+  for (std::uint8_t v : rect.grasp.data) n += v;
+  EXPECT_EQ(n, 14 * 10);
+}
+
+// A real view's positive share, computed by hand (Python over its mask and grasp file, the
+// patch rule: 10 px patches, scored when >= 10% object or holding a grasp point): 39 of 493.
+TEST(ShapeContextJacquard, ARealViewsPositiveShareMatchesTheHandCount) {
+  const std::filesystem::path dir = tabletop::testing::test_data_root() / "grasp_images/jacquard";
+  if (!std::filesystem::exists(dir))
+    GTEST_SKIP() << "recorded data absent (" << dir << "); set TABLETOP_DATA";
+  const auto views = io::load_jacquard(dir);
+  const auto it = std::find_if(views.begin(), views.end(), [](const io::LabelledImage& v) {
+    return v.name == "0_1a9fa4c269cfcc1b738e43095496b061";
+  });
+  ASSERT_NE(it, views.end());
+  Rng rng(1);
+  const ImageFeatures f =
+      features_of(jacquard_rendering(*it, JacquardLabel::kCentres), Options{}, rng, true);
+  int pos = 0, neg = 0;
+  for (int l : f.label) pos += l == 1, neg += l == 0;
+  EXPECT_EQ(pos, 39);
+  EXPECT_EQ(neg, 454);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "height_maps/aggregate.hpp"
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <tuple>
 
 #include "tabletop/core/stats.hpp"
@@ -97,27 +98,42 @@ Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
   return agg;
 }
 
-Aggregation recorded(const harness::TrialTables& tt) {
+Aggregation recorded(const Options& o, const harness::TrialTables& tt) {
   Aggregation agg;
-  agg.tables.push_back({"summary",
-                        "Held-out observed cells of recorded scenes (k-fold): SMSE and MSLL of "
-                        "each method's prediction against the fused observation, and coverage",
-                        summarise_long(tt.trials, {"method"},
-                                       {"smse_heldout", "msll_heldout", "coverage_heldout"})});
-  Json f{{"kind", "box"},
-         {"table", "trials.csv"},
-         {"value", "smse_heldout"},
-         {"group", "method"},
-         {"title", "SMSE on held-out observed cells (recorded scenes)"},
-         {"ylabel", "SMSE"}};
-  agg.figures.push_back(
-      {"smse_heldout", "Per-scene SMSE on held-out observed cells per method.", f.dump()});
-  agg.notes_markdown =
-      "Recorded clouds: the table plane by RANSAC, the cloud in the table frame inserted into "
-      "an OctoMap from the sensor origin, voxel votes and Kalman fusion as for stereo. There is "
-      "no ground truth for a real scene, so what is measured is the prediction of held-out "
-      "observed cells (k-fold over the observed cells) against their fused observation; it "
-      "scores interpolation between observed cells, not prediction behind real occluders.";
+  agg.tables.push_back(
+      {"summary",
+       "Recorded scenes: SMSE, MSLL and coverage of each method's prediction against the fused "
+       "observation on the observed cells in a virtual camera's shadows (`_shadow`, the "
+       "headline) and on random held-out observed cells (`_heldout`, k-fold: interpolation)",
+       summarise_long(tt.trials, {"method"},
+                      {"smse_shadow", "msll_shadow", "coverage_shadow", "smse_heldout",
+                       "msll_heldout", "coverage_heldout"})});
+  for (const auto& [tag, what] : std::vector<std::pair<std::string, std::string>>{
+           {"shadow", "observed cells in a virtual camera's shadows"},
+           {"heldout", "random held-out observed cells (k-fold)"}}) {
+    Json f{{"kind", "box"},
+           {"table", "trials.csv"},
+           {"value", "smse_" + tag},
+           {"group", "method"},
+           {"title", "SMSE on " + what + " (recorded scenes)"},
+           {"ylabel", "SMSE"}};
+    agg.figures.push_back({"smse_" + tag, "Per-scene SMSE on " + what + " per method.", f.dump()});
+  }
+  std::ostringstream n;
+  n << "Recorded clouds: the table plane by RANSAC, the cloud in the table frame inserted into "
+       "an OctoMap from the sensor origin, voxel votes and Kalman fusion as for stereo. There is "
+       "no ground truth for a real scene. The headline (`_shadow`) is occlusion-shaped: "
+    << o.recorded.shadow.azimuths_deg.size()
+    << " virtual cameras on the far side of the table (the real sensor mirrored through the "
+       "map's centre, turned by `recorded.shadow.azimuths_deg`), each hiding the observed cells "
+       "in its shadows behind the real objects (cells at least "
+    << o.recorded.shadow.min_blocker_height_m
+    << " m high hide), predicted from the other observed cells and scored against their fused "
+       "observation, pooled over the views. `_heldout` is random "
+    << o.recorded.folds
+    << "-fold over the observed cells: every held-out cell has observed neighbours, so it "
+       "scores interpolation, not prediction behind occluders.";
+  agg.notes_markdown = n.str();
   return agg;
 }
 
@@ -194,7 +210,7 @@ Aggregation exploration(const Options& o, const harness::TrialTables& tt) {
 }  // namespace
 
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
-  if (o.source == Source::kRecorded) return recorded(tt);
+  if (o.source == Source::kRecorded) return recorded(o, tt);
   return o.mode == Mode::kExploration ? exploration(o, tt) : synthetic(o, tt);
 }
 

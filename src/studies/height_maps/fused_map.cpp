@@ -132,7 +132,9 @@ FusedMap fuse_recorded(const Options& o, const recorded::TableScene& ts) {
   spec.rows = grid.rows;
   spec.size_x_m = grid.cols * cell;
   spec.size_y_m = grid.rows * cell;
-  return to_map(fuse_votes(o, {table_cloud}, spec, cell).fusion, grid.cols, grid.rows, cell);
+  FusedMap m = to_map(fuse_votes(o, {table_cloud}, spec, cell).fusion, grid.cols, grid.rows, cell);
+  m.sensor_m = table_cloud.sensor_origin;
+  return m;
 }
 
 void fuse_measurement(FusedMap& m, std::size_t cell, double z_m, double variance_m2) {

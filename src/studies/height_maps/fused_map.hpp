@@ -2,6 +2,7 @@
 // One scene's height map as the predictors see it: the stereo (and recognition) heights fused
 // per cell by Kalman filters, which cells are known, and the truth where there is one.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -19,6 +20,7 @@ struct FusedMap {
   std::vector<double> mean, variance;  // fused height and its variance (NaN where unknown)
   std::vector<std::uint8_t> known;
   std::optional<maps::HeightFusion> fusion;  // the filters behind mean and variance
+  Eigen::Vector3d sensor_m = Eigen::Vector3d::Constant(NAN);  // recorded: the sensor [m, map frame]
 };
 
 /// One more measurement of `cell` (a haptic height) fused by the cell's Kalman filter.

@@ -128,6 +128,7 @@ void declare(OptionSchema<O>& s) {
     s.add("recorded.cell_size_m", {0.001, 0.1}, "Height-map cell edge [m].", &O::recorded,
           &R::cell_size_m);
     recorded::add_folds_key(s, &O::recorded, &R::folds);
+    recorded::add_shadow_keys(s, &O::recorded, &R::shadow);
     recorded::add_plane_key(s, &O::recorded, &R::plane_inlier_distance_m);
   });
 }

@@ -60,6 +60,7 @@ struct RecordedOptions {
   recorded::Folder folder{.max_scenes = 5};
   double cell_size_m = 0.005;
   int folds = 5;
+  maps::VirtualViews shadow;  // the occlusion-shaped hold-out's virtual cameras
   double plane_inlier_distance_m = 0.01;
 };
 

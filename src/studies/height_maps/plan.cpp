@@ -5,6 +5,7 @@
 #include "height_maps/plan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "height_maps/exploration.hpp"
@@ -164,7 +165,8 @@ class RecordedPlan final : public harness::GridPlan {
       : GridPlan(TrialGrid().add("scene", scene_names(scenes)),
                  {.inner_keys = {"method"},
                   .results = {"method_status", "n_cells", "n_observed", "folds", "coverage_heldout",
-                              "smse_heldout", "msll_heldout"},
+                              "smse_heldout", "msll_heldout", "n_shadow", "coverage_shadow",
+                              "smse_shadow", "msll_shadow"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed),
@@ -176,59 +178,43 @@ class RecordedPlan final : public harness::GridPlan {
     const int folds = o_.recorded.folds;
     Rng fold_rng = Rng::derive(seed_, "height-maps/folds", i);
     const std::vector<int> fold_of = recorded::fold_assignment(observed.size(), folds, fold_rng);
-    std::vector<Pool> pools(o_.gp.methods.size());
-    double train_mean = 0, train_var = 0;  // the trivial model's, averaged over the folds
+    Split kfold(o_.gp.methods.size());
     for (int fold = 0; fold < folds; ++fold) {
       std::vector<std::size_t> train, held;
       for (std::size_t j = 0; j < observed.size(); ++j)
         (fold_of[j] == fold ? held : train).push_back(observed[j]);
-      FusedMap view = m;  // the held-out cells become unknown for training
-      for (auto c : held) view.known[c] = 0;
-      const Eigen::MatrixXd x_train = cell_centres(view, train), x_held = cell_centres(view, held);
-      const Eigen::VectorXd y_train = heights(m, train);
-      const MeanVariance mv = stats_of(y_train);
-      train_mean += mv.mean / folds;
-      train_var += mv.variance / folds;
-      const auto f = static_cast<std::uint64_t>(fold);
-      Rng rng_c = Rng::derive(seed_, "height-maps/recorded-confidence", i, f);
-      Rng rng_u = Rng::derive(seed_, "height-maps/recorded-uniform", i, f);
-      SubsetFit confidence(o_, view, draw_subset(o_, view, train, true, rng_c));
-      SubsetFit uniform(o_, view, draw_subset(o_, view, train, false, rng_u));
-      Problem problem{o_, view, train, x_train, y_train, held, x_held, confidence, uniform};
-      for (std::size_t k = 0; k < pools.size(); ++k) {
-        Pool& pool = pools[k];
-        if (pool.status != "ok") continue;  // a method that failed on a fold is not scored
-        const MethodOutcome mo = run_method(o_.gp.methods[k], problem);
-        pool.seconds += mo.seconds;
-        if (mo.prediction.status != "ok") {
-          pool.status = mo.status;
-          continue;
-        }
-        for (std::size_t q = 0; q < held.size(); ++q) {
-          pool.truth.push_back(m.mean[held[q]]);
-          pool.mean.push_back(mo.prediction.mean[q]);
-          pool.var.push_back(mo.noisy_variance.empty() ? NAN : mo.noisy_variance[q]);
-        }
-        pool.predicted += finite_count(mo.prediction.mean);
-        pool.queried += held.size();
-      }
+      predict_held(m, train, held,
+                   {"height-maps/recorded-confidence", "height-maps/recorded-uniform"}, i,
+                   static_cast<std::uint64_t>(fold), kfold);
+    }
+    // The occlusion-shaped hold-out: each virtual camera's shadows behind the real objects.
+    std::vector<double> top(m.known.size(), NAN);
+    for (std::size_t c : observed) top[c] = m.mean[c];
+    const auto hidden =
+        recorded::shadow_holdouts(top, m.cols, m.rows, m.cell_m, m.sensor_m, o_.recorded.shadow);
+    Split shadow(o_.gp.methods.size());
+    std::size_t n_shadow = 0;
+    for (std::size_t view = 0; view < hidden.size(); ++view) {
+      std::vector<std::size_t> train, held;
+      for (std::size_t c : observed) (hidden[view][c] ? held : train).push_back(c);
+      if (held.empty() || train.empty()) continue;
+      n_shadow += held.size();
+      predict_held(m, train, held, {"height-maps/shadow-confidence", "height-maps/shadow-uniform"},
+                   i, view, shadow);
     }
     TrialOutput out;
-    for (std::size_t k = 0; k < pools.size(); ++k) {
-      const Pool& pool = pools[k];
-      const bool ok = pool.status == "ok";
+    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k) {
+      const Pool& pool = kfold.pools[k];
+      const Pool& sp = shadow.pools[k];
       Row row = this->row();
       row["method"] = o_.gp.methods[k];
-      row["method_status"] = pool.status;
+      row["method_status"] = pool.status != "ok" ? pool.status : sp.status;
       row["n_cells"] = static_cast<std::int64_t>(m.known.size());
       row["n_observed"] = static_cast<std::int64_t>(observed.size());
       row["folds"] = static_cast<std::int64_t>(folds);
-      if (ok && pool.queried)
-        row["coverage_heldout"] = number_cell(static_cast<double>(pool.predicted) / pool.queried);
-      if (ok) row["smse_heldout"] = number_cell(smse(pool.truth, pool.mean));
-      if (ok && finite_count(pool.var) > 0 && train_var > 0)
-        row["msll_heldout"] =
-            number_cell(msll(pool.truth, pool.mean, pool.var, train_mean, train_var));
+      set_scores(row, pool, kfold, "heldout");
+      row["n_shadow"] = static_cast<std::int64_t>(n_shadow);
+      set_scores(row, sp, shadow, "shadow");
       out.rows.push_back(row.cells());
       Row t = timing_row();
       t["method"] = o_.gp.methods[k];
@@ -239,6 +225,66 @@ class RecordedPlan final : public harness::GridPlan {
   }
 
  private:
+  // Every method's predictions of the held-out cells of one kind of split, pooled, and the
+  // trivial model's training mean and variance summed over its splits (for MSLL).
+  struct Split {
+    explicit Split(std::size_t methods) : pools(methods) {}
+    std::vector<Pool> pools;
+    std::vector<double> means, variances;  // the training cells' of each split
+  };
+
+  // Trains every method on the `train` cells of `m` and predicts the `held` ones (unknown for
+  // training), seeded by the two streams with (scene, split).
+  void predict_held(const FusedMap& m, const std::vector<std::size_t>& train,
+                    const std::vector<std::size_t>& held, const std::array<const char*, 2>& streams,
+                    std::size_t i, std::uint64_t split, Split& out) const {
+    FusedMap view = m;  // the held-out cells become unknown for training
+    for (auto c : held) view.known[c] = 0;
+    const Eigen::MatrixXd x_train = cell_centres(view, train), x_held = cell_centres(view, held);
+    const Eigen::VectorXd y_train = heights(m, train);
+    const MeanVariance mv = stats_of(y_train);
+    out.means.push_back(mv.mean);
+    out.variances.push_back(mv.variance);
+    Rng rng_c = Rng::derive(seed_, streams[0], i, split);
+    Rng rng_u = Rng::derive(seed_, streams[1], i, split);
+    SubsetFit confidence(o_, view, draw_subset(o_, view, train, true, rng_c));
+    SubsetFit uniform(o_, view, draw_subset(o_, view, train, false, rng_u));
+    Problem problem{o_, view, train, x_train, y_train, held, x_held, confidence, uniform};
+    for (std::size_t k = 0; k < out.pools.size(); ++k) {
+      Pool& pool = out.pools[k];
+      if (pool.status != "ok") continue;  // a method that failed on a split is not scored
+      const MethodOutcome mo = run_method(o_.gp.methods[k], problem);
+      pool.seconds += mo.seconds;
+      if (mo.prediction.status != "ok") {
+        pool.status = mo.status;
+        continue;
+      }
+      for (std::size_t q = 0; q < held.size(); ++q) {
+        pool.truth.push_back(m.mean[held[q]]);
+        pool.mean.push_back(mo.prediction.mean[q]);
+        pool.var.push_back(mo.noisy_variance.empty() ? NAN : mo.noisy_variance[q]);
+      }
+      pool.predicted += finite_count(mo.prediction.mean);
+      pool.queried += held.size();
+    }
+  }
+
+  static void set_scores(Row& row, const Pool& pool, const Split& split, const std::string& tag) {
+    if (pool.status != "ok" || split.means.empty()) return;
+    const auto n = static_cast<double>(split.means.size());
+    double train_mean = 0, train_var = 0;  // the trivial model's, averaged over the splits
+    for (std::size_t k = 0; k < split.means.size(); ++k) {
+      train_mean += split.means[k] / n;
+      train_var += split.variances[k] / n;
+    }
+    if (pool.queried)
+      row["coverage_" + tag] = number_cell(static_cast<double>(pool.predicted) / pool.queried);
+    row["smse_" + tag] = number_cell(smse(pool.truth, pool.mean));
+    if (finite_count(pool.var) > 0 && train_var > 0)
+      row["msll_" + tag] =
+          number_cell(msll(pool.truth, pool.mean, pool.var, train_mean, train_var));
+  }
+
   Options o_;
   std::uint64_t seed_;
   std::vector<RecordedScene> scenes_;

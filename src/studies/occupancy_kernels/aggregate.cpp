@@ -20,14 +20,16 @@ struct Subset {
 };
 
 std::vector<Subset> subsets(const Options& o) {
-  if (o.source == Source::kRecorded) return {{"heldout", "auc_heldout", "baseline_auc_heldout"}};
+  if (o.source == Source::kRecorded)
+    return {{"shadow", "auc_shadow", "baseline_auc_shadow"},
+            {"heldout", "auc_heldout", "baseline_auc_heldout"}};
   return {{"all", "auc_all", "camera_auc_all"},
           {"unobserved", "auc_unobserved", "camera_auc_unobserved"}};
 }
 
 // The metric the thesis's table, the box plot and the kernel comparisons are on.
 std::string main_metric(const Options& o) {
-  return o.source == Source::kRecorded ? "auc_heldout" : "auc_unobserved";
+  return o.source == Source::kRecorded ? "auc_shadow" : "auc_unobserved";
 }
 
 Where at(const std::string& kernel, const std::string& n_free) {
@@ -175,8 +177,8 @@ void add_figures(const Options& o, harness::Aggregation& agg) {
             {"table", "tables/auc.csv"},
             {"group", "method"},
             {"hue", "n_free"},
-            {"filter", {{"subset", recorded ? "heldout" : "all"}}},
-            {"title", recorded ? "Held-out AUC: GP against the camera-only grid"
+            {"filter", {{"subset", recorded ? "shadow" : "all"}}},
+            {"title", recorded ? "AUC in a virtual camera's shadows: GP against the camera grid"
                                : "AUC over all cells: GP against the camera-only grid"},
             {"ylabel", "AUC (mean, 95% CI)"}};
   agg.figures.push_back({"camera_vs_gp",
@@ -200,12 +202,19 @@ std::string notes(const Options& o) {
   if (o.source == Source::kRecorded) {
     n << "Recorded clouds: the table plane is fitted by RANSAC, points above it are projected "
          "into the grid, and cells hidden behind objects from the sensor are the real "
-         "occlusions. There is no ground truth behind the occluders, so what is measured here "
-         "is the AUC on held-out observed cells ("
+         "occlusions. There is no ground truth behind the occluders. The headline metric "
+         "(subset `shadow`, `auc_shadow`) is occlusion-shaped: "
+      << o.recorded.shadow.azimuths_deg.size()
+      << " virtual cameras on the far side of the table (the real sensor mirrored through the "
+         "map's centre and turned by the `recorded.shadow.azimuths_deg`), each hiding the "
+         "observed cells in its shadows behind the real objects, which are predicted from the "
+         "other observed cells and scored against their observation, pooled over the views. "
+         "Subset `heldout` is random "
       << o.recorded.folds
-      << "-fold over the observed cells), not on the occluded cells; `mean_p_occluded` in "
-         "trials.csv is the mean predicted p(occ) of the occluded cells. The camera-only "
-         "baseline gives a held-out cell p = 0.5, hence AUC 0.5.";
+      << "-fold over the observed cells: every held-out cell has observed neighbours, so it "
+         "measures interpolation, not the prediction of what a camera could not see. "
+         "`mean_p_occluded` in trials.csv is the mean predicted p(occ) of the real occluded "
+         "cells. The camera-only baseline gives a held-out cell p = 0.5, hence AUC 0.5.";
   } else {
     n << "Synthetic scenes: " << o.scenes << " scenes of " << o.scene.cols << " x " << o.scene.rows
       << " cells with " << o.scene.objects << " objects, " << o.camera.observations

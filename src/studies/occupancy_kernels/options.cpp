@@ -20,6 +20,7 @@ void declare_recorded(OptionSchema<O>& s) {
   using R = RecordedOptions;
   grid_scenes::add_cloud_grid_keys<R>(s, &O::recorded);
   recorded::add_folds_key(s, &O::recorded, &R::folds);
+  recorded::add_shadow_keys(s, &O::recorded, &R::shadow);
   grid_scenes::add_point_evidence_keys<R>(s, &O::recorded);
 }
 

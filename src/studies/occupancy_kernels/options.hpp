@@ -41,6 +41,7 @@ struct RecordedOptions {
   maps::CloudGridParams grid{.max_cells_per_side = 300};
   double plane_inlier_distance_m = 0.01;
   int folds = 5;
+  maps::VirtualViews shadow;      // the occlusion-shaped hold-out's virtual cameras
   double p_point_occupied = 0.7;  // evidence of one object point for its cell
   double p_point_free = 0.4;      // evidence of one table point
 };

@@ -4,6 +4,7 @@
 // the AUC of its p(occ) per cell subset.
 #include "occupancy_kernels/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tabletop/core/rng.hpp"
@@ -268,7 +269,8 @@ class RecordedPlan final : public KernelPlan {
   RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
       : KernelPlan(o, env, scene_names(scenes),
                    {"n_cells", "n_observed", "n_occupied_observed", "n_occluded", "n_unknown",
-                    "folds", "auc_heldout", "baseline_auc_heldout", "mean_p_occluded"}),
+                    "folds", "auc_heldout", "baseline_auc_heldout", "mean_p_occluded", "n_shadow",
+                    "n_occupied_shadow", "auc_shadow", "baseline_auc_shadow"}),
         scenes_(std::move(scenes)) {}
 
   TrialOutput run_trial(std::size_t i) const override {
@@ -331,15 +333,70 @@ class RecordedPlan final : public KernelPlan {
     r["auc_heldout"] = number_cell(auc(scores, labels));
     r["baseline_auc_heldout"] = number_cell(auc(baseline, labels));
     if (n_occluded) r["mean_p_occluded"] = number_cell(p_occluded_sum / (folds * n_occluded));
+    const Shadowed sh = shadow_holdout(s, k, n_free, cells, coord);
+    r["n_shadow"] = static_cast<std::int64_t>(sh.labels.size());
+    r["n_occupied_shadow"] =
+        static_cast<std::int64_t>(std::count(sh.labels.begin(), sh.labels.end(), 1));
+    r["auc_shadow"] = number_cell(auc(sh.scores, sh.labels));
+    r["baseline_auc_shadow"] =
+        number_cell(auc(std::vector<double>(sh.labels.size(), 0.5), sh.labels));
     set_fit(r, last);  // the last fold's fit
     out.rows.push_back(r.cells());
     add_timing(out, fit_s / folds, predict_s / folds);
     add_curve(out, o_.gp.kernels[k], "heldout", scores, labels);
     if (k == 0) add_curve(out, "camera", "heldout", baseline, labels);
+    add_curve(out, o_.gp.kernels[k], "shadow", sh.scores, sh.labels);
+    if (k == 0)
+      add_curve(out, "camera", "shadow", std::vector<double>(sh.labels.size(), 0.5), sh.labels);
     return out;
   }
 
  private:
+  struct Shadowed {
+    std::vector<double> scores;
+    std::vector<int> labels;
+  };
+
+  // The occlusion-shaped hold-out: for each virtual camera, the observed cells in its shadows
+  // behind the real objects are predicted from the other observed cells, pooled over the views.
+  template <class Coord>
+  Shadowed shadow_holdout(std::size_t s, std::size_t k, std::int64_t n_free,
+                          const RecordedCells& cells, Coord coord) const {
+    const maps::CloudGrid& g = scenes_[s].grid;
+    std::vector<double> top(g.evidence.size(), NAN);
+    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+      const std::size_t c = cells.observed[j];
+      top[c] = g.evidence[c] == maps::CellEvidence::kOccupied ? g.top_height_m[c] : 0.0;
+    }
+    const auto hidden = recorded::shadow_holdouts(top, g.cols, g.rows, g.cell_size_m, g.sensor_m,
+                                                  o_.recorded.shadow);
+    Shadowed out;
+    for (std::size_t view = 0; view < hidden.size(); ++view) {
+      std::vector<Eigen::Vector2d> cand_coords;
+      std::vector<double> cand_prob;
+      std::vector<std::size_t> held;
+      for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+        if (hidden[view][cells.observed[j]])
+          held.push_back(j);
+        else
+          cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
+      }
+      if (held.empty()) continue;
+      Rng rng = Rng::derive(seed_, "occupancy-kernels/shadow-sample", s * 1000 + view,
+                            static_cast<std::uint64_t>(n_free));
+      const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, rng);
+      Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size()), 2);
+      for (std::size_t j = 0; j < held.size(); ++j)
+        query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
+      const GpOutcome fit = fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+      for (std::size_t j = 0; j < held.size(); ++j) {
+        out.scores.push_back(fit.prediction.probability(static_cast<Eigen::Index>(j)));
+        out.labels.push_back(cells.prob[held[j]] > 0.5 ? 1 : 0);
+      }
+    }
+    return out;
+  }
+
   RecordedCells classify(const maps::CloudGrid& g) const {
     // Evidence of the points in the cell, combined as independent measurements.
     const std::vector<double> l =

@@ -74,6 +74,14 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
                         pivot(t, {"training_set"}, {"model"}, {first("", "best_accuracy")})});
   agg.tables.push_back({"auc", "Area under the ROC curve on the test patches",
                         pivot(t, {"training_set"}, {"model"}, {first("", "auc")})});
+  agg.tables.push_back(
+      {"balanced_accuracy",
+       "Best balanced accuracy over thresholds (mean of the true-positive and true-negative "
+       "rates: 0.5 for predicting one class), and the majority class's share of the test "
+       "patches, which the best accuracy reaches by predicting one class",
+       pivot(
+           t, {"training_set"}, {"model"},
+           {first("balanced", "best_balanced_accuracy"), first("majority", "majority_accuracy")})});
   agg.tables.push_back({"robustness",
                         "Deviation of the best points under each degraded mask from those under "
                         "the true mask: per image the mean over its points of the distance to "

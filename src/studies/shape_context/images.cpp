@@ -47,7 +47,8 @@ Mask inverted(const Mask& m) {
 
 }  // namespace
 
-ImageFeatures features_of(const synth::Rendering& r, const Options& opt, Rng& rng) {
+ImageFeatures features_of(const synth::Rendering& r, const Options& opt, Rng& rng,
+                          bool point_labels) {
   const grasp::ShapeContextParams& scp = opt.shape_context;
   grasp::FilterBankParams fbp;
   fbp.patch_px = scp.patch_px;
@@ -68,7 +69,8 @@ ImageFeatures features_of(const synth::Rendering& r, const Options& opt, Rng& rn
         for (int x = pc * pp; x < (pc + 1) * pp; ++x) o += r.object.at(x, y), g += r.grasp.at(x, y);
       const double n = pp * pp;
       if (o / n < obj && g == 0) continue;
-      f.label[static_cast<std::size_t>(pr) * f.sc.cols + pc] = g / n >= pos ? 1 : 0;
+      f.label[static_cast<std::size_t>(pr) * f.sc.cols + pc] =
+          (point_labels ? g >= 1 : g / n >= pos) ? 1 : 0;
     }
   return f;
 }
@@ -118,12 +120,18 @@ std::string half_size_ppm(const RgbImage& im, const Mask& grasp) {
   return out;
 }
 
-synth::Rendering jacquard_rendering(const io::LabelledImage& li) {
+synth::Rendering jacquard_rendering(const io::LabelledImage& li, JacquardLabel label) {
   synth::Rendering r;
   r.image = li.image;
   r.object = li.mask;
   r.grasp = Mask(li.mask.width, li.mask.height, 0);
   for (const auto& g : li.grasps) {
+    if (label == JacquardLabel::kCentres) {  // the grasp point: the rectangle's centre pixel
+      const int x = static_cast<int>(std::lround(g.centre.x()));
+      const int y = static_cast<int>(std::lround(g.centre.y()));
+      if (x >= 0 && y >= 0 && x < r.grasp.width && y < r.grasp.height) r.grasp.at(x, y) = 1;
+      continue;
+    }
     const Eigen::Vector2d u(std::cos(g.angle_rad), -std::sin(g.angle_rad)), v(-u.y(), u.x());
     const double reach = 0.5 * std::hypot(g.opening_px, g.jaw_px) + 1;
     const int x0 = std::max(0, static_cast<int>(g.centre.x() - reach));

@@ -20,8 +20,11 @@ struct ImageFeatures {
 };
 
 /// The descriptors of every patch of a rendering and its labels: a patch is scored when enough
-/// of it is object (or any of it grasp region), positive when enough of it is grasp region.
-ImageFeatures features_of(const synth::Rendering& r, const Options& opt, Rng& rng);
+/// of it is object (or any of it grasp region), positive when enough of it is grasp region
+/// (patches.positive_fraction), or with `point_labels` when it holds a grasp point (any pixel
+/// of the grasp mask: Jacquard's rectangle centres).
+ImageFeatures features_of(const synth::Rendering& r, const Options& opt, Rng& rng,
+                          bool point_labels = false);
 
 /// Appends the feature row of a patch for a model: shape context, filter bank, or both.
 void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
@@ -38,8 +41,9 @@ Mask degraded(const Mask& m, const std::string& level, int dilate_px, Rng& rng);
 /// tinted magenta so the labels show.
 std::string half_size_ppm(const RgbImage& im, const Mask& grasp);
 
-/// A Jacquard view as a rendering: its image and mask, the grasp region the union of its grasp
-/// rectangles on the object.
-synth::Rendering jacquard_rendering(const io::LabelledImage& li);
+/// A Jacquard view as a rendering: its image and mask, and as grasp mask either the rectangles'
+/// centre pixels (the grasp points; score with point_labels) or the union of the rectangles on
+/// the object.
+synth::Rendering jacquard_rendering(const io::LabelledImage& li, JacquardLabel label);
 
 }  // namespace tabletop::studies::shape_context

@@ -28,9 +28,15 @@ void declare(OptionSchema<O>& s) {
   s.when("test_images", "jacquard", [&] {
     s.add("jacquard.dir",
           "Jacquard views (*_RGB.png, *_mask.png, *_grasps.txt); relative paths are under the "
-          "data root. A patch is positive when enough of it lies in a grasp rectangle on the "
-          "object.",
+          "data root.",
           &O::jacquard_dir);
+    s.add_enum("jacquard.label",
+               {{"centres", JacquardLabel::kCentres}, {"rectangles", JacquardLabel::kRectangles}},
+               "What is positive in a Jacquard view: a patch holding a grasp point (a grasp "
+               "rectangle's centre; 7.5% of the sample's scored patches), or a patch at least "
+               "patches.positive_fraction inside the union of the rectangles on the object "
+               "(38-186 rectangles per view cover 47-100% of each object: 68% positive).",
+               &O::jacquard_label);
   });
   using P = PatchOptions;
   s.add("patches.positive_fraction", {0.01, 1.0},

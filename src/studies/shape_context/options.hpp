@@ -12,6 +12,9 @@
 namespace tabletop::studies::shape_context {
 
 enum class TestImages { kSynthetic, kJacquard };
+/// What is positive in a Jacquard view: patches holding a grasp rectangle's centre (the grasp
+/// points), or patches mostly inside the union of the rectangles (which cover most of the object).
+enum class JacquardLabel { kCentres, kRectangles };
 
 /// The names of the method table's training sets and models (methods.cpp), in its order.
 const std::vector<std::string>& training_set_names();
@@ -31,6 +34,7 @@ struct Options {
   TestImages test_images = TestImages::kSynthetic;
   int test_per_class = 10;
   std::string jacquard_dir = "grasp_images/jacquard";  // relative: under the data root
+  JacquardLabel jacquard_label = JacquardLabel::kCentres;
   PatchOptions patches;
   grasp::ShapeContextParams shape_context;  // contour samples, bins, patch size, window radii
   learn::SvmGridParams svm{.log2_c = {-3, -1, 1, 3, 5, 7}, .log2_gamma = {-11, -9, -7, -5, -3}};

@@ -92,6 +92,25 @@ std::pair<double, double> best_accuracy(const std::vector<double>& score, const 
   return {best, threshold};
 }
 
+// The best balanced accuracy (mean of the true-positive and true-negative rates) over the same
+// thresholds; 0.5 for a trivial threshold, so a model gains only by separating the classes.
+double best_balanced_accuracy(const std::vector<double>& score, const std::vector<int>& y,
+                              std::int64_t positives) {
+  std::vector<std::size_t> order(score.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return score[a] > score[b]; });
+  const double p = static_cast<double>(positives);
+  const double q = static_cast<double>(score.size()) - p;
+  if (p == 0 || q == 0) return NAN;
+  double tp = 0, fp = 0, best = 0.5;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    (y[order[k]] ? tp : fp) += 1;
+    if (k + 1 < order.size() && score[order[k + 1]] == score[order[k]]) continue;
+    best = std::max(best, 0.5 * (tp / p + (q - fp) / q));
+  }
+  return best;
+}
+
 // Repeatability (thesis sec. 7.4.4) and robustness (our reading of eq. 7.18-7.19) of a model.
 struct Repeatability {
   double h = 0, h_trained = 0, h_untrained = 0;
@@ -107,18 +126,33 @@ std::vector<Cell> training_set_keys(const Options& o) {
 class ScPlan final : public harness::GridPlan {
  public:
   ScPlan(const Options& o, const harness::RunEnv& env, std::vector<io::LabelledImage> jacquard)
-      : GridPlan(
-            TrialGrid().add("training_set", training_set_keys(o)),
-            {.inner_keys = {"model"},
-             .results = {"dim", "train_patches", "test_patches", "test_positives", "auc",
-                         "best_accuracy", "best_threshold", "svm_c", "svm_gamma", "svm_cv_accuracy",
-                         "repeat_h", "repeat_h_trained", "repeat_h_untrained", "repeat_points",
-                         "repeat_h_per_point", "robust_1", "robust_2", "robust_3"},
-             .curves = {"model", "fpr", "tpr"},
-             .timings = {"stage", "seconds"}},
-            // libsvm's rand() is seeded per call (deliberate-seed): one trial per
-            // process.
-            false),
+      : GridPlan(TrialGrid().add("training_set", training_set_keys(o)),
+                 {.inner_keys = {"model"},
+                  .results = {"dim",
+                              "train_patches",
+                              "test_patches",
+                              "test_positives",
+                              "auc",
+                              "best_accuracy",
+                              "best_threshold",
+                              "majority_accuracy",
+                              "best_balanced_accuracy",
+                              "svm_c",
+                              "svm_gamma",
+                              "svm_cv_accuracy",
+                              "repeat_h",
+                              "repeat_h_trained",
+                              "repeat_h_untrained",
+                              "repeat_points",
+                              "repeat_h_per_point",
+                              "robust_1",
+                              "robust_2",
+                              "robust_3"},
+                  .curves = {"model", "fpr", "tpr"},
+                  .timings = {"stage", "seconds"}},
+                 // libsvm's rand() is seeded per call (deliberate-seed): one trial per
+                 // process.
+                 false),
         o_(o),
         seed_(env.seed),
         jacquard_(std::move(jacquard)) {}
@@ -160,6 +194,12 @@ class ScPlan final : public harness::GridPlan {
       r["auc"] = number_cell(auc(score, test.y));
       r["best_accuracy"] = number_cell(acc);
       r["best_threshold"] = number_cell(threshold);
+      const double n_test = static_cast<double>(test.y.size());
+      if (n_test > 0)
+        r["majority_accuracy"] =
+            std::max(test.positives / n_test, (n_test - test.positives) / n_test);
+      r["best_balanced_accuracy"] =
+          number_cell(best_balanced_accuracy(score, test.y, test.positives));
       r["svm_c"] = f.c;
       r["svm_gamma"] = f.gamma;
       r["svm_cv_accuracy"] = f.cv_accuracy;
@@ -203,7 +243,8 @@ class ScPlan final : public harness::GridPlan {
     } else {
       for (std::size_t k = 0; k < jacquard_.size(); ++k) {
         Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
-        im.test.push_back(features_of(jacquard_rendering(jacquard_[k]), o_, rng));
+        im.test.push_back(features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
+                                      o_.jacquard_label == JacquardLabel::kCentres));
       }
     }
     for (const auto& c : synth::grasp_class_names())

@@ -35,8 +35,11 @@ RgbImage read_rgb_image(const std::filesystem::path& path);
 Mask read_mask_image(const std::filesystem::path& path);
 
 /// Jacquard's `*_grasps.txt`: one grasp per line, `x;y;theta_deg;opening;jaw_size` in pixels
-/// (theta counter-clockwise as displayed). DataError naming the file and line for a line that is
-/// not five finite numbers, a negative size, or a file without grasps.
+/// (theta clockwise as displayed, i.e. counter-clockwise in image coordinates with y down; this
+/// puts both jaw ends of 80% of the 3,061 grasps of the shipped sample off the object's mask,
+/// against 50% with the opposite sign, and is how GG-CNN's loader reads it). DataError naming the
+/// file and line for a line that is not five finite numbers, a negative size, or a file without
+/// grasps.
 std::vector<GraspRectangle> read_jacquard_grasps(const std::filesystem::path& path);
 
 /// Cornell's `pcdNNNNcpos.txt`: four `x y` corner lines per rectangle. A rectangle with a NaN

@@ -40,9 +40,11 @@ struct CloudGrid {
   // The sensor position projected onto the table, in continuous cell units (w, v): cell (w, v)
   // spans [w, w + 1) x [v, v + 1). Usually outside the grid (the sensor is in front of the table).
   Eigen::Vector2d sensor_cell = Eigen::Vector2d::Zero();
-  std::vector<CellEvidence> evidence;  // index = v * cols + w
-  std::vector<int> object_points;      // object points per cell, same indexing
-  std::vector<int> table_points;       // table-surface points per cell, same indexing
+  Eigen::Vector3d sensor_m = Eigen::Vector3d::Zero();  // the sensor in the table frame [m]
+  std::vector<CellEvidence> evidence;                  // index = v * cols + w
+  std::vector<int> object_points;                      // object points per cell, same indexing
+  std::vector<int> table_points;     // table-surface points per cell, same indexing
+  std::vector<double> top_height_m;  // highest object point per cell [m]; NaN: none
 
   int index(int w, int v) const { return v * cols + w; }
   CellEvidence at(int w, int v) const { return evidence[static_cast<std::size_t>(index(w, v))]; }
