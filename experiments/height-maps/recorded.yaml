@@ -1,5 +1,8 @@
-# Recorded data: height maps of the first 3 mOSD Kinect scenes under the data root, scored on
-# held-out observed cells (3-fold). For PCL's stereo mug scene:
+# Recorded data: height maps of the first 3 mOSD Kinect scenes under the data root (boxes),
+# scored on the observed cells in three virtual cameras' shadows (recorded.shadow.*) and on
+# random held-out observed cells (3-fold). Spread over mOSD's categories:
+#   --set recorded.max_scenes=0 --set recorded.every=5
+# For PCL's stereo mug scene:
 #   --set recorded.dir=pcl --set recorded.file=table_scene_mug_stereo_textured.pcd
 study: height-maps
 seed: 2011

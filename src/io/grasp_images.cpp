@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
 #include "tabletop/core/error.hpp"
@@ -132,10 +133,23 @@ std::vector<GraspRectangle> read_cornell_grasps(const fs::path& path) {
 std::vector<LabelledImage> load_jacquard(const fs::path& dir) {
   if (!fs::is_directory(dir)) fail(dir, "not a directory");
   std::vector<fs::path> rgbs;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.size() > 8 && name.compare(name.size() - 8, 8, "_RGB.png") == 0)
-      rgbs.push_back(e.path());
+  // Folders may be symbolic links (e.g. one link per object): followed, each real folder and
+  // file once, so a link cycle neither loops nor duplicates a view.
+  std::set<fs::path> seen_dirs{fs::canonical(dir)}, seen_files;
+  for (auto it =
+           fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink);
+       it != fs::recursive_directory_iterator(); ++it) {
+    std::error_code ec;
+    const fs::path real = fs::canonical(it->path(), ec);
+    if (ec) continue;  // a broken link
+    if (it->is_directory()) {
+      if (!seen_dirs.insert(real).second) it.disable_recursion_pending();
+      continue;
+    }
+    const std::string name = it->path().filename().string();
+    if (it->is_regular_file() && name.size() > 8 &&
+        name.compare(name.size() - 8, 8, "_RGB.png") == 0 && seen_files.insert(real).second)
+      rgbs.push_back(it->path());
   }
   if (rgbs.empty()) fail(dir, "no Jacquard views (*_RGB.png) found");
   std::sort(rgbs.begin(), rgbs.end());

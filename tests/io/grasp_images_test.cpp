@@ -122,6 +122,30 @@ TEST(JacquardSample, LoadsEveryViewWithMaskAndGrasps) {
   EXPECT_GT(static_cast<double>(off) / n, 0.7) << off << " of " << n;
 }
 
+// A folder of per-object symbolic links loads like the folders themselves.
+TEST(JacquardSample, FollowsDirectorySymlinks) {
+  const fs::path dir = data_root() / "grasp_images/jacquard";
+  if (!fs::exists(dir)) GTEST_SKIP() << "recorded data absent (" << dir << "); set TABLETOP_DATA";
+  const fs::path links = scratch("jq_links");
+  int objects = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!e.is_directory() || objects == 2) continue;
+    fs::create_directory_symlink(fs::absolute(e.path()), links / e.path().filename());
+    ++objects;
+  }
+  fs::create_directory_symlink(links, links / "loop");  // a cycle must not hang the loader
+  ASSERT_EQ(objects, 2);
+  const auto views = load_jacquard(links);
+  std::size_t expected = 0;
+  for (const auto& e : fs::directory_iterator(links)) {
+    if (e.path().filename() == "loop") continue;
+    for (const auto& f : fs::directory_iterator(e.path()))
+      expected += f.path().filename().string().find("_RGB.png") != std::string::npos;
+  }
+  EXPECT_GT(expected, 0u);
+  EXPECT_EQ(views.size(), expected);  // each view once, though the loop reaches it again
+}
+
 TEST(JacquardSample, BadMasksNameTheFile) {
   const fs::path dir = data_root() / "grasp_images/jacquard";
   if (!fs::exists(dir)) GTEST_SKIP() << "recorded data absent (" << dir << "); set TABLETOP_DATA";

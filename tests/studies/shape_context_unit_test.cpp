@@ -62,10 +62,10 @@ TEST(ShapeContextPlan, OneTrialPerTrainingSetInWorkerProcesses) {
 
 TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
   harness::TrialTables tt;
-  tt.trials = Table(std::vector<std::string>{"trial", "training_set", "model", "status", "error",
-                                             "auc", "best_accuracy", "majority_accuracy",
-                                             "best_balanced_accuracy", "repeat_h", "robust_1",
-                                             "robust_2", "robust_3"});
+  tt.trials =
+      Table(std::vector<std::string>{"trial", "training_set", "model", "status", "error", "auc",
+                                     "best_accuracy", "majority_accuracy", "best_balanced_accuracy",
+                                     "repeat_h", "robust_1", "robust_2", "robust_3"});
   tt.trials.add({{"trial", std::int64_t{0}},
                  {"training_set", std::string("pencils")},
                  {"model", std::string("SCSVM")},
@@ -124,6 +124,19 @@ TEST(ShapeContextJacquard, GraspPointsAndRectanglesAsLabelled) {
   n = 0;
   for (std::uint8_t v : rect.grasp.data) n += v;
   EXPECT_EQ(n, 14 * 10);
+}
+
+// Leave one object out: one trial per Jacquard object, keyed by its id.
+TEST(ShapeContextJacquard, LeaveOneObjectOutHasATrialPerObject) {
+  const std::filesystem::path root = tabletop::testing::test_data_root();
+  if (!std::filesystem::exists(root / "grasp_images/jacquard"))
+    GTEST_SKIP() << "recorded data absent (" << root << "); set TABLETOP_DATA";
+  const Params p = resolve("test_images: jacquard\njacquard:\n  protocol: leave_one_object_out\n");
+  harness::RunEnv env;
+  env.data_root = root;
+  const auto plan = make_plan(options().parse(p), p, env);
+  ASSERT_EQ(plan->num_trials(), 6u);
+  EXPECT_EQ(plan->trial_key(0), std::vector<Cell>{std::string("1a9fa4c269cfcc1b738e43095496b061")});
 }
 
 // A real view's positive share, computed by hand (Python over its mask and grasp file, the

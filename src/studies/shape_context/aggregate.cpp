@@ -74,6 +74,14 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
                         pivot(t, {"training_set"}, {"model"}, {first("", "best_accuracy")})});
   agg.tables.push_back({"auc", "Area under the ROC curve on the test patches",
                         pivot(t, {"training_set"}, {"model"}, {first("", "auc")})});
+  if (o.test_images == TestImages::kJacquard &&
+      o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut)
+    agg.tables.push_back(
+        {"leave_one_object_out",
+         "Leave one Jacquard object out: per model, AUC, best balanced accuracy and the "
+         "majority share of the held-out object's patches, mean, std and 95% interval across "
+         "the held-out objects (training_set is the held-out object)",
+         summarise_long(t, {"model"}, {"auc", "best_balanced_accuracy", "majority_accuracy"})});
   agg.tables.push_back(
       {"balanced_accuracy",
        "Best balanced accuracy over thresholds (mean of the true-positive and true-negative "

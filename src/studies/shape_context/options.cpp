@@ -37,6 +37,14 @@ void declare(OptionSchema<O>& s) {
                "patches.positive_fraction inside the union of the rectangles on the object "
                "(38-186 rectangles per view cover 47-100% of each object: 68% positive).",
                &O::jacquard_label);
+    s.add_enum("jacquard.protocol",
+               {{"transfer", JacquardProtocol::kTransfer},
+                {"leave_one_object_out", JacquardProtocol::kLeaveOneObjectOut}},
+               "transfer: the models are trained on synthetic images of each training set and "
+               "tested on every Jacquard view. leave_one_object_out: one trial per Jacquard "
+               "object (the views' id after the first '_'), trained on the other objects' "
+               "views and tested on its own (training_sets is then not used).",
+               &O::jacquard_protocol);
   });
   using P = PatchOptions;
   s.add("patches.positive_fraction", {0.01, 1.0},

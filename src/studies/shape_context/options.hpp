@@ -15,6 +15,9 @@ enum class TestImages { kSynthetic, kJacquard };
 /// What is positive in a Jacquard view: patches holding a grasp rectangle's centre (the grasp
 /// points), or patches mostly inside the union of the rectangles (which cover most of the object).
 enum class JacquardLabel { kCentres, kRectangles };
+/// How the Jacquard views are used: as the test set of models trained on synthetic images, or
+/// leave one object out (train on the other objects' views, test on its own).
+enum class JacquardProtocol { kTransfer, kLeaveOneObjectOut };
 
 /// The names of the method table's training sets and models (methods.cpp), in its order.
 const std::vector<std::string>& training_set_names();
@@ -35,6 +38,7 @@ struct Options {
   int test_per_class = 10;
   std::string jacquard_dir = "grasp_images/jacquard";  // relative: under the data root
   JacquardLabel jacquard_label = JacquardLabel::kCentres;
+  JacquardProtocol jacquard_protocol = JacquardProtocol::kTransfer;
   PatchOptions patches;
   grasp::ShapeContextParams shape_context;  // contour samples, bins, patch size, window radii
   learn::SvmGridParams svm{.log2_c = {-3, -1, 1, 3, 5, 7}, .log2_gamma = {-11, -9, -7, -5, -3}};

@@ -119,14 +119,39 @@ struct Repeatability {
   std::vector<int> images;
 };
 
-std::vector<Cell> training_set_keys(const Options& o) {
+// A Jacquard view's object: its name after the first '_' (<view>_<object id>).
+std::string object_of(const std::string& view_name) {
+  const auto cut = view_name.find('_');
+  return cut == std::string::npos ? view_name : view_name.substr(cut + 1);
+}
+
+bool leave_one_out(const Options& o) {
+  return o.test_images == TestImages::kJacquard &&
+         o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut;
+}
+
+// The Jacquard objects, sorted (the trials of leave one object out).
+std::vector<std::string> objects_of(const std::vector<io::LabelledImage>& views) {
+  std::vector<std::string> ids;
+  for (const auto& v : views) ids.push_back(object_of(v.name));
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+// The trial keys: the training sets, or with leave one object out the held-out objects.
+std::vector<Cell> training_set_keys(const Options& o, const std::vector<io::LabelledImage>& views) {
+  if (leave_one_out(o)) {
+    const std::vector<std::string> ids = objects_of(views);
+    return std::vector<Cell>(ids.begin(), ids.end());
+  }
   return std::vector<Cell>(o.training_sets.begin(), o.training_sets.end());
 }
 
 class ScPlan final : public harness::GridPlan {
  public:
   ScPlan(const Options& o, const harness::RunEnv& env, std::vector<io::LabelledImage> jacquard)
-      : GridPlan(TrialGrid().add("training_set", training_set_keys(o)),
+      : GridPlan(TrialGrid().add("training_set", training_set_keys(o, jacquard)),
                  {.inner_keys = {"model"},
                   .results = {"dim",
                               "train_patches",
@@ -155,13 +180,15 @@ class ScPlan final : public harness::GridPlan {
                  false),
         o_(o),
         seed_(env.seed),
-        jacquard_(std::move(jacquard)) {}
+        jacquard_(std::move(jacquard)),
+        objects_(objects_of(jacquard_)) {}
 
   TrialOutput run_trial(std::size_t i) const override {
     TrialOutput out;
     StageClock clock(out);
-    const std::string& set = o_.training_sets[i];
-    const Images im = render(training_sets().at(set).classes, out);
+    const bool loo = leave_one_out(o_);
+    const std::string set = loo ? objects_[i] : o_.training_sets[i];
+    const Images im = loo ? jacquard_fold(set) : render(training_sets().at(set).classes, out);
     clock.lap("render_and_describe");
     const Patches train = balanced_sample(i, im.train);
     Patches test;
@@ -220,6 +247,19 @@ class ScPlan final : public harness::GridPlan {
   }
 
  private:
+  // Leave one object out: the Jacquard views of every other object for training, its own for
+  // testing (each view described as in the transfer protocol).
+  Images jacquard_fold(const std::string& held_out) const {
+    Images im;
+    for (std::size_t k = 0; k < jacquard_.size(); ++k) {
+      Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
+      ImageFeatures f = features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
+                                    o_.jacquard_label == JacquardLabel::kCentres);
+      (object_of(jacquard_[k].name) == held_out ? im.test : im.train).push_back(std::move(f));
+    }
+    return im;
+  }
+
   // The training and test images of the set's classes (image k of a class is the same in every
   // training set: its own seed; test images come from a separate stream), and the
   // repeatability images of every class.
@@ -412,6 +452,7 @@ class ScPlan final : public harness::GridPlan {
   Options o_;
   std::uint64_t seed_;
   std::vector<io::LabelledImage> jacquard_;  // the test images with test_images: jacquard
+  std::vector<std::string> objects_;         // their objects (leave one object out's trials)
 };
 
 }  // namespace
@@ -421,6 +462,9 @@ std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
   std::vector<io::LabelledImage> jacquard;
   if (o.test_images == TestImages::kJacquard)
     jacquard = io::load_jacquard(recorded::resolve_dir(o.jacquard_dir, "jacquard.dir", env, p));
+  if (leave_one_out(o) && objects_of(jacquard).size() < 2)
+    p.fail("jacquard.protocol",
+           "leave_one_object_out needs views of at least 2 objects in " + o.jacquard_dir);
   return std::make_unique<ScPlan>(o, env, std::move(jacquard));
 }
 
