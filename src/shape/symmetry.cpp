@@ -229,9 +229,15 @@ SymmetryResult search_symmetry(const std::vector<Eigen::Vector3d>& cloud, const 
   double best_score = -std::numeric_limits<double>::infinity();
   for (const double a : alphas) {
     const Eigen::Vector2d n = Eigen::Rotation2Dd(a) * n0;
+    double lo = 0, hi = 0;  // the footprint's extent along n from the centroid
+    for (const auto& p : cloud) {
+      const double t = (p.head<2>() - c).dot(n);
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
     for (const double d : shifts) {
       Hypothesis h;
       h.plane = {c + d * n, n, a, d};
+      h.outside_footprint = params.within_footprint && (d < lo || d > hi);
       double sum_in = 0, sum_out = 0;
       for (const auto& p : cloud) {
         const Plausibility pl = point_plausibility(mirror(p, h.plane), view, nearest, params);
@@ -244,7 +250,7 @@ SymmetryResult search_symmetry(const std::vector<Eigen::Vector3d>& cloud, const 
       h.mean_inside = h.inside ? sum_in / static_cast<double>(h.inside) : params.plaus_max;
       h.mean_outside = h.outside ? sum_out / static_cast<double>(h.outside) : params.plaus_max;
       h.score = h.mean_inside + h.mean_outside;  // eq. 6.5, as read here
-      if (h.score > best_score) {
+      if (!h.outside_footprint && h.score > best_score) {
         best_score = h.score;
         out.best = out.hypotheses.size();
       }

@@ -166,6 +166,36 @@ TEST(SearchSymmetryTest, FollowsTheBoxWhenItIsTurned) {
   EXPECT_LT(std::abs(best.point.dot(best.normal)), 0.0051);
 }
 
+// Restricted to planes through the seen footprint: every hypothesis beyond the footprint's
+// extent along its normal is flagged and never chosen; the box's true plane (inside) still is.
+TEST(SearchSymmetryTest, WithinFootprintKeepsOnlyPlanesThatCutWhatWasSeen) {
+  const BoxView bv = box_view(0.0);
+  SymmetryParams p;
+  p.max_shift_m = 0.2;  // far beyond the 10 cm box
+  p.shifts = 81;        // 5 mm steps
+  p.orientations = 3;
+  p.within_footprint = true;
+  const SymmetryResult r = search_symmetry(bv.cloud, bv.view, p);
+  ASSERT_EQ(r.status, "ok");
+  std::size_t flagged = 0;
+  for (const Hypothesis& h : r.hypotheses) {
+    double lo = 0, hi = 0;
+    for (const auto& q : bv.cloud) {
+      const double t = (q.head<2>() - r.centroid).dot(h.plane.normal);
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
+    EXPECT_EQ(h.outside_footprint, h.plane.shift_m < lo || h.plane.shift_m > hi);
+    flagged += h.outside_footprint;
+  }
+  EXPECT_GT(flagged, r.hypotheses.size() / 2);  // most shifts of +-20 cm miss a 10 cm box
+  EXPECT_FALSE(r.hypotheses[r.best].outside_footprint);
+  const SymmetryPlane& best = r.hypotheses[r.best].plane;
+  EXPECT_LT(std::abs(best.point.dot(best.normal)), 0.0051);
+  p.within_footprint = false;
+  for (const Hypothesis& h : search_symmetry(bv.cloud, bv.view, p).hypotheses)
+    EXPECT_FALSE(h.outside_footprint);
+}
+
 TEST(SearchSymmetryTest, DegenerateInputs) {
   const ViewGeometry view = square_view();
   EXPECT_EQ(search_symmetry({}, view, {}).status, "too_few_points");

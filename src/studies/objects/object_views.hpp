@@ -78,6 +78,10 @@ void add_completion_keys(OptionSchema<O>& s, const std::string& prefix, Path... 
   s.add("symmetry.max_shift_m", {0.0, 1.0},
         "Largest |d| [m], from the footprint centroid along the plane normal.", path...,
         &C::symmetry, &Sy::max_shift_m);
+  s.add("symmetry.within_footprint",
+        "Only planes that cut the seen footprint (shifts within its extent along the plane "
+        "normal): a plane beside the object cannot mirror the seen part out of a narrow image.",
+        path..., &C::symmetry, &Sy::within_footprint);
   s.add("symmetry.plaus_max", {0.5, 1.0},
         "Plausibility of a point exactly where it should be (and of the originals).", path...,
         &C::symmetry, &Sy::plaus_max);

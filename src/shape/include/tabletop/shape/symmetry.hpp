@@ -34,6 +34,11 @@ struct SymmetryParams {
   double plaus_max = 0.9;     // plausibility of a point exactly where it should be (< 1:
                               // the cloud is noisy)
   double delta_max_m = 0.02;  // depth difference at which the plausibility bottoms out
+  // Only planes through the seen footprint: a shift d along the plane normal n is tried only
+  // when min_k (p_k - c).n <= d <= max_k (p_k - c).n over the cloud's points p_k (table x, y),
+  // so the plane cuts what was seen. Without it a plane can pass beside the object and mirror
+  // the seen part out of a narrow image, where nothing contradicts it.
+  bool within_footprint = false;
 };
 
 /// A plane perpendicular to the table through `point` (table x, y) with unit normal `normal`
@@ -84,6 +89,7 @@ struct Hypothesis {
   double mean_inside = 0;   // mean plausibility of the mirrored points inside the mask
   double mean_outside = 0;  // ... outside the mask (or the image)
   std::size_t inside = 0, outside = 0;
+  bool outside_footprint = false;  // with within_footprint: not a candidate for the best
 };
 
 struct SymmetryResult {
