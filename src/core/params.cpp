@@ -243,7 +243,19 @@ YAML::Node load_yaml(const std::string& text, const std::string& source) {
   }
 }
 
+// A config is a regular file of at most 16 MiB: a device (/dev/zero) or a FIFO would be read
+// until memory runs out or block.
 std::string read_text(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw ConfigError(file.string() + ": no such config file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw ConfigError(file.string() + ": not a regular file (a config must be a YAML file)");
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxBytes)
+    throw ConfigError(file.string() + ": " + std::to_string(bytes) +
+                      " bytes; a config file has at most 16 MiB");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file.string() + ": cannot read the config file");
   std::ostringstream ss;

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/run_dir.hpp"
 #include "tabletop/core/table.hpp"
@@ -14,11 +16,40 @@ namespace fs = std::filesystem;
 
 namespace tabletop::harness {
 
+namespace {
+
+// The study a run directory's manifest names; empty when it has none (e.g. a committed
+// reference, which holds only tables/).
+std::string study_of(const fs::path& dir) {
+  const fs::path manifest = dir / "manifest.json";
+  if (!fs::is_regular_file(manifest)) return "";
+  try {
+    const auto j = nlohmann::json::parse(read_file(manifest));
+    return j.contains("study") && j["study"].is_string() ? j["study"].get<std::string>() : "";
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(manifest.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+void check_tolerance(const char* flag, double v) {
+  if (!(std::isfinite(v) && v >= 0))
+    throw ConfigError(std::string(flag) + " " + std::to_string(v) +
+                      ": must be a finite number >= 0");
+}
+
+}  // namespace
+
 int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& options,
                  std::ostream& out) {
+  check_tolerance("--rtol", options.rtol);
+  check_tolerance("--atol", options.atol);
   for (const auto& dir : {a, b})
     if (!fs::is_directory(dir / "tables"))
       throw DataError(dir.string() + ": not a run directory (no tables/)");
+  const std::string sa = study_of(a), sb = study_of(b);
+  if (!sa.empty() && !sb.empty() && sa != sb)
+    throw DataError(a.string() + " is a run of " + sa + ", " + b.string() + " of " + sb +
+                    ": runs of different studies cannot be compared");
   std::set<std::string> names;
   for (const auto& dir : {a, b})
     for (const auto& e : fs::directory_iterator(dir / "tables"))

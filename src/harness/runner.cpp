@@ -7,6 +7,7 @@
 
 #include "report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 
@@ -257,6 +258,15 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   run.write("log.txt", log.text());
   run.commit();
   store.remove();
+  // A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a
+  // success: exit status 2 with the first error.
+  const auto ok = std::count_if(outputs.begin(), outputs.end(),
+                                [](const TrialOutput& o) { return o.status == "ok"; });
+  if (n > 0 && ok == 0) {
+    const TrialOutput& first = outputs.front();
+    throw DataError("all " + std::to_string(n) + " trials failed (trial 0: " + first.status + ": " +
+                    first.error + "); their errors are in " + (final_dir / "trials.csv").string());
+  }
   return final_dir;
 }
 

@@ -371,7 +371,7 @@ BlockLogOdds block_log_odds(const std::vector<Cloud>& clouds, const HeightGridSp
   if (params.backend == VoxelBackend::kDense && keys.box.size() > kMaxDenseVoxels) {
     bad(kFn, "the dense voxel block (cols x rows x column voxels)",
         "must have at most " + std::to_string(kMaxDenseVoxels) +
-            " voxels (use VoxelBackend::kOctoMap)",
+            " voxels (use the OctoMap backend: height-maps key votes.backend: octomap)",
         keys.box.size());
   }
   std::vector<float> log_odds = params.backend == VoxelBackend::kDense

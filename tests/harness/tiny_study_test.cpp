@@ -28,6 +28,7 @@ struct TinyOptions {
   int scenes = 3;
   std::vector<std::int64_t> draws{10, 100};
   std::vector<std::string> methods{"mean", "midrange"};
+  bool fail = false;  // every trial throws (a run none of whose trials succeeds)
 };
 
 const OptionSchema<TinyOptions>& tiny_options() {
@@ -36,6 +37,7 @@ const OptionSchema<TinyOptions>& tiny_options() {
     s.add("scenes", {1, 1000}, "Repetitions.", &TinyOptions::scenes);
     s.add("draws", {1, 100000}, "Draws per repetition.", &TinyOptions::draws);
     s.add_choice("methods", {"mean", "midrange"}, "Estimators.", &TinyOptions::methods);
+    s.add("fail", "Every trial throws.", &TinyOptions::fail);
     return s;
   }();
   return s;
@@ -52,6 +54,7 @@ class TinyPlan final : public GridPlan {
         seed_(seed) {}
   TrialOutput run_trial(std::size_t i) const override {
     const auto [scene, draws] = grid().split<2>(i);
+    if (o_.fail) throw std::runtime_error("scene " + std::to_string(scene) + " has no table");
     Rng rng = Rng::derive(seed_, "tiny/scene", scene);
     std::vector<double> x(static_cast<std::size_t>(o_.draws[draws]));
     for (auto& v : x) v = rng.uniform();
@@ -158,6 +161,70 @@ TEST(TinyStudy, RunsIntoACompleteRunDirectory) {
   EXPECT_NE(slurp(run / "manifest.json").find("\"tiny\": \"prepared\""), std::string::npos);
   EXPECT_NE(slurp(run / "report.md").find("Figures were not made"), std::string::npos);
   EXPECT_NE(slurp(run / "config.resolved.yaml").find("draws: [10, 100]"), std::string::npos);
+}
+
+// A run none of whose trials succeeds keeps its run directory (the errors are in trials.csv)
+// but is an error (exit status 2 through the CLI), not a success.
+TEST(TinyStudy, ARunWhoseTrialsAllFailIsAnError) {
+  const fs::path dir = fresh("all_fail");
+  RunRequest req;
+  req.config = write_config(dir, "study: tiny\nscenes: 2\nfail: true\n");
+  req.out_dir = dir / "results";
+  req.quiet = true;
+  try {
+    run_config(tiny_registry(), req);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("all 4 trials failed (trial 0: error: scene 0 has no table)"),
+              std::string::npos)
+        << what;
+  }
+  const Table t = Table::from_csv(slurp(dir / "results/tiny/tiny/trials.csv"), "trials.csv");
+  EXPECT_EQ(t.size(), 4u);
+  EXPECT_EQ(t.text(0, "status"), "error");
+  // One failing trial among good ones is not an error of the run.
+  req.config = write_config(dir, "study: tiny\nscenes: 2\n");
+  req.force = true;
+  EXPECT_NO_THROW(run_config(tiny_registry(), req));
+}
+
+// compare refuses tolerances that would make every comparison pass, and runs of two studies.
+TEST(TinyStudy, CompareRefusesBadTolerancesAndRunsOfDifferentStudies) {
+  const fs::path dir = fresh("compare");
+  RunRequest req;
+  req.config = write_config(dir, "study: tiny\nscenes: 2\n");
+  req.out_dir = dir / "results";
+  req.quiet = true;
+  const fs::path run = run_config(tiny_registry(), req);
+  std::ostringstream out;
+  EXPECT_EQ(compare_runs(run, run, {}, out), 0);
+  EXPECT_THROW(compare_runs(run, run, {.rtol = NAN}, out), ConfigError);
+  EXPECT_THROW(compare_runs(run, run, {.atol = -1e-9}, out), ConfigError);
+  const fs::path other = dir / "other";
+  fs::create_directories(other);
+  fs::copy(run / "tables", other / "tables");
+  std::ofstream(other / "manifest.json") << "{\"study\": \"height-maps\"}";
+  try {
+    compare_runs(run, other, {}, out);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a run of tiny"), std::string::npos) << e.what();
+  }
+  fs::remove(other / "manifest.json");  // a reference holds only tables/: compared as before
+  EXPECT_EQ(compare_runs(run, other, {}, out), 0);
+}
+
+// A config must be a regular file: a device would be read until memory runs out.
+TEST(TinyStudy, AConfigThatIsNotARegularFileIsRefused) {
+  try {
+    read_config_study("/dev/zero");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero: not a regular file (a config must be a YAML file)");
+  }
+  EXPECT_THROW(read_config_study("/nonexistent/x.yaml"), ConfigError);
 }
 
 TEST(TinyStudy, ReportRederivesTheTablesAndJobsDoNotMatter) {
