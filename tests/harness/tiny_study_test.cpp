@@ -135,6 +135,15 @@ fs::path write_config(const fs::path& dir, const std::string& text) {
   return cfg;
 }
 
+// A quiet request to run `yaml` (written as dir/tiny.yaml) into `out`.
+RunRequest tiny_request(const fs::path& dir, const std::string& yaml, const fs::path& out) {
+  RunRequest req;
+  req.config = write_config(dir, yaml);
+  req.out_dir = out;
+  req.quiet = true;
+  return req;
+}
+
 TEST(TinyStudy, RunsIntoACompleteRunDirectory) {
   const fs::path dir = fresh("run");
   RunRequest req;
@@ -167,10 +176,7 @@ TEST(TinyStudy, RunsIntoACompleteRunDirectory) {
 // but is an error (exit status 2 through the CLI), not a success.
 TEST(TinyStudy, ARunWhoseTrialsAllFailIsAnError) {
   const fs::path dir = fresh("all_fail");
-  RunRequest req;
-  req.config = write_config(dir, "study: tiny\nscenes: 2\nfail: true\n");
-  req.out_dir = dir / "results";
-  req.quiet = true;
+  RunRequest req = tiny_request(dir, "study: tiny\nscenes: 2\nfail: true\n", dir / "results");
   try {
     run_config(tiny_registry(), req);
     FAIL() << "no error";
@@ -192,10 +198,7 @@ TEST(TinyStudy, ARunWhoseTrialsAllFailIsAnError) {
 // compare refuses tolerances that would make every comparison pass, and runs of two studies.
 TEST(TinyStudy, CompareRefusesBadTolerancesAndRunsOfDifferentStudies) {
   const fs::path dir = fresh("compare");
-  RunRequest req;
-  req.config = write_config(dir, "study: tiny\nscenes: 2\n");
-  req.out_dir = dir / "results";
-  req.quiet = true;
+  RunRequest req = tiny_request(dir, "study: tiny\nscenes: 2\n", dir / "results");
   const fs::path run = run_config(tiny_registry(), req);
   std::ostringstream out;
   EXPECT_EQ(compare_runs(run, run, {}, out), 0);
@@ -229,10 +232,7 @@ TEST(TinyStudy, AConfigThatIsNotARegularFileIsRefused) {
 
 TEST(TinyStudy, ReportRederivesTheTablesAndJobsDoNotMatter) {
   const fs::path dir = fresh("report");
-  RunRequest req;
-  req.config = write_config(dir, "study: tiny\nscenes: 4\n");
-  req.out_dir = dir / "a";
-  req.quiet = true;
+  RunRequest req = tiny_request(dir, "study: tiny\nscenes: 4\n", dir / "a");
   const fs::path one = run_config(tiny_registry(), req);
   req.out_dir = dir / "b";
   req.jobs = 3;
