@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -244,6 +245,54 @@ void check_pcd_header(const std::filesystem::path& path) {
                    " points need " + std::to_string(points * point_bytes));
   if (data == "binary_compressed" && points > 0 && body < 8)
     fail(path, "PCD body is too short for binary_compressed data");
+  // The sensor pose: 7 finite numbers (a NaN origin would silently change every ray).
+  if (keys.count("VIEWPOINT")) {
+    const auto& vp = keys["VIEWPOINT"];
+    bool ok = vp.size() == 7;
+    for (const std::string& v : vp) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      ok = ok && end != v.c_str() && *end == '\0' && std::isfinite(x);
+    }
+    if (!ok) fail(path, "PCD header: VIEWPOINT must be 7 finite numbers (tx ty tz qw qx qy qz)");
+  }
+  // x, y and z are scalars.
+  for (std::size_t i = 0; i < nf; ++i) {
+    const std::string& f = keys["FIELDS"][i];
+    if ((f == "x" || f == "y" || f == "z") && keys.count("COUNT") &&
+        number("COUNT", keys["COUNT"][i]) != 1)
+      fail(path, "PCD header: field " + f + " has COUNT " + keys["COUNT"][i] +
+                     "; x, y and z must be single values");
+  }
+  if (data != "ascii") return;
+  // An ASCII body: POINTS lines of exactly the header's values, each a number (or nan).
+  std::size_t values = 0;
+  for (std::size_t i = 0; i < nf; ++i)
+    values += keys.count("COUNT") ? number("COUNT", keys["COUNT"][i]) : 1;
+  std::size_t seen = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (++seen > points)
+      fail(path, "line " + std::to_string(line_no) + ": more point lines than POINTS (" +
+                     std::to_string(points) + ")");
+    std::istringstream words(line);
+    std::size_t k = 0;
+    for (std::string w; words >> w; ++k) {
+      char* end = nullptr;
+      std::strtod(w.c_str(), &end);
+      if (end == w.c_str() || *end != '\0')
+        fail(path,
+             "line " + std::to_string(line_no) + ": '" + w.substr(0, 20) + "' is not a number");
+    }
+    if (k != values)
+      fail(path, "line " + std::to_string(line_no) + ": " + std::to_string(k) +
+                     " values; the header's fields need " + std::to_string(values));
+  }
+  if (seen < points)
+    fail(path,
+         std::to_string(seen) + " point lines; the header says POINTS " + std::to_string(points));
 }
 
 }  // namespace

@@ -184,6 +184,43 @@ TEST_F(PcdFilesTest, CloudWithoutXyzThrows) {
   }
 }
 
+// Malformed ASCII bodies and headers are one-line errors naming the file and the line.
+TEST_F(PcdFilesTest, MalformedAsciiLinesViewpointsAndCountsThrow) {
+  auto pcd = [&](const std::string& name, const std::string& count, const std::string& viewpoint,
+                 const std::string& body, int points) {
+    return write(name, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT " + count +
+                           "\nWIDTH " + std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT " +
+                           viewpoint + "\nPOINTS " + std::to_string(points) + "\nDATA ascii\n" +
+                           body);
+  };
+  auto error = [](const fs::path& p) -> std::string {
+    try {
+      read_pcd(p);
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::string vp = "0 0 0 1 0 0 0";
+  const fs::path good = pcd("good.pcd", "1 1 1", vp, "0.1 0.2 0.3\n\nnan nan nan\n", 2);
+  EXPECT_EQ(read_pcd(good).points.size(), 2u);  // blank lines are skipped
+  const fs::path two = pcd("two.pcd", "1 1 1", vp, "0.1 0.2 0.3\n0.1 0.2\n", 2);
+  EXPECT_EQ(error(two), two.string() + ": line 12: 2 values; the header's fields need 3");
+  const fs::path four = pcd("four.pcd", "1 1 1", vp, "0.1 0.2 0.3 0.4\n0 0 0\n", 2);
+  EXPECT_EQ(error(four), four.string() + ": line 11: 4 values; the header's fields need 3");
+  const fs::path word = pcd("word.pcd", "1 1 1", vp, "0.1 abc 0.3\n0 0 0\n", 2);
+  EXPECT_EQ(error(word), word.string() + ": line 11: 'abc' is not a number");
+  const fs::path few = pcd("few.pcd", "1 1 1", vp, "0.1 0.2 0.3\n", 2);
+  EXPECT_EQ(error(few), few.string() + ": 1 point lines; the header says POINTS 2");
+  const fs::path count = pcd("count.pcd", "2 1 1", vp, "0 0 0 0\n", 1);
+  EXPECT_EQ(error(count),
+            count.string() + ": PCD header: field x has COUNT 2; x, y and z must be single values");
+  const fs::path nan_vp = pcd("nan_vp.pcd", "1 1 1", "nan 0 0 1 0 0 0", "0 0 0\n", 1);
+  EXPECT_EQ(error(nan_vp), nan_vp.string() +
+                               ": PCD header: VIEWPOINT must be 7 finite numbers (tx ty tz qw "
+                               "qx qy qz)");
+}
+
 TEST_F(PcdFilesTest, EmptyCloudThrows) {
   const fs::path path = write("empty.pcd",
                               "VERSION 0.7\n"
