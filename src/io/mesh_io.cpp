@@ -1,12 +1,15 @@
 #include "tabletop/io/mesh_io.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -26,19 +29,65 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-// assimp's PLY parser can loop forever on a malformed header (seen with Debian's assimp 5.2), so
-// a PLY header is checked here first: "ply", one format line, then only comment, obj_info,
-// element <name> <count> and property lines up to end_header, within the first 64 KiB.
-void check_ply_header(const std::filesystem::path& path) {
+// assimp's PLY parser can loop forever on a malformed header (seen with Debian's assimp 5.2) and
+// crashes on a face index outside the vertices or a truncated body, so a PLY file is checked
+// here first. The header: "ply", one format line, then only comment, obj_info, element <name>
+// <count> and property lines up to end_header, within the first 64 KiB. The body: every
+// element's count of records (ASCII: one line each, with the values its properties need;
+// binary: the bytes they need), and every face index within 0 .. vertices - 1.
+struct PlyProperty {
+  std::string type, name;
+  bool list = false;
+  std::string count_type;  // of a list
+};
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+int ply_type_bytes(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
+    return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+template <class T>
+double as_double(const unsigned char* v) {
+  T x;
+  std::memcpy(&x, v, sizeof(T));
+  return static_cast<double>(x);
+}
+
+// One binary value of PLY type `t` as a double (integers exactly up to 2^53).
+double ply_value(const unsigned char* b, const std::string& t, bool big_endian) {
+  unsigned char v[8];
+  const int n = ply_type_bytes(t);
+  for (int i = 0; i < n; ++i) v[i] = b[big_endian ? n - 1 - i : i];
+  if (t == "char" || t == "int8") return as_double<std::int8_t>(v);
+  if (t == "uchar" || t == "uint8") return as_double<std::uint8_t>(v);
+  if (t == "short" || t == "int16") return as_double<std::int16_t>(v);
+  if (t == "ushort" || t == "uint16") return as_double<std::uint16_t>(v);
+  if (t == "int" || t == "int32") return as_double<std::int32_t>(v);
+  if (t == "uint" || t == "uint32") return as_double<std::uint32_t>(v);
+  if (t == "float" || t == "float32") return as_double<float>(v);
+  return as_double<double>(v);
+}
+
+void check_ply(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open mesh file");
-  std::string line;
+  std::string line, format;
   int number = 0;
   std::size_t bytes = 0;
-  bool format = false;
+  std::vector<PlyElement> elements;
   const auto fail = [&](const std::string& why) {
     throw DataError(path.string() + ":" + std::to_string(number) + ": invalid PLY header: " + why);
   };
+  bool header_done = false;
   while (std::getline(in, line)) {
     ++number;
     bytes += line.size() + 1;
@@ -52,27 +101,110 @@ void check_ply_header(const std::filesystem::path& path) {
       continue;
     }
     if (word == "end_header") {
-      if (!format) fail("no format line before end_header");
-      return;
+      if (format.empty()) fail("no format line before end_header");
+      header_done = true;
+      break;
     }
     if (word == "format") {
-      std::string kind, version;
-      words >> kind >> version;
-      if (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
-        fail("unknown format '" + kind + "'");
-      format = true;
+      std::string version;
+      words >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("unknown format '" + format + "'");
     } else if (word == "element") {
-      std::string name;
-      long long count = -1;
-      if (!(words >> name >> count) || count < 0) fail("malformed element line '" + line + "'");
+      PlyElement e;
+      if (!(words >> e.name >> e.count) || e.count < 0)
+        fail("malformed element line '" + line + "'");
+      elements.push_back(e);
     } else if (word == "property") {
-      std::string type, name;
-      if (!(words >> type >> name)) fail("malformed property line '" + line + "'");
+      PlyProperty prop;
+      if (!(words >> prop.type)) fail("malformed property line '" + line + "'");
+      if (prop.type == "list") {
+        prop.list = true;
+        if (!(words >> prop.count_type >> prop.type >> prop.name))
+          fail("malformed property line '" + line + "'");
+        if (!ply_type_bytes(prop.count_type)) fail("unknown type '" + prop.count_type + "'");
+      } else if (!(words >> prop.name)) {
+        fail("malformed property line '" + line + "'");
+      }
+      if (!ply_type_bytes(prop.type)) fail("unknown type '" + prop.type + "'");
+      if (elements.empty()) fail("a property before any element");
+      elements.back().properties.push_back(prop);
     } else if (word != "comment" && word != "obj_info") {
       fail("unexpected line '" + line.substr(0, 40) + "'");
     }
   }
-  fail("no end_header");
+  if (!header_done) fail("no end_header");
+  long long vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  const auto body_fail = [&](const std::string& why) {
+    throw DataError(path.string() + ": invalid PLY body: " + why);
+  };
+  auto check_index = [&](const PlyElement& e, long long record, double idx) {
+    if (e.name == "face" &&
+        !(idx >= 0 && idx < static_cast<double>(vertices) && idx == std::floor(idx)))
+      body_fail("face " + std::to_string(record) + " has vertex index " +
+                std::to_string(static_cast<long long>(idx)) + ", outside 0.." +
+                std::to_string(vertices - 1));
+  };
+  if (format == "ascii") {
+    for (const PlyElement& e : elements) {
+      for (long long r = 0; r < e.count; ++r) {
+        do {
+          if (!std::getline(in, line))
+            body_fail("the header declares " + std::to_string(e.count) + " " + e.name +
+                      " records, the file holds " + std::to_string(r));
+          ++number;
+        } while (line.find_first_not_of(" \t\r") == std::string::npos);
+        std::istringstream words(line);
+        for (const PlyProperty& prop : e.properties) {
+          double v = 0;
+          if (!(words >> v))
+            body_fail("line " + std::to_string(number) + ": too few values for " + e.name);
+          if (!prop.list) continue;
+          if (!(v >= 0 && v == std::floor(v)))
+            body_fail("line " + std::to_string(number) + ": a list count of " + std::to_string(v));
+          for (long long k = 0; k < static_cast<long long>(v); ++k) {
+            double idx = 0;
+            if (!(words >> idx))
+              body_fail("line " + std::to_string(number) + ": too few values for " + e.name);
+            check_index(e, r, idx);
+          }
+        }
+        std::string extra;
+        if (words >> extra)
+          body_fail("line " + std::to_string(number) + ": more values than " + e.name + " has");
+      }
+    }
+    return;
+  }
+  const bool big = format == "binary_big_endian";
+  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* b = reinterpret_cast<const unsigned char*>(body.data());
+  std::size_t at = 0;
+  auto take = [&](const std::string& type, const PlyElement& e, long long r) {
+    const std::size_t n = static_cast<std::size_t>(ply_type_bytes(type));
+    if (at + n > body.size())
+      body_fail("the file ends in " + e.name + " record " + std::to_string(r) + " of " +
+                std::to_string(e.count) + " (truncated)");
+    const double v = ply_value(b + at, type, big);
+    at += n;
+    return v;
+  };
+  for (const PlyElement& e : elements) {
+    for (long long r = 0; r < e.count; ++r) {
+      for (const PlyProperty& prop : e.properties) {
+        if (!prop.list) {
+          take(prop.type, e, r);
+          continue;
+        }
+        const double n = take(prop.count_type, e, r);
+        if (!(n >= 0)) body_fail(e.name + " record " + std::to_string(r) + ": a negative count");
+        for (long long k = 0; k < static_cast<long long>(n); ++k)
+          check_index(e, r, take(prop.type, e, r));
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -82,7 +214,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw DataError(path.string() + ": no such mesh file");
   note_input(path);
-  if (lower_extension(path) == ".ply") check_ply_header(path);
+  if (lower_extension(path) == ".ply") check_ply(path);
   Assimp::Importer importer;
   // Points and lines are removed so that only triangles remain after triangulation.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -66,6 +68,46 @@ TEST(MeshIoTest, BadFilesNameTheFileAndTheProblem) {
     EXPECT_EQ(e.rfind(data(name).string() + ": cannot read mesh: ", 0), 0u) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
+}
+
+// Bodies that crashed assimp or were misread: checked first, one-line errors naming the file.
+TEST(MeshIoTest, MalformedPlyBodiesAreErrorsNotCrashes) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "tabletop_ply_bodies";
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  };
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string verts = "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(read_mesh(write("ok.ply", head + verts + "3 0 1 2\n")).faces.size(), 1u);
+  const fs::path negative = write("negative.ply", head + verts + "3 -6 1 2\n");
+  EXPECT_EQ(error_of(negative),
+            negative.string() + ": invalid PLY body: face 0 has vertex index -6, outside 0..2");
+  const fs::path big = write("big.ply", head + verts + "3 0 1 999\n");
+  EXPECT_EQ(error_of(big),
+            big.string() + ": invalid PLY body: face 0 has vertex index 999, outside 0..2");
+  // More vertices declared than the file holds: the face line would be read as a vertex.
+  std::string five = head;
+  five.replace(five.find("vertex 3"), 8, "vertex 5");
+  const fs::path more = write("more.ply", five + verts + "3 0 1 2\n");
+  EXPECT_EQ(error_of(more),
+            more.string() + ": invalid PLY body: line 13: more values than vertex has");
+  // A binary body cut short.
+  std::string bin = head;
+  bin.replace(bin.find("ascii"), 5, "binary_little_endian");
+  std::string body;
+  for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    body.append(reinterpret_cast<const char*>(&f), 4);
+  body.push_back(3);
+  for (std::int32_t k : {0, 1, 2}) body.append(reinterpret_cast<const char*>(&k), 4);
+  EXPECT_EQ(read_mesh(write("bin.ply", bin + body)).faces.size(), 1u);
+  const fs::path cut = write("cut.ply", bin + body.substr(0, body.size() - 5));
+  EXPECT_EQ(error_of(cut),
+            cut.string() + ": invalid PLY body: the file ends in face record 0 of 1 (truncated)");
+  fs::remove_all(dir);
 }
 
 TEST(MeshIoTest, ReadsTheYcbMeshes) {
