@@ -213,10 +213,12 @@ struct Setting {
 
 void walk(const ParamSchema& schema, const YAML::Node& map, const std::string& prefix,
           const std::string& source, std::map<std::string, Setting>& out) {
+  std::set<std::string> seen;  // a key twice in one mapping (YAML would merge or override it)
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string loc = where(source, it->first.Mark());
     if (!it->first.IsScalar()) throw ConfigError(loc + ": keys must be plain names");
     const std::string path = prefix + it->first.Scalar();
+    if (!seen.insert(path).second) fail_at(loc, path, "is set twice");
     if (const ParamSpec* spec = schema.find(path)) {
       if (out.count(path)) fail_at(loc, path, "is set twice");
       out[path] = Setting{node_value(*spec, it->second, loc), loc};
@@ -234,7 +236,11 @@ void walk(const ParamSchema& schema, const YAML::Node& map, const std::string& p
 
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
   try {
-    YAML::Node root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw ConfigError(where(source, docs[1].Mark()) + ": a second YAML document ('---'); a " +
+                        "config is one document");
+    YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
     if (root.IsNull()) throw ConfigError(source + ": the config is empty");
     if (!root.IsMap()) throw ConfigError(source + ": the config must be a mapping of keys");
     return root;
@@ -273,6 +279,9 @@ Params resolve_root(const ParamSchema& schema, const YAML::Node& root, const std
       throw ConfigError("--set " + ov + ": expected key=value");
     const std::string key = ov.substr(0, eq);
     const ParamSpec* spec = schema.find(key);
+    if (!spec && is_section(schema, key))
+      fail_at("--set", key,
+              "is a section; set one of its keys: " + join(keys_under(schema, key + "."), ", "));
     if (!spec) unknown_key(schema, "--set", key);
     YAML::Node node;
     try {

@@ -269,6 +269,17 @@ TEST(ParamsTest, SectionGivenAScalarIsAnError) {
             "test.yaml:2: a.c: is a section; expected a mapping of: d");
 }
 
+// YAML would merge a repeated section or keep one of two documents silently.
+TEST(ParamsTest, RepeatedSectionsSecondDocumentsAndSectionOverridesAreErrors) {
+  EXPECT_EQ(config_error("gp:\n  noise: 0.2\nseed: 1\ngp:\n  method: ep\n"),
+            "test.yaml:4: gp: is set twice");
+  EXPECT_EQ(config_error("seed: 1\nseed: 2\n"), "test.yaml:2: seed: is set twice");
+  EXPECT_EQ(config_error("seed: 1\n---\nseed: 2\n"),
+            "test.yaml:3: a second YAML document ('---'); a config is one document");
+  EXPECT_EQ(config_error("seed: 1\n", {"gp=5"}),
+            "--set: gp: is a section; set one of its keys: method, kernels, noise, ep_sweeps");
+}
+
 TEST(ParamsTest, YamlSyntaxErrorNamesTheLine) {
   // "key: a: b" is the scanner's "illegal map value" at the second ':', on line 2.
   EXPECT_EQ(config_error("seed: 1\nname: a: b\n"),

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "height_maps/options.hpp"
 #include "options_util.hpp"
 #include "segment_entropy/options.hpp"
 #include "tabletop/core/error.hpp"
@@ -64,6 +65,25 @@ TEST_F(RecordedSelection, APatternMatchingNothingIsAConfigErrorNamingIt) {
     EXPECT_NE(what.find("kitchen*.pcd"), std::string::npos) << what;
   }
   EXPECT_THROW(select("  every: 0\n"), ConfigError);
+}
+
+// recorded.file names a file of recorded.dir, not a path out of it.
+TEST_F(RecordedSelection, AFileOutsideTheFolderIsAConfigError) {
+  for (const std::string bad : {"../learn1.pcd", "/etc/passwd", "sub/learn1.pcd"}) {
+    const Params p = testing::resolve_options(
+        height_maps::options(),
+        "source: recorded\nrecorded:\n  dir: " + dir_.string() + "\n  file: '" + bad + "'\n");
+    const height_maps::Options o = height_maps::options().parse(p);
+    try {
+      files(o.recorded.folder, harness::RunEnv{}, p);
+      FAIL() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("recorded.file: '" + bad +
+                                           "' is not a plain file name in recorded.dir"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

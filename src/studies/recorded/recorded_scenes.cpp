@@ -28,6 +28,9 @@ std::vector<std::filesystem::path> files(const Folder& folder, const harness::Ru
   if (!std::filesystem::is_directory(dir))
     p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
   if (!folder.file.empty()) {
+    const std::filesystem::path f(folder.file);
+    if (f.is_absolute() || f.has_parent_path())
+      p.fail("recorded.file", "'" + folder.file + "' is not a plain file name in recorded.dir");
     if (!std::filesystem::exists(dir / folder.file))
       p.fail("recorded.file", "'" + folder.file + "' is not in " + dir.string());
     return {dir / folder.file};
