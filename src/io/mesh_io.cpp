@@ -77,44 +77,50 @@ double ply_value(const unsigned char* b, const std::string& t, bool big_endian) 
   return as_double<double>(v);
 }
 
-void check_ply(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path.string() + ": cannot open mesh file");
-  std::string line, format;
-  int number = 0;
-  std::size_t bytes = 0;
+struct PlyHeader {
+  std::string format;  // ascii | binary_little_endian | binary_big_endian
   std::vector<PlyElement> elements;
+  long long vertices = 0;
+  int lines = 0;  // header lines, end_header included
+};
+
+// Reads the header from `in`, leaving it at the body's first byte.
+PlyHeader read_ply_header(const std::filesystem::path& path, std::istream& in) {
+  PlyHeader h;
+  std::string line;
+  std::size_t bytes = 0;
   const auto fail = [&](const std::string& why) {
-    throw DataError(path.string() + ":" + std::to_string(number) + ": invalid PLY header: " + why);
+    throw DataError(path.string() + ":" + std::to_string(h.lines) + ": invalid PLY header: " + why);
   };
-  bool header_done = false;
   while (std::getline(in, line)) {
-    ++number;
+    ++h.lines;
     bytes += line.size() + 1;
     if (bytes > 65536) fail("no end_header in the first 64 KiB");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string word;
     words >> word;
-    if (number == 1) {
+    if (h.lines == 1) {
       if (line != "ply") fail("the first line is not 'ply'");
       continue;
     }
     if (word == "end_header") {
-      if (format.empty()) fail("no format line before end_header");
-      header_done = true;
-      break;
+      if (h.format.empty()) fail("no format line before end_header");
+      for (const PlyElement& e : h.elements)
+        if (e.name == "vertex") h.vertices = e.count;
+      return h;
     }
     if (word == "format") {
       std::string version;
-      words >> format >> version;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        fail("unknown format '" + format + "'");
+      words >> h.format >> version;
+      if (h.format != "ascii" && h.format != "binary_little_endian" &&
+          h.format != "binary_big_endian")
+        fail("unknown format '" + h.format + "'");
     } else if (word == "element") {
       PlyElement e;
       if (!(words >> e.name >> e.count) || e.count < 0)
         fail("malformed element line '" + line + "'");
-      elements.push_back(e);
+      h.elements.push_back(e);
     } else if (word == "property") {
       PlyProperty prop;
       if (!(words >> prop.type)) fail("malformed property line '" + line + "'");
@@ -127,71 +133,80 @@ void check_ply(const std::filesystem::path& path) {
         fail("malformed property line '" + line + "'");
       }
       if (!ply_type_bytes(prop.type)) fail("unknown type '" + prop.type + "'");
-      if (elements.empty()) fail("a property before any element");
-      elements.back().properties.push_back(prop);
+      if (h.elements.empty()) fail("a property before any element");
+      h.elements.back().properties.push_back(prop);
     } else if (word != "comment" && word != "obj_info") {
       fail("unexpected line '" + line.substr(0, 40) + "'");
     }
   }
-  if (!header_done) fail("no end_header");
-  long long vertices = 0;
-  for (const PlyElement& e : elements)
-    if (e.name == "vertex") vertices = e.count;
-  const auto body_fail = [&](const std::string& why) {
-    throw DataError(path.string() + ": invalid PLY body: " + why);
+  fail("no end_header");
+  return h;  // not reached
+}
+
+[[noreturn]] void ply_body_fail(const std::filesystem::path& path, const std::string& why) {
+  throw DataError(path.string() + ": invalid PLY body: " + why);
+}
+
+// A face's vertex index must name a vertex.
+void check_ply_index(const std::filesystem::path& path, const PlyHeader& h, const PlyElement& e,
+                     long long record, double idx) {
+  if (e.name == "face" &&
+      !(idx >= 0 && idx < static_cast<double>(h.vertices) && idx == std::floor(idx)))
+    ply_body_fail(path, "face " + std::to_string(record) + " has vertex index " +
+                            std::to_string(static_cast<long long>(idx)) + ", outside 0.." +
+                            std::to_string(h.vertices - 1));
+}
+
+// ASCII: every element's records one line each, with exactly the values its properties need.
+void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h, std::istream& in) {
+  std::string line;
+  int number = h.lines;
+  const auto fail_line = [&](const std::string& why) {
+    ply_body_fail(path, "line " + std::to_string(number) + ": " + why);
   };
-  auto check_index = [&](const PlyElement& e, long long record, double idx) {
-    if (e.name == "face" &&
-        !(idx >= 0 && idx < static_cast<double>(vertices) && idx == std::floor(idx)))
-      body_fail("face " + std::to_string(record) + " has vertex index " +
-                std::to_string(static_cast<long long>(idx)) + ", outside 0.." +
-                std::to_string(vertices - 1));
-  };
-  if (format == "ascii") {
-    for (const PlyElement& e : elements) {
-      for (long long r = 0; r < e.count; ++r) {
-        do {
-          if (!std::getline(in, line))
-            body_fail("the header declares " + std::to_string(e.count) + " " + e.name +
-                      " records, the file holds " + std::to_string(r));
-          ++number;
-        } while (line.find_first_not_of(" \t\r") == std::string::npos);
-        std::istringstream words(line);
-        for (const PlyProperty& prop : e.properties) {
-          double v = 0;
-          if (!(words >> v))
-            body_fail("line " + std::to_string(number) + ": too few values for " + e.name);
-          if (!prop.list) continue;
-          if (!(v >= 0 && v == std::floor(v)))
-            body_fail("line " + std::to_string(number) + ": a list count of " + std::to_string(v));
-          for (long long k = 0; k < static_cast<long long>(v); ++k) {
-            double idx = 0;
-            if (!(words >> idx))
-              body_fail("line " + std::to_string(number) + ": too few values for " + e.name);
-            check_index(e, r, idx);
-          }
+  for (const PlyElement& e : h.elements) {
+    for (long long r = 0; r < e.count; ++r) {
+      do {
+        if (!std::getline(in, line))
+          ply_body_fail(path, "the header declares " + std::to_string(e.count) + " " + e.name +
+                                  " records, the file holds " + std::to_string(r));
+        ++number;
+      } while (line.find_first_not_of(" \t\r") == std::string::npos);
+      std::istringstream words(line);
+      for (const PlyProperty& prop : e.properties) {
+        double v = 0;
+        if (!(words >> v)) fail_line("too few values for " + e.name);
+        if (!prop.list) continue;
+        if (!(v >= 0 && v == std::floor(v))) fail_line("a list count of " + std::to_string(v));
+        for (long long k = 0; k < static_cast<long long>(v); ++k) {
+          double idx = 0;
+          if (!(words >> idx)) fail_line("too few values for " + e.name);
+          check_ply_index(path, h, e, r, idx);
         }
-        std::string extra;
-        if (words >> extra)
-          body_fail("line " + std::to_string(number) + ": more values than " + e.name + " has");
       }
+      std::string extra;
+      if (words >> extra) fail_line("more values than " + e.name + " has");
     }
-    return;
   }
-  const bool big = format == "binary_big_endian";
+}
+
+// Binary: the bytes every record needs, lists parsed.
+void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h,
+                           std::istream& in) {
+  const bool big = h.format == "binary_big_endian";
   const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto* b = reinterpret_cast<const unsigned char*>(body.data());
   std::size_t at = 0;
   auto take = [&](const std::string& type, const PlyElement& e, long long r) {
     const std::size_t n = static_cast<std::size_t>(ply_type_bytes(type));
     if (at + n > body.size())
-      body_fail("the file ends in " + e.name + " record " + std::to_string(r) + " of " +
-                std::to_string(e.count) + " (truncated)");
+      ply_body_fail(path, "the file ends in " + e.name + " record " + std::to_string(r) + " of " +
+                              std::to_string(e.count) + " (truncated)");
     const double v = ply_value(b + at, type, big);
     at += n;
     return v;
   };
-  for (const PlyElement& e : elements) {
+  for (const PlyElement& e : h.elements) {
     for (long long r = 0; r < e.count; ++r) {
       for (const PlyProperty& prop : e.properties) {
         if (!prop.list) {
@@ -199,12 +214,23 @@ void check_ply(const std::filesystem::path& path) {
           continue;
         }
         const double n = take(prop.count_type, e, r);
-        if (!(n >= 0)) body_fail(e.name + " record " + std::to_string(r) + ": a negative count");
+        if (!(n >= 0))
+          ply_body_fail(path, e.name + " record " + std::to_string(r) + ": a negative count");
         for (long long k = 0; k < static_cast<long long>(n); ++k)
-          check_index(e, r, take(prop.type, e, r));
+          check_ply_index(path, h, e, r, take(prop.type, e, r));
       }
     }
   }
+}
+
+void check_ply(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path.string() + ": cannot open mesh file");
+  const PlyHeader h = read_ply_header(path, in);
+  if (h.format == "ascii")
+    check_ply_ascii_body(path, h, in);
+  else
+    check_ply_binary_body(path, h, in);
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ TEST(SegmentEntropyOptions, ParseAndCheckAcrossKeys) {
   EXPECT_EQ(check_message("features:\n  grid_size_m: 0.405\n"),
             "test.yaml:2: features.grid_size_m: 0.405 is not a whole number (at most 400) of "
             "features.grid_cell_m = 0.01");
-  EXPECT_NE(check_message("detection:\n  train_per_class: 2\n").find(
-                "detection.svm.folds: 5 folds of 2 x detection.train_per_class = 4"),
+  EXPECT_NE(check_message("detection:\n  train_per_class: 2\n")
+                .find("detection.svm.folds: 5 folds of 2 x detection.train_per_class = 4"),
             std::string::npos);
   EXPECT_EQ(check_message("scenes: 3\nexample_scene: 3\n"),
             "test.yaml:2: example_scene: 3 is not below scenes (3)");

@@ -57,7 +57,7 @@ TEST(ShapeContextPlan, OneTrialPerTrainingSetInWorkerProcesses) {
   ASSERT_EQ(plan->num_trials(), 2u);
   EXPECT_EQ(plan->trial_key(1), std::vector<Cell>{std::string("pencils")});
   EXPECT_EQ(plan->inner_key_columns(), std::vector<std::string>{"model"});
-  EXPECT_FALSE(plan->thread_safe());  // libsvm's rand()
+  EXPECT_FALSE(plan->thread_safe());  // libsvm seeds rand() per call (deliberate-seed)
 }
 
 TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {

@@ -295,24 +295,13 @@ class RecordedPlan final : public KernelPlan {
     double p_occluded_sum = 0, fit_s = 0, predict_s = 0;
     GpOutcome last;
     for (int fold = 0; fold < folds; ++fold) {
-      std::vector<Eigen::Vector2d> cand_coords;
-      std::vector<double> cand_prob;
-      std::vector<std::size_t> held;
-      for (std::size_t j = 0; j < cells.observed.size(); ++j) {
-        if (fold_of[j] == fold)
-          held.push_back(j);
-        else
-          cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
-      }
       Rng sample_rng = Rng::derive(seed_, "occupancy-kernels/recorded-sample",
                                    s * 1000 + static_cast<std::uint64_t>(fold),
                                    static_cast<std::uint64_t>(n_free));
-      const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
-      Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size() + n_occluded), 2);
-      for (std::size_t j = 0; j < held.size(); ++j)
-        query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
-      if (n_occluded) query.bottomRows(occ_x.rows()) = occ_x;
-      last = fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+      std::vector<std::size_t> held;
+      last = predict_held(
+          k, n_free, cells, coord, [&](std::size_t j) { return fold_of[j] == fold; }, occ_x,
+          sample_rng, held);
       fit_s += last.fit_s, predict_s += last.predict_s;
       for (std::size_t j = 0; j < held.size(); ++j) {
         scores.push_back(last.prediction.probability(static_cast<Eigen::Index>(j)));
@@ -352,6 +341,29 @@ class RecordedPlan final : public KernelPlan {
   }
 
  private:
+  // One hold-out: the observed cells j with held_out(j) are predicted (then the `extra` query
+  // rows) by the kernel trained on n_free samples drawn from the other observed cells; `held`
+  // gets their indices into cells.observed, in order.
+  template <class Coord, class HeldOut>
+  GpOutcome predict_held(std::size_t k, std::int64_t n_free, const RecordedCells& cells,
+                         Coord coord, HeldOut held_out, const Eigen::MatrixXd& extra, Rng& rng,
+                         std::vector<std::size_t>& held) const {
+    std::vector<Eigen::Vector2d> cand_coords;
+    std::vector<double> cand_prob;
+    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+      if (held_out(j))
+        held.push_back(j);
+      else
+        cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
+    }
+    const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, rng);
+    Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size()) + extra.rows(), 2);
+    for (std::size_t j = 0; j < held.size(); ++j)
+      query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
+    if (extra.rows()) query.bottomRows(extra.rows()) = extra;
+    return fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+  }
+
   struct Shadowed {
     std::vector<double> scores;
     std::vector<int> labels;
@@ -372,23 +384,15 @@ class RecordedPlan final : public KernelPlan {
                                                   o_.recorded.shadow);
     Shadowed out;
     for (std::size_t view = 0; view < hidden.size(); ++view) {
-      std::vector<Eigen::Vector2d> cand_coords;
-      std::vector<double> cand_prob;
-      std::vector<std::size_t> held;
-      for (std::size_t j = 0; j < cells.observed.size(); ++j) {
-        if (hidden[view][cells.observed[j]])
-          held.push_back(j);
-        else
-          cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
-      }
-      if (held.empty()) continue;
+      const auto in_shadow = [&](std::size_t j) { return hidden[view][cells.observed[j]] != 0; };
+      bool any = false;
+      for (std::size_t j = 0; j < cells.observed.size() && !any; ++j) any = in_shadow(j);
+      if (!any) continue;
       Rng rng = Rng::derive(seed_, "occupancy-kernels/shadow-sample", s * 1000 + view,
                             static_cast<std::uint64_t>(n_free));
-      const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, rng);
-      Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size()), 2);
-      for (std::size_t j = 0; j < held.size(); ++j)
-        query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
-      const GpOutcome fit = fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+      std::vector<std::size_t> held;
+      const GpOutcome fit =
+          predict_held(k, n_free, cells, coord, in_shadow, Eigen::MatrixXd(0, 2), rng, held);
       for (std::size_t j = 0; j < held.size(); ++j) {
         out.scores.push_back(fit.prediction.probability(static_cast<Eigen::Index>(j)));
         out.labels.push_back(cells.prob[held[j]] > 0.5 ? 1 : 0);
