@@ -105,7 +105,8 @@ function(tabletop_study_library folder)
   target_compile_options(tabletop_studies_${folder} PRIVATE ${TABLETOP_DESIGNATED_INIT})
 endfunction()
 tabletop_study_library(recorded DEPS tabletop::io tabletop::segment tabletop::maps)
-tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io)
+tabletop_study_library(objects DEPS tabletop::shape tabletop::synth tabletop::io tabletop::segment
+  tabletop::studies_recorded)
 tabletop_study_library(grid_scenes DEPS tabletop::gp tabletop::maps tabletop::synth
   tabletop::studies_recorded)
 tabletop_study_library(occupancy_kernels DEPS tabletop::gp tabletop::maps tabletop::synth

@@ -21,17 +21,7 @@ void declare(OptionSchema<O>& s) {
           "Points sampled uniformly (by area) on each model's mesh: the model database.",
           &O::model_points);
   });
-  s.when("source", "recorded", [&] {
-    using R = RecordedOptions;
-    s.add("recorded.dir", "YCB-Video folder with frames/ and models/ (relative: to the data root).",
-          &O::recorded, &R::dir);
-    s.add("recorded.max_views", {0, 100000},
-          "Use the first this many labelled objects of the frames (0: all).", &O::recorded,
-          &R::max_views);
-    s.add("recorded.table_inlier_m", {1e-4, 0.1},
-          "RANSAC inlier distance of the table plane fitted to each frame [m].", &O::recorded,
-          &R::table_inlier_m);
-  });
+  s.when("source", "recorded", [&] { objects::add_real_view_keys(s, &O::recorded); });
   s.add_choice("symmetry.search", {"shift", "shift_orientation"},
                "The symmetry search that completes the cloud: shift only, or shift and "
                "orientation.",

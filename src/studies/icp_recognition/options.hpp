@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "objects/object_views.hpp"
+#include "objects/real_views.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/registration/icp.hpp"
 #include "tabletop/shape/completion.hpp"
@@ -16,12 +17,6 @@ enum class Source { kSynthetic, kRecorded };
 
 /// The names of the registration targets of the method table (methods.cpp), in its order.
 const std::vector<std::string>& target_names();
-
-struct RecordedOptions {
-  std::string dir = "ycb_video";  // frames/ and models/; relative: under the data root
-  int max_views = 0;              // the first this many labelled objects (0: all)
-  double table_inlier_m = 0.01;   // RANSAC inlier distance of each frame's table plane
-};
 
 struct SweepOptions {
   bool run = false;  // the convergence basin of the true model
@@ -35,7 +30,7 @@ struct Options {
   std::vector<double> orientations_deg{0, 45, 90, 135, 180, 225, 270, 315};
   synth::ObjectViewParams view;
   int model_points = 2000;  // uniform samples of each model's mesh
-  RecordedOptions recorded;
+  objects::RealViewOptions recorded;
   std::string search = "shift_orientation";
   shape::CompletionParams completion = objects::default_completion();
   std::vector<std::string> targets = target_names();

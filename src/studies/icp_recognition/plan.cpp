@@ -8,24 +8,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "icp_recognition/methods.hpp"
-#include "recorded/recorded_scenes.hpp"
+#include "objects/real_views.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
-#include "tabletop/io/ycb_video.hpp"
-#include "tabletop/segment/support_plane.hpp"
 #include "tabletop/shape/mesh_deviation.hpp"
 #include "tabletop/synth/object_view.hpp"
 
 namespace tabletop::studies::icp_recognition {
 namespace {
 
-namespace fs = std::filesystem;
 using harness::StageClock;
 using harness::TrialOutput;
 constexpr double kPi = 3.14159265358979323846;
@@ -281,120 +277,44 @@ class SyntheticPlan final : public IcpPlan {
 };
 
 // ---------------------------------------------------------------- recorded views
-struct Frames {
-  std::vector<Model> models;
-  std::vector<io::YcbVideoFrame> frames;
-  std::vector<std::pair<std::size_t, std::size_t>> views;  // (frame, object)
-};
-
-Frames read_frames(const Options& o, const Params& p, const harness::RunEnv& env) {
-  const fs::path dir = recorded::resolve_dir(o.recorded.dir, "recorded.dir", env, p);
-  if (!fs::is_directory(dir / "frames") || !fs::is_directory(dir / "models"))
-    p.fail("recorded.dir", "'" + dir.string() + "' has no frames/ and models/ folders");
-  Frames f;
-  const auto names = io::ycb_video_model_names(dir / "models");
-  for (const auto& n : names)
-    f.models.push_back(make_model(n, io::read_xyz_points(dir / "models" / n / "points.xyz")));
-  const auto max_views = static_cast<std::size_t>(o.recorded.max_views);
-  for (const auto& id : io::ycb_video_frame_ids(dir / "frames")) {
-    f.frames.push_back(io::read_ycb_video_frame(dir / "frames", id, names));
-    for (std::size_t k = 0; k < f.frames.back().objects.size(); ++k)
-      if (max_views == 0 || f.views.size() < max_views)
-        f.views.emplace_back(f.frames.size() - 1, k);
-  }
-  return f;
-}
-
-TrialGrid view_grid(const Frames& f) {
-  std::vector<std::vector<Cell>> keys;
-  for (const auto& [frame, object] : f.views)
-    keys.push_back({f.frames[frame].objects[object].model, f.frames[frame].id});
-  return TrialGrid().add_compound({"object", "frame"}, std::move(keys));
-}
-
 // The YCB-Video frames: every labelled object of every frame is a view; the models are
 // YCB-Video's point samples.
 class RecordedPlan final : public IcpPlan {
  public:
-  RecordedPlan(const Options& o, const harness::RunEnv& env, Frames f)
-      : IcpPlan(o, env, view_grid(f)), frames_(std::move(f.frames)), views_(std::move(f.views)) {
-    models_ = std::move(f.models);
+  RecordedPlan(const Options& o, const harness::RunEnv& env, objects::RealViews v)
+      : IcpPlan(o, env, objects::real_view_grid(v)), views_(std::move(v)) {
+    for (std::size_t k = 0; k < views_.model_names.size(); ++k)
+      models_.push_back(make_model(views_.model_names[k], views_.model_points[k]));
   }
 
  protected:
   PreparedView prepare(std::size_t i, StageClock& clock) const override {
     PreparedView pv;
-    const io::YcbVideoFrame& f = frames_[views_[i].first];
-    const io::YcbVideoObject& obj = f.objects[views_[i].second];
-    for (std::size_t k = 0; k < models_.size(); ++k)
-      if (models_[k].name == obj.model) pv.true_model = k;
-    auto back_project = [&](int u, int v) {
-      const double z = f.depth_m[static_cast<std::size_t>(v) * f.width + u];
-      return Eigen::Vector3d((u - f.cx) * z / f.fx, (v - f.cy) * z / f.fy, z);
-    };
-    // The table: the dominant plane of the frame (every other pixel).
-    std::vector<Eigen::Vector3f> scene;
-    for (int v = 0; v < f.height; v += 2)
-      for (int u = 0; u < f.width; u += 2)
-        if (std::isfinite(f.depth_m[static_cast<std::size_t>(v) * f.width + u]))
-          scene.push_back(back_project(u, v).cast<float>());
-    segment::PlaneFitParams pp;
-    pp.inlier_distance_m = o_.recorded.table_inlier_m;
-    pp.seed = Rng::derive(seed_, "icp-recognition/table", views_[i].first).next_u64();
-    const segment::PlaneFit plane = segment::fit_support_plane(scene, Eigen::Vector3f::Zero(), pp);
-    std::vector<Eigen::Vector3d> cam_cloud;
-    std::vector<std::uint8_t> mask(f.label.size(), 0);
-    for (int v = 0; v < f.height; ++v)
-      for (int u = 0; u < f.width; ++u) {
-        const std::size_t k = static_cast<std::size_t>(v) * f.width + u;
-        if (f.label[k] != obj.class_index) continue;
-        mask[k] = 1;
-        if (std::isfinite(f.depth_m[k])) cam_cloud.push_back(back_project(u, v));
-      }
+    const std::uint64_t plane_seed =
+        Rng::derive(seed_, "icp-recognition/table", views_.views[i].first).next_u64();
+    const objects::RealView rv =
+        objects::prepare_real_view(views_, i, o_.recorded.table_inlier_m, plane_seed);
     clock.lap("segment", {std::int64_t{0}, std::int64_t{0}});
-    if (!plane.ok) {
-      pv.status = "no_table";
-      pv.error = "no table plane in frame " + f.id + ": " + plane.message;
+    pv.true_model = rv.model;
+    if (rv.status != "ok") {
+      pv.status = rv.status;
+      pv.error = rv.error;
       return pv;
     }
-    if (cam_cloud.size() < 50) {
-      pv.status = "too_few_points";
-      pv.error = std::to_string(cam_cloud.size()) + " object points with a depth";
-      return pv;
-    }
-    const Eigen::Isometry3d table_from_camera = table_frame(plane, cam_cloud);
-    std::vector<Eigen::Vector3d> cloud;
-    for (const auto& q : cam_cloud) cloud.push_back(table_from_camera * q);
-    shape::ViewGeometry geom;
-    geom.width = f.width, geom.height = f.height;
-    geom.fx = f.fx, geom.fy = f.fy, geom.cx = f.cx, geom.cy = f.cy;
-    geom.camera_from_table = table_from_camera.inverse();
-    geom.depth_m = f.depth_m;
-    geom.mask = mask;
-    pv.completion = complete(cloud, geom, table_from_camera.translation());
+    pv.completion = complete(rv.cloud, rv.geom, rv.table_from_camera.translation());
     clock.lap("completion", {std::int64_t{0}, std::int64_t{0}});
     if (pv.completion.status != "ok") {
       pv.status = pv.completion.status;
       pv.error = "the symmetry search returned " + pv.completion.status;
     }
-    pv.truth = table_from_camera * obj.camera_from_object;
+    pv.truth = rv.truth;
     pv.centre = pv.truth.translation().head<2>();
     pv.base.assign(models_.size(), pv.truth);  // every model starts at the true object's pose
     return pv;
   }
 
  private:
-  // Table frame: the plane's, its origin the object's centroid dropped onto the plane.
-  static Eigen::Isometry3d table_frame(const segment::PlaneFit& plane,
-                                       const std::vector<Eigen::Vector3d>& cam_cloud) {
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (const auto& q : cam_cloud) centroid += q;
-    centroid /= static_cast<double>(cam_cloud.size());
-    return recorded::table_from_camera(plane, centroid);
-  }
-
-  std::vector<io::YcbVideoFrame> frames_;
-  std::vector<std::pair<std::size_t, std::size_t>> views_;
+  objects::RealViews views_;
 };
 
 }  // namespace
@@ -407,7 +327,7 @@ std::string condition_label(double yaw_deg) {
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kRecorded)
-    return std::make_unique<RecordedPlan>(o, env, read_frames(o, p, env));
+    return std::make_unique<RecordedPlan>(o, env, objects::read_real_views(o.recorded, env, p));
   return std::make_unique<SyntheticPlan>(o, env, objects::load(o.objects, env, p));
 }
 
