@@ -97,5 +97,38 @@ TEST(ShapeCompletionYcb, CompletesAScannedMustardBottle) {
   }
 }
 
+TEST(ShapeCompletionRecorded, ScoresTheYcbVideoViewsAgainstThePosedModelPoints) {
+  const fs::path frames = data_root() / "ycb_video/frames";
+  if (!fs::exists(frames))
+    GTEST_SKIP() << "recorded data absent (" << frames << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("shape_rec_" + std::to_string(::getpid()));
+  const fs::path config =
+      fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-completion/recorded.yaml";
+  const CliResult r =
+      run_tabletop({"run", config.string(), "--out", (root / "out").string(), "--data-root",
+                    data_root().string(), "-q", "--set", "recorded.max_views=2", "--set",
+                    "symmetry.searches=[shift_footprint]", "--set", "mesh.poisson_depths=[5]"},
+                   root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = root / "out/shape-completion/recorded";
+  const Table t = Table::from_csv(slurp(dir / "trials.csv"), "trials.csv");
+  // The first two labelled objects of frame 000001 x (cloud, delaunay, poisson5 with/without).
+  ASSERT_EQ(t.size(), 2u * 4u);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    ASSERT_EQ(t.text(k, "status"), "ok") << t.text(k, "error");
+    EXPECT_EQ(t.number(k, "frame"), 1.0);  // 000001, read back as a number
+    EXPECT_EQ(t.text(k, "outliers"), "");  // unknown for a real view
+    EXPECT_EQ(t.text(k, "mesh_status"), "ok") << t.text(k, "method");
+    // The gelatin box and the mug: 14 and 16 cm diagonals of YCB-Video's model points.
+    EXPECT_GT(*t.number(k, "bbox_diagonal_m"), 0.1);
+    EXPECT_LT(*t.number(k, "bbox_diagonal_m"), 0.2);
+    if (t.text(k, "method") == "cloud") continue;
+    // Every mesh lies within a few centimetres of the annotated surface (half of the model's
+    // points within 2 cm): the view, the table frame and the pose agree.
+    EXPECT_LT(*t.number(k, "dev_median_m"), 0.02) << t.text(k, "object") << t.text(k, "method");
+  }
+  EXPECT_TRUE(fs::exists(dir / "figures/deviation_shift_footprint.png"));
+}
+
 }  // namespace
 }  // namespace tabletop::testing

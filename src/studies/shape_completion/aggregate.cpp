@@ -54,6 +54,19 @@ std::vector<std::string> panels_of(const Table& t) {
   return out;
 }
 
+// The view's column beside the object: the orientation (synthetic) or the frame (recorded).
+std::string view_column(const Table& t) {
+  return t.has_column("orientation_deg") ? "orientation_deg" : "frame";
+}
+
+// A panel's title: the search in words.
+std::string search_label(const std::string& search) {
+  std::string label =
+      search.rfind("shift_orientation", 0) == 0 ? "shift and orientation" : "shift only";
+  if (search_within_footprint(search)) label += ", within the footprint";
+  return label;
+}
+
 Cell scaled(const Table& t, std::size_t r, const std::string& col, double f) {
   const auto v = t.number(r, col);
   return v ? number_cell(*v * f) : Cell{};
@@ -61,13 +74,14 @@ Cell scaled(const Table& t, std::size_t r, const std::string& col, double f) {
 
 // The box plots' data: every mesh, with the search-independent methods in each search's panel.
 Table panels_table(const Table& t) {
-  Table out(std::vector<std::string>{"panel", "object", "orientation_deg", "method",
-                                     "dev_median_mm", "centroid_error_pct", "faces"});
+  const std::string view = view_column(t);
+  Table out(std::vector<std::string>{"panel", "object", view, "method", "dev_median_mm",
+                                     "centroid_error_pct", "faces"});
   for (const auto& panel : panels_of(t))
     for (auto r : rows_where(t, {})) {
       const std::string s = t.text(r, "search");
       if (s != panel && s != "none") continue;
-      out.add_row({panel, t.text(r, "object"), t.text(r, "orientation_deg"), t.text(r, "method"),
+      out.add_row({panel, t.text(r, "object"), t.text(r, view), t.text(r, "method"),
                    scaled(t, r, "dev_median_m", 1000), scaled(t, r, "centroid_error_pct", 1),
                    scaled(t, r, "faces", 1)});
     }
@@ -102,12 +116,14 @@ struct PlausibilityFit {
   Table fit{std::vector<std::string>{"search", "method", "n", "slope", "slope_std", "intercept",
                                      "noise_std", "status"}};
   Table curve{std::vector<std::string>{"search", "x", "mean", "low", "high"}};
-  Table scatter{std::vector<std::string>{"search", "object", "orientation_deg", "plausibility",
-                                         "dev_median_norm"}};
+  Table scatter;
 };
 
 PlausibilityFit plausibility_fit(const Options& o, const Table& t) {
   PlausibilityFit pf;
+  const std::string view = view_column(t);
+  pf.scatter =
+      Table(std::vector<std::string>{"search", "object", view, "plausibility", "dev_median_norm"});
   const auto& depths = o.mesh.poisson_depths;
   pf.method =
       poisson_name(static_cast<int>(*std::max_element(depths.begin(), depths.end())), false);
@@ -118,8 +134,8 @@ PlausibilityFit plausibility_fit(const Options& o, const Table& t) {
                        .present = {"plausibility", "dev_median_norm"}})) {
       x.push_back(*t.number(r, "plausibility"));
       y.push_back(*t.number(r, "dev_median_norm"));
-      pf.scatter.add_row({s, t.text(r, "object"), t.text(r, "orientation_deg"),
-                          number_cell(x.back()), number_cell(y.back())});
+      pf.scatter.add_row(
+          {s, t.text(r, "object"), t.text(r, view), number_cell(x.back()), number_cell(y.back())});
     }
     try {
       const BayesLinearFit f = bayes_linear_fit(x, y);
@@ -144,26 +160,30 @@ PlausibilityFit plausibility_fit(const Options& o, const Table& t) {
 }
 
 void add_figures(const Table& t, const std::string& fit_method, Aggregation& agg) {
+  const std::string view = view_column(t);
+  const std::string per_view = view == "frame" ? "per frame" : "per orientation";
   for (const auto& panel : panels_of(t)) {
-    const std::string label = panel == "shift" ? "shift only" : "shift and orientation";
-    // A box plot per orientation of one column of the panels table, methods side by side.
+    const std::string label = search_label(panel);
+    // A box plot per view (orientation or frame) of one column of the panels table, methods
+    // side by side.
     auto orientation_box = [&](const std::string& name, const std::string& value,
                                const std::string& title, const std::string& ylabel,
                                const std::string& caption) {
       const Json f{{"kind", "box"},
                    {"table", "tables/panels.csv"},
                    {"value", value},
-                   {"group", "orientation_deg"},
+                   {"group", view},
                    {"hue", "method"},
                    {"filter", {{"panel", panel}}},
                    {"title", title + ", " + label},
                    {"ylabel", ylabel}};
       agg.figures.push_back({name + "_" + panel, caption + " (" + label + ").", f.dump()});
     };
-    orientation_box("deviation", "dev_median_mm", "Median mesh deviation per orientation",
+    orientation_box("deviation", "dev_median_mm", "Median mesh deviation " + per_view,
                     "median deviation [mm]",
                     "Per-mesh median deviation of the true surface from each mesh, over all "
-                    "objects, per orientation; symmetry search");
+                    "objects, " +
+                        per_view + "; symmetry search");
     Json bars{{"kind", "bar_ci"},
               {"table", "tables/per_object.csv"},
               {"group", "object"},
@@ -176,10 +196,11 @@ void add_figures(const Table& t, const std::string& fit_method, Aggregation& agg
                            "intervals (" +
                                label + ").",
                            bars.dump()});
-    orientation_box("centroid", "centroid_error_pct", "Centroid error per orientation",
+    orientation_box("centroid", "centroid_error_pct", "Centroid error " + per_view,
                     "centroid error [% of bbox diagonal]",
                     "Distance of each mesh's surface centroid (and the partial cloud's mean) "
-                    "from the true surface centroid, per orientation");
+                    "from the true surface centroid, " +
+                        per_view);
   }
   Json fj{{"kind", "bar_ci"}, {"table", "tables/faces.csv"}, {"group", "method"},
           {"hue", "search"},  {"title", "Faces per mesh"},   {"ylabel", "faces"}};
@@ -272,6 +293,14 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
       "extruded down to the table). "
       "Deviation is the exact distance of uniform samples of the true surface to each mesh "
       "(MeshDev), so a mesh that misses part of the object is penalised there.";
+  if (o.source == Source::kRecorded)
+    agg.notes_markdown +=
+        "\n\nThis run's views are real: every labelled object of the YCB-Video frames, seen by "
+        "the frame's RGB-D camera (its depth where the label image shows the object), on the "
+        "table plane RANSAC finds in the frame. The truth is YCB-Video's model point sample "
+        "(2,621 points) at the annotated pose; its mean stands for the surface centroid and its "
+        "bounding box gives the diagonal. `outliers` is empty: a real view's mismatches are not "
+        "known.";
   return agg;
 }
 

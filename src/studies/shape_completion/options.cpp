@@ -6,14 +6,28 @@ namespace {
 using O = Options;
 
 void declare(OptionSchema<O>& s) {
-  objects::add_objects_key(s, &O::objects);
-  s.add("orientations_deg", {-360, 360},
-        "Turns of each object about the vertical; 0 puts its longest footprint axis parallel to "
-        "the image plane.",
-        &O::orientations_deg);
-  objects::add_view_keys(s, &O::view);
-  s.add_choice("symmetry.searches", {"shift", "shift_orientation"},
-               "Searches compared: the shift only (alpha = 0), and shift and orientation.",
+  s.add_enum("source", {{"synthetic", Source::kSynthetic}, {"recorded", Source::kRecorded}},
+             "Views: synthetic stereo views of `objects` (the thesis's protocol), or the recorded "
+             "YCB-Video frames (every labelled object a real RGB-D view, scored against "
+             "YCB-Video's model points at the annotated pose).",
+             &O::source);
+  s.when("source", "synthetic", [&] {
+    objects::add_objects_key(s, &O::objects);
+    s.add("orientations_deg", {-360, 360},
+          "Turns of each object about the vertical; 0 puts its longest footprint axis parallel "
+          "to the image plane.",
+          &O::orientations_deg);
+    objects::add_view_keys(s, &O::view);
+  });
+  s.when("source", "recorded", [&] {
+    objects::add_real_view_keys(s, &O::recorded);
+    s.add("eval.example_view", {0, 100000}, "Index of the view of the example figure.", &O::eval,
+          &EvalOptions::example_view);
+  });
+  s.add_choice("symmetry.searches", search_names(),
+               "Searches compared: the shift only (alpha = 0), shift and orientation, and the "
+               "same two kept to planes that cut the seen footprint (_footprint; the others "
+               "follow symmetry.within_footprint).",
                &O::searches);
   objects::add_completion_keys(s, "mesh.", &O::completion);
   using M = MeshOptions;
@@ -38,12 +52,16 @@ void declare(OptionSchema<O>& s) {
         "Baseline: triangles with an edge over this times the median edge are dropped.",
         &O::delaunay, &D::edge_factor);
   using E = EvalOptions;
-  s.add("eval.samples", {100, 10000000}, "Uniform samples of the true surface per mesh (MeshDev).",
-        &O::eval, &E::samples);
-  s.add("eval.example_object", {0, 100000}, "Index in `objects` of the example figure.", &O::eval,
-        &E::example_object);
-  s.add("eval.example_orientation", {0, 100000},
-        "Index in `orientations_deg` of the example figure.", &O::eval, &E::example_orientation);
+  s.when("source", "synthetic", [&] {
+    s.add("eval.samples", {100, 10000000},
+          "Uniform samples of the true surface per mesh (MeshDev; recorded views use YCB-Video's "
+          "model points).",
+          &O::eval, &E::samples);
+    s.add("eval.example_object", {0, 100000}, "Index in `objects` of the example figure.", &O::eval,
+          &E::example_object);
+    s.add("eval.example_orientation", {0, 100000},
+          "Index in `orientations_deg` of the example figure.", &O::eval, &E::example_orientation);
+  });
   s.add("output.write_meshes",
         "Write every reconstructed mesh as meshes/<object>/<orientation>_<search>_<method>.ply "
         "(binary PLY, table frame, metres; open in MeshLab).",
@@ -52,9 +70,23 @@ void declare(OptionSchema<O>& s) {
 
 }  // namespace
 
+const std::vector<std::string>& search_names() {
+  static const std::vector<std::string> names{"shift", "shift_orientation", "shift_footprint",
+                                              "shift_orientation_footprint"};
+  return names;
+}
+
+bool search_within_footprint(const std::string& search) {
+  const std::string suffix = "_footprint";
+  return search.size() > suffix.size() &&
+         search.compare(search.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 const OptionSchema<Options>& options() { return declared_once(&declare); }
 
 void check(const Options& o, const Params& p) {
+  if (o.searches.empty()) p.fail("symmetry.searches", "the list is empty");
+  if (o.source == Source::kRecorded) return;  // eval.example_view: checked against the views
   if (o.objects.empty()) p.fail("objects", "the list is empty");
   if (o.orientations_deg.empty()) p.fail("orientations_deg", "the list is empty");
   const auto n_objects = static_cast<std::int64_t>(o.objects.size());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "objects/object_views.hpp"
+#include "objects/real_views.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/shape/completion.hpp"
 #include "tabletop/shape/surface.hpp"
@@ -23,9 +24,20 @@ struct EvalOptions {
   int samples = 20000;  // uniform samples of the true surface per mesh (MeshDev)
   int example_object = 0;
   int example_orientation = 0;
+  int example_view = 0;  // source: recorded
 };
 
+enum class Source { kSynthetic, kRecorded };
+
+/// The searches `symmetry.searches` accepts: shift only, shift and orientation, and both kept to
+/// planes through the seen footprint.
+const std::vector<std::string>& search_names();
+/// Whether a search keeps to the footprint (its name ends in _footprint).
+bool search_within_footprint(const std::string& search);
+
 struct Options {
+  Source source = Source::kSynthetic;
+  objects::RealViewOptions recorded;
   std::vector<std::string> objects = objects::catalogue();  // names or mesh paths
   std::vector<double> orientations_deg{0, 45, 90, 135, 180, 225, 270, 315};
   synth::ObjectViewParams view;

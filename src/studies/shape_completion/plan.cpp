@@ -1,14 +1,15 @@
-// Study 5's trials (thesis ch. 6, sec. 7.3.1). Each trial is one object in one orientation: a
-// partial stereo view, the symmetry search (shift only, and shift and orientation), Poisson
-// meshes at each depth without and with the plausibility as confidence, the Delaunay baseline,
-// and for every mesh its deviation from the true surface (MeshDev), face count and centroid
-// error.
+// Study 5's trials (thesis ch. 6, sec. 7.3.1). Each trial is one object in one orientation (or,
+// with source recorded, one labelled object of a YCB-Video frame): a partial view, the symmetry
+// searches, Poisson meshes at each depth without and with the plausibility as confidence, the
+// Delaunay baseline, and for every mesh its deviation from the true surface (MeshDev), face
+// count and centroid error.
 #include "shape_completion/plan.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "objects/real_views.hpp"
 #include "shape_completion/methods.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/harness/stage_clock.hpp"
@@ -39,8 +40,32 @@ struct Truth {
   std::vector<Eigen::Vector3d> samples;
   Eigen::Vector3d centroid;
   double diagonal = 0;
-  std::int64_t view_outliers = 0;  // pixels of the view with a stereo mismatch
+  Cell view_outliers;  // pixels of the view with a stereo mismatch (synthetic views only)
 };
+
+// One view as every search and mesher sees it, whatever its source.
+struct ViewInput {
+  std::string status = "ok", error;  // a view that cannot be scored (recorded: no table)
+  std::string object, view_label;    // the mesh artifacts' names
+  std::string key_name;              // the view's grid column: orientation_deg | frame
+  Json key_value;
+  std::vector<Eigen::Vector3d> cloud;  // seen points, table frame
+  shape::ViewGeometry geom;
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();  // camera centre, table frame
+  Truth truth;
+};
+
+// The surface samples' centroid and bounding-box diagonal.
+void describe_samples(Truth& t) {
+  Eigen::AlignedBox3d box;
+  t.centroid = Eigen::Vector3d::Zero();
+  for (const auto& q : t.samples) {
+    t.centroid += q;
+    box.extend(q);
+  }
+  t.centroid /= static_cast<double>(std::max<std::size_t>(1, t.samples.size()));
+  t.diagonal = box.diagonal().norm();
+}
 
 std::vector<Cell> object_names(const std::vector<objects::Object>& objs) {
   std::vector<Cell> v;
@@ -48,12 +73,10 @@ std::vector<Cell> object_names(const std::vector<objects::Object>& objs) {
   return v;
 }
 
-class ShapePlan final : public harness::GridPlan {
+class ShapePlan : public harness::GridPlan {
  public:
-  ShapePlan(const Options& o, const harness::RunEnv& env, std::vector<objects::Object> objs)
-      : GridPlan(TrialGrid()
-                     .add("object", object_names(objs))
-                     .add("orientation_deg", o.orientations_deg),
+  ShapePlan(const Options& o, const harness::RunEnv& env, TrialGrid grid)
+      : GridPlan(std::move(grid),
                  {.inner_keys = {"search", "method"},
                   .results = {"mesh_status",        "points",
                               "outliers",           "outliers_removed",
@@ -71,40 +94,28 @@ class ShapePlan final : public harness::GridPlan {
                  false),
         o_(o),
         seed_(env.seed),
-        objects_(std::move(objs)),
         meshers_(meshers(o)) {}
 
   TrialOutput run_trial(std::size_t i) const override {
-    const auto [object, orientation] = grid().split<2>(i);
-    const objects::Object& obj = objects_[object];
-    const double yaw_deg = o_.orientations_deg[orientation];
     TrialOutput out;
     harness::StageClock clock(out);
-    const TriangleMesh truth_mesh =
-        transformed(obj.mesh, synth::table_pose(obj.mesh, yaw_deg * kPi / 180));
-    Rng view_rng = Rng::derive(seed_, "shape-completion/view", i);
-    const synth::ObjectView view = synth::render_object_view(truth_mesh, o_.view, view_rng);
-    clock.lap("render");
-    Truth truth;
-    Rng eval_rng = Rng::derive(seed_, "shape-completion/eval", i);
-    truth.samples =
-        shape::sample_surface(truth_mesh, static_cast<std::size_t>(o_.eval.samples), eval_rng);
-    truth.centroid = surface_centroid(truth_mesh);
-    truth.diagonal = bounding_box(truth_mesh).diagonal().norm();
-    for (auto q : view.is_outlier) truth.view_outliers += q;
-    clock.lap("truth_samples");
-
-    const bool example = static_cast<int>(object) == o_.eval.example_object &&
-                         static_cast<int>(orientation) == o_.eval.example_orientation;
+    const ViewInput view = prepare(i, clock);
+    if (view.status != "ok") {
+      out.status = view.status;
+      out.error = view.error;
+      return out;
+    }
+    const Truth& truth = view.truth;
+    const bool example = is_example(i);
     Json example_meshes = Json::object();
     std::ostringstream example_points;
     auto keep = [&](const std::string& search, const std::string& method, const TriangleMesh& m) {
       if (o_.write_meshes && !m.faces.empty())
-        out.artifacts["meshes/" + obj.name + "/" + number_label(yaw_deg) + "_" + search + "_" +
+        out.artifacts["meshes/" + view.object + "/" + view.view_label + "_" + search + "_" +
                       method + ".ply"] = io::ply_bytes(m);
     };
 
-    out.rows.push_back(cloud_row(view, truth).cells());
+    out.rows.push_back(cloud_row(view.cloud, truth).cells());
     // The seen points after the outlier removal every method starts from.
     const std::vector<std::size_t> kept =
         shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
@@ -124,16 +135,16 @@ class ShapePlan final : public harness::GridPlan {
       if (example) example_meshes[m.name] = mesh_json(mesh);
     }
 
-    const shape::ViewGeometry geom = objects::view_geometry(view);
-    const Eigen::Vector3d eye = view.camera.table_from_camera.translation();
     const int min_depth = o_.mesh.poisson_depths.empty()
                               ? 0
                               : static_cast<int>(*std::min_element(o_.mesh.poisson_depths.begin(),
                                                                    o_.mesh.poisson_depths.end()));
     for (const auto& search : o_.searches) {
       shape::CompletionParams cp = o_.completion;
-      cp.symmetry.shift_only = search == "shift";
-      const shape::Completion c = shape::complete_by_symmetry(view.cloud, geom, eye, cp);
+      cp.symmetry.shift_only = search == "shift" || search == "shift_footprint";
+      cp.symmetry.within_footprint =
+          cp.symmetry.within_footprint || search_within_footprint(search);
+      const shape::Completion c = shape::complete_by_symmetry(view.cloud, view.geom, view.eye, cp);
       clock.lap("symmetry_" + search);
       const bool shown = example && search == o_.searches.back();
       if (shown && c.status == "ok") example_points << points_csv(c);
@@ -156,28 +167,35 @@ class ShapePlan final : public harness::GridPlan {
     }
     if (example) {
       out.artifacts["example/points.csv"] = example_points.str();
-      Json ex{{"object", obj.name},
-              {"orientation_deg", yaw_deg},
-              {"search", o_.searches.back()},
-              {"meshes", example_meshes}};
+      Json ex{{"object", view.object}};
+      ex[view.key_name] = view.key_value;
+      ex["search"] = o_.searches.back();
+      ex["meshes"] = example_meshes;
       out.artifacts["example/meshes.json"] = ex.dump() + "\n";
     }
     return out;
   }
 
+ protected:
+  virtual ViewInput prepare(std::size_t i, harness::StageClock& clock) const = 0;
+  virtual bool is_example(std::size_t i) const = 0;
+
+  Options o_;
+  std::uint64_t seed_;
+
  private:
   // The partial cloud's own centroid: what a grasp planner without completion would use.
-  Row cloud_row(const synth::ObjectView& view, const Truth& truth) const {
+  Row cloud_row(const std::vector<Eigen::Vector3d>& cloud, const Truth& truth) const {
     Row r = row();
     r["search"] = std::string("none");
     r["method"] = std::string("cloud");
-    r["mesh_status"] = std::string(view.cloud.empty() ? "empty_cloud" : "ok");
-    r["points"] = static_cast<std::int64_t>(view.cloud.size());
+    r["mesh_status"] = std::string(cloud.empty() ? "empty_cloud" : "ok");
+    r["points"] = static_cast<std::int64_t>(cloud.size());
     r["outliers"] = truth.view_outliers;
-    if (!view.cloud.empty()) {
+    if (!cloud.empty()) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (const auto& q : view.cloud) c += q;
-      c /= static_cast<double>(view.cloud.size());
+      for (const auto& q : cloud) c += q;
+      c /= static_cast<double>(cloud.size());
       r["centroid_error_pct"] = number_cell(100 * (c - truth.centroid).norm() / truth.diagonal);
     }
     r["bbox_diagonal_m"] = number_cell(truth.diagonal);
@@ -241,17 +259,110 @@ class ShapePlan final : public harness::GridPlan {
     return csv.str();
   }
 
-  Options o_;
-  std::uint64_t seed_;
-  std::vector<objects::Object> objects_;
   std::vector<Mesher> meshers_;
+};
+
+// The thesis's protocol: every object in every orientation, seen by the synthetic stereo
+// camera, scored against uniform samples of its mesh.
+class SyntheticPlan final : public ShapePlan {
+ public:
+  SyntheticPlan(const Options& o, const harness::RunEnv& env, std::vector<objects::Object> objs)
+      : ShapePlan(o, env,
+                  TrialGrid()
+                      .add("object", object_names(objs))
+                      .add("orientation_deg", o.orientations_deg)),
+        objects_(std::move(objs)) {}
+
+ protected:
+  ViewInput prepare(std::size_t i, harness::StageClock& clock) const override {
+    const auto [object, orientation] = grid().split<2>(i);
+    const objects::Object& obj = objects_[object];
+    const double yaw_deg = o_.orientations_deg[orientation];
+    const TriangleMesh truth_mesh =
+        transformed(obj.mesh, synth::table_pose(obj.mesh, yaw_deg * kPi / 180));
+    Rng view_rng = Rng::derive(seed_, "shape-completion/view", i);
+    const synth::ObjectView view = synth::render_object_view(truth_mesh, o_.view, view_rng);
+    clock.lap("render");
+    ViewInput in;
+    in.object = obj.name;
+    in.view_label = number_label(yaw_deg);
+    in.key_name = "orientation_deg";
+    in.key_value = yaw_deg;
+    in.cloud = view.cloud;
+    in.geom = objects::view_geometry(view);
+    in.eye = view.camera.table_from_camera.translation();
+    Rng eval_rng = Rng::derive(seed_, "shape-completion/eval", i);
+    in.truth.samples =
+        shape::sample_surface(truth_mesh, static_cast<std::size_t>(o_.eval.samples), eval_rng);
+    in.truth.centroid = surface_centroid(truth_mesh);
+    in.truth.diagonal = bounding_box(truth_mesh).diagonal().norm();
+    std::int64_t outliers = 0;
+    for (auto q : view.is_outlier) outliers += q;
+    in.truth.view_outliers = outliers;
+    clock.lap("truth_samples");
+    return in;
+  }
+
+  bool is_example(std::size_t i) const override {
+    const auto [object, orientation] = grid().split<2>(i);
+    return static_cast<int>(object) == o_.eval.example_object &&
+           static_cast<int>(orientation) == o_.eval.example_orientation;
+  }
+
+ private:
+  std::vector<objects::Object> objects_;
+};
+
+// The YCB-Video frames: every labelled object is a real view (the frame's depth and labels),
+// scored against YCB-Video's model points at the annotated pose.
+class RecordedPlan final : public ShapePlan {
+ public:
+  RecordedPlan(const Options& o, const harness::RunEnv& env, objects::RealViews v)
+      : ShapePlan(o, env, objects::real_view_grid(v)), views_(std::move(v)) {}
+
+ protected:
+  ViewInput prepare(std::size_t i, harness::StageClock& clock) const override {
+    const std::uint64_t plane_seed =
+        Rng::derive(seed_, "shape-completion/table", views_.views[i].first).next_u64();
+    objects::RealView rv =
+        objects::prepare_real_view(views_, i, o_.recorded.table_inlier_m, plane_seed);
+    clock.lap("segment");
+    ViewInput in;
+    in.status = rv.status;
+    in.error = rv.error;
+    in.object = views_.model_names[rv.model];
+    in.view_label = views_.frames[views_.views[i].first].id;
+    in.key_name = "frame";
+    in.key_value = in.view_label;
+    if (rv.status != "ok") return in;
+    in.cloud = std::move(rv.cloud);
+    in.geom = std::move(rv.geom);
+    in.eye = rv.table_from_camera.translation();
+    for (const auto& q : views_.model_points[rv.model]) in.truth.samples.push_back(rv.truth * q);
+    describe_samples(in.truth);
+    return in;
+  }
+
+  bool is_example(std::size_t i) const override {
+    return static_cast<int>(i) == o_.eval.example_view;
+  }
+
+ private:
+  objects::RealViews views_;
 };
 
 }  // namespace
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
-  return std::make_unique<ShapePlan>(o, env, objects::load(o.objects, env, p));
+  if (o.source == Source::kRecorded) {
+    objects::RealViews v = objects::read_real_views(o.recorded, env, p);
+    check_index(p, "eval.example_view", o.eval.example_view,
+                static_cast<std::int64_t>(v.views.size()), "an index of the views",
+                std::to_string(v.views.size()) + " views");
+    return std::make_unique<RecordedPlan>(o, env, std::move(v));
+  }
+  return std::make_unique<SyntheticPlan>(o, env, objects::load(o.objects, env, p));
 }
 
 }  // namespace tabletop::studies::shape_completion
