@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -18,7 +19,9 @@ struct BadConfig {
   std::string name;
   std::string yaml;                // the config file's text
   std::vector<std::string> extra;  // extra command-line arguments
-  std::string message;             // expected error; "FILE" stands for the config's path
+  std::string message;             // expected error; "FILE" stands for the config's path, "DATA"
+                                   // for the data root
+  bool needs_data = false;         // skipped without the recorded data
 };
 
 // Test names in ctest show the case's name, not its bytes.
@@ -34,6 +37,9 @@ class BadConfigTest : public ::testing::TestWithParam<BadConfig> {};
 
 TEST_P(BadConfigTest, FailsWithOneExactLineAndStatus2) {
   const BadConfig& c = GetParam();
+  const fs::path data = test_data_root();
+  if (c.needs_data && !fs::exists(data / "ycb_video"))
+    GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
   const fs::path dir = fresh_dir("badcfg_" + c.name);
   const fs::path cfg = dir / "bad.yaml";
   write_text(cfg, c.yaml);
@@ -41,7 +47,9 @@ TEST_P(BadConfigTest, FailsWithOneExactLineAndStatus2) {
   args.insert(args.end(), c.extra.begin(), c.extra.end());
   const CliResult r = run_tabletop(args, dir / "io");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err, "tabletop: error: " + replace_all(c.message, "FILE", cfg.string()) + "\n");
+  const std::string expected = replace_all(replace_all(c.message, "FILE", cfg.string()), "DATA",
+                                           fs::weakly_canonical(data).string());
+  EXPECT_EQ(r.err, "tabletop: error: " + expected + "\n");
   EXPECT_EQ(r.out, "");
   EXPECT_FALSE(fs::exists(dir / "results")) << "a run directory was created";
 }
@@ -174,7 +182,28 @@ INSTANTIATE_TEST_SUITE_P(
                   "box_cereal_lying, box_tea, can, can_lying, bottle, bottle_lying, cup, mug, "
                   "YcbBanana, YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, "
                   "YcbMustardBottle, YcbPottedMeatCan, YcbPowerDrill, YcbScissors, "
-                  "YcbTomatoSoupCan) or a mesh file (.obj, .ply, .stl, .off)"},
+                  "YcbTomatoSoupCan), ycb_video/<model> or a mesh file (.obj, .ply, .stl, .off)"},
+        BadConfig{"shape_ycb_video_model_missing",
+                  "study: shape-completion\nobjects: [ycb_video/999_nothing]\n",
+                  {},
+                  "FILE:2: objects: 'ycb_video/999_nothing': no YCB-Video model "
+                  "DATA/ycb_video/models/999_nothing/points.xyz",
+                  true},
+        BadConfig{
+            "shape_recorded_dir_missing",
+            "study: shape-completion\nsource: recorded\nrecorded:\n  dir: /nonexistent/ycbv\n",
+            {},
+            "FILE:4: recorded.dir: '/nonexistent/ycbv' has no frames/ and models/ folders"},
+        BadConfig{"shape_recorded_orientations_unused",
+                  "study: shape-completion\nsource: recorded\norientations_deg: [0]\n",
+                  {},
+                  "FILE:3: orientations_deg: is set but unused: it applies only when source is "
+                  "'synthetic', and source is 'recorded'"},
+        BadConfig{"shape_recorded_example_view",
+                  "study: shape-completion\nsource: recorded\neval:\n  example_view: 7\n",
+                  {},
+                  "FILE:4: eval.example_view: 7 is not an index of the views (7 views)",
+                  true},
         BadConfig{"shape_object_twice",
                   "study: shape-completion\nobjects: [box_tea, box_tea]\n",
                   {},

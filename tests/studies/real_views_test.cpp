@@ -6,12 +6,17 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 
 #include "../data_root.hpp"
 #include "objects/object_views.hpp"
 #include "objects/real_views.hpp"
+#include "shape_completion/options.hpp"
+#include "tabletop/core/error.hpp"
+#include "tabletop/core/mesh.hpp"
 #include "tabletop/core/options.hpp"
 #include "tabletop/shape/completion.hpp"
+#include "tabletop/shape/mesh_deviation.hpp"
 
 namespace tabletop::studies::objects {
 namespace {
@@ -101,6 +106,59 @@ TEST(RealViews, TheFootprintSearchKeepsTheFoamBrickInsideItsFootprint) {
   // ... while the unrestricted search's best plane (8 cm off, at the edge of the range) mirrors
   // it beside the brick, out of the image: the failure the restriction removes.
   EXPECT_LT(mirrored_share(false), 0.2);
+}
+
+}  // namespace
+}  // namespace tabletop::studies::objects
+
+namespace tabletop::studies::objects {
+namespace {
+
+// YCB-Video's models are point samples: the catalogue meshes them by Poisson with outward
+// normals. For convex ones (cans, boxes, a bottle) the mesh passes through the samples, does not
+// bulge past them, and encloses the volume of the shape they outline.
+TEST(YcbVideoObjects, TheModelSamplesAreMeshedThroughThemselves) {
+  const fs::path root = tabletop::testing::test_data_root();
+  if (!fs::exists(root / "ycb_video/models"))
+    GTEST_SKIP() << "recorded data absent; set TABLETOP_DATA";
+  harness::RunEnv env;
+  env.data_root = root;
+  const Params p;
+  const std::map<std::string, double> hull_cm3{{"002_master_chef_can", 1126.5},
+                                               {"003_cracker_box", 2291.8},
+                                               {"005_tomato_soup_can", 352.3},
+                                               {"006_mustard_bottle", 692.6}};
+  for (const auto& [name, unused] : hull_cm3) {
+    const auto objs = load({"ycb_video/" + name}, env, p);
+    ASSERT_EQ(objs.front().name, name);
+    EXPECT_EQ(objs.front().source, "ycb_video");
+    const TriangleMesh& m = objs.front().mesh;
+    const auto pts = io::read_xyz_points(root / "ycb_video/models" / name / "points.xyz");
+    const shape::DeviationStats d = shape::summarize_distances(shape::distances_to_mesh(pts, m));
+    EXPECT_LT(d.median, 0.0005) << name;
+    EXPECT_LT(d.max, 0.006) << name;
+    Eigen::AlignedBox3d box;
+    for (const auto& q : pts) box.extend(q);
+    const Eigen::AlignedBox3d mb = bounding_box(m);
+    EXPECT_LT((box.min() - mb.min()).maxCoeff(), 0.01) << name;
+    EXPECT_LT((mb.max() - box.max()).maxCoeff(), 0.01) << name;
+    // Inside the samples' convex hull (volumes by SciPy's ConvexHull: 1126.5, 2291.8, 352.3
+    // and 692.6 cm^3), and for the convex can and box within 15% of it (recessed lids, rounded
+    // edges); the bottle's shoulders and cap are concave.
+    const double hull = hull_cm3.at(name) * 1e-6, v = signed_volume(m);
+    EXPECT_LE(v, 1.01 * hull) << name;
+    EXPECT_GE(v, (name == "006_mustard_bottle" ? 0.7 : 0.85) * hull) << name;
+  }
+  try {
+    const Params bad = resolve_params_text(shape_completion::options().params(),
+                                           "objects: [ycb_video/999_nothing]\n", "t.yaml", {});
+    load({"ycb_video/999_nothing"}, env, bad);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("objects: 'ycb_video/999_nothing': no YCB-Video model"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

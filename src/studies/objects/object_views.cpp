@@ -4,8 +4,11 @@
 #include <cctype>
 #include <filesystem>
 
+#include "tabletop/core/console_capture.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/io/mesh_io.hpp"
+#include "tabletop/io/ycb_video.hpp"
+#include "tabletop/shape/surface.hpp"
 #include "tabletop/synth/household_meshes.hpp"
 
 namespace tabletop::studies::objects {
@@ -38,6 +41,25 @@ TriangleMesh procedural_mesh(const std::string& name) {
   throw std::logic_error("no procedural object " + name);
 }
 
+// YCB-Video's models are point samples (2,621 per model): meshed once by Poisson at depth 7
+// with PCA normals (16 neighbours) turned away from the sample's centroid. Right for convex
+// shapes (cans, boxes, bottles); a concave part (a mug's inside, a bowl) gets inward normals
+// turned out, so its mesh is a rough hull there.
+constexpr const char* kYcbVideoPrefix = "ycb_video/";
+
+TriangleMesh ycb_video_mesh(const fs::path& points_file) {
+  const std::vector<Eigen::Vector3d> pts = io::read_xyz_points(points_file);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& q : pts) c += q;
+  c /= static_cast<double>(pts.size());
+  std::vector<Eigen::Vector3d> normals = shape::estimate_normals(pts, 16, c);
+  for (auto& n : normals) n = -n;  // estimate_normals faces the centroid: turn them outwards
+  shape::PoissonParams pp;
+  pp.depth = 7;
+  const ConsoleCapture quiet;  // PCL's Poisson prints "Vertex pair not in list" for some models
+  return shape::poisson_mesh(pts, normals, {}, pp);
+}
+
 bool is_mesh_path(const std::string& s) {
   std::string ext = fs::path(s).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -66,6 +88,16 @@ std::vector<Object> load(const std::vector<std::string>& entries, const harness:
                         " needs the data root (ycb_meshes/); none found: pass --data-root or set "
                         "TABLETOP_DATA");
       o = {entry, "ycb", io::read_mesh(env.data_root / "ycb_meshes" / entry / "mesh.obj")};
+    } else if (entry.rfind(kYcbVideoPrefix, 0) == 0) {
+      const std::string model = entry.substr(std::string(kYcbVideoPrefix).size());
+      if (env.data_root.empty())
+        throw DataError("objects: " + entry +
+                        " needs the data root (ycb_video/models/); none found: pass --data-root or "
+                        "set TABLETOP_DATA");
+      const fs::path file = env.data_root / "ycb_video/models" / model / "points.xyz";
+      if (model.empty() || model.find('/') != std::string::npos || !fs::exists(file))
+        p.fail("objects", "'" + entry + "': no YCB-Video model " + file.string());
+      o = {model, "ycb_video", ycb_video_mesh(file)};
     } else if (is_mesh_path(entry)) {
       o = {fs::path(entry).stem().string(), "file", io::read_mesh(entry)};
     } else {
@@ -73,7 +105,7 @@ std::vector<Object> load(const std::vector<std::string>& entries, const harness:
       for (const auto& v : {kProcedural, kYcb})
         for (const auto& n : v) known += (known.empty() ? "" : ", ") + n;
       p.fail("objects", "'" + entry + "' is not a known object (" + known +
-                            ") or a mesh file (.obj, .ply, .stl, .off)");
+                            "), ycb_video/<model> or a mesh file (.obj, .ply, .stl, .off)");
     }
     try {
       check_mesh(o.mesh, o.name);

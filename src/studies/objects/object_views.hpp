@@ -15,7 +15,7 @@ namespace tabletop::studies::objects {
 
 struct Object {
   std::string name;    // the trials' object column
-  std::string source;  // procedural | ycb | file
+  std::string source;  // procedural | ycb | ycb_video | file
   TriangleMesh mesh;   // object frame as given
 };
 
@@ -24,8 +24,10 @@ std::vector<std::string> catalogue();
 inline const char* kObjectsDoc =
     "Objects: procedural (box_cereal, box_cereal_lying, box_tea, can, can_lying, bottle, "
     "bottle_lying, cup, mug), the YCB scans by name (YcbBanana, YcbCrackerBox, ... read from "
-    "<data root>/ycb_meshes/<name>/mesh.obj), or a mesh file path (.obj, .ply, .stl, .off, "
-    "metres; relative to the working directory).";
+    "<data root>/ycb_meshes/<name>/mesh.obj), a YCB-Video model as ycb_video/<model> (e.g. "
+    "ycb_video/002_master_chef_can: its 2,621-point sample under <data root>/ycb_video/models/, "
+    "meshed by Poisson at depth 7 with outward normals; right for convex shapes), or a mesh "
+    "file path (.obj, .ply, .stl, .off, metres; relative to the working directory).";
 
 /// `objects`, filling the std::vector<std::string> at `path` (names or mesh paths; its default,
 /// the field's, is the whole catalogue).
