@@ -73,9 +73,10 @@ Kinds (keys required unless marked optional):
     mirrored points (grey, dark = plausible), one panel per mesh.
 ``grasp_maps``: ``maps`` (JSON ``{"images": {name: {"class", "image" (a
     binary PPM path), "cols", "rows", "patch_px", "models": {model: {"p":
-    [cols x rows values, null = not scored], "top": [[x, y], ...]}}}}}``),
-    ``title``.  One row per image, one column per model: the image, the
-    probabilities as a translucent colour map, the best points as crosses.
+    [cols x rows values, null = not scored], "top": [[x, y], ...]}}; optional
+    "truth": [[x, y], ...]}}}``), ``title``.  One row per image, one column per
+    model: the image, the probabilities as a translucent colour map, the best
+    points as crosses, the labelled grasp points ("truth") as green dots.
 ``curves``: ``table``, ``x``, ``y``, ``series``, ``title``, ``xlabel``,
     ``ylabel``; optional ``low`` and ``high`` (columns of a band drawn around
     each line), ``facet`` (one panel per value, side by side, shared axes),
@@ -806,6 +807,11 @@ def draw_grasp_maps(run, spec):
                 ax.imshow(np.ma.masked_invalid(grid), cmap="jet", vmin=0, vmax=1,
                           alpha=0.45, interpolation="nearest",
                           extent=(c0 * px, c1 * px, r1 * px, r0 * px))
+                truth = entry.get("truth", [])
+                if truth:
+                    ax.scatter([t[0] * scale for t in truth], [t[1] * scale for t in truth],
+                               marker="o", s=10, color="lime", edgecolors="black",
+                               linewidths=0.4)
                 top = m.get("top", [])
                 if top:
                     ax.scatter([t[0] * scale for t in top], [t[1] * scale for t in top],

@@ -130,11 +130,14 @@ std::vector<GraspRectangle> read_cornell_grasps(const fs::path& path) {
   return out;
 }
 
-std::vector<LabelledImage> load_jacquard(const fs::path& dir) {
+namespace {
+
+// Every regular file under `dir` whose name ends in `suffix`, sorted. Folders may be symbolic
+// links (e.g. one link per object): followed, each real folder and file once, so a link cycle
+// neither loops nor duplicates a view.
+std::vector<fs::path> files_ending(const fs::path& dir, const std::string& suffix) {
   if (!fs::is_directory(dir)) fail(dir, "not a directory");
-  std::vector<fs::path> rgbs;
-  // Folders may be symbolic links (e.g. one link per object): followed, each real folder and
-  // file once, so a link cycle neither loops nor duplicates a view.
+  std::vector<fs::path> found;
   std::set<fs::path> seen_dirs{fs::canonical(dir)}, seen_files;
   for (auto it =
            fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink);
@@ -147,12 +150,20 @@ std::vector<LabelledImage> load_jacquard(const fs::path& dir) {
       continue;
     }
     const std::string name = it->path().filename().string();
-    if (it->is_regular_file() && name.size() > 8 &&
-        name.compare(name.size() - 8, 8, "_RGB.png") == 0 && seen_files.insert(real).second)
-      rgbs.push_back(it->path());
+    if (it->is_regular_file() && name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        seen_files.insert(real).second)
+      found.push_back(it->path());
   }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace
+
+std::vector<LabelledImage> load_jacquard(const fs::path& dir) {
+  const std::vector<fs::path> rgbs = files_ending(dir, "_RGB.png");
   if (rgbs.empty()) fail(dir, "no Jacquard views (*_RGB.png) found");
-  std::sort(rgbs.begin(), rgbs.end());
   std::vector<LabelledImage> out;
   for (const auto& rgb : rgbs) {
     const std::string file = rgb.filename().string();
@@ -188,6 +199,14 @@ LabelledImage load_cornell(const fs::path& rgb_png) {
   if (!fs::exists(pos)) fail(pos, "no such grasp file");
   li.grasps = read_cornell_grasps(pos);
   return li;
+}
+
+std::vector<LabelledImage> load_cornell_dir(const fs::path& dir) {
+  std::vector<LabelledImage> out;
+  for (const auto& rgb : files_ending(dir, "r.png"))
+    if (rgb.filename().string().rfind("pcd", 0) == 0) out.push_back(load_cornell(rgb));
+  if (out.empty()) fail(dir, "no Cornell images (pcdNNNNr.png) found");
+  return out;
 }
 
 }  // namespace tabletop::io

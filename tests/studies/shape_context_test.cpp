@@ -1,11 +1,16 @@
 // The shape-context study through the `tabletop` command: the CI config runs, every training
 // set has a row per model with a valid ROC, and the results do not depend on --jobs.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "tabletop/core/table.hpp"
+#include "tabletop/grasp/backdrop.hpp"
+#include "tabletop/io/grasp_images.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -81,6 +86,17 @@ TEST(ShapeContextJacquard, ModelsTrainedOnSyntheticImagesScoreTheJacquardViews) 
     EXPECT_GT(*t.number(k, "test_positives"), 0.0);
     EXPECT_GE(*t.number(k, "auc"), 0.0);
   }
+  // The probability maps on the first view of each of the 6 objects, with their grasp points.
+  const fs::path run = root / "out/shape-context/jacquard";
+  EXPECT_TRUE(fs::exists(run / "figures/view_maps_mugs_cups.png"));
+  const auto maps = nlohmann::json::parse(slurp(run / "example/view_maps_mugs_cups.json"));
+  ASSERT_EQ(maps["images"].size(), 6u);
+  for (const auto& [name, entry] : maps["images"].items()) {
+    EXPECT_EQ(name.rfind("0_", 0), 0u) << name;  // each object's first view
+    EXPECT_GT(entry["truth"].size(), 10u) << name;
+    EXPECT_EQ(entry["models"].size(), 4u) << name;
+    EXPECT_TRUE(fs::exists(run / entry["image"].get<std::string>())) << name;
+  }
   // A missing folder is a one-line error before anything runs.
   const CliResult bad = run_tabletop(
       {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/jacquard.yaml").string(),
@@ -89,6 +105,73 @@ TEST(ShapeContextJacquard, ModelsTrainedOnSyntheticImagesScoreTheJacquardViews) 
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.err, "tabletop: error: /nonexistent/jacquard: not a directory\n");
   EXPECT_FALSE(fs::exists(root / "out2"));
+}
+
+// Cornell's photograph (a remote control on a white board): the backdrop rule finds the remote,
+// every labelled grasp centre lies on it, and the study tests the models on its patches.
+TEST(ShapeContextCornell, TheBackdropMaskHoldsTheGraspsAndTheStudyScoresThem) {
+  const fs::path src = data_root() / "grasp_images/cornell";
+  if (!fs::exists(src)) GTEST_SKIP() << "recorded data absent (" << src << "); set TABLETOP_DATA";
+  const auto views = io::load_cornell_dir(src);
+  ASSERT_EQ(views.size(), 1u);
+  const Mask m = grasp::object_on_backdrop(views[0].image);
+  std::size_t area = 0;
+  for (auto v : m.data) area += v;
+  // The remote: about 40 x 105 px of the 640 x 480 image (by eye), not the board or the floor.
+  EXPECT_GT(area, 2000u);
+  EXPECT_LT(area, 8000u);
+  ASSERT_EQ(views[0].grasps.size(), 4u);
+  for (const auto& g : views[0].grasps)
+    EXPECT_TRUE(m.at(static_cast<int>(std::lround(g.centre.x())),
+                     static_cast<int>(std::lround(g.centre.y()))))
+        << g.centre.transpose();
+  const fs::path root = fresh_dir("sc_cornell_" + std::to_string(::getpid()));
+  const CliResult r = run_tabletop(
+      {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/cornell.yaml").string(),
+       "--out", (root / "out").string(), "--data-root", data_root().string(), "-q", "--set",
+       "training_sets=[mugs_cups]", "--set", "images.train_per_class=3", "--set", "svm.log2_c=[1]",
+       "--set", "svm.log2_gamma=[-7]", "--set", "repeat.images_per_class=0"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run = root / "out/shape-context/cornell";
+  const Table t = Table::from_csv(slurp(run / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 4u);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(t.text(k, "status"), "ok");
+    EXPECT_EQ(*t.number(k, "test_positives"), 4.0);  // one patch per grasp centre here
+    EXPECT_GT(*t.number(k, "test_patches"), 20.0);
+  }
+  EXPECT_TRUE(fs::exists(run / "figures/view_maps_mugs_cups.png"));
+}
+
+// Leave one object out on two objects (a folder of links to their views): one trial per
+// object, each with the probability maps of its own first view and no synthetic maps (an
+// earlier version named figures of synthetic maps it never wrote).
+TEST(ShapeContextJacquard, LeaveOneObjectOutMapsTheHeldOutViews) {
+  const fs::path src = data_root() / "grasp_images/jacquard";
+  if (!fs::exists(src)) GTEST_SKIP() << "recorded data absent (" << src << "); set TABLETOP_DATA";
+  const fs::path root = fresh_dir("sc_loo_" + std::to_string(::getpid()));
+  const std::vector<std::string> objects{"1a9fa4c269cfcc1b738e43095496b061",
+                                         "2206259551e94d263321831d2245cf06"};
+  for (const auto& o : objects) fs::create_directory_symlink(src / o, root / o);
+  const CliResult r = run_tabletop(
+      {"run",
+       (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/jacquard-loo.yaml").string(),
+       "--out", (root / "out").string(), "-q", "--set", "jacquard.dir=" + root.string(), "--set",
+       "svm.log2_c=[1]", "--set", "svm.log2_gamma=[-7]", "--set", "models=[OrigLog, SCSVM]"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("plot.py failed"), std::string::npos) << r.err;
+  const fs::path run = root / "out/shape-context/jacquard-loo";
+  const Table t = Table::from_csv(slurp(run / "trials.csv"), "trials.csv");
+  ASSERT_EQ(t.size(), 2u * 2u);
+  for (const auto& o : objects) {
+    EXPECT_TRUE(fs::exists(run / ("figures/view_maps_" + o + ".png"))) << o;
+    EXPECT_FALSE(fs::exists(run / ("figures/maps_" + o + ".png"))) << o;
+    const auto maps = nlohmann::json::parse(slurp(run / ("example/view_maps_" + o + ".json")));
+    ASSERT_EQ(maps["images"].size(), 1u);
+    EXPECT_TRUE(maps["images"].contains("0_" + o));
+  }
 }
 
 }  // namespace

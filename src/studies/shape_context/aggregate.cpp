@@ -49,7 +49,27 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
                                s + ").",
                            f.dump()});
   }
-  if (o.map_images_per_class == 0 || o.repeat_images_per_class == 0) return;
+  const bool jacquard = o.test_images == TestImages::kJacquard;
+  const bool cornell = o.test_images == TestImages::kCornell;
+  if ((jacquard || cornell) && o.map_test_views > 0)
+    for (const auto& s : sets) {
+      Json f{{"kind", "grasp_maps"},
+             {"maps", "example/view_maps_" + s + ".json"},
+             {"title", std::string(cornell ? "Grasp probability on the Cornell images, "
+                                           : "Grasp probability on the Jacquard views, ") +
+                           std::string(o.jacquard_protocol == JacquardProtocol::kTransfer
+                                           ? "training set "
+                                           : "held-out object ") +
+                           s}};
+      agg.figures.push_back(
+          {"view_maps_" + s,
+           "Each model's grasp probability per patch (colour) and its best points (crosses) on "
+           "the recorded test views; dots: the labelled grasp points (rectangle centres).",
+           f.dump()});
+    }
+  // Leave one object out trains on Jacquard alone: no synthetic repeatability images.
+  const bool loo = jacquard && o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut;
+  if (o.map_images_per_class == 0 || o.repeat_images_per_class == 0 || loo) return;
   for (const auto& s : sets) {
     Json f{{"kind", "grasp_maps"},
            {"maps", "example/maps_" + s + ".json"},

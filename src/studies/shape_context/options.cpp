@@ -17,9 +17,11 @@ void declare(OptionSchema<O>& s) {
   s.add("images.train_per_class", {1, 100000}, "Synthetic training images per class.",
         &O::train_per_class);
   s.add_enum("test_images",
-             {{"synthetic", TestImages::kSynthetic}, {"jacquard", TestImages::kJacquard}},
-             "Test on synthetic images of the training set's classes, or on the Jacquard "
-             "sample (other objects: generalisation).",
+             {{"synthetic", TestImages::kSynthetic},
+              {"jacquard", TestImages::kJacquard},
+              {"cornell", TestImages::kCornell}},
+             "Test on synthetic images of the training set's classes, on the Jacquard sample, or "
+             "on Cornell images (other objects, real or rendered: generalisation).",
              &O::test_images);
   s.when("test_images", "synthetic", [&] {
     s.add("images.test_per_class", {1, 100000}, "Synthetic test images per class.",
@@ -45,6 +47,22 @@ void declare(OptionSchema<O>& s) {
                "object (the views' id after the first '_'), trained on the other objects' "
                "views and tested on its own (training_sets is then not used).",
                &O::jacquard_protocol);
+    s.add("jacquard.map_views", {0, 1000},
+          "Jacquard test views per object shown in the probability-map figures, with their "
+          "grasp points (0: none).",
+          &O::map_test_views);
+  });
+  s.when("test_images", "cornell", [&] {
+    s.add("cornell.dir",
+          "Cornell images (pcdNNNNr.png with pcdNNNNcpos.txt, searched recursively); relative "
+          "paths are under the data root. The dataset has no masks: the object is the largest "
+          "dark region the bright backdrop encloses (grasp/backdrop.hpp). Positives: patches "
+          "holding a rectangle's centre.",
+          &O::cornell_dir);
+    s.add("cornell.map_views", {0, 1000},
+          "Cornell images shown in the probability-map figures, with their grasp points (0: "
+          "none).",
+          &O::map_test_views);
   });
   using P = PatchOptions;
   s.add("patches.positive_fraction", {0.01, 1.0},

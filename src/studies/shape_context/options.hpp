@@ -11,7 +11,7 @@
 
 namespace tabletop::studies::shape_context {
 
-enum class TestImages { kSynthetic, kJacquard };
+enum class TestImages { kSynthetic, kJacquard, kCornell };
 /// What is positive in a Jacquard view: patches holding a grasp rectangle's centre (the grasp
 /// points), or patches mostly inside the union of the rectangles (which cover most of the object).
 enum class JacquardLabel { kCentres, kRectangles };
@@ -37,6 +37,7 @@ struct Options {
   TestImages test_images = TestImages::kSynthetic;
   int test_per_class = 10;
   std::string jacquard_dir = "grasp_images/jacquard";  // relative: under the data root
+  std::string cornell_dir = "grasp_images/cornell";
   JacquardLabel jacquard_label = JacquardLabel::kCentres;
   JacquardProtocol jacquard_protocol = JacquardProtocol::kTransfer;
   PatchOptions patches;
@@ -48,6 +49,7 @@ struct Options {
   std::vector<std::string> robust_levels{"dilated", "ragged", "box"};
   int robust_dilate_px = 8;
   int map_images_per_class = 1;  // repeatability images shown in the probability-map figures
+  int map_test_views = 1;        // recorded test views per object shown in the map figures
 };
 
 const OptionSchema<Options>& options();

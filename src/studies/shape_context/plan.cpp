@@ -9,17 +9,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "recorded/recorded_scenes.hpp"
 #include "shape_context/images.hpp"
 #include "shape_context/methods.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
+#include "tabletop/grasp/backdrop.hpp"
 #include "tabletop/grasp/repeatability.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
+#include "tabletop/io/grasp_images.hpp"
 
 namespace tabletop::studies::shape_context {
 namespace {
@@ -43,6 +48,7 @@ struct RepeatImage {
 struct Images {
   std::vector<ImageFeatures> train, test;
   std::vector<RepeatImage> repeat;
+  std::vector<std::size_t> test_views;  // Jacquard tests: each test image's index in the views
 };
 
 // Patches (image, patch) with their labels.
@@ -199,7 +205,9 @@ class ScPlan final : public harness::GridPlan {
           test.y.push_back(im.test[m].label[q]);
           test.positives += im.test[m].label[q];
         }
-    Json maps = Json::object();
+    Json maps = Json::object(), jacquard_maps = Json::object();
+    const std::vector<std::size_t> shown = shown_views(im);
+    if (loo || i == 0) write_view_images(im, shown, out);
     for (const auto& name : o_.models) {
       const Model& model = models().at(name);
       const Eigen::MatrixXd x = design(im.train, train, model);
@@ -212,6 +220,7 @@ class ScPlan final : public harness::GridPlan {
       clock.lap("fit_" + name);
       const auto [acc, threshold] = best_accuracy(score, test.y, test.positives);
       const Repeatability rep = repeatability(name, model, f, im.repeat, maps);
+      for (const std::size_t m : shown) add_view_map(name, model, f, im, m, jacquard_maps);
       Row r = row();
       r["model"] = name;
       r["dim"] = static_cast<std::int64_t>(x.cols());
@@ -243,10 +252,61 @@ class ScPlan final : public harness::GridPlan {
     if (!maps.empty())
       out.artifacts["example/maps_" + set + ".json"] =
           Json{{"training_set", set}, {"images", maps}}.dump() + "\n";
+    if (!jacquard_maps.empty())
+      out.artifacts["example/view_maps_" + set + ".json"] =
+          Json{{"training_set", set}, {"images", jacquard_maps}}.dump() + "\n";
     return out;
   }
 
  private:
+  // The test images of the Jacquard map figure: the first eval.map_jacquard_views views of
+  // each object among the trial's test views.
+  std::vector<std::size_t> shown_views(const Images& im) const {
+    std::vector<std::size_t> shown;
+    std::map<std::string, int> per_object;
+    for (std::size_t m = 0; m < im.test_views.size(); ++m)
+      if (per_object[object_of(jacquard_[im.test_views[m]].name)]++ < o_.map_test_views)
+        shown.push_back(m);
+    return shown;
+  }
+
+  // Each shown view as a half-size picture, example/views/<view>.ppm: written by the first
+  // trial that tests it (transfer: trial 0, for every training set; leave one object out: the
+  // object's own trial).
+  void write_view_images(const Images& im, const std::vector<std::size_t>& shown,
+                         TrialOutput& out) const {
+    for (const std::size_t m : shown) {
+      const io::LabelledImage& li = jacquard_[im.test_views[m]];
+      out.artifacts["example/views/" + li.name + ".ppm"] =
+          half_size_ppm(li.image, Mask(li.image.width, li.image.height, 0));
+    }
+  }
+
+  // One model's probability map of test view m, its best points and the view's grasp points
+  // (the rectangles' centres) for the Jacquard map figure.
+  void add_view_map(const std::string& name, const Model& model, const Fitted& f, const Images& im,
+                    std::size_t m, Json& maps) const {
+    const io::LabelledImage& li = jacquard_[im.test_views[m]];
+    const ImageFeatures& img = im.test[m];
+    const std::vector<double> map = probability_map(img, model, f);
+    const int cols = img.sc.cols, rows = img.sc.rows, pp = o_.shape_context.patch_px;
+    Json top = Json::array(), pm = Json::array(), truth = Json::array();
+    for (const auto q :
+         grasp::best_maxima(map, cols, rows, static_cast<std::size_t>(o_.repeat_points)))
+      top.push_back({(static_cast<double>(q % static_cast<std::size_t>(cols)) + 0.5) * pp,
+                     (static_cast<double>(q / static_cast<std::size_t>(cols)) + 0.5) * pp});
+    for (double v : map) pm.push_back(std::isnan(v) ? Json(nullptr) : Json(v));
+    for (const auto& g : li.grasps) truth.push_back({g.centre.x(), g.centre.y()});
+    Json& entry = maps[li.name];
+    entry["class"] = "view " + li.name.substr(0, li.name.find('_'));
+    entry["image"] = "example/views/" + li.name + ".ppm";
+    entry["cols"] = cols;
+    entry["rows"] = rows;
+    entry["patch_px"] = pp;
+    entry["truth"] = truth;
+    entry["models"][name] = {{"p", pm}, {"top", top}};
+  }
+
   // Leave one object out: the Jacquard views of every other object for training, its own for
   // testing (each view described as in the transfer protocol).
   Images jacquard_fold(const std::string& held_out) const {
@@ -255,7 +315,9 @@ class ScPlan final : public harness::GridPlan {
       Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
       ImageFeatures f = features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
                                     o_.jacquard_label == JacquardLabel::kCentres);
-      (object_of(jacquard_[k].name) == held_out ? im.test : im.train).push_back(std::move(f));
+      const bool test = object_of(jacquard_[k].name) == held_out;
+      (test ? im.test : im.train).push_back(std::move(f));
+      if (test) im.test_views.push_back(k);
     }
     return im;
   }
@@ -285,6 +347,7 @@ class ScPlan final : public harness::GridPlan {
         Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
         im.test.push_back(features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
                                       o_.jacquard_label == JacquardLabel::kCentres));
+        im.test_views.push_back(k);
       }
     }
     for (const auto& c : synth::grasp_class_names())
@@ -455,6 +518,22 @@ class ScPlan final : public harness::GridPlan {
   std::vector<std::string> objects_;         // their objects (leave one object out's trials)
 };
 
+// The Cornell images under `dir` with their object masks (the dataset ships none): the region
+// the white backdrop encloses. DataError naming the image when there is none.
+std::vector<io::LabelledImage> cornell_views(const std::filesystem::path& dir) {
+  std::vector<io::LabelledImage> views = io::load_cornell_dir(dir);
+  for (auto& v : views) {
+    v.mask = grasp::object_on_backdrop(v.image);
+    std::size_t n = 0;
+    for (auto q : v.mask.data) n += q;
+    if (n == 0)
+      throw DataError(v.name + "r.png in " + dir.string() +
+                      ": no object found on the backdrop (no dark region the bright board "
+                      "encloses)");
+  }
+  return views;
+}
+
 }  // namespace
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
@@ -462,6 +541,8 @@ std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
   std::vector<io::LabelledImage> jacquard;
   if (o.test_images == TestImages::kJacquard)
     jacquard = io::load_jacquard(recorded::resolve_dir(o.jacquard_dir, "jacquard.dir", env, p));
+  if (o.test_images == TestImages::kCornell)
+    jacquard = cornell_views(recorded::resolve_dir(o.cornell_dir, "cornell.dir", env, p));
   if (leave_one_out(o) && objects_of(jacquard).size() < 2)
     p.fail("jacquard.protocol",
            "leave_one_object_out needs views of at least 2 objects in " + o.jacquard_dir);

@@ -54,5 +54,8 @@ std::vector<LabelledImage> load_jacquard(const std::filesystem::path& dir);
 
 /// Cornell's `pcdNNNNr.png` with its `pcdNNNNcpos.txt` (no mask).
 LabelledImage load_cornell(const std::filesystem::path& rgb_png);
+/// Every `pcd*r.png` under `dir` (recursively, links followed as load_jacquard does), sorted by
+/// path, each with its grasps. DataError naming the folder when there is none.
+std::vector<LabelledImage> load_cornell_dir(const std::filesystem::path& dir);
 
 }  // namespace tabletop::io
