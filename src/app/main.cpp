@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/interrupt.hpp"
 #include "tabletop/harness/runner.hpp"
 #include "tabletop/studies/registry.hpp"
 
@@ -93,6 +94,9 @@ int main(int argc, char** argv) {
   } catch (const Error& e) {
     std::cerr << "tabletop: error: " << e.what() << "\n";
     return 2;
+  } catch (const Interrupted& e) {
+    std::cerr << "tabletop: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::cerr << "tabletop: internal error: " << e.what() << "\n";
     return 3;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/inputs.hpp"
 #include "tabletop/core/run_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -164,12 +165,33 @@ fs::path CheckpointStore::file(std::size_t trial) const {
 std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
   const fs::path f = file(trial);
   if (!fs::exists(f)) return std::nullopt;
-  return trial_from_json(read_file(f), f.string());
+  const std::string text = read_file(f);
+  const std::string tag = "sha256 ";
+  const auto eol = text.find('\n');
+  if (text.rfind(tag, 0) != 0 || eol == std::string::npos)
+    throw DataError(f.string() +
+                    ": no checksum line (not written by this version, or damaged); delete the "
+                    "file to rerun that trial");
+  const std::string json = text.substr(eol + 1);
+  if (text.substr(tag.size(), eol - tag.size()) != sha256_hex(json))
+    throw DataError(f.string() +
+                    ": checksum mismatch (the saved trial was edited or damaged); delete the file "
+                    "to rerun that trial");
+  return trial_from_json(json, f.string());
 }
 
 void CheckpointStore::save(std::size_t trial, const TrialOutput& out) const {
   if (out.status == "error") return;
-  write_file_atomic(file(trial), trial_to_json(out));
+  const std::string json = trial_to_json(out);
+  write_file_atomic(file(trial), "sha256 " + sha256_hex(json) + "\n" + json);
+}
+
+std::size_t CheckpointStore::count() const {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir_, ec))
+    n += e.path().extension() == ".json" && e.path().filename().string().rfind("trial-", 0) == 0;
+  return n;
 }
 
 std::string CheckpointStore::code() const {

@@ -4,9 +4,11 @@
 //
 // Layout: <out>/<study>/.<name>.trials/ holds `identity.txt` (study and resolved config),
 // `code.txt` (the git commit that wrote the trials) and one `trial-<i>.json` per finished trial,
-// each written atomically. The directory is removed when the run directory is committed. A trial
-// that threw (status "error") is not kept: an exception may come from the machine (memory) rather
-// than the trial, so a resumed run retries it.
+// each written atomically: a first line `sha256 <hex>` of the JSON that follows, checked when
+// the trial is loaded (an edited or damaged trial is a DataError naming the file, not reused). The
+// directory is removed when the run directory is committed. A trial that threw (status "error") is
+// not kept: an exception may come from the machine (memory) rather than the trial, so a resumed run
+// retries it.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -32,6 +34,8 @@ class CheckpointStore final : public TrialStore {
   void save(std::size_t trial, const TrialOutput& out) const override;
   /// Number of finished trials found when the store was opened.
   std::size_t found() const { return found_; }
+  /// Number of finished trials in the store now.
+  std::size_t count() const;
   /// The build (git commit) that wrote the trials found, or "unknown"; set_code records this one.
   std::string code() const;
   void set_code(const std::string& code) const;

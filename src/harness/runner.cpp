@@ -12,6 +12,7 @@
 #include <cstdlib>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/interrupt.hpp"
 #include "tabletop/core/parallel.hpp"
 #include "tabletop/core/progress.hpp"
 #include "tabletop/core/provenance.hpp"
@@ -34,6 +35,16 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
   cols.insert(cols.end(), b.begin(), b.end());
   cols.insert(cols.end(), c.begin(), c.end());
   return Table(cols);
+}
+
+// The one line an interrupted run ends with: how far it got and how to continue.
+std::string interrupted_message(int sig, const detail::CheckpointStore& store, std::size_t n,
+                                const RunRequest& req) {
+  std::string again =
+      req.command_line.empty() ? "tabletop run " + req.config.string() : req.command_line;
+  if (again.find(" --resume") == std::string::npos) again += " --resume";
+  return "interrupted by " + signal_name(sig) + ": " + std::to_string(store.count()) + " of " +
+         std::to_string(n) + " trials finished and kept; continue with: " + again;
 }
 
 }  // namespace
@@ -61,6 +72,8 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
     TrialOutput out;
     try {
       out = plan.run_trial(i);
+    } catch (const Interrupted&) {
+      throw;  // not the trial's failure: the run stops, the trial reruns on --resume
     } catch (const std::exception& e) {
       out = TrialOutput{};
       out.status = "error";
@@ -75,6 +88,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
     parallel_for(
         todo.size(), jobs,
         [&](std::size_t k) {
+          check_interrupt();
           outputs[todo[k]] = run_one(todo[k]);
           if (store) store->save(todo[k], outputs[todo[k]]);
         },
@@ -195,9 +209,13 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   registry.prepare_run(manifest);
   clear_noted_inputs();  // the readers note every file from here on (manifest.inputs)
 
+  const InterruptScope interrupts;  // SIGINT / SIGTERM: stop cleanly, keep finished trials
   auto tp = std::chrono::steady_clock::now();
   const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
   stage("plan", tp);
+  check_interrupt();
+  // One run of this name at a time: the lock is held until this process (and its workers) end.
+  const RunLock lock(req.out_dir / study.name() / ("." + name + ".lock"), final_dir);
 
   // The finished trials of this run, kept until the run directory is committed (--resume).
   const std::string resolved_yaml = params.to_yaml(schema);
@@ -225,9 +243,14 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
 
   tp = std::chrono::steady_clock::now();
   std::vector<TrialOutput> outputs;
-  TrialTables tables = run_trials(
-      *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
-      &outputs, &store);
+  TrialTables tables;
+  try {
+    tables = run_trials(
+        *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
+        &outputs, &store);
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal(), interrupted_message(e.signal(), store, n, req));
+  }
   stage("trials", tp);
   for (const auto& o : outputs)
     for (const auto& [path, content] : o.artifacts) run.write(path, content);
@@ -256,6 +279,8 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   run.write("manifest.json", manifest_json(manifest));
   log.line("results in " + final_dir.string());
   run.write("log.txt", log.text());
+  if (const int sig = interrupt_signal())  // during the report: the trials are all kept
+    throw Interrupted(sig, interrupted_message(sig, store, n, req));
   run.commit();
   store.remove();
   // A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a

@@ -1,7 +1,9 @@
 #include "worker_processes.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 
 #include "checkpoint.hpp"
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/interrupt.hpp"
 #include "tabletop/core/run_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -31,9 +34,24 @@ std::string trial_file(const fs::path& dir, std::size_t i, const char* suffix) {
   return (dir / name).string();
 }
 
-// A scratch directory unique to this call.
+// A scratch directory unique to this call, named with the run's pid; scratch directories of runs
+// that are gone (killed before they could clean up) are removed first.
 fs::path make_scratch() {
-  std::string tmpl = (fs::temp_directory_path() / "tabletop-workers-XXXXXX").string();
+  const std::string prefix = "tabletop-workers-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const auto dash = name.find('-', prefix.size());
+    const std::string digits = name.substr(prefix.size(), dash - prefix.size());
+    if (dash == std::string::npos || digits.empty() ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid != getpid() && kill(pid, 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
+  std::string tmpl =
+      (fs::temp_directory_path() / (prefix + std::to_string(getpid()) + "-XXXXXX")).string();
   if (!mkdtemp(tmpl.data()))
     throw IoError(tmpl + ": cannot create the workers' scratch directory: " + std::strerror(errno));
   return tmpl;
@@ -42,7 +60,13 @@ fs::path make_scratch() {
 [[noreturn]] void worker(const std::vector<std::size_t>& todo, std::atomic<std::size_t>* next,
                          const fs::path& scratch,
                          const std::function<TrialOutput(std::size_t)>& run_one,
-                         const TrialStore* store) {
+                         const TrialStore* store, pid_t parent) {
+  // A worker ends with its run: on SIGINT / SIGTERM (the run's handlers are not inherited), and
+  // when the run itself dies, even by SIGKILL (no orphans computing on).
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(1);  // the run died before the line above
   const int devnull = open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
     std::fflush(stdout);
@@ -97,6 +121,7 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
                   std::strerror(errno));
   }
   auto* next = new (shared) std::atomic<std::size_t>(0);
+  const pid_t parent = getpid();
   std::set<std::size_t> finished;
   std::vector<std::size_t> todo = all;
   std::string last_death;
@@ -120,10 +145,19 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
         }
         break;
       }
-      if (pid == 0) worker(todo, next, scratch, run_one, store);
+      if (pid == 0) worker(todo, next, scratch, run_one, store, parent);
       alive.insert(pid);
     }
     while (!alive.empty()) {
+      if (const int sig = interrupt_signal()) {
+        // Stop: end the workers (their running trials are lost, the saved ones kept), clean up.
+        for (const pid_t w : alive) kill(w, SIGTERM);
+        for (const pid_t w : alive) waitpid(w, nullptr, 0);
+        munmap(shared, sizeof(std::atomic<std::size_t>));
+        std::error_code ec;
+        fs::remove_all(scratch, ec);
+        throw Interrupted(sig, "interrupted by " + signal_name(sig));
+      }
       int status = 0;
       const pid_t pid = waitpid(-1, &status, WNOHANG);
       if (pid > 0) {

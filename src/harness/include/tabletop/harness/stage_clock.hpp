@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tabletop/core/interrupt.hpp"
 #include "tabletop/core/table.hpp"
 #include "tabletop/harness/study.hpp"
 
@@ -21,8 +22,10 @@ inline double seconds_since(Clock::time_point t) {
 class StageClock {
  public:
   explicit StageClock(TrialOutput& out) : out_(out), t_(Clock::now()) {}
-  /// Appends {stage, seconds since the last lap, extra...} to the output's timing rows.
+  /// Appends {stage, seconds since the last lap, extra...} to the output's timing rows; a
+  /// recorded SIGINT or SIGTERM stops the trial here (throws Interrupted).
   void lap(const std::string& stage, std::vector<Cell> extra = {}) {
+    check_interrupt();
     std::vector<Cell> row{stage, seconds_since(t_)};
     row.insert(row.end(), extra.begin(), extra.end());
     out_.timing_rows.push_back(std::move(row));
