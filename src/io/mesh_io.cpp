@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -147,6 +148,53 @@ PlyHeader read_ply_header(const std::filesystem::path& path, std::istream& in) {
   throw DataError(path.string() + ": invalid PLY body: " + why);
 }
 
+// Faces with more corners than this are refused before assimp sees them: its triangulation of
+// an n-gon takes O(n^2) time (a 100,000-corner face kept it busy for over a minute), and no
+// mesh a table-top study reads has such faces.
+constexpr long long kMaxFaceCorners = 1024;
+
+std::string too_many_corners(long long n) {
+  return "a face of " + std::to_string(n) + " corners (at most " + std::to_string(kMaxFaceCorners) +
+         ")";
+}
+
+// OBJ: every `f` line's corner count. OFF: every face line's leading count (after the `OFF`
+// line, the counts line and the vertex lines).
+void check_polygon_sizes(const std::filesystem::path& path, const std::string& ext) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path.string() + ": cannot open mesh file");
+  auto check = [&](long long corners, long long number) {
+    if (corners > kMaxFaceCorners)
+      throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
+                      too_many_corners(corners));
+  };
+  std::string line;
+  long long number = 0, vertices_left = -1;  // OFF: -1 until the counts are read
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first[0] == '#') continue;
+    if (ext == ".obj") {
+      if (first != "f") continue;
+      long long corners = 0;
+      for (std::string w; words >> w;) ++corners;
+      check(corners, number);
+    } else if (!header) {
+      header = true;
+      if (first != "OFF") return;  // COFF, NOFF, a missing keyword: left to assimp
+      if (long long v = 0; words >> v) vertices_left = v;  // "OFF nv nf ne" on one line
+    } else if (vertices_left < 0) {
+      vertices_left = std::atoll(first.c_str());
+    } else if (vertices_left > 0) {
+      --vertices_left;
+    } else {
+      check(std::atoll(first.c_str()), number);
+    }
+  }
+}
+
 // A face's vertex index must name a vertex.
 void check_ply_index(const std::filesystem::path& path, const PlyHeader& h, const PlyElement& e,
                      long long record, double idx) {
@@ -178,6 +226,8 @@ void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h,
         if (!(words >> v)) fail_line("too few values for " + e.name);
         if (!prop.list) continue;
         if (!(v >= 0 && v == std::floor(v))) fail_line("a list count of " + std::to_string(v));
+        if (v > static_cast<double>(kMaxFaceCorners))
+          fail_line(too_many_corners(static_cast<long long>(v)));
         for (long long k = 0; k < static_cast<long long>(v); ++k) {
           double idx = 0;
           if (!(words >> idx)) fail_line("too few values for " + e.name);
@@ -216,6 +266,9 @@ void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h
         const double n = take(prop.count_type, e, r);
         if (!(n >= 0))
           ply_body_fail(path, e.name + " record " + std::to_string(r) + ": a negative count");
+        if (n > static_cast<double>(kMaxFaceCorners))
+          ply_body_fail(path, e.name + " record " + std::to_string(r) + ": " +
+                                  too_many_corners(static_cast<long long>(n)));
         for (long long k = 0; k < static_cast<long long>(n); ++k)
           check_ply_index(path, h, e, r, take(prop.type, e, r));
       }
@@ -240,7 +293,9 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw DataError(path.string() + ": no such mesh file");
   note_input(path);
-  if (lower_extension(path) == ".ply") check_ply(path);
+  const std::string ext = lower_extension(path);
+  if (ext == ".ply") check_ply(path);
+  if (ext == ".obj" || ext == ".off") check_polygon_sizes(path, ext);
   Assimp::Importer importer;
   // Points and lines are removed so that only triangles remain after triangulation.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

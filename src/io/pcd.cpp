@@ -17,6 +17,7 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/pcl_config.h>
 
@@ -28,6 +29,17 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw DataError(path.string() + ": " + what);
+}
+
+// A coordinate beyond this [m] is not from a table-top sensor (a Kinect sees up to 10 m): such
+// values come from another unit or a corrupt file, and would make the maps' grids explode far
+// from the file that caused them.
+constexpr float kMaxCoordinateM = 1e4f;
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 // Value of one scalar of type `datatype` stored at `bytes` (unaligned), as double.
@@ -315,6 +327,9 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int pcd_version = 0;
   int status = -1;
+  // PCL's own warnings never reach the user: every problem they could report is checked above
+  // (header, body) or below, with the file named.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   try {
     pcl::PCDReader reader;
     status = reader.read(path.string(), cloud, origin, orientation, pcd_version);
@@ -370,6 +385,10 @@ PointCloud read_pcd(const std::filesystem::path& path) {
       read_scalar(p + off_y, type_y, y);
       read_scalar(p + off_z, type_z, z);
       Eigen::Vector3f v(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+      if (v.allFinite() && v.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+        fail(path, "point " + std::to_string(i) + ": coordinate " +
+                       number_text(v.cwiseAbs().maxCoeff()) +
+                       " beyond +-10 km: not a cloud in metres from a table-top sensor");
       out.points[i] = v.allFinite() ? v : Eigen::Vector3f::Constant(kNaN);
       if (il >= 0) {
         const pcl::PCLPointField& f = cloud.fields[static_cast<std::size_t>(il)];
@@ -394,7 +413,13 @@ std::vector<std::filesystem::path> list_pcd_files(const std::filesystem::path& d
   }
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file(ec) && has_pcd_extension(entry.path())) files.push_back(entry.path());
+    if (!has_pcd_extension(entry.path())) continue;
+    std::error_code lec;
+    if (entry.is_symlink(lec) && !std::filesystem::exists(entry.path(), lec))
+      throw DataError(entry.path().string() + ": broken symbolic link (its target " +
+                      std::filesystem::read_symlink(entry.path(), lec).string() +
+                      " does not exist)");
+    if (entry.is_regular_file(lec)) files.push_back(entry.path());
   }
   if (ec) throw DataError("list_pcd_files: " + dir.string() + ": " + ec.message());
   if (files.empty()) throw DataError("list_pcd_files: " + dir.string() + ": holds no .pcd file");

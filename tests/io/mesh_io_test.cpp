@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
+
 #include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 
@@ -107,6 +110,46 @@ TEST(MeshIoTest, MalformedPlyBodiesAreErrorsNotCrashes) {
   const fs::path cut = write("cut.ply", bin + body.substr(0, body.size() - 5));
   EXPECT_EQ(error_of(cut),
             cut.string() + ": invalid PLY body: the file ends in face record 0 of 1 (truncated)");
+  fs::remove_all(dir);
+}
+
+// Faces of more than 1024 corners are refused before assimp's O(n^2) triangulation (a
+// 100,000-corner OBJ face kept it busy for over a minute); up to the bound they load.
+TEST(MeshIoTest, HugeFacesAreRefusedAtOnce) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "tabletop_huge_faces";
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  };
+  // A regular n-gon in the plane z = 0 as OBJ (1-based corners) and OFF (0-based).
+  auto polygon = [](int n, bool obj) {
+    std::ostringstream v, f;
+    f << (obj ? "f" : std::to_string(n));
+    for (int k = 0; k < n; ++k) {
+      v << (obj ? "v " : "") << std::cos(2 * M_PI * k / n) << " " << std::sin(2 * M_PI * k / n)
+        << " 0\n";
+      f << " " << (obj ? k + 1 : k);
+    }
+    return obj ? v.str() + f.str() + "\n"
+               : "OFF\n" + std::to_string(n) + " 1 0\n" + v.str() + f.str() + "\n";
+  };
+  const fs::path huge_obj = write("huge.obj", polygon(100000, true));
+  EXPECT_EQ(error_of(huge_obj),
+            huge_obj.string() + ": line 100001: a face of 100000 corners (at most 1024)");
+  const fs::path huge_off = write("huge.off", polygon(2000, false));
+  EXPECT_EQ(error_of(huge_off),
+            huge_off.string() + ": line 2003: a face of 2000 corners (at most 1024)");
+  EXPECT_EQ(read_mesh(write("ok.obj", polygon(1024, true))).faces.size(), 1022u);
+  EXPECT_EQ(read_mesh(write("ok.off", polygon(8, false))).faces.size(), 6u);
+  const fs::path huge_ply =
+      write("huge.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+            "y\nproperty float z\nelement face 1\nproperty list int int "
+            "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n5000 0 1 2\n");
+  EXPECT_EQ(error_of(huge_ply), huge_ply.string() +
+                                    ": invalid PLY body: line 13: a face of 5000 corners (at "
+                                    "most 1024)");
   fs::remove_all(dir);
 }
 

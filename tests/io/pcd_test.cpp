@@ -215,6 +215,12 @@ TEST_F(PcdFilesTest, MalformedAsciiLinesViewpointsAndCountsThrow) {
   const fs::path count = pcd("count.pcd", "2 1 1", vp, "0 0 0 0\n", 1);
   EXPECT_EQ(error(count),
             count.string() + ": PCD header: field x has COUNT 2; x, y and z must be single values");
+  const fs::path huge = pcd("huge.pcd", "1 1 1", vp, "0.1 0.2 1.0\n1e30 0.2 1.0\n", 2);
+  EXPECT_EQ(error(huge), huge.string() +
+                             ": point 1: coordinate 1e+30 beyond +-10 km: not a "
+                             "cloud in metres from a table-top sensor");
+  const fs::path far = pcd("far.pcd", "1 1 1", vp, "9999 -9999 0.5\n", 1);
+  EXPECT_EQ(read_pcd(far).points.size(), 1u);  // 10 km is the bound, inclusive below
   const fs::path nan_vp = pcd("nan_vp.pcd", "1 1 1", "nan 0 0 1 0 0 0", "0 0 0\n", 1);
   EXPECT_EQ(error(nan_vp), nan_vp.string() +
                                ": PCD header: VIEWPOINT must be 7 finite numbers (tx ty tz qw "
@@ -254,6 +260,19 @@ TEST_F(PcdFilesTest, ListingMissingOrEmptyDirectoryThrows) {
   EXPECT_THROW(list_pcd_files(dir_ / "absent"), DataError);
   write("readme.txt", "no clouds here");
   EXPECT_THROW(list_pcd_files(dir_), DataError);
+}
+
+TEST_F(PcdFilesTest, ABrokenLinkIsNamedItself) {
+  write("a.pcd", "x");
+  fs::create_symlink(dir_ / "gone/b.pcd", dir_ / "b.pcd");
+  try {
+    list_pcd_files(dir_);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "b.pcd").string() +
+                                         ": broken symbolic link (its target " +
+                                         (dir_ / "gone/b.pcd").string() + " does not exist)");
+  }
 }
 
 TEST(ListPcdFilesTest, ListsMosdLearnSplit) {

@@ -42,7 +42,8 @@ struct PointCloud {
 /// named `label` (any integer type) is read into `labels` and a packed `rgba` / `rgb` field into
 /// `colours` when present; other fields are ignored.
 /// Throws tabletop::DataError("<path>: ...") when the file is missing, cannot be parsed, has no
-/// x/y/z field or holds zero points.
+/// x/y/z field, holds zero points or a coordinate beyond +-10 km (not metres). PCL's own console
+/// messages are silenced: every problem is reported by the error, naming the file.
 /// The PCL version this was built with (for run manifests).
 std::string pcl_version();
 
@@ -50,7 +51,8 @@ PointCloud read_pcd(const std::filesystem::path& path);
 
 /// The regular files ending in ".pcd" (any letter case) directly inside `dir`, sorted naturally by
 /// file name: digit runs compare as numbers, so learn2.pcd comes before learn10.pcd.
-/// Throws tabletop::DataError when `dir` is not an existing directory or holds no .pcd file.
+/// Throws tabletop::DataError when `dir` is not an existing directory or holds no .pcd file, and
+/// naming the link for a .pcd symbolic link whose target is missing.
 std::vector<std::filesystem::path> list_pcd_files(const std::filesystem::path& dir);
 
 }  // namespace tabletop::io
