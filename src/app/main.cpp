@@ -45,6 +45,16 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--data-root", data_root,
                       "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or log lines on stderr");
+  run_cmd
+      ->add_option("--trial-timeout", run.limits.timeout_s,
+                   "Stop a trial after this many seconds (status timeout; trials then run in "
+                   "worker processes)")
+      ->check(CLI::PositiveNumber);
+  run_cmd
+      ->add_option("--trial-memory", run.limits.memory_mb,
+                   "Stop a trial whose allocations pass this many MiB beyond the loaded program "
+                   "(status memory_limit; trials then run in worker processes)")
+      ->check(CLI::PositiveNumber);
 
   auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
   std::string study;

@@ -181,7 +181,8 @@ std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
 }
 
 void CheckpointStore::save(std::size_t trial, const TrialOutput& out) const {
-  if (out.status == "error") return;
+  // Errors and the limits' stops are not results of the trial: a resumed run retries them.
+  if (out.status == "error" || out.status == "timeout" || out.status == "memory_limit") return;
   const std::string json = trial_to_json(out);
   write_file_atomic(file(trial), "sha256 " + sha256_hex(json) + "\n" + json);
 }

@@ -51,7 +51,8 @@ std::string interrupted_message(int sig, const detail::CheckpointStore& store, s
 
 TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
                        const std::function<void(const std::string&)>& log,
-                       std::vector<TrialOutput>* outputs_out, const TrialStore* store) {
+                       std::vector<TrialOutput>* outputs_out, const TrialStore* store,
+                       const TrialLimits& limits) {
   const std::size_t n = plan.num_trials();
   std::vector<TrialOutput> outputs(n);
   std::vector<char> done(n, 0);
@@ -74,6 +75,12 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
       out = plan.run_trial(i);
     } catch (const Interrupted&) {
       throw;  // not the trial's failure: the run stops, the trial reruns on --resume
+    } catch (const std::bad_alloc&) {
+      out = TrialOutput{};
+      out.status = limits.memory_mb ? "memory_limit" : "error";
+      out.error = limits.memory_mb ? "needed more than --trial-memory " +
+                                         std::to_string(limits.memory_mb) + " MiB"
+                                   : "out of memory (std::bad_alloc)";
     } catch (const std::exception& e) {
       out = TrialOutput{};
       out.status = "error";
@@ -84,7 +91,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < n; ++i)
     if (!done[i]) todo.push_back(i);
-  if (plan.thread_safe()) {
+  if (plan.thread_safe() && !limits.any()) {
     parallel_for(
         todo.size(), jobs,
         [&](std::size_t k) {
@@ -94,7 +101,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
         },
         &progress);
   } else {
-    detail::run_in_worker_processes(todo, jobs, run_one, outputs, store, progress);
+    detail::run_in_worker_processes(todo, jobs, run_one, outputs, store, progress, limits);
   }
   std::size_t failures = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -207,6 +214,10 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   manifest.jobs = req.jobs;
   manifest.data_root = env.data_root.string();
   registry.prepare_run(manifest);
+  if (req.limits.any())
+    manifest.notes.emplace_back("trial_limits",
+                                "timeout " + std::to_string(req.limits.timeout_s) + " s, memory " +
+                                    std::to_string(req.limits.memory_mb) + " MiB (0: none)");
   clear_noted_inputs();  // the readers note every file from here on (manifest.inputs)
 
   const InterruptScope interrupts;  // SIGINT / SIGTERM: stop cleanly, keep finished trials
@@ -247,7 +258,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   try {
     tables = run_trials(
         *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
-        &outputs, &store);
+        &outputs, &store, req.limits);
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), interrupted_message(e.signal(), store, n, req));
   }

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <system_error>
@@ -60,13 +63,21 @@ fs::path make_scratch() {
 [[noreturn]] void worker(const std::vector<std::size_t>& todo, std::atomic<std::size_t>* next,
                          const fs::path& scratch,
                          const std::function<TrialOutput(std::size_t)>& run_one,
-                         const TrialStore* store, pid_t parent) {
+                         const TrialStore* store, pid_t parent, const TrialLimits& limits) {
   // A worker ends with its run: on SIGINT / SIGTERM (the run's handlers are not inherited), and
   // when the run itself dies, even by SIGKILL (no orphans computing on).
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(1);  // the run died before the line above
+  if (limits.memory_mb > 0) {         // what a trial may add to the program and data loaded so far
+    std::size_t pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const rlim_t cap = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) +
+                       static_cast<rlim_t>(limits.memory_mb) * 1024 * 1024;
+    const rlimit rl{cap, cap};
+    setrlimit(RLIMIT_AS, &rl);
+  }
   const int devnull = open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
     std::fflush(stdout);
@@ -76,7 +87,7 @@ fs::path make_scratch() {
   try {
     for (std::size_t k = next->fetch_add(1); k < todo.size(); k = next->fetch_add(1)) {
       const std::size_t i = todo[k];
-      write_file_atomic(trial_file(scratch, i, ".started"), "");
+      write_file_atomic(trial_file(scratch, i, ".started"), std::to_string(getpid()));
       const TrialOutput out = run_one(i);
       if (store) store->save(i, out);
       write_file_atomic(trial_file(scratch, i, ".json"), trial_to_json(out));
@@ -88,6 +99,30 @@ fs::path make_scratch() {
   }
   std::fflush(stderr);
   _exit(0);
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Kills the worker of every started, unfinished trial older than `timeout_s` (its .started file
+// holds the worker's pid) and notes the trial.
+void kill_overdue(const std::vector<std::size_t>& todo, const fs::path& scratch, double timeout_s,
+                  std::set<std::size_t>& timed_out) {
+  const auto now = fs::file_time_type::clock::now();
+  for (const auto i : todo) {
+    if (timed_out.count(i)) continue;
+    const fs::path started = trial_file(scratch, i, ".started");
+    std::error_code ec;
+    const auto since = fs::last_write_time(started, ec);
+    if (ec || fs::exists(trial_file(scratch, i, ".json"))) continue;
+    if (std::chrono::duration<double>(now - since).count() <= timeout_s) continue;
+    pid_t pid = 0;
+    std::ifstream(started) >> pid;
+    if (pid > 0 && kill(pid, SIGKILL) == 0) timed_out.insert(i);
+  }
 }
 
 std::size_t count_results(const fs::path& scratch) {
@@ -110,8 +145,9 @@ std::string describe_status(int status) {
 void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
                              const std::function<TrialOutput(std::size_t)>& run_one,
                              std::vector<TrialOutput>& outputs, const TrialStore* store,
-                             Progress& progress) {
+                             Progress& progress, const TrialLimits& limits) {
   if (all.empty()) return;
+  std::set<std::size_t> timed_out;
   const fs::path scratch = make_scratch();
   void* shared = mmap(nullptr, sizeof(std::atomic<std::size_t>), PROT_READ | PROT_WRITE,
                       MAP_SHARED | MAP_ANONYMOUS, -1, 0);
@@ -145,7 +181,7 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
         }
         break;
       }
-      if (pid == 0) worker(todo, next, scratch, run_one, store, parent);
+      if (pid == 0) worker(todo, next, scratch, run_one, store, parent, limits);
       alive.insert(pid);
     }
     while (!alive.empty()) {
@@ -170,6 +206,7 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
       }
       const std::size_t done = count_results(scratch);
       if (done > reported) progress.advance(done - reported), reported = done;
+      if (limits.timeout_s > 0) kill_overdue(todo, scratch, limits.timeout_s, timed_out);
     }
     std::vector<std::size_t> unstarted;
     for (const auto i : todo) {
@@ -177,6 +214,11 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
       if (fs::exists(result)) {
         outputs[i] = trial_from_json(read_file(result), result.string());
         finished.insert(i);
+      } else if (timed_out.count(i)) {
+        outputs[i] = TrialOutput{};
+        outputs[i].status = "timeout";
+        outputs[i].error = "stopped after --trial-timeout " + number_text(limits.timeout_s) + " s";
+        progress.advance(1);
       } else if (fs::exists(trial_file(scratch, i, ".started"))) {
         outputs[i] = TrialOutput{};
         outputs[i].status = "error";

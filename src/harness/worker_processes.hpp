@@ -18,9 +18,12 @@ namespace tabletop::harness::detail {
 
 /// Runs the trials `todo` of `plan` on `jobs` worker processes into outputs[i]. `run_one` runs
 /// one trial (catching its exceptions). Must be called while the process has one thread.
+/// `limits`: each worker's address space may grow by limits.memory_mb beyond what it holds at
+/// the start (RLIMIT_AS); a trial running longer than limits.timeout_s is killed with its worker
+/// and recorded as status "timeout".
 void run_in_worker_processes(const std::vector<std::size_t>& todo, int jobs,
                              const std::function<TrialOutput(std::size_t)>& run_one,
                              std::vector<TrialOutput>& outputs, const TrialStore* store,
-                             Progress& progress);
+                             Progress& progress, const TrialLimits& limits = {});
 
 }  // namespace tabletop::harness::detail

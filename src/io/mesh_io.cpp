@@ -158,7 +158,8 @@ std::string too_many_corners(long long n) {
          ")";
 }
 
-// OBJ: every `f` line's corner count. OFF: every face line's leading count (after the `OFF`
+// OBJ: every `v` line's coordinates (assimp reads "nan" or "1.2.3" as some number) and every `f`
+// line's corner count. OFF: every face line's leading count (after the `OFF`
 // line, the counts line and the vertex lines).
 void check_polygon_sizes(const std::filesystem::path& path, const std::string& ext) {
   std::ifstream in(path, std::ios::binary);
@@ -177,6 +178,18 @@ void check_polygon_sizes(const std::filesystem::path& path, const std::string& e
     std::string first;
     if (!(words >> first) || first[0] == '#') continue;
     if (ext == ".obj") {
+      if (first == "v") {  // x y z [w | r g b]: the coordinates must be finite numbers
+        for (int k = 0; k < 3; ++k) {
+          std::string w;
+          char* end = nullptr;
+          const bool read = static_cast<bool>(words >> w);
+          const double v = read ? std::strtod(w.c_str(), &end) : 0;
+          if (!read || *end != '\0' || !std::isfinite(v))
+            throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
+                            (read ? "'" + w + "' is not a finite coordinate"
+                                  : std::string("a vertex needs x, y and z")));
+        }
+      }
       if (first != "f") continue;
       long long corners = 0;
       for (std::string w; words >> w;) ++corners;

@@ -139,6 +139,23 @@ TEST(Checkpoint, AResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(lines.back(), "5 of 6 trials ok");  // the saved no_convergence trial still counts
 }
 
+// A trial that threw or was stopped by a limit is retried by a resumed run: not kept.
+TEST(Checkpoint, ErrorsAndLimitStopsAreNotKept) {
+  const fs::path dir = fresh_dir("checkpoint_statuses") / ".run.trials";
+  const CheckpointStore store(dir, "config", false, false);
+  const std::vector<std::string> statuses{"error", "timeout", "memory_limit", "no_table"};
+  for (std::size_t i = 0; i < statuses.size(); ++i) {
+    TrialOutput out;
+    out.status = statuses[i];
+    store.save(i, out);
+  }
+  EXPECT_FALSE(store.load(0).has_value());
+  EXPECT_FALSE(store.load(1).has_value());
+  EXPECT_FALSE(store.load(2).has_value());
+  ASSERT_TRUE(store.load(3).has_value());  // an algorithm outcome is a result
+  EXPECT_EQ(store.load(3)->status, "no_table");
+}
+
 TEST(Checkpoint, RefusesAnotherRunsTrialsAndKeepsThemWithoutResume) {
   const fs::path dir = fresh_dir("checkpoint_identity") / ".run.trials";
   {

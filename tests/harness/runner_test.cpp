@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace tabletop::harness {
 namespace {
@@ -133,6 +136,48 @@ TEST(RunTrials, AWorkerThatDiesCostsOnlyItsTrial) {
       << t.trials.text(5, "error");
   EXPECT_EQ(t.trials.text(3, "status"), "ok");
   EXPECT_EQ(t.trials.text(3, "value"), "9");
+}
+
+// A thread-safe plan whose trial 1 runs for a minute and trial 3 allocates 4 GiB.
+class HungryPlan final : public StudyPlan {
+ public:
+  std::size_t num_trials() const override { return 5; }
+  std::vector<std::string> key_columns() const override { return {"scene"}; }
+  std::vector<Cell> trial_key(std::size_t i) const override {
+    return {static_cast<std::int64_t>(i)};
+  }
+  std::vector<std::string> result_columns() const override { return {"value"}; }
+  TrialOutput run_trial(std::size_t i) const override {
+    if (i == 1) std::this_thread::sleep_for(std::chrono::seconds(60));
+    TrialOutput out;
+    if (i == 3) {
+      std::vector<char> big(std::size_t{4} << 30, 1);
+      out.results = {static_cast<std::int64_t>(big[12345])};
+      return out;
+    }
+    out.results = {static_cast<std::int64_t>(i)};
+    return out;
+  }
+};
+
+// --trial-timeout and --trial-memory: the slow trial is stopped (timeout), the hungry one stops
+// at its allocation (memory_limit), the others are untouched; neither stop is kept for
+// --resume.
+TEST(RunTrials, TrialLimitsStopTheSlowAndTheHungryTrialOnly) {
+  HungryPlan plan;
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrialTables t = run_trials(plan, 2, true, "limits", nullptr, nullptr, nullptr,
+                                   {.timeout_s = 1.0, .memory_mb = 512});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+  ASSERT_EQ(t.trials.size(), 5u);
+  EXPECT_EQ(t.trials.text(1, "status"), "timeout");
+  EXPECT_EQ(t.trials.text(1, "error"), "stopped after --trial-timeout 1 s");
+  EXPECT_EQ(t.trials.text(3, "status"), "memory_limit");
+  EXPECT_EQ(t.trials.text(3, "error"), "needed more than --trial-memory 512 MiB");
+  for (std::size_t i : {0u, 2u, 4u}) {
+    EXPECT_EQ(t.trials.text(i, "status"), "ok") << i;
+    EXPECT_EQ(t.trials.text(i, "value"), std::to_string(i));
+  }
 }
 
 }  // namespace

@@ -142,6 +142,11 @@ TEST(MeshIoTest, HugeFacesAreRefusedAtOnce) {
             huge_off.string() + ": line 2003: a face of 2000 corners (at most 1024)");
   EXPECT_EQ(read_mesh(write("ok.obj", polygon(1024, true))).faces.size(), 1022u);
   EXPECT_EQ(read_mesh(write("ok.off", polygon(8, false))).faces.size(), 6u);
+  const fs::path nan_vertex = write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  EXPECT_EQ(error_of(nan_vertex),
+            nan_vertex.string() + ": line 3: 'nan' is not a finite coordinate");
+  const fs::path short_vertex = write("short.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(error_of(short_vertex), short_vertex.string() + ": line 2: a vertex needs x, y and z");
   const fs::path huge_ply =
       write("huge.ply",
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "

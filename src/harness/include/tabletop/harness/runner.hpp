@@ -12,6 +12,15 @@
 
 namespace tabletop::harness {
 
+/// Optional limits per trial (as OMPL's benchmark has). With either, every trial runs in a
+/// worker process: a trial over its time is killed (status "timeout"), one whose allocations
+/// pass the memory limit stops (status "memory_limit"); neither is kept for --resume.
+struct TrialLimits {
+  double timeout_s = 0;       // wall time per trial [s]; 0: none
+  std::size_t memory_mb = 0;  // address space a trial may add to the loaded program [MiB]; 0: none
+  bool any() const { return timeout_s > 0 || memory_mb > 0; }
+};
+
 struct RunRequest {
   std::filesystem::path config;
   std::vector<std::string> overrides;  // key=value
@@ -23,6 +32,7 @@ struct RunRequest {
   std::filesystem::path data_root;  // empty: $TABLETOP_DATA, else the default when it exists
   std::string command_line;
   bool quiet = false;  // no progress lines
+  TrialLimits limits;
 };
 
 /// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
@@ -41,11 +51,12 @@ class TrialStore {
 /// trials.csv, curves.csv and timings.csv in trial order. A trial that throws is recorded with
 /// status "error" and its message; the others go on. `outputs` (optional) receives each trial's
 /// output (for its artifacts). With a `store`, a trial it holds is taken from it instead of run,
-/// and every trial run is saved to it as soon as it finishes.
+/// and every trial run is saved to it as soon as it finishes. `limits` (optional): see
+/// TrialLimits.
 TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
                        const std::function<void(const std::string&)>& log,
                        std::vector<TrialOutput>* outputs = nullptr,
-                       const TrialStore* store = nullptr);
+                       const TrialStore* store = nullptr, const TrialLimits& limits = {});
 
 /// Rewrites tables/, timing/, figures/ and report.md of a run from its trial tables.
 void report_run(const Registry& registry, const std::filesystem::path& run_dir, bool quiet = false);
