@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
                    "Stop a trial after this many seconds (status timeout; trials then run in "
                    "worker processes)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--no-memory-check", run.no_memory_check,
+                    "Run even when the study's memory estimate exceeds this machine's memory");
   run_cmd
       ->add_option("--trial-memory", run.limits.memory_mb,
                    "Stop a trial whose allocations pass this many MiB beyond the loaded program "

@@ -7,9 +7,12 @@
 
 #include "report.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <optional>
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/interrupt.hpp"
@@ -35,6 +38,33 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
   cols.insert(cols.end(), b.begin(), b.end());
   cols.insert(cols.end(), c.begin(), c.end());
   return Table(cols);
+}
+
+std::string gib_text(double bytes) {
+  char buf[32];
+  if (bytes >= 1024.0 * 1024 * 1024)
+    std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / (1024.0 * 1024 * 1024));
+  else
+    std::snprintf(buf, sizeof buf, "%.0f MiB", bytes / (1024.0 * 1024));
+  return buf;
+}
+
+// The plan's memory estimate against the machine: refused (on the driving key) when the jobs
+// running at once would need more than there is, unless --no-memory-check. Returns the log
+// line's addition ("; estimated peak memory ... per trial").
+std::string check_memory(const StudyPlan& plan, const Params& params, const RunRequest& req) {
+  const std::optional<MemoryEstimate> e = plan.memory_estimate();
+  if (!e) return "";
+  const double at_once =
+      e->bytes * static_cast<double>(std::min<std::size_t>(
+                     static_cast<std::size_t>(std::max(1, req.jobs)), plan.num_trials()));
+  const double machine = machine_memory_bytes();
+  if (!req.no_memory_check && machine > 0 && at_once > machine)
+    params.fail(e->key, "the estimated peak memory, " + gib_text(e->bytes) + " per trial x " +
+                            std::to_string(req.jobs) + " job(s) (" + e->basis +
+                            "), exceeds this machine's " + gib_text(machine) + "; lower " + e->key +
+                            " or --jobs, or pass --no-memory-check to run anyway");
+  return "; estimated peak memory " + gib_text(e->bytes) + " per trial (" + e->basis + ")";
 }
 
 // The one line an interrupted run ends with: how far it got and how to continue.
@@ -162,6 +192,19 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
   return tables;
 }
 
+double machine_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  double bytes = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0;
+  std::ifstream cgroup("/sys/fs/cgroup/memory.max");
+  std::string limit;
+  if (cgroup >> limit && !limit.empty() &&
+      limit.find_first_not_of("0123456789") == std::string::npos) {
+    const double c = std::stod(limit);
+    if (c > 0 && (bytes == 0 || c < bytes)) bytes = c;
+  }
+  return bytes;
+}
+
 fs::path resolve_data_root(const fs::path& explicit_root) {
   if (!explicit_root.empty()) {
     if (!fs::is_directory(explicit_root))
@@ -225,6 +268,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
   stage("plan", tp);
   check_interrupt();
+  const std::string estimate = check_memory(*plan, params, req);
   // One run of this name at a time: the lock is held until this process (and its workers) end.
   const RunLock lock(req.out_dir / study.name() / ("." + name + ".lock"), final_dir);
 
@@ -250,7 +294,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   run.write("config.resolved.yaml", resolved_yaml);
   const std::size_t n = plan->num_trials();
   log.line("study " + study.name() + ", run " + name + ": " + std::to_string(n) + " trials on " +
-           std::to_string(req.jobs) + " job(s)");
+           std::to_string(req.jobs) + " job(s)" + estimate);
 
   tp = std::chrono::steady_clock::now();
   std::vector<TrialOutput> outputs;

@@ -5,6 +5,8 @@
 // none of PCL, CGAL, OpenCV or libsvm.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +54,11 @@ class TinyPlan final : public GridPlan {
                  {.inner_keys = {"method"}, .results = {"estimate", "abs_error"}}),
         o_(o),
         seed_(seed) {}
+  // A made-up estimate for the harness's check: 10 MB per draw of the largest setting.
+  std::optional<MemoryEstimate> memory_estimate() const override {
+    const auto most = *std::max_element(o_.draws.begin(), o_.draws.end());
+    return MemoryEstimate{1e7 * static_cast<double>(most), "draws", "10 MB per draw"};
+  }
   TrialOutput run_trial(std::size_t i) const override {
     const auto [scene, draws] = grid().split<2>(i);
     if (o_.fail) throw std::runtime_error("scene " + std::to_string(scene) + " has no table");
@@ -216,6 +223,36 @@ TEST(TinyStudy, CompareRefusesBadTolerancesAndRunsOfDifferentStudies) {
   }
   fs::remove(other / "manifest.json");  // a reference holds only tables/: compared as before
   EXPECT_EQ(compare_runs(run, other, {}, out), 0);
+}
+
+// A run whose estimate exceeds the machine's memory is refused on the driving key before
+// anything is written, unless --no-memory-check; one within it logs the estimate.
+TEST(TinyStudy, ARunEstimatedBeyondTheMachinesMemoryIsRefused) {
+  const fs::path dir = fresh("memory");
+  const double machine = machine_memory_bytes();
+  ASSERT_GT(machine, 0);
+  const auto draws = static_cast<long long>(4 * machine / 1e7);  // 4 machines' worth
+  RunRequest req = tiny_request(
+      dir, "study: tiny\nscenes: 1\ndraws: [10, " + std::to_string(draws) + "]\n", dir / "results");
+  try {
+    run_config(tiny_registry(), req);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(":3: draws: the estimated peak memory, "), std::string::npos) << what;
+    EXPECT_NE(what.find(" per trial x 1 job(s) (10 MB per draw), exceeds this machine's "),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("; lower draws or --jobs, or pass --no-memory-check to run anyway"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_FALSE(fs::exists(dir / "results"));
+  req.no_memory_check = true;  // the estimate is made up: the trials need almost nothing
+  req.config = write_config(dir, "study: tiny\nscenes: 1\ndraws: [10, 20]\n");
+  const fs::path run = run_config(tiny_registry(), req);
+  EXPECT_NE(slurp(run / "log.txt").find("estimated peak memory 191 MiB per trial (10 MB per draw)"),
+            std::string::npos);
 }
 
 // A config must be a regular file: a device would be read until memory runs out.

@@ -150,5 +150,28 @@ TEST(RecordedMode, RunsOnTwoMosdScenes) {
   EXPECT_EQ(manifest.find("learn1.pcd"), std::string::npos);
 }
 
+// A 1000 x 1000 grid with 100,000 free samples needs about 2 TB per trial: refused before
+// anything runs, naming the key and the estimate's basis.
+TEST(OccupancyMemory, AnImpossibleRunIsRefusedWithItsEstimate) {
+  const fs::path dir = fresh_dir("occupancy_memory_" + std::to_string(::getpid()));
+  const fs::path cfg = dir / "big.yaml";
+  write_text(cfg,
+             "study: occupancy-kernels\nscenes: 2\nscene:\n  cols: 1000\n  rows: 1000\ngp:\n"
+             "  kernels: [SE]\n  free_samples: [100000]\n");
+  const CliResult r =
+      run_tabletop({"run", cfg.string(), "--out", (dir / "out").string(), "-q"}, dir / "io");
+  EXPECT_EQ(r.status, 2);
+  const std::string head = "tabletop: error: " + cfg.string() +
+                           ":8: gp.free_samples: the estimated peak memory, 2016.7 GiB per trial "
+                           "x 1 job(s) (GP classification of up to 100200 samples over 1000000 "
+                           "cells), exceeds this machine's ";
+  EXPECT_EQ(r.err.rfind(head, 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("; lower gp.free_samples or --jobs, or pass --no-memory-check to run "
+                       "anyway\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace tabletop::testing

@@ -65,6 +65,23 @@ class KernelPlan : public harness::GridPlan {
       fpr_grid_.push_back(static_cast<double>(i) / (o.eval.roc_points - 1));
   }
 
+  // An upper bound: the GP classifier's n training points (the largest free sample plus the
+  // occupied ones; fewer when the scene has fewer observed cells) and m query cells: the Laplace
+  // fit's seven n x n matrices (the Gram matrix, its derivatives for up to three hyperparameters,
+  // the Cholesky factor, B^-1 and R) and the prediction's two n x m matrices, in doubles.
+  std::optional<harness::MemoryEstimate> memory_estimate() const override {
+    const double m = query_cells();
+    const double n = std::min(  // samples are cells: never more than the grid has
+        m, static_cast<double>(
+               *std::max_element(o_.gp.free_samples.begin(), o_.gp.free_samples.end()) +
+               o_.gp.max_occupied_samples));
+    return harness::MemoryEstimate{8 * (7 * n * n + 2 * n * m), "gp.free_samples",
+                                   "GP classification of up to " + std::to_string(std::lround(n)) +
+                                       " samples over " + std::to_string(std::lround(m)) +
+                                       " cells"};
+  }
+  virtual double query_cells() const = 0;
+
   GpOutcome fit_and_predict(const std::string& kernel, const Eigen::MatrixXd& x,
                             const Eigen::VectorXd& y, const Eigen::MatrixXd& x_star) const {
     GpOutcome out;
@@ -141,6 +158,10 @@ class SyntheticPlan final : public KernelPlan {
                     "auc_observed", "camera_auc_all", "camera_auc_unobserved"}),
         example_kernel_(example_kernel(o)),
         example_free_(example_free_samples(o)) {}
+
+  double query_cells() const override {
+    return static_cast<double>(o_.scene.cols) * static_cast<double>(o_.scene.rows);
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, f, k] = grid().split<3>(i);
@@ -272,6 +293,13 @@ class RecordedPlan final : public KernelPlan {
                     "folds", "auc_heldout", "baseline_auc_heldout", "mean_p_occluded", "n_shadow",
                     "n_occupied_shadow", "auc_shadow", "baseline_auc_shadow"}),
         scenes_(std::move(scenes)) {}
+
+  double query_cells() const override {  // the largest scene's grid
+    double m = 0;
+    for (const auto& sc : scenes_)
+      m = std::max(m, static_cast<double>(sc.grid.cols) * static_cast<double>(sc.grid.rows));
+    return m;
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, f, k] = grid().split<3>(i);

@@ -33,7 +33,12 @@ struct RunRequest {
   std::string command_line;
   bool quiet = false;  // no progress lines
   TrialLimits limits;
+  bool no_memory_check = false;  // run even when the memory estimate exceeds the machine's
 };
+
+/// The memory this process may use: the smaller of the physical memory and the cgroup's limit
+/// (memory.max), in bytes; 0 when unknown.
+double machine_memory_bytes();
 
 /// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
 /// anything is written.

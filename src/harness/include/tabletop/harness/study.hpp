@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct TrialOutput {
   std::map<std::string, std::string> artifacts;  // extra files: relative path -> content
 };
 
+/// What one trial of a plan needs at its peak, as far as the plan can tell beforehand.
+struct MemoryEstimate {
+  double bytes = 0;   // per trial
+  std::string key;    // the config key that drives it (named when the run is refused)
+  std::string basis;  // how it is computed, for the log
+};
+
 /// The trials of one run, fixed by the resolved parameters.
 class StudyPlan {
  public:
@@ -57,6 +65,9 @@ class StudyPlan {
   /// process-wide mutable state (PCL's Poisson) says no: its trials then run in worker
   /// processes (see --jobs), and a crash inside one costs only that trial.
   virtual bool thread_safe() const { return true; }
+  /// The peak memory of one trial, for plans whose cost is predictable (the run is refused
+  /// before any trial when jobs x this exceeds the machine's memory); none by default.
+  virtual std::optional<MemoryEstimate> memory_estimate() const { return std::nullopt; }
 };
 
 /// The per-trial tables a run wrote, as read back by `tabletop report`.
