@@ -186,7 +186,9 @@ bool is_section(const ParamSchema& schema, const std::string& path) {
   std::string leaf = dot == std::string::npos ? path : path.substr(dot + 1);
   auto valid = keys_under(schema, prefix);
   while (valid.empty() && !prefix.empty()) {  // an unknown section: list its nearest known parent
-    const auto up = prefix.rfind('.', prefix.size() - 2);
+    // (prefix "." - a key starting with a dot - has no parent but the top: found by tests/fuzz,
+    // it had looped forever)
+    const auto up = prefix.size() >= 2 ? prefix.rfind('.', prefix.size() - 2) : std::string::npos;
     leaf = path.substr(up == std::string::npos ? 0 : up + 1);
     leaf = leaf.substr(0, leaf.find('.'));
     prefix = up == std::string::npos ? "" : prefix.substr(0, up + 1);
@@ -234,14 +236,48 @@ void walk(const ParamSchema& schema, const YAML::Node& map, const std::string& p
   }
 }
 
+// The line (1-based) of a second YAML document in `text`, or 0: a document marker ("---" or
+// "...") at the start of a line after the first content line. (yaml-cpp 0.7's LoadAll, which
+// would tell, loops forever and without bound in memory on inputs such as "," - yaml-cpp #1040.)
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  bool content = false, ended = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    const auto first = line.find_first_not_of(" \t\r");
+    const bool blank = first == std::string::npos || line[first] == '#';
+    if (marker && content) {
+      if (line[0] == '-') return number;  // "---" after content: a new document
+      ended = true;                       // "...": the end of the first; content after it is one
+      continue;
+    }
+    if (!marker && !blank) {
+      if (ended) return number;
+      content = true;
+    }
+  }
+  return 0;
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw ConfigError(where(source, docs[1].Mark()) + ": a second YAML document ('---'); a " +
-                        "config is one document");
-    YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
-    if (root.IsNull()) throw ConfigError(source + ": the config is empty");
+    if (const int line = second_document_line(text))
+      throw ConfigError(source + ":" + std::to_string(line) +
+                        ": a second YAML document ('---'); a config is one document");
+    const YAML::Node root = YAML::Load(text);
+    if (root.IsNull()) {
+      std::istringstream in(text);
+      std::string line;
+      while (std::getline(in, line)) {
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first != std::string::npos && line[first] != '#' && line.rfind("---", 0) != 0 &&
+            line.rfind("...", 0) != 0)
+          throw ConfigError(source + ": the config must be a mapping of keys");
+      }
+      throw ConfigError(source + ": the config is empty");
+    }
     if (!root.IsMap()) throw ConfigError(source + ": the config must be a mapping of keys");
     return root;
   } catch (const YAML::Exception& e) {

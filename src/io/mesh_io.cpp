@@ -1,5 +1,6 @@
 #include "tabletop/io/mesh_io.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -153,6 +154,12 @@ PlyHeader read_ply_header(const std::filesystem::path& path, std::istream& in) {
 // mesh a table-top study reads has such faces.
 constexpr long long kMaxFaceCorners = 1024;
 
+// A face of fewer than 3 corners is no face (assimp's triangulation asserts on some: found by
+// tests/fuzz).
+std::string too_few_corners(long long n) {
+  return "a face of " + std::to_string(n) + " corner" + (n == 1 ? "" : "s") + " (at least 3)";
+}
+
 std::string too_many_corners(long long n) {
   return "a face of " + std::to_string(n) + " corners (at most " + std::to_string(kMaxFaceCorners) +
          ")";
@@ -165,9 +172,9 @@ void check_polygon_sizes(const std::filesystem::path& path, const std::string& e
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open mesh file");
   auto check = [&](long long corners, long long number) {
-    if (corners > kMaxFaceCorners)
+    if (corners > kMaxFaceCorners || corners < 3)
       throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
-                      too_many_corners(corners));
+                      (corners < 3 ? too_few_corners(corners) : too_many_corners(corners)));
   };
   std::string line;
   long long number = 0, vertices_left = -1;  // OFF: -1 until the counts are read
@@ -241,6 +248,7 @@ void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h,
         if (!(v >= 0 && v == std::floor(v))) fail_line("a list count of " + std::to_string(v));
         if (v > static_cast<double>(kMaxFaceCorners))
           fail_line(too_many_corners(static_cast<long long>(v)));
+        if (e.name == "face" && v < 3) fail_line(too_few_corners(static_cast<long long>(v)));
         for (long long k = 0; k < static_cast<long long>(v); ++k) {
           double idx = 0;
           if (!(words >> idx)) fail_line("too few values for " + e.name);
@@ -282,6 +290,9 @@ void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h
         if (n > static_cast<double>(kMaxFaceCorners))
           ply_body_fail(path, e.name + " record " + std::to_string(r) + ": " +
                                   too_many_corners(static_cast<long long>(n)));
+        if (e.name == "face" && n < 3)
+          ply_body_fail(path, e.name + " record " + std::to_string(r) + ": " +
+                                  too_few_corners(static_cast<long long>(n)));
         for (long long k = 0; k < static_cast<long long>(n); ++k)
           check_ply_index(path, h, e, r, take(prop.type, e, r));
       }
@@ -289,10 +300,31 @@ void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h
   }
 }
 
+// The vertex element needs scalar x, y and z; a face element needs a list of vertex indices
+// (assimp aborts on a binary PLY without y: found by tests/fuzz).
+void check_ply_elements(const std::filesystem::path& path, const PlyHeader& h) {
+  auto fail = [&](const std::string& why) {
+    throw DataError(path.string() + ": invalid PLY header: " + why);
+  };
+  for (const PlyElement& e : h.elements) {
+    auto has = [&](const std::string& name, bool list) {
+      return std::any_of(e.properties.begin(), e.properties.end(),
+                         [&](const PlyProperty& p) { return p.name == name && p.list == list; });
+    };
+    if (e.name == "vertex")
+      for (const char* axis : {"x", "y", "z"})
+        if (!has(axis, false))
+          fail("the vertex element has no scalar property " + std::string(axis));
+    if (e.name == "face" && !has("vertex_indices", true) && !has("vertex_index", true))
+      fail("the face element has no list property vertex_indices");
+  }
+}
+
 void check_ply(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open mesh file");
   const PlyHeader h = read_ply_header(path, in);
+  check_ply_elements(path, h);
   if (h.format == "ascii")
     check_ply_ascii_body(path, h, in);
   else
@@ -314,7 +346,8 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                           aiProcess_JoinIdenticalVertices |
                                            aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene) {
     std::string why = importer.GetErrorString();

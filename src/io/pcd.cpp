@@ -235,14 +235,33 @@ void check_pcd_header(const std::filesystem::path& path) {
       fail(path, "PCD header: " + key + " '" + v + "' is not a count");
     return static_cast<std::size_t>(x);
   };
+  // Every field is a scalar of 1, 2, 4 or 8 bytes of a known type, repeated COUNT times (at most
+  // 10,000: PCL sizes its buffers from these before reading, and a SIZE of 4333333333 had made
+  // it allocate 2 GiB; found by tests/fuzz).
   std::size_t point_bytes = 0;
   for (std::size_t i = 0; i < nf; ++i) {
     const std::size_t count = keys.count("COUNT") ? number("COUNT", keys["COUNT"][i]) : 1;
-    point_bytes += number("SIZE", keys["SIZE"][i]) * count;
+    const std::size_t size = number("SIZE", keys["SIZE"][i]);
+    const std::string& type = keys["TYPE"][i];
+    const bool ok =
+        (type == "F" && (size == 4 || size == 8)) ||
+        ((type == "I" || type == "U") && (size == 1 || size == 2 || size == 4 || size == 8));
+    if (!ok)
+      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has TYPE " + type + " and SIZE " +
+                     keys["SIZE"][i] + " (F of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
+    if (count < 1 || count > 10000)
+      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has COUNT " + std::to_string(count) +
+                     " (1 to 10000)");
+    point_bytes += size * count;
   }
   const std::size_t width = number("WIDTH", keys["WIDTH"][0]);
   const std::size_t height = number("HEIGHT", keys["HEIGHT"][0]);
   const std::size_t points = number("POINTS", keys["POINTS"][0]);
+  // PCL allocates POINTS x the point's bytes up front, whatever the body holds.
+  constexpr std::size_t kMaxPoints = std::size_t{1} << 28;  // 268 million: 16x a Kinect v2 frame
+  if (points > kMaxPoints || (height > 0 && width > kMaxPoints / height))
+    fail(path, "PCD header: POINTS " + keys["POINTS"][0] + " (at most " +
+                   std::to_string(kMaxPoints) + ")");
   if (width * height != points)
     fail(path, "PCD header: WIDTH x HEIGHT (" + std::to_string(width) + " x " +
                    std::to_string(height) + ") is not POINTS (" + std::to_string(points) + ")");
@@ -257,6 +276,12 @@ void check_pcd_header(const std::filesystem::path& path) {
                    " points need " + std::to_string(points * point_bytes));
   if (data == "binary_compressed" && points > 0 && body < 8)
     fail(path, "PCD body is too short for binary_compressed data");
+  // LZF expands at most about 90-fold (a back reference of up to 264 bytes costs 3): a body that
+  // claims more is not a compressed cloud of that size (PCL would allocate it first).
+  if (data == "binary_compressed" && points * point_bytes > 100 * body + (1u << 20))
+    fail(path, "PCD body holds " + std::to_string(body) + " compressed bytes; " +
+                   std::to_string(points) + " points of " + std::to_string(point_bytes) +
+                   " bytes cannot come from them");
   // The sensor pose: 7 finite numbers (a NaN origin would silently change every ray).
   if (keys.count("VIEWPOINT")) {
     const auto& vp = keys["VIEWPOINT"];

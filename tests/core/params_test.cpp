@@ -198,6 +198,12 @@ TEST(ParamsTest, UnknownKeySuggestsTheClosestKey) {
             "method, kernels, noise, ep_sweeps)");
 }
 
+// A key starting with a dot had looped forever looking for its section (found by tests/fuzz).
+TEST(ParamsTest, AKeyStartingWithADotIsAnUnknownKey) {
+  const std::string e = config_error(".x: 1\n");
+  EXPECT_EQ(e.rfind("test.yaml:1: .x: unknown key", 0), 0u) << e;
+}
+
 TEST(ParamsTest, UnknownKeyFarFromEveryKeyHasNoSuggestion) {
   EXPECT_EQ(config_error("zzzzzz: 1\n"),
             "test.yaml:1: zzzzzz: unknown key (valid keys: seed, name, verbose, gp, grid, a)");
@@ -275,7 +281,11 @@ TEST(ParamsTest, RepeatedSectionsSecondDocumentsAndSectionOverridesAreErrors) {
             "test.yaml:4: gp: is set twice");
   EXPECT_EQ(config_error("seed: 1\nseed: 2\n"), "test.yaml:2: seed: is set twice");
   EXPECT_EQ(config_error("seed: 1\n---\nseed: 2\n"),
+            "test.yaml:2: a second YAML document ('---'); a config is one document");
+  EXPECT_EQ(config_error("seed: 1\n...\nseed: 2\n"),
             "test.yaml:3: a second YAML document ('---'); a config is one document");
+  EXPECT_EQ(config_error("---\nseed: 1\n# the end\n...\n", {"gp=5"}).rfind("--set: gp:", 0),
+            0u);  // one document with its own markers is fine
   EXPECT_EQ(config_error("seed: 1\n", {"gp=5"}),
             "--set: gp: is a section; set one of its keys: method, kernels, noise, ep_sweeps");
 }
@@ -290,6 +300,9 @@ TEST(ParamsTest, EmptyOrNonMappingDocumentIsAnError) {
   EXPECT_EQ(config_error(""), "test.yaml: the config is empty");
   EXPECT_EQ(config_error("# only a comment\n"), "test.yaml: the config is empty");
   EXPECT_EQ(config_error("- 1\n- 2\n"), "test.yaml: the config must be a mapping of keys");
+  // yaml-cpp 0.7's LoadAll looped forever (allocating) on these; found by tests/fuzz.
+  EXPECT_EQ(config_error(","), "test.yaml: the config must be a mapping of keys");
+  EXPECT_EQ(config_error(",tudy: y\n"), "test.yaml: the config must be a mapping of keys");
 }
 
 TEST(ParamsTest, MalformedOverrideIsAnError) {

@@ -107,6 +107,18 @@ TEST(MeshIoTest, MalformedPlyBodiesAreErrorsNotCrashes) {
   body.push_back(3);
   for (std::int32_t k : {0, 1, 2}) body.append(reinterpret_cast<const char*>(&k), 4);
   EXPECT_EQ(read_mesh(write("bin.ply", bin + body)).faces.size(), 1u);
+  // A binary PLY without y (assimp aborted in its triangulation; found by tests/fuzz).
+  std::string no_y = bin;
+  no_y.erase(no_y.find("property float y\n"), 17);
+  const fs::path xz = write("xz.ply", no_y + body.substr(4));
+  EXPECT_EQ(error_of(xz),
+            xz.string() + ": invalid PLY header: the vertex element has no scalar property y");
+  std::string no_list = head;
+  no_list.replace(no_list.find("property list uchar int vertex_indices"), 38, "property int flags");
+  const fs::path flags = write("flags.ply", no_list + verts + "7\n");
+  EXPECT_EQ(error_of(flags), flags.string() +
+                                 ": invalid PLY header: the face element has no list property "
+                                 "vertex_indices");
   const fs::path cut = write("cut.ply", bin + body.substr(0, body.size() - 5));
   EXPECT_EQ(error_of(cut),
             cut.string() + ": invalid PLY body: the file ends in face record 0 of 1 (truncated)");

@@ -215,6 +215,15 @@ TEST_F(PcdFilesTest, MalformedAsciiLinesViewpointsAndCountsThrow) {
   const fs::path count = pcd("count.pcd", "2 1 1", vp, "0 0 0 0\n", 1);
   EXPECT_EQ(error(count),
             count.string() + ": PCD header: field x has COUNT 2; x, y and z must be single values");
+  const fs::path size = write("size.pcd",
+                              "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4333333333\nTYPE F F "
+                              "F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA "
+                              "ascii\n0 0 0\n");
+  EXPECT_EQ(error(size), size.string() +
+                             ": PCD header: field z has TYPE F and SIZE 4333333333 (F "
+                             "of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
+  const fs::path many = pcd("many.pcd", "1 1 100000", vp, "0 0 0\n", 1);
+  EXPECT_EQ(error(many), many.string() + ": PCD header: field z has COUNT 100000 (1 to 10000)");
   const fs::path huge = pcd("huge.pcd", "1 1 1", vp, "0.1 0.2 1.0\n1e30 0.2 1.0\n", 2);
   EXPECT_EQ(error(huge), huge.string() +
                              ": point 1: coordinate 1e+30 beyond +-10 km: not a "

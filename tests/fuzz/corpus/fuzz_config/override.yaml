@@ -1,0 +1,2 @@
+--set gp.kernels=[SEARD]
+study: y

@@ -1,0 +1,3 @@
+study: x
+---
+seed: 3
