@@ -222,6 +222,11 @@ TEST_F(PcdFilesTest, MalformedAsciiLinesViewpointsAndCountsThrow) {
   EXPECT_EQ(error(size), size.string() +
                              ": PCD header: field z has TYPE F and SIZE 4333333333 (F "
                              "of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
+  const fs::path points = write("points.pcd",
+                                "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                "WIDTH 1000000000\nHEIGHT 1\nPOINTS "
+                                "1000000000\nDATA ascii\n0 0 0\n");
+  EXPECT_EQ(error(points), points.string() + ": PCD header: POINTS 1000000000 (at most 268435456)");
   const fs::path many = pcd("many.pcd", "1 1 100000", vp, "0 0 0\n", 1);
   EXPECT_EQ(error(many), many.string() + ": PCD header: field z has COUNT 100000 (1 to 10000)");
   const fs::path huge = pcd("huge.pcd", "1 1 1", vp, "0.1 0.2 1.0\n1e30 0.2 1.0\n", 2);
