@@ -40,6 +40,30 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
   return Table(cols);
 }
 
+// A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a
+// success: exit status 2 with the first error.
+void refuse_all_failed(const std::vector<TrialOutput>& outputs, const fs::path& final_dir) {
+  const auto ok = std::count_if(outputs.begin(), outputs.end(),
+                                [](const TrialOutput& o) { return o.status == "ok"; });
+  if (outputs.empty() || ok > 0) return;
+  const TrialOutput& first = outputs.front();
+  throw DataError("all " + std::to_string(outputs.size()) +
+                  " trials failed (trial 0: " + first.status + ": " + first.error +
+                  "); their errors are in " + (final_dir / "trials.csv").string());
+}
+
+// Every input file the readers noted, with paths under the data root made relative to it.
+std::vector<InputFile> inputs_read(const fs::path& data_root) {
+  std::vector<InputFile> inputs = describe_noted_inputs();
+  if (data_root.empty()) return inputs;
+  const fs::path root = fs::absolute(data_root).lexically_normal();
+  for (InputFile& f : inputs) {
+    const fs::path rel = fs::path(f.path).lexically_relative(root);
+    if (!rel.empty() && *rel.begin() != "..") f.path = rel.string();
+  }
+  return inputs;
+}
+
 std::string gib_text(double bytes) {
   char buf[32];
   if (bytes >= 1024.0 * 1024 * 1024)
@@ -323,14 +347,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   stage("report", tp);
   stage("total", t0);
   manifest.end_time = utc_now();
-  manifest.inputs = describe_noted_inputs();
-  if (!env.data_root.empty()) {
-    const fs::path root = fs::absolute(env.data_root).lexically_normal();
-    for (InputFile& f : manifest.inputs) {
-      const fs::path rel = fs::path(f.path).lexically_relative(root);
-      if (!rel.empty() && *rel.begin() != "..") f.path = rel.string();
-    }
-  }
+  manifest.inputs = inputs_read(env.data_root);
   run.write("manifest.json", manifest_json(manifest));
   log.line("results in " + final_dir.string());
   run.write("log.txt", log.text());
@@ -338,15 +355,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
     throw Interrupted(sig, interrupted_message(sig, store, n, req));
   run.commit();
   store.remove();
-  // A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a
-  // success: exit status 2 with the first error.
-  const auto ok = std::count_if(outputs.begin(), outputs.end(),
-                                [](const TrialOutput& o) { return o.status == "ok"; });
-  if (n > 0 && ok == 0) {
-    const TrialOutput& first = outputs.front();
-    throw DataError("all " + std::to_string(n) + " trials failed (trial 0: " + first.status + ": " +
-                    first.error + "); their errors are in " + (final_dir / "trials.csv").string());
-  }
+  refuse_all_failed(outputs, final_dir);
   return final_dir;
 }
 

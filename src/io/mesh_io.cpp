@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -178,7 +179,19 @@ void check_polygon_sizes(const std::filesystem::path& path, const std::string& e
   };
   std::string line;
   long long number = 0, vertices_left = -1;  // OFF: -1 until the counts are read
+  long long declared_vertices = 0, declared_faces = 0, faces_seen = 0;
   bool header = false;
+  // OFF's counts must be numbers the file can hold (assimp allocates them first: a face count of
+  // 111111111111111111112 had made it ask for 48 GB; found by tests/fuzz).
+  auto count = [&](const std::string& w) {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(w.c_str(), &end, 10);
+    if (*end != '\0' || errno == ERANGE || v < 0)
+      throw DataError(path.string() + ": line " + std::to_string(number) + ": OFF count '" + w +
+                      "' is not a count");
+    return v;
+  };
   while (std::getline(in, line)) {
     ++number;
     std::istringstream words(line);
@@ -203,16 +216,27 @@ void check_polygon_sizes(const std::filesystem::path& path, const std::string& e
       check(corners, number);
     } else if (!header) {
       header = true;
-      if (first != "OFF") return;  // COFF, NOFF, a missing keyword: left to assimp
-      if (long long v = 0; words >> v) vertices_left = v;  // "OFF nv nf ne" on one line
+      if (first != "OFF") return;       // COFF, NOFF, a missing keyword: left to assimp
+      if (std::string v; words >> v) {  // "OFF nv nf ne" on one line
+        vertices_left = declared_vertices = count(v);
+        if (std::string f; words >> f) declared_faces = count(f);
+      }
     } else if (vertices_left < 0) {
-      vertices_left = std::atoll(first.c_str());
+      vertices_left = declared_vertices = count(first);
+      if (std::string f; words >> f) declared_faces = count(f);
     } else if (vertices_left > 0) {
       --vertices_left;
     } else {
+      ++faces_seen;
       check(std::atoll(first.c_str()), number);
     }
   }
+  if (ext == ".off" && header && (vertices_left > 0 || faces_seen < declared_faces))
+    throw DataError(path.string() + ": the OFF header declares " +
+                    std::to_string(declared_vertices) + " vertices and " +
+                    std::to_string(declared_faces) + " faces; the file holds " +
+                    std::to_string(declared_vertices - std::max(0LL, vertices_left)) + " and " +
+                    std::to_string(faces_seen));
 }
 
 // A face's vertex index must name a vertex.

@@ -188,11 +188,52 @@ bool has_pcd_extension(const std::filesystem::path& path) {
 // PCL's reader trusts the header (it crashed on a text file here), so the header is checked
 // first: the keywords PCD v0.7 requires, consistent field lists, WIDTH x HEIGHT = POINTS, a
 // known DATA encoding, and enough bytes for the points.
+using HeaderKeys = std::map<std::string, std::vector<std::string>>;
+
+// A header count: digits only, no sign.
+std::size_t header_count(const std::filesystem::path& path, const std::string& key,
+                         const std::string& v) {
+  std::size_t pos = 0;
+  unsigned long long x = 0;
+  try {
+    x = std::stoull(v, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (pos != v.size() || v.empty() || v[0] == '-')
+    fail(path, "PCD header: " + key + " '" + v + "' is not a count");
+  return static_cast<std::size_t>(x);
+}
+
+// The bytes of one point. Every field is a scalar of 1, 2, 4 or 8 bytes of a known type,
+// repeated COUNT times (at most 10,000): PCL sizes its buffers from these before reading, and a
+// SIZE of 4333333333 had made it allocate 2 GiB (found by tests/fuzz).
+std::size_t pcd_point_bytes(const std::filesystem::path& path, HeaderKeys& keys) {
+  std::size_t point_bytes = 0;
+  for (std::size_t i = 0; i < keys["FIELDS"].size(); ++i) {
+    const std::size_t count =
+        keys.count("COUNT") ? header_count(path, "COUNT", keys["COUNT"][i]) : 1;
+    const std::size_t size = header_count(path, "SIZE", keys["SIZE"][i]);
+    const std::string& type = keys["TYPE"][i];
+    const bool ok =
+        (type == "F" && (size == 4 || size == 8)) ||
+        ((type == "I" || type == "U") && (size == 1 || size == 2 || size == 4 || size == 8));
+    if (!ok)
+      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has TYPE " + type + " and SIZE " +
+                     keys["SIZE"][i] + " (F of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
+    if (count < 1 || count > 10000)
+      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has COUNT " + std::to_string(count) +
+                     " (1 to 10000)");
+    point_bytes += size * count;
+  }
+  return point_bytes;
+}
+
 void check_pcd_header(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open the file");
   note_input(path);
-  std::map<std::string, std::vector<std::string>> keys;
+  HeaderKeys keys;
   std::string line;
   std::size_t header_bytes = 0, line_no = 0;
   const std::size_t kMaxHeaderBytes = 1 << 16;
@@ -224,36 +265,9 @@ void check_pcd_header(const std::filesystem::path& path) {
       (keys.count("COUNT") && keys["COUNT"].size() != nf))
     fail(path, "PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
   auto number = [&](const std::string& key, const std::string& v) {
-    std::size_t pos = 0;
-    unsigned long long x = 0;
-    try {
-      x = std::stoull(v, &pos);
-    } catch (const std::exception&) {
-      pos = 0;
-    }
-    if (pos != v.size() || v.empty() || v[0] == '-')
-      fail(path, "PCD header: " + key + " '" + v + "' is not a count");
-    return static_cast<std::size_t>(x);
+    return header_count(path, key, v);
   };
-  // Every field is a scalar of 1, 2, 4 or 8 bytes of a known type, repeated COUNT times (at most
-  // 10,000: PCL sizes its buffers from these before reading, and a SIZE of 4333333333 had made
-  // it allocate 2 GiB; found by tests/fuzz).
-  std::size_t point_bytes = 0;
-  for (std::size_t i = 0; i < nf; ++i) {
-    const std::size_t count = keys.count("COUNT") ? number("COUNT", keys["COUNT"][i]) : 1;
-    const std::size_t size = number("SIZE", keys["SIZE"][i]);
-    const std::string& type = keys["TYPE"][i];
-    const bool ok =
-        (type == "F" && (size == 4 || size == 8)) ||
-        ((type == "I" || type == "U") && (size == 1 || size == 2 || size == 4 || size == 8));
-    if (!ok)
-      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has TYPE " + type + " and SIZE " +
-                     keys["SIZE"][i] + " (F of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
-    if (count < 1 || count > 10000)
-      fail(path, "PCD header: field " + keys["FIELDS"][i] + " has COUNT " + std::to_string(count) +
-                     " (1 to 10000)");
-    point_bytes += size * count;
-  }
+  const std::size_t point_bytes = pcd_point_bytes(path, keys);
   const std::size_t width = number("WIDTH", keys["WIDTH"][0]);
   const std::size_t height = number("HEIGHT", keys["HEIGHT"][0]);
   const std::size_t points = number("POINTS", keys["POINTS"][0]);
