@@ -159,6 +159,17 @@ TEST(MeshIoTest, HugeFacesAreRefusedAtOnce) {
             nan_vertex.string() + ": line 3: 'nan' is not a finite coordinate");
   const fs::path short_vertex = write("short.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(error_of(short_vertex), short_vertex.string() + ": line 2: a vertex needs x, y and z");
+  const fs::path two = write("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
+  EXPECT_EQ(error_of(two), two.string() + ": line 4: a face of 2 corners (at least 3)");
+  const fs::path edge_off = write("edge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
+  EXPECT_EQ(error_of(edge_off), edge_off.string() + ": line 6: a face of 2 corners (at least 3)");
+  const fs::path counts = write("counts.off", "OFF\n4 111111111111111111112 0\n0 0 0\n");
+  EXPECT_EQ(error_of(counts),
+            counts.string() + ": line 2: OFF count '111111111111111111112' is not a count");
+  const fs::path fewer = write("fewer.off", "OFF\n3 5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(error_of(fewer), fewer.string() +
+                                 ": the OFF header declares 3 vertices and 5 faces; "
+                                 "the file holds 3 and 1");
   const fs::path huge_ply =
       write("huge.ply",
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
