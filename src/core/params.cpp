@@ -236,48 +236,49 @@ void walk(const ParamSchema& schema, const YAML::Node& map, const std::string& p
   }
 }
 
-// The line (1-based) of a second YAML document in `text`, or 0: a document marker ("---" or
-// "...") at the start of a line after the first content line. (yaml-cpp 0.7's LoadAll, which
-// would tell, loops forever and without bound in memory on inputs such as "," - yaml-cpp #1040.)
-int second_document_line(const std::string& text) {
+// What the text holds besides YAML's own parse: the line (1-based) of a second document - a
+// marker ("---" or "...") at the start of a line after the first content line - or 0, and
+// whether any line is content (not blank, a comment or a marker). (yaml-cpp 0.7's LoadAll, which
+// would tell the documents apart, loops forever and without bound in memory on inputs such as
+// "," - yaml-cpp #1040.)
+struct TextScan {
+  int second_document = 0;
+  bool content = false;
+};
+
+TextScan scan_text(const std::string& text) {
   std::istringstream in(text);
   std::string line;
-  bool content = false, ended = false;
+  TextScan scan;
+  bool ended = false;
   for (int number = 1; std::getline(in, line); ++number) {
     const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
     const auto first = line.find_first_not_of(" \t\r");
     const bool blank = first == std::string::npos || line[first] == '#';
-    if (marker && content) {
-      if (line[0] == '-') return number;  // "---" after content: a new document
-      ended = true;                       // "...": the end of the first; content after it is one
+    if (marker && scan.content) {
+      if (line[0] == '-') return {number, true};  // "---" after content: a new document
+      ended = true;  // "...": the end of the first; content after it is a second one
       continue;
     }
     if (!marker && !blank) {
-      if (ended) return number;
-      content = true;
+      if (ended) return {number, true};
+      scan.content = true;
     }
   }
-  return 0;
+  return scan;
 }
 
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
   try {
-    if (const int line = second_document_line(text))
-      throw ConfigError(source + ":" + std::to_string(line) +
+    const TextScan scan = scan_text(text);
+    if (scan.second_document)
+      throw ConfigError(source + ":" + std::to_string(scan.second_document) +
                         ": a second YAML document ('---'); a config is one document");
     const YAML::Node root = YAML::Load(text);
-    if (root.IsNull()) {
-      std::istringstream in(text);
-      std::string line;
-      while (std::getline(in, line)) {
-        const auto first = line.find_first_not_of(" \t\r");
-        if (first != std::string::npos && line[first] != '#' && line.rfind("---", 0) != 0 &&
-            line.rfind("...", 0) != 0)
-          throw ConfigError(source + ": the config must be a mapping of keys");
-      }
-      throw ConfigError(source + ": the config is empty");
-    }
+    if (root.IsNull())
+      throw ConfigError(source + (scan.content ? ": the config must be a mapping of keys"
+                                               : ": the config is empty"));
     if (!root.IsMap()) throw ConfigError(source + ": the config must be a mapping of keys");
     return root;
   } catch (const YAML::Exception& e) {

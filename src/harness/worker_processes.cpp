@@ -25,6 +25,7 @@
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/interrupt.hpp"
 #include "tabletop/core/run_dir.hpp"
+#include "tabletop/core/table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -99,12 +100,6 @@ fs::path make_scratch() {
   }
   std::fflush(stderr);
   _exit(0);
-}
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 // Kills the worker of every started, unfinished trial older than `timeout_s` (its .started file
@@ -192,7 +187,7 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
         munmap(shared, sizeof(std::atomic<std::size_t>));
         std::error_code ec;
         fs::remove_all(scratch, ec);
-        throw Interrupted(sig, "interrupted by " + signal_name(sig));
+        check_interrupt();  // throws Interrupted for `sig`
       }
       int status = 0;
       const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -217,7 +212,7 @@ void run_in_worker_processes(const std::vector<std::size_t>& all, int jobs,
       } else if (timed_out.count(i)) {
         outputs[i] = TrialOutput{};
         outputs[i].status = "timeout";
-        outputs[i].error = "stopped after --trial-timeout " + number_text(limits.timeout_s) + " s";
+        outputs[i].error = "stopped after --trial-timeout " + number_label(limits.timeout_s) + " s";
         progress.advance(1);
       } else if (fs::exists(trial_file(scratch, i, ".started"))) {
         outputs[i] = TrialOutput{};

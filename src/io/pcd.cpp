@@ -23,6 +23,7 @@
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
+#include "tabletop/core/table.hpp"
 
 namespace tabletop::io {
 namespace {
@@ -35,12 +36,6 @@ namespace {
 // values come from another unit or a corrupt file, and would make the maps' grids explode far
 // from the file that caused them.
 constexpr float kMaxCoordinateM = 1e4f;
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Value of one scalar of type `datatype` stored at `bytes` (unaligned), as double.
 bool read_scalar(const std::uint8_t* bytes, std::uint8_t datatype, double& value) {
@@ -264,13 +259,10 @@ void check_pcd_header(const std::filesystem::path& path) {
   if (keys["SIZE"].size() != nf || keys["TYPE"].size() != nf ||
       (keys.count("COUNT") && keys["COUNT"].size() != nf))
     fail(path, "PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
-  auto number = [&](const std::string& key, const std::string& v) {
-    return header_count(path, key, v);
-  };
   const std::size_t point_bytes = pcd_point_bytes(path, keys);
-  const std::size_t width = number("WIDTH", keys["WIDTH"][0]);
-  const std::size_t height = number("HEIGHT", keys["HEIGHT"][0]);
-  const std::size_t points = number("POINTS", keys["POINTS"][0]);
+  const std::size_t width = header_count(path, "WIDTH", keys["WIDTH"][0]);
+  const std::size_t height = header_count(path, "HEIGHT", keys["HEIGHT"][0]);
+  const std::size_t points = header_count(path, "POINTS", keys["POINTS"][0]);
   // PCL allocates POINTS x the point's bytes up front, whatever the body holds.
   constexpr std::size_t kMaxPoints = std::size_t{1} << 28;  // 268 million: 16x a Kinect v2 frame
   if (points > kMaxPoints || (height > 0 && width > kMaxPoints / height))
@@ -311,7 +303,7 @@ void check_pcd_header(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < nf; ++i) {
     const std::string& f = keys["FIELDS"][i];
     if ((f == "x" || f == "y" || f == "z") && keys.count("COUNT") &&
-        number("COUNT", keys["COUNT"][i]) != 1)
+        header_count(path, "COUNT", keys["COUNT"][i]) != 1)
       fail(path, "PCD header: field " + f + " has COUNT " + keys["COUNT"][i] +
                      "; x, y and z must be single values");
   }
@@ -319,7 +311,7 @@ void check_pcd_header(const std::filesystem::path& path) {
   // An ASCII body: POINTS lines of exactly the header's values, each a number (or nan).
   std::size_t values = 0;
   for (std::size_t i = 0; i < nf; ++i)
-    values += keys.count("COUNT") ? number("COUNT", keys["COUNT"][i]) : 1;
+    values += keys.count("COUNT") ? header_count(path, "COUNT", keys["COUNT"][i]) : 1;
   std::size_t seen = 0;
   while (std::getline(in, line)) {
     ++line_no;
@@ -426,7 +418,7 @@ PointCloud read_pcd(const std::filesystem::path& path) {
       Eigen::Vector3f v(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
       if (v.allFinite() && v.cwiseAbs().maxCoeff() > kMaxCoordinateM)
         fail(path, "point " + std::to_string(i) + ": coordinate " +
-                       number_text(v.cwiseAbs().maxCoeff()) +
+                       number_label(v.cwiseAbs().maxCoeff()) +
                        " beyond +-10 km: not a cloud in metres from a table-top sensor");
       out.points[i] = v.allFinite() ? v : Eigen::Vector3f::Constant(kNaN);
       if (il >= 0) {

@@ -307,14 +307,20 @@ class ScPlan final : public harness::GridPlan {
     entry["models"][name] = {{"p", pm}, {"top", top}};
   }
 
+  // Recorded view k (Jacquard or Cornell) described as a test image: its own seed, whatever
+  // the protocol.
+  ImageFeatures view_features(std::size_t k) const {
+    Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
+    return features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
+                       o_.jacquard_label == JacquardLabel::kCentres);
+  }
+
   // Leave one object out: the Jacquard views of every other object for training, its own for
   // testing (each view described as in the transfer protocol).
   Images jacquard_fold(const std::string& held_out) const {
     Images im;
     for (std::size_t k = 0; k < jacquard_.size(); ++k) {
-      Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
-      ImageFeatures f = features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
-                                    o_.jacquard_label == JacquardLabel::kCentres);
+      ImageFeatures f = view_features(k);
       const bool test = object_of(jacquard_[k].name) == held_out;
       (test ? im.test : im.train).push_back(std::move(f));
       if (test) im.test_views.push_back(k);
@@ -344,9 +350,7 @@ class ScPlan final : public harness::GridPlan {
       im.test = images("test", o_.test_per_class);
     } else {
       for (std::size_t k = 0; k < jacquard_.size(); ++k) {
-        Rng rng = Rng::derive(seed_, "shape-context/jacquard", k);
-        im.test.push_back(features_of(jacquard_rendering(jacquard_[k], o_.jacquard_label), o_, rng,
-                                      o_.jacquard_label == JacquardLabel::kCentres));
+        im.test.push_back(view_features(k));
         im.test_views.push_back(k);
       }
     }
