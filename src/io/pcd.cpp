@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -180,9 +181,11 @@ bool has_pcd_extension(const std::filesystem::path& path) {
   return ext == ".pcd";
 }
 
-// PCL's reader trusts the header (it crashed on a text file here), so the header is checked
-// first: the keywords PCD v0.7 requires, consistent field lists, WIDTH x HEIGHT = POINTS, a
-// known DATA encoding, and enough bytes for the points.
+// The header is checked in full before any body byte is read: the keywords PCD v0.7 requires,
+// consistent field lists, WIDTH x HEIGHT = POINTS, a known DATA encoding, and enough bytes for the
+// points. PCL's reader trusts the header (it crashed on a text file, and on a binary body whose
+// header passed these checks: tests/fuzz), so ascii and binary bodies are read here and only
+// binary_compressed ones by PCL.
 using HeaderKeys = std::map<std::string, std::vector<std::string>>;
 
 // A header count: digits only, no sign.
@@ -200,37 +203,60 @@ std::size_t header_count(const std::filesystem::path& path, const std::string& k
   return static_cast<std::size_t>(x);
 }
 
-// The bytes of one point. Every field is a scalar of 1, 2, 4 or 8 bytes of a known type,
-// repeated COUNT times (at most 10,000): PCL sizes its buffers from these before reading, and a
-// SIZE of 4333333333 had made it allocate 2 GiB (found by tests/fuzz).
-std::size_t pcd_point_bytes(const std::filesystem::path& path, HeaderKeys& keys) {
-  std::size_t point_bytes = 0;
+// PCL's datatype of a field of TYPE `type` ("F", "I" or "U") and SIZE `size`; 0 when the pair is
+// not one PCD allows.
+std::uint8_t pcd_datatype(const std::string& type, std::size_t size) {
+  using Field = pcl::PCLPointField;
+  if (type == "F") return size == 4 ? Field::FLOAT32 : size == 8 ? Field::FLOAT64 : 0;
+  const bool s = type == "I";
+  if (!s && type != "U") return 0;
+  switch (size) {
+    case 1:
+      return s ? Field::INT8 : Field::UINT8;
+    case 2:
+      return s ? Field::INT16 : Field::UINT16;
+    case 4:
+      return s ? Field::INT32 : Field::UINT32;
+    case 8:
+      return s ? Field::INT64 : Field::UINT64;
+    default:
+      return 0;
+  }
+}
+
+// The fields of one point, packed in header order as PCD stores them. Every field is a scalar of
+// 1, 2, 4 or 8 bytes of a known type, repeated COUNT times (at most 10,000): a SIZE of 4333333333
+// had made PCL allocate 2 GiB (found by tests/fuzz).
+void pcd_fields(const std::filesystem::path& path, HeaderKeys& keys, pcl::PCLPointCloud2& cloud) {
+  std::uint32_t offset = 0;
   for (std::size_t i = 0; i < keys["FIELDS"].size(); ++i) {
     const std::size_t count =
         keys.count("COUNT") ? header_count(path, "COUNT", keys["COUNT"][i]) : 1;
     const std::size_t size = header_count(path, "SIZE", keys["SIZE"][i]);
     const std::string& type = keys["TYPE"][i];
-    const bool ok =
-        (type == "F" && (size == 4 || size == 8)) ||
-        ((type == "I" || type == "U") && (size == 1 || size == 2 || size == 4 || size == 8));
-    if (!ok)
+    const std::uint8_t datatype = pcd_datatype(type, size);
+    if (datatype == 0)
       fail(path, "PCD header: field " + keys["FIELDS"][i] + " has TYPE " + type + " and SIZE " +
                      keys["SIZE"][i] + " (F of 4 or 8 bytes, I or U of 1, 2, 4 or 8)");
     if (count < 1 || count > 10000)
       fail(path, "PCD header: field " + keys["FIELDS"][i] + " has COUNT " + std::to_string(count) +
                      " (1 to 10000)");
-    point_bytes += size * count;
+    pcl::PCLPointField field;
+    field.name = keys["FIELDS"][i];
+    field.offset = offset;
+    field.datatype = datatype;
+    field.count = static_cast<std::uint32_t>(count);
+    cloud.fields.push_back(field);
+    offset += static_cast<std::uint32_t>(size * count);
   }
-  return point_bytes;
+  cloud.point_step = offset;
 }
 
-void check_pcd_header(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file");
-  note_input(path);
+// The header's lines up to and including DATA, by keyword; `in` is left at the body's first byte.
+HeaderKeys read_header_lines(const std::filesystem::path& path, std::istream& in,
+                             std::size_t& header_bytes, std::size_t& line_no) {
   HeaderKeys keys;
   std::string line;
-  std::size_t header_bytes = 0, line_no = 0;
   const std::size_t kMaxHeaderBytes = 1 << 16;
   while (std::getline(in, line)) {
     ++line_no;
@@ -255,15 +281,49 @@ void check_pcd_header(const std::filesystem::path& path) {
   for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS", "DATA"})
     if (!keys.count(k) || keys[k].empty())
       fail(path, std::string("PCD header has no ") + k + " line");
+  return keys;
+}
+
+// What the header says: the point layout (fields, width, height, point_step; no data yet), the
+// body's encoding and where it starts, and the sensor origin.
+struct PcdHeader {
+  pcl::PCLPointCloud2 cloud;
+  std::string encoding;
+  std::size_t header_bytes = 0;
+  std::size_t line_no = 0;  // lines the header took
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+};
+
+// The sensor pose: 7 finite numbers (a NaN origin would silently change every ray); its
+// translation.
+Eigen::Vector3f viewpoint_origin(const std::filesystem::path& path, HeaderKeys& keys) {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  if (!keys.count("VIEWPOINT")) return origin;
+  const auto& vp = keys["VIEWPOINT"];
+  bool ok = vp.size() == 7;
+  for (std::size_t i = 0; i < vp.size(); ++i) {
+    char* end = nullptr;
+    const float x = std::strtof(vp[i].c_str(), &end);
+    ok = ok && end != vp[i].c_str() && *end == '\0' && std::isfinite(x);
+    if (ok && i < 3) origin[static_cast<Eigen::Index>(i)] = x;
+  }
+  if (!ok) fail(path, "PCD header: VIEWPOINT must be 7 finite numbers (tx ty tz qw qx qy qz)");
+  return origin;
+}
+
+PcdHeader read_pcd_header(const std::filesystem::path& path, std::istream& in) {
+  PcdHeader h;
+  HeaderKeys keys = read_header_lines(path, in, h.header_bytes, h.line_no);
   const std::size_t nf = keys["FIELDS"].size();
   if (keys["SIZE"].size() != nf || keys["TYPE"].size() != nf ||
       (keys.count("COUNT") && keys["COUNT"].size() != nf))
     fail(path, "PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
-  const std::size_t point_bytes = pcd_point_bytes(path, keys);
+  pcd_fields(path, keys, h.cloud);
+  const std::size_t point_bytes = h.cloud.point_step;
   const std::size_t width = header_count(path, "WIDTH", keys["WIDTH"][0]);
   const std::size_t height = header_count(path, "HEIGHT", keys["HEIGHT"][0]);
   const std::size_t points = header_count(path, "POINTS", keys["POINTS"][0]);
-  // PCL allocates POINTS x the point's bytes up front, whatever the body holds.
+  // A reader allocates POINTS x the point's bytes up front, whatever the body holds.
   constexpr std::size_t kMaxPoints = std::size_t{1} << 28;  // 268 million: 16x a Kinect v2 frame
   if (points > kMaxPoints || (height > 0 && width > kMaxPoints / height))
     fail(path, "PCD header: POINTS " + keys["POINTS"][0] + " (at most " +
@@ -271,12 +331,16 @@ void check_pcd_header(const std::filesystem::path& path) {
   if (width * height != points)
     fail(path, "PCD header: WIDTH x HEIGHT (" + std::to_string(width) + " x " +
                    std::to_string(height) + ") is not POINTS (" + std::to_string(points) + ")");
-  const std::string& data = keys["DATA"][0];
+  h.cloud.width = static_cast<std::uint32_t>(width);
+  h.cloud.height = static_cast<std::uint32_t>(height);
+  h.cloud.row_step = static_cast<std::uint32_t>(width * point_bytes);
+  h.encoding = keys["DATA"][0];
+  const std::string& data = h.encoding;
   if (data != "ascii" && data != "binary" && data != "binary_compressed")
     fail(path, "PCD header: DATA '" + data + "' is not ascii, binary or binary_compressed");
   std::error_code ec;
   const std::size_t file_bytes = std::filesystem::file_size(path, ec);
-  const std::size_t body = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
+  const std::size_t body = file_bytes > h.header_bytes ? file_bytes - h.header_bytes : 0;
   if (data == "binary" && body < points * point_bytes)
     fail(path, "PCD body holds " + std::to_string(body) + " bytes; " + std::to_string(points) +
                    " points need " + std::to_string(points * point_bytes));
@@ -288,46 +352,92 @@ void check_pcd_header(const std::filesystem::path& path) {
     fail(path, "PCD body holds " + std::to_string(body) + " compressed bytes; " +
                    std::to_string(points) + " points of " + std::to_string(point_bytes) +
                    " bytes cannot come from them");
-  // The sensor pose: 7 finite numbers (a NaN origin would silently change every ray).
-  if (keys.count("VIEWPOINT")) {
-    const auto& vp = keys["VIEWPOINT"];
-    bool ok = vp.size() == 7;
-    for (const std::string& v : vp) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      ok = ok && end != v.c_str() && *end == '\0' && std::isfinite(x);
-    }
-    if (!ok) fail(path, "PCD header: VIEWPOINT must be 7 finite numbers (tx ty tz qw qx qy qz)");
-  }
+  h.origin = viewpoint_origin(path, keys);
   // x, y and z are scalars.
-  for (std::size_t i = 0; i < nf; ++i) {
-    const std::string& f = keys["FIELDS"][i];
-    if ((f == "x" || f == "y" || f == "z") && keys.count("COUNT") &&
-        header_count(path, "COUNT", keys["COUNT"][i]) != 1)
-      fail(path, "PCD header: field " + f + " has COUNT " + keys["COUNT"][i] +
+  for (const pcl::PCLPointField& f : h.cloud.fields)
+    if ((f.name == "x" || f.name == "y" || f.name == "z") && f.count != 1)
+      fail(path, "PCD header: field " + f.name + " has COUNT " + std::to_string(f.count) +
                      "; x, y and z must be single values");
+  return h;
+}
+
+// Stores the ASCII value `w` as one scalar of `datatype` at `out`; false when `w` is not a value
+// of that type. Floats are read as PCL reads them (strtof / strtod; "nan" in any case is NaN);
+// integers must be whole numbers in the type's range (PCL wraps -1 to 4294967295 and truncates
+// 2.7 to 2 without a word).
+bool store_ascii_value(const std::string& w, std::uint8_t datatype, std::uint8_t* out) {
+  using Field = pcl::PCLPointField;
+  char* end = nullptr;
+  if (datatype == Field::FLOAT32) {
+    const float v = std::strtof(w.c_str(), &end);
+    std::memcpy(out, &v, sizeof v);
+    return end != w.c_str() && *end == '\0';
   }
-  if (data != "ascii") return;
-  // An ASCII body: POINTS lines of exactly the header's values, each a number (or nan).
+  if (datatype == Field::FLOAT64) {
+    const double v = std::strtod(w.c_str(), &end);
+    std::memcpy(out, &v, sizeof v);
+    return end != w.c_str() && *end == '\0';
+  }
+  const bool is_signed = datatype == Field::INT8 || datatype == Field::INT16 ||
+                         datatype == Field::INT32 || datatype == Field::INT64;
+  const std::size_t size = scalar_size(datatype);
+  if (w.empty() || std::isspace(static_cast<unsigned char>(w[0]))) return false;
+  errno = 0;
+  if (is_signed) {
+    const long long v = std::strtoll(w.c_str(), &end, 10);
+    const long long lim =
+        size == 8 ? std::numeric_limits<long long>::max() : (1LL << (8 * size - 1)) - 1;
+    if (end == w.c_str() || *end != '\0' || errno == ERANGE || v > lim || v < -lim - 1)
+      return false;
+    std::memcpy(out, &v, size);  // little-endian: the low bytes
+    return true;
+  }
+  if (w[0] == '-') return false;
+  const unsigned long long v = std::strtoull(w.c_str(), &end, 10);
+  const unsigned long long lim =
+      size == 8 ? std::numeric_limits<unsigned long long>::max() : (1ULL << (8 * size)) - 1;
+  if (end == w.c_str() || *end != '\0' || errno == ERANGE || v > lim) return false;
+  std::memcpy(out, &v, size);
+  return true;
+}
+
+// An ASCII body: POINTS lines of exactly the header's values, each of its field's type.
+void read_ascii_body(const std::filesystem::path& path, std::istream& in, PcdHeader& h) {
+  pcl::PCLPointCloud2& cloud = h.cloud;
+  const std::size_t points = static_cast<std::size_t>(cloud.width) * cloud.height;
   std::size_t values = 0;
-  for (std::size_t i = 0; i < nf; ++i)
-    values += keys.count("COUNT") ? header_count(path, "COUNT", keys["COUNT"][i]) : 1;
+  for (const pcl::PCLPointField& f : cloud.fields) values += f.count;
+  static const char* const kTypeNames[] = {"",   "I1", "U1", "I2", "U2", "I4",
+                                           "U4", "F4", "F8", "I8", "U8"};
   std::size_t seen = 0;
-  while (std::getline(in, line)) {
+  std::size_t line_no = h.line_no;
+  for (std::string line; std::getline(in, line);) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (++seen > points)
       fail(path, "line " + std::to_string(line_no) + ": more point lines than POINTS (" +
                      std::to_string(points) + ")");
+    cloud.data.resize(seen * cloud.point_step);
+    std::uint8_t* point = cloud.data.data() + (seen - 1) * cloud.point_step;
     std::istringstream words(line);
     std::size_t k = 0;
+    std::size_t field = 0;
+    std::size_t repeat = 0;
     for (std::string w; words >> w; ++k) {
-      char* end = nullptr;
-      std::strtod(w.c_str(), &end);
-      if (end == w.c_str() || *end != '\0')
-        fail(path,
-             "line " + std::to_string(line_no) + ": '" + w.substr(0, 20) + "' is not a number");
+      if (k >= values) continue;  // counted, reported below
+      const pcl::PCLPointField& f = cloud.fields[field];
+      const std::size_t size = scalar_size(f.datatype);
+      if (!store_ascii_value(w, f.datatype, point + f.offset + repeat * size)) {
+        const std::string type = f.datatype < 11 ? kTypeNames[f.datatype] : "?";
+        fail(path, "line " + std::to_string(line_no) + ": '" + w.substr(0, 20) +
+                       "' is not a value of field " + f.name + " (" + type.substr(0, 1) + ", " +
+                       type.substr(1) + " bytes)");
+      }
+      if (++repeat == f.count) {
+        repeat = 0;
+        ++field;
+      }
     }
     if (k != values)
       fail(path, "line " + std::to_string(line_no) + ": " + std::to_string(k) +
@@ -336,6 +446,39 @@ void check_pcd_header(const std::filesystem::path& path) {
   if (seen < points)
     fail(path,
          std::to_string(seen) + " point lines; the header says POINTS " + std::to_string(points));
+}
+
+// A binary body: the points packed back to back, as the header lays them out (its size was
+// checked against the file's).
+void read_binary_body(const std::filesystem::path& path, std::istream& in, PcdHeader& h) {
+  h.cloud.data.resize(static_cast<std::size_t>(h.cloud.row_step) * h.cloud.height);
+  in.read(reinterpret_cast<char*>(h.cloud.data.data()),
+          static_cast<std::streamsize>(h.cloud.data.size()));
+  if (static_cast<std::size_t>(in.gcount()) != h.cloud.data.size())
+    fail(path, "PCD body ends after " + std::to_string(in.gcount()) + " of " +
+                   std::to_string(h.cloud.data.size()) + " bytes");
+}
+
+// A binary_compressed body, by PCL (LZF and the field-by-field layout), after the header checks.
+void read_compressed_body(const std::filesystem::path& path, PcdHeader& h) {
+  pcl::PCLPointCloud2 cloud;
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  int pcd_version = 0;
+  int status = -1;
+  // PCL's own warnings never reach the user: every problem they could report is checked above
+  // (header) or below, with the file named.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  try {
+    pcl::PCDReader reader;
+    status = reader.read(path.string(), cloud, origin, orientation, pcd_version);
+  } catch (const std::exception& e) {
+    fail(path, std::string("unreadable PCD: ") + e.what());
+  }
+  if (status < 0) {
+    fail(path, "unreadable PCD (pcl::PCDReader status " + std::to_string(status) + ")");
+  }
+  h.cloud = std::move(cloud);
 }
 
 }  // namespace
@@ -351,26 +494,18 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(path, "file does not exist");
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
-
-  check_pcd_header(path);
-  pcl::PCLPointCloud2 cloud;
-  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  int pcd_version = 0;
-  int status = -1;
-  // PCL's own warnings never reach the user: every problem they could report is checked above
-  // (header, body) or below, with the file named.
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  try {
-    pcl::PCDReader reader;
-    status = reader.read(path.string(), cloud, origin, orientation, pcd_version);
-  } catch (const std::exception& e) {
-    fail(path, std::string("unreadable PCD: ") + e.what());
-  }
-  if (status < 0) {
-    fail(path, "unreadable PCD (pcl::PCDReader status " + std::to_string(status) + ")");
-  }
-
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the file");
+  note_input(path);
+  PcdHeader header = read_pcd_header(path, in);
+  if (header.encoding == "ascii")
+    read_ascii_body(path, in, header);
+  else if (header.encoding == "binary")
+    read_binary_body(path, in, header);
+  else
+    read_compressed_body(path, header);
+  const pcl::PCLPointCloud2& cloud = header.cloud;
+  const Eigen::Vector3f origin = header.origin;
   const int ix = checked_field(cloud, "x", path, true);
   const int iy = checked_field(cloud, "y", path, true);
   const int iz = checked_field(cloud, "z", path, true);
@@ -390,7 +525,7 @@ PointCloud read_pcd(const std::filesystem::path& path) {
   PointCloud out;
   out.width = cloud.width;
   out.height = cloud.height;
-  out.sensor_origin = origin.head<3>();
+  out.sensor_origin = origin;
   out.points.resize(n);
   if (il >= 0) out.labels.resize(n);
   if (ic >= 0) out.colours.resize(n);

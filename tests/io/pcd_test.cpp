@@ -209,7 +209,7 @@ TEST_F(PcdFilesTest, MalformedAsciiLinesViewpointsAndCountsThrow) {
   const fs::path four = pcd("four.pcd", "1 1 1", vp, "0.1 0.2 0.3 0.4\n0 0 0\n", 2);
   EXPECT_EQ(error(four), four.string() + ": line 11: 4 values; the header's fields need 3");
   const fs::path word = pcd("word.pcd", "1 1 1", vp, "0.1 abc 0.3\n0 0 0\n", 2);
-  EXPECT_EQ(error(word), word.string() + ": line 11: 'abc' is not a number");
+  EXPECT_EQ(error(word), word.string() + ": line 11: 'abc' is not a value of field y (F, 4 bytes)");
   const fs::path few = pcd("few.pcd", "1 1 1", vp, "0.1 0.2 0.3\n", 2);
   EXPECT_EQ(error(few), few.string() + ": 1 point lines; the header says POINTS 2");
   const fs::path count = pcd("count.pcd", "2 1 1", vp, "0 0 0 0\n", 1);

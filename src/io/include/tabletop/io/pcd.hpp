@@ -38,7 +38,9 @@ struct PointCloud {
   bool is_organised() const { return height > 1; }
 };
 
-/// Reads a PCD file with PCL's reader. Fields x, y, z (float32 or float64) are required; a field
+/// Reads a PCD file: its header is checked in full first; ascii and binary bodies are read here
+/// (every value of an ascii line parsed as its field's type), binary_compressed ones by PCL's
+/// reader. Fields x, y, z (float32 or float64) are required; a field
 /// named `label` (any integer type) is read into `labels` and a packed `rgba` / `rgb` field into
 /// `colours` when present; other fields are ignored.
 /// Throws tabletop::DataError("<path>: ...") when the file is missing, cannot be parsed, has no
