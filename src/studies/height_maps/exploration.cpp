@@ -5,6 +5,7 @@
 
 #include "height_maps/fused_map.hpp"
 #include "height_maps/methods.hpp"
+#include "height_maps/plan.hpp"
 #include "tabletop/core/regression_metrics.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/explore/coverage.hpp"
@@ -205,6 +206,11 @@ class ExplorationPlan final : public harness::GridPlan {
                   .timings = {"stage", "seconds"}}),
         o_(o),
         seed_(env.seed) {}
+
+  // As a prediction trial's (every method re-predicts every cell).
+  std::optional<harness::MemoryEstimate> memory_estimate() const override {
+    return synthetic_trial_memory(o_);
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto t0 = Clock::now();

@@ -52,6 +52,10 @@ class SyntheticPlan final : public harness::GridPlan {
         o_(o),
         seed_(env.seed) {}
 
+  std::optional<harness::MemoryEstimate> memory_estimate() const override {
+    return synthetic_trial_memory(o_);
+  }
+
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, r, g] = grid().split<3>(i);
     const int res = static_cast<int>(o_.resolutions[r]);
@@ -171,6 +175,15 @@ class RecordedPlan final : public harness::GridPlan {
         o_(o),
         seed_(env.seed),
         scenes_(std::move(scenes)) {}
+
+  // The largest map's cells; its held-out cells (a fold or a shadow) are at most all of them.
+  // The maps were fused while the plan was made, so the trials cast no votes.
+  std::optional<harness::MemoryEstimate> memory_estimate() const override {
+    double cells = 0, cell_m = o_.recorded.cell_size_m;
+    for (const RecordedScene& s : scenes_)
+      cells = std::max(cells, static_cast<double>(s.map.known.size()));
+    return trial_memory(o_, cells, cells, cell_m, false, "recorded.cell_size_m");
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     const FusedMap& m = scenes_[i].map;
@@ -301,6 +314,28 @@ std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
 }
 
 }  // namespace
+
+harness::MemoryEstimate trial_memory(const Options& o, double cells, double queries, double cell_m,
+                                     bool voxels, const std::string& key) {
+  const double column = std::ceil(o.votes.max_height_m / cell_m);
+  const double voxel_phase = voxels ? 6.0 * cells * column : 0.0;
+  const double n = std::min(cells, static_cast<double>(o.gp.free_samples + o.gp.occupied_samples));
+  const double gp_phase = 8.0 * (2.0 * n * queries + 7.0 * n * n);
+  const double maps = 10.0 * 8.0 * cells;
+  const bool voxels_lead = voxel_phase > gp_phase;
+  return {std::max(voxel_phase, gp_phase) + maps, key,
+          "at least: " + std::to_string(std::lround(cells)) + " cells, " +
+              (voxels_lead ? std::to_string(std::lround(column)) + " voxels per column"
+                           : "GP prediction from " + std::to_string(std::lround(n)) + " samples") +
+              "; the compact GP's sparse factor comes on top"};
+}
+
+harness::MemoryEstimate synthetic_trial_memory(const Options& o) {
+  const double res =
+      static_cast<double>(*std::max_element(o.resolutions.begin(), o.resolutions.end()));
+  return trial_memory(o, res * res, res * res, o.scene.table_size_m / res, true,
+                      "grid.resolutions");
+}
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
