@@ -73,7 +73,9 @@ void check_range(const ParamSpec& spec, double v, const std::string& shown,
 void check_choice(const ParamSpec& spec, const std::string& v, const std::string& loc) {
   if (spec.choices.empty()) return;
   if (std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end())
-    fail_at(loc, spec.key, quoted(v) + " is not one of " + join(spec.choices, ", "));
+    fail_at(
+        loc, spec.key,
+        quoted(v) + " is not one of " + join(spec.choices, ", ") + did_you_mean(v, spec.choices));
 }
 
 // Converts one scalar node to the element type; `loc` names where it was written.
@@ -598,6 +600,45 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+std::string closest_name(const std::string& name, const std::vector<std::string>& names) {
+  // Letter case aside, and a swap of two neighbours costing one edit (optimal string
+  // alignment): 'probti' is one edit from 'probit', 'EP' none from 'ep'; 'median' (two from
+  // 'mean') and 'prm_u4' (only its digit differs from 'prm_u1') are not suggested.
+  auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  const std::string a = lower(name);
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(1, a.size() / 4) + 1;
+  auto letters = [](std::string t) {
+    std::erase_if(t, [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; });
+    return t;
+  };
+  for (const auto& candidate : names) {
+    const std::string b = lower(candidate);
+    // Names apart only in their digits are variants (prm_u4, prm_u1), not typos of each other.
+    if (a != b && letters(a) == letters(b)) continue;
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        d[i][j] = std::min(
+            {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    if (d[a.size()][b.size()] < best_d) best_d = d[a.size()][b.size()], best = candidate;
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& names) {
+  const std::string best = closest_name(name, names);
+  return best.empty() || best == name ? "" : "; did you mean '" + best + "'?";
 }
 
 }  // namespace tabletop

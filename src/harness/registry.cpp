@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/params.hpp"
 
 namespace tabletop::harness {
 
@@ -21,11 +22,14 @@ Registry& Registry::on_run(std::function<void(Manifest&)> prepare) {
 
 const Study& Registry::find(const std::string& name, const std::string& where) const {
   std::string known;
+  std::vector<std::string> names;
   for (const auto& s : studies_) {
     if (s->name() == name) return *s;
     known += (known.empty() ? "" : ", ") + s->name();
+    names.push_back(s->name());
   }
-  throw ConfigError(where + ": study: '" + name + "' is not one of " + known);
+  throw ConfigError(where + ": study: '" + name + "' is not one of " + known +
+                    did_you_mean(name, names));
 }
 
 void Registry::prepare_run(Manifest& manifest) const {

@@ -73,11 +73,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"kernel_typo",
                   kHead + "gp:\n  kernels: [SE, SEard]\n",
                   {},
-                  "FILE:5: gp.kernels: 'SEard' is not one of SE, SEARD, Mat1, Mat3, Mat5, RQ, NN"},
+                  "FILE:5: gp.kernels: 'SEard' is not one of SE, SEARD, Mat1, Mat3, Mat5, RQ, NN; "
+                  "did you "
+                  "mean 'SEARD'?"},
         BadConfig{"likelihood_typo",
                   kHead + "gp:\n  likelihood: probti\n",
                   {},
-                  "FILE:5: gp.likelihood: 'probti' is not one of probit, logistic"},
+                  "FILE:5: gp.likelihood: 'probti' is not one of probit, logistic; did you mean "
+                  "'probit'?"},
         BadConfig{"int_not_a_number",
                   "study: occupancy-kernels\nseed: 1\nscenes: ten\n",
                   {},
@@ -424,6 +427,19 @@ TEST(Cli, UnknownStudyForDescribe) {
             "haptic-exploration, height-maps, segment-entropy, shape-completion, icp-recognition, "
             "shape-context, "
             "example\n");
+}
+
+// A misspelt study is suggested (letter case, one edit in four letters, swapped neighbours).
+TEST(Cli, MisspeltStudyIsSuggested) {
+  const fs::path dir = fresh_dir("cli_describe_typo");
+  for (const auto& [typed, meant] :
+       {std::pair<std::string, std::string>{"heightmaps", "height-maps"},
+        {"Shape-Context", "shape-context"},
+        {"icp-recogintion", "icp-recognition"}}) {
+    const CliResult r = run_tabletop({"describe", typed}, dir);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("; did you mean '" + meant + "'?\n"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace

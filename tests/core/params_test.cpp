@@ -246,7 +246,7 @@ TEST(ParamsTest, NotOneOfTheChoicesErrors) {
   EXPECT_EQ(config_error("gp:\n  kernels: [SE, RQ]\n"),
             "test.yaml:2: gp.kernels: 'RQ' is not one of SE, NN, M32");
   EXPECT_EQ(config_error("seed: 1\n", {"gp.method=EP"}),
-            "--set: gp.method: 'EP' is not one of laplace, ep");
+            "--set: gp.method: 'EP' is not one of laplace, ep; did you mean 'ep'?");
 }
 
 TEST(ParamsTest, EmptyListIsAnError) {

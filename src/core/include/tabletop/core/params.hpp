@@ -114,5 +114,11 @@ Params resolve_params_text(const ParamSchema& schema, const std::string& yaml_te
 
 /// Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
+/// The name of `names` closest to `name`, ignoring letter case and counting a swap of neighbours
+/// as one edit, within max(1, length / 4) edits (the first of equals); empty when none is that
+/// close.
+std::string closest_name(const std::string& name, const std::vector<std::string>& names);
+/// "; did you mean 'x'?" for closest_name's x, or empty.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& names);
 
 }  // namespace tabletop
