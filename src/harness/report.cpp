@@ -68,12 +68,30 @@ std::string make_figures(const fs::path& dir, RunLog& log) {
 
 using Writer = std::function<void(const std::string&, const std::string&)>;
 
-// Tables, figures and report.md from the trial tables; `dir` is where plot.py draws.
+// The headline table's name, caption and first rows as Markdown (a screen's worth).
+std::string headline_text(const Aggregation& agg) {
+  const ReportTable* head = nullptr;
+  for (const auto& t : agg.tables)
+    if (t.deterministic && (agg.headline.empty() || t.name == agg.headline)) {
+      head = &t;
+      break;
+    }
+  if (!head) return "";
+  constexpr std::size_t kRows = 12;
+  Table shown(head->table.columns());
+  for (std::size_t r = 0; r < std::min(kRows, head->table.size()); ++r)
+    shown.add_row(head->table.rows()[r]);
+  std::string text = head->name + ": " + head->caption + "\n" + shown.to_markdown();
+  if (head->table.size() > kRows)
+    text += "(" + std::to_string(head->table.size() - kRows) + " more rows in tables/" +
+            head->name + ".csv)\n";
+  return text;
+}
 }  // namespace
 
-void write_report(const Study& study, const Params& params, const TrialTables& tables,
-                  const fs::path& dir, const Writer& write, RunLog& log,
-                  const std::string& run_title) {
+std::string write_report(const Study& study, const Params& params, const TrialTables& tables,
+                         const fs::path& dir, const Writer& write, RunLog& log,
+                         const std::string& run_title) {
   const Aggregation agg = study.aggregate(params, tables);
   std::ostringstream md;
   md << "# " << study.title() << "\n\n" << run_title << "\n\n";
@@ -121,6 +139,7 @@ void write_report(const Study& study, const Params& params, const TrialTables& t
     }
   }
   write("report.md", md.str());
+  return headline_text(agg);
 }
 
 std::string one_line(std::string s) {

@@ -43,9 +43,10 @@ std::string one_line(std::string s);
 using Writer = std::function<void(const std::string&, const std::string&)>;
 
 /// Tables, figures and report.md from the trial tables, each written through `write`; `dir` is
-/// where scripts/plot.py draws.
-void write_report(const Study& study, const Params& params, const TrialTables& tables,
-                  const std::filesystem::path& dir, const Writer& write, RunLog& log,
-                  const std::string& run_title);
+/// where scripts/plot.py draws. Returns the headline table (Aggregation::headline) for the end of
+/// the run: its name, caption and at most 12 rows as Markdown; empty when the study has no table.
+std::string write_report(const Study& study, const Params& params, const TrialTables& tables,
+                         const std::filesystem::path& dir, const Writer& write, RunLog& log,
+                         const std::string& run_title);
 
 }  // namespace tabletop::harness::detail

@@ -339,7 +339,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   if (!plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
 
   tp = std::chrono::steady_clock::now();
-  detail::write_report(
+  const std::string headline = detail::write_report(
       study, params, tables, run.staging(),
       [&](const std::string& rel, const std::string& content) { run.write(rel, content); }, log,
       "Run `" + name + "` of config `" + req.config.string() + "`, seed " +
@@ -356,6 +356,12 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   run.commit();
   store.remove();
   refuse_all_failed(outputs, final_dir);
+  // The one-screen summary: the headline table, the time, where the report is.
+  if (!req.quiet && !headline.empty())
+    std::cerr << "\n"
+              << headline << "\n"
+              << study.name() << " " << name << ": " << format_duration(log.seconds())
+              << "; report: " << (final_dir / "report.md").string() << "\n";
   return final_dir;
 }
 

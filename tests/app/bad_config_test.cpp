@@ -396,6 +396,30 @@ TEST(BadInput, ExistingRunIsNotOverwrittenWithoutForce) {
   EXPECT_TRUE(fs::exists(run_dir / "trials.csv"));
 }
 
+// A run ends with its headline table (the study's own, from tables/), its time and its report;
+// -q leaves them out.
+TEST(Cli, RunEndsWithTheHeadlineTableTimeAndReport) {
+  const fs::path dir = fresh_dir("cli_summary");
+  const fs::path cfg = dir / "tiny.yaml";
+  write_text(cfg,
+             "study: occupancy-kernels\nscenes: 2\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
+             "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n");
+  const fs::path run_dir = dir / "results" / "occupancy-kernels" / "tiny";
+  const CliResult r =
+      run_tabletop({"run", cfg.string(), "--out", (dir / "results").string()}, dir / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string table = slurp(run_dir / "tables" / "kernel_table.md");
+  EXPECT_NE(r.err.find("\nkernel_table: Mean ± std across scenes"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(table), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("occupancy-kernels tiny: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; report: " + (run_dir / "report.md").string() + "\n"), std::string::npos)
+      << r.err;
+  const CliResult quiet = run_tabletop(
+      {"run", cfg.string(), "--out", (dir / "results").string(), "-q", "--force"}, dir / "io2");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
 TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
   const fs::path dir = fresh_dir("cli_describe");
   const CliResult r = run_tabletop({"describe", "occupancy-kernels"}, dir);

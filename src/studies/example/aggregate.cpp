@@ -8,6 +8,7 @@ namespace tabletop::studies::example {
 
 harness::Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   harness::Aggregation agg;
+  agg.headline = "summary";
   // A table: group, summarise (mean, std, 95% interval, median across scenes).
   agg.tables.push_back(
       {"summary",

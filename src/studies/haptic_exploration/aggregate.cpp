@@ -160,6 +160,7 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
+  agg.headline = "auc_area";
   const std::vector<std::string> metrics{"auc_unknown", "auc_all", "variance_sum",
                                          "latent_variance_sum", "path_length"};
   agg.tables.push_back(

@@ -61,6 +61,7 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
 Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
+  agg.headline = "method_table";
   agg.tables.push_back(
       {"summary",
        "Every metric per resolution, recognition and method across scenes (mean, sample std, 95% "
@@ -140,6 +141,7 @@ Aggregation recorded(const Options& o, const harness::TrialTables& tt) {
 // Mode exploration: every method's map over the haptic measurements.
 Aggregation exploration(const Options& o, const harness::TrialTables& tt) {
   Aggregation agg;
+  agg.headline = "method_table";
   const std::vector<std::string> metrics{"smse_all", "msll_all", "smse_unseen", "msll_unseen"};
   agg.tables.push_back(
       {"over_steps",

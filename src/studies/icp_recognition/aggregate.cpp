@@ -364,6 +364,7 @@ Table registration_time(const Table& t, const Table& timings) {
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
+  agg.headline = "recognition_table";
   // The view's column beside the object: the orientation (synthetic) or the frame (recorded).
   const std::string view_col = t.has_column("orientation_deg") ? "orientation_deg" : "frame";
   agg.tables.push_back(

@@ -231,6 +231,7 @@ harness::Aggregation aggregate(const Options& o, const harness::TrialTables& tt)
   const Table& t = tt.trials;
   const std::string metric = main_metric(o);
   harness::Aggregation agg;
+  agg.headline = "kernel_table";
   agg.tables.push_back(
       {"auc",
        "AUC of the predicted p(occ) against the ground truth per method, free-sample count and "

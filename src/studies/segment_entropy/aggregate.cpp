@@ -367,6 +367,7 @@ void add_figures(Aggregation& agg, const Options& o, bool detection, bool exampl
 
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   Aggregation agg;
+  agg.headline = "detection_auc";
   DetectionTables det;
   for (const Evaluation& e : evaluations(tt.curves, o, det)) detect(tt.curves, e, o, det);
   agg.tables.push_back(

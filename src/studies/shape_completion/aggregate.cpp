@@ -235,6 +235,7 @@ void add_figures(const Table& t, const std::string& fit_method, Aggregation& agg
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
+  agg.headline = "summary";
   agg.tables.push_back(
       {"summary",
        "Per search and method over every view: the mean (95% Student-t interval) and median of "

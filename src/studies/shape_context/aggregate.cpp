@@ -88,6 +88,7 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
 Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
+  agg.headline = "auc";
   agg.tables.push_back({"best_accuracy",
                         "Best accuracy over thresholds on the test patches (thesis table 7.2 "
                         "layout: rows training sets, columns models)",

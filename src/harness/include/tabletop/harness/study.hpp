@@ -95,6 +95,9 @@ struct Aggregation {
   std::vector<ReportTable> tables;
   std::vector<ReportFigure> figures;
   std::string notes_markdown;  // what was measured, and how to read it
+  // The table a paper would show first: printed at the end of `tabletop run` (its name; empty:
+  // the first deterministic table).
+  std::string headline;
 };
 
 class Study {
