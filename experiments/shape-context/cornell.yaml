@@ -6,4 +6,5 @@
 # each model finds on a real photograph.
 study: shape-context
 seed: 2011
-test_images: cornell
+images:
+  test: cornell

@@ -4,6 +4,7 @@
 # centre). Can grasp points be learned from Jacquard's own labels with these descriptors?
 study: shape-context
 seed: 2011
-test_images: jacquard
+images:
+  test: jacquard
 jacquard:
   protocol: leave_one_object_out

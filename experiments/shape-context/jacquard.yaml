@@ -4,4 +4,5 @@
 # jacquard.label: rectangles for patches inside the rectangles).
 study: shape-context
 seed: 2011
-test_images: jacquard
+images:
+  test: jacquard

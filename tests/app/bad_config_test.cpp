@@ -420,6 +420,19 @@ TEST(Cli, RunEndsWithTheHeadlineTableTimeAndReport) {
   EXPECT_EQ(quiet.err, "");
 }
 
+// recorded.max_scenes means the same in every study that reads recorded folders: 0, all files
+// (height-maps had defaulted to 5).
+TEST(Cli, RecordedMaxScenesDefaultsToAllInEveryStudy) {
+  const fs::path dir = fresh_dir("cli_max_scenes");
+  for (const char* study :
+       {"occupancy-kernels", "haptic-exploration", "height-maps", "segment-entropy"}) {
+    const CliResult r = run_tabletop({"describe", study}, dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("recorded.max_scenes  (int, default 0, [0, 100000]"), std::string::npos)
+        << study << ": " << r.out;
+  }
+}
+
 TEST(Cli, DescribeListsEveryKeyWithTypeDefaultAndRange) {
   const fs::path dir = fresh_dir("cli_describe");
   const CliResult r = run_tabletop({"describe", "occupancy-kernels"}, dir);

@@ -26,15 +26,28 @@ Params resolve(const std::string& yaml) {
   return resolve_params_text(options().params(), yaml, "test.yaml", {});
 }
 
+// The image, patch and feature keys sit in their groups (test_images, patch_px and window_radii
+// had stood at the top level beside images.* and patches.*); only the run's lists are top-level.
+TEST(ShapeContextOptions, OnlyTheListsOfTheRunAreTopLevelKeys) {
+  std::vector<std::string> top;
+  for (const auto& spec : options().params().specs())
+    if (spec.key.find('.') == std::string::npos) top.push_back(spec.key);
+  EXPECT_EQ(top, (std::vector<std::string>{"training_sets", "models"}));
+  EXPECT_NE(options().params().find("images.test"), nullptr);
+  EXPECT_NE(options().params().find("patches.size_px"), nullptr);
+  EXPECT_NE(options().params().find("patches.window_radii"), nullptr);
+}
+
 TEST(ShapeContextOptions, ParseIntoTheTypedStruct) {
-  const Options o = options().parse(resolve(
-      "models: [SCSVM, OrigLog]\nwindow_radii: [0, 2]\nsvm:\n  folds: 3\ntest_images: jacquard\n"));
+  const Options o =
+      options().parse(resolve("models: [SCSVM, OrigLog]\npatches:\n  window_radii: [0, 2]\nsvm:\n  "
+                              "folds: 3\nimages:\n  test: jacquard\n"));
   EXPECT_EQ(o.models, (std::vector<std::string>{"SCSVM", "OrigLog"}));
   EXPECT_EQ(o.shape_context.window_radii, (std::vector<int>{0, 2}));
   EXPECT_EQ(o.svm.folds, 3);
   EXPECT_EQ(o.svm.log2_c, (std::vector<double>{-3, -1, 1, 3, 5, 7}));  // the study's grid
   EXPECT_EQ(o.test_images, TestImages::kJacquard);
-  EXPECT_THROW(resolve("test_images: jacquard\nimages:\n  test_per_class: 3\n"), ConfigError);
+  EXPECT_THROW(resolve("images:\n  test: jacquard\n  test_per_class: 3\n"), ConfigError);
   const Params bad = resolve("robust:\n  levels: [box, ragged, dilated]\n");
   EXPECT_NO_THROW(check(options().parse(bad), bad));
 }
@@ -131,7 +144,8 @@ TEST(ShapeContextJacquard, LeaveOneObjectOutHasATrialPerObject) {
   const std::filesystem::path root = tabletop::testing::test_data_root();
   if (!std::filesystem::exists(root / "grasp_images/jacquard"))
     GTEST_SKIP() << "recorded data absent (" << root << "); set TABLETOP_DATA";
-  const Params p = resolve("test_images: jacquard\njacquard:\n  protocol: leave_one_object_out\n");
+  const Params p =
+      resolve("images:\n  test: jacquard\njacquard:\n  protocol: leave_one_object_out\n");
   harness::RunEnv env;
   env.data_root = root;
   const auto plan = make_plan(options().parse(p), p, env);

@@ -57,7 +57,7 @@ struct GpOptions {
 };
 
 struct RecordedOptions {
-  recorded::Folder folder{.max_scenes = 5};
+  recorded::Folder folder;  // recorded.max_scenes 0 (all), as in every study
   double cell_size_m = 0.005;
   int folds = 5;
   maps::VirtualViews shadow;  // the occlusion-shaped hold-out's virtual cameras

@@ -16,18 +16,18 @@ void declare(OptionSchema<O>& s) {
                &O::models);
   s.add("images.train_per_class", {1, 100000}, "Synthetic training images per class.",
         &O::train_per_class);
-  s.add_enum("test_images",
+  s.add_enum("images.test",
              {{"synthetic", TestImages::kSynthetic},
               {"jacquard", TestImages::kJacquard},
               {"cornell", TestImages::kCornell}},
              "Test on synthetic images of the training set's classes, on the Jacquard sample, or "
              "on Cornell images (other objects, real or rendered: generalisation).",
              &O::test_images);
-  s.when("test_images", "synthetic", [&] {
+  s.when("images.test", "synthetic", [&] {
     s.add("images.test_per_class", {1, 100000}, "Synthetic test images per class.",
           &O::test_per_class);
   });
-  s.when("test_images", "jacquard", [&] {
+  s.when("images.test", "jacquard", [&] {
     s.add("jacquard.dir",
           "Jacquard views (*_RGB.png, *_mask.png, *_grasps.txt); relative paths are under the "
           "data root.",
@@ -52,7 +52,7 @@ void declare(OptionSchema<O>& s) {
           "grasp points (0: none).",
           &O::map_test_views);
   });
-  s.when("test_images", "cornell", [&] {
+  s.when("images.test", "cornell", [&] {
     s.add("cornell.dir",
           "Cornell images (pcdNNNNr.png with pcdNNNNcpos.txt, searched recursively); relative "
           "paths are under the data root. The dataset has no masks: the object is the largest "
@@ -83,8 +83,8 @@ void declare(OptionSchema<O>& s) {
         &O::shape_context, &SC::angle_bins);
   s.add("shape_context.radius_bins", {1, 20}, "Log-radius bins.", &O::shape_context,
         &SC::radius_bins);
-  s.add("patch_px", {2, 100}, "Patch edge [px].", &O::shape_context, &SC::patch_px);
-  s.add("window_radii", {0, 20},
+  s.add("patches.size_px", {2, 100}, "Patch edge [px].", &O::shape_context, &SC::patch_px);
+  s.add("patches.window_radii", {0, 20},
         "The three scales: windows of (2k+1) x (2k+1) patches around each patch.",
         &O::shape_context, &SC::window_radii);
   using G = learn::SvmGridParams;

@@ -518,7 +518,7 @@ class ScPlan final : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
-  std::vector<io::LabelledImage> jacquard_;  // the test images with test_images: jacquard
+  std::vector<io::LabelledImage> jacquard_;  // the test images with images.test: jacquard
   std::vector<std::string> objects_;         // their objects (leave one object out's trials)
 };
 

@@ -9,7 +9,7 @@
 
 namespace tabletop::studies::shape_context {
 
-/// The plan of a run; reads the Jacquard views first with test_images: jacquard.
+/// The plan of a run; reads the Jacquard views first with images.test: jacquard.
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env);
 
