@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("run_b", run_b, "Second run directory (the reference)")->required();
   compare_cmd->add_option("--rtol", cmp.rtol, "Relative tolerance (default 1e-9)");
   compare_cmd->add_option("--atol", cmp.atol, "Absolute tolerance (default 1e-12)");
+  bool summary = false;
+  compare_cmd->add_flag("--summary", summary,
+                        "The study's headline metric per method side by side, B - A and a paired "
+                        "test over the shared trials (exit 0), instead of the exact diff");
 
   try {
     app.parse(argc, argv);
@@ -101,6 +105,10 @@ int main(int argc, char** argv) {
       harness::report_run(studies::registry(), run_dir);
       std::cout << (fs::path(run_dir) / "report.md").string() << "\n";
     } else if (compare_cmd->parsed()) {
+      if (summary) {
+        harness::compare_summary(studies::registry(), run_a, run_b, std::cout);
+        return 0;
+      }
       return harness::compare_runs(run_a, run_b, cmp, std::cout) == 0 ? 0 : 1;
     }
   } catch (const Error& e) {

@@ -1,7 +1,10 @@
 // `tabletop compare`: the metric tables of two runs side by side, value by value.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -9,7 +12,9 @@
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/run_dir.hpp"
+#include "tabletop/core/stats.hpp"
 #include "tabletop/core/table.hpp"
+#include "tabletop/harness/registry.hpp"
 #include "tabletop/harness/runner.hpp"
 
 namespace fs = std::filesystem;
@@ -37,7 +42,130 @@ void check_tolerance(const char* flag, double v) {
                       ": must be a finite number >= 0");
 }
 
+std::string g4(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// One run's headline values: per method, per pair (what the method ran on), the metric of each
+// ok row; methods in order of first appearance.
+struct HeadlineValues {
+  std::vector<std::string> key_columns;
+  std::vector<std::string> method_order;
+  std::map<std::string, std::map<std::string, double>> by_method;  // method -> pair -> value
+};
+
+HeadlineValues headline_values(const fs::path& dir, const HeadlineMetric& h) {
+  const fs::path path = dir / "trials.csv";
+  if (!fs::is_regular_file(path)) throw DataError(path.string() + ": missing");
+  const Table t = Table::from_csv(read_file(path), path.string());
+  HeadlineValues v;
+  const auto& cols = t.columns();
+  const auto status = std::find(cols.begin(), cols.end(), "status");
+  if (cols.empty() || cols[0] != "trial" || status == cols.end())
+    throw DataError(path.string() + ": not a trials table (no trial and status columns)");
+  v.key_columns.assign(cols.begin() + 1, status);
+  for (const std::string& c : h.methods)
+    if (std::find(v.key_columns.begin(), v.key_columns.end(), c) == v.key_columns.end())
+      throw DataError(path.string() + ": no key column '" + c + "' for the headline metric");
+  if (std::find(cols.begin(), cols.end(), h.metric) == cols.end())
+    throw DataError(path.string() + ": no column '" + h.metric + "' (the headline metric)");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const auto value = t.number(r, h.metric);
+    if (t.text(r, "status") != "ok" || !value || !std::isfinite(*value)) continue;
+    std::string method, pair;
+    for (const std::string& c : v.key_columns) {
+      const bool is_method = std::find(h.methods.begin(), h.methods.end(), c) != h.methods.end();
+      std::string& into = is_method ? method : pair;
+      const std::string cell = format_cell(t.rows()[r][t.column(c)]);
+      into += (into.empty() ? "" : " ") + (cell.empty() ? std::string("-") : cell);
+    }
+    if (!v.by_method.count(method)) v.method_order.push_back(method);
+    v.by_method[method][pair] = *value;
+  }
+  return v;
+}
+
+double mean_of(const std::map<std::string, double>& values) {
+  double sum = 0;
+  for (const auto& [pair, x] : values) sum += x;
+  return values.empty() ? NAN : sum / static_cast<double>(values.size());
+}
+
 }  // namespace
+
+void compare_summary(const Registry& registry, const fs::path& a, const fs::path& b,
+                     std::ostream& out) {
+  const std::string sa = study_of(a), sb = study_of(b);
+  if (sa.empty()) throw DataError(a.string() + ": not a run directory (no manifest.json)");
+  if (sb.empty()) throw DataError(b.string() + ": not a run directory (no manifest.json)");
+  if (sa != sb)
+    throw DataError(a.string() + " is a run of " + sa + ", " + b.string() + " of " + sb +
+                    ": runs of different studies cannot be compared");
+  const Study& study = registry.find(sa, (a / "manifest.json").string());
+  auto headline = [&](const fs::path& dir) {
+    const fs::path config = dir / "config.resolved.yaml";
+    if (!fs::is_regular_file(config)) throw DataError(config.string() + ": missing");
+    const auto h = study.headline_metric(resolve_params(config_schema(study), config, {}));
+    if (!h)
+      throw DataError(sa + " defines no headline metric: compare the tables without --summary");
+    return *h;
+  };
+  const HeadlineMetric h = headline(a);
+  const HeadlineMetric hb = headline(b);
+  if (hb.metric != h.metric || hb.methods != h.methods)
+    throw DataError(b.string() + ": its headline metric is " + hb.metric + ", " + a.string() +
+                    "'s " + h.metric + " (another source or mode): not comparable");
+  const HeadlineValues va = headline_values(a, h), vb = headline_values(b, h);
+  if (va.key_columns != vb.key_columns)
+    throw DataError(b.string() + ": its trials have other key columns than " + a.string() + "'s");
+  std::vector<std::string> methods = va.method_order;
+  for (const auto& m : vb.method_order)
+    if (!va.by_method.count(m)) methods.push_back(m);
+  std::vector<std::string> pair_columns;
+  for (const auto& c : va.key_columns)
+    if (std::find(h.methods.begin(), h.methods.end(), c) == h.methods.end())
+      pair_columns.push_back(c);
+  std::string method_label, pair_label;
+  for (const auto& c : h.methods) method_label += (method_label.empty() ? "" : " ") + c;
+  for (const auto& c : pair_columns) pair_label += (pair_label.empty() ? "" : ", ") + c;
+  out << sa << ": " << h.metric << " (" << (h.higher_is_better ? "higher" : "lower")
+      << " is better), mean over the ok trials of A = " << a.string() << " and B = " << b.string()
+      << "; pairs: the same " << (pair_label.empty() ? "trial" : pair_label)
+      << " in both, two-sided exact Wilcoxon signed-rank test of B - A.\n\n";
+  Table t({method_label, "n_A", "mean_A", "n_B", "mean_B", "B_minus_A", "pairs", "B_better",
+           "wilcoxon_p"});
+  for (const std::string& m : methods) {
+    static const std::map<std::string, double> kNone;
+    const auto& xa = va.by_method.count(m) ? va.by_method.at(m) : kNone;
+    const auto& xb = vb.by_method.count(m) ? vb.by_method.at(m) : kNone;
+    std::vector<double> pa, pb;
+    for (const auto& [pair, x] : xa)
+      if (xb.count(pair)) pa.push_back(x), pb.push_back(xb.at(pair));
+    std::vector<Cell> row{m,
+                          static_cast<std::int64_t>(xa.size()),
+                          g4(mean_of(xa)),
+                          static_cast<std::int64_t>(xb.size()),
+                          g4(mean_of(xb)),
+                          g4(mean_of(xb) - mean_of(xa)),
+                          static_cast<std::int64_t>(pa.size())};
+    if (!pa.empty()) {
+      const PairedTest w = wilcoxon_signed_rank(pb, pa);
+      std::size_t better = 0;
+      for (std::size_t i = 0; i < pa.size(); ++i)
+        better += h.higher_is_better ? pb[i] > pa[i] : pb[i] < pa[i];
+      row.push_back(static_cast<std::int64_t>(better));
+      row.push_back(w.n > 0 ? g4(w.p_value) : std::string("(all equal)"));
+    } else {
+      row.push_back(std::monostate{});
+      row.push_back(std::monostate{});
+    }
+    t.add_row(std::move(row));
+  }
+  out << t.to_markdown();
+}
 
 int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& options,
                  std::ostream& out) {

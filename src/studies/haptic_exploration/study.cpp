@@ -15,7 +15,10 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options&) {
+         return harness::HeadlineMetric{"auc_area_unknown", {"strategy", "model", "kernel"}, true};
+       }});
 }
 
 }  // namespace tabletop::studies::haptic_exploration

@@ -14,7 +14,16 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options& o) {
+         if (o.source == Source::kRecorded)
+           return harness::HeadlineMetric{"smse_shadow", {"method"}, false};
+         if (o.mode == Mode::kExploration)
+           return harness::HeadlineMetric{
+               "smse_unseen_final", {"method", "resolution", "recognition"}, false};
+         return harness::HeadlineMetric{
+             "smse_pred_truth_all", {"method", "resolution", "recognition"}, false};
+       }});
 }
 
 }  // namespace tabletop::studies::height_maps

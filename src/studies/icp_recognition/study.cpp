@@ -14,7 +14,10 @@ std::unique_ptr<harness::Study> make_study() {
                 "recognition",
        .options = &options,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options&) {
+         return harness::HeadlineMetric{"pose_ok", {"target", "init", "model"}, true};
+       }});
 }
 
 }  // namespace tabletop::studies::icp_recognition

@@ -14,7 +14,10 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options&) {
+         return harness::HeadlineMetric{"auc_unobserved", {"kernel", "n_free"}, true};
+       }});
 }
 
 }  // namespace tabletop::studies::occupancy_kernels

@@ -15,7 +15,10 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options&) {
+         return harness::HeadlineMetric{"labelled_right", {"source", "method"}, true};
+       }});
 }
 
 }  // namespace tabletop::studies::segment_entropy

@@ -14,7 +14,10 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .headline = [](const Options&) {
+         return harness::HeadlineMetric{"dev_median_m", {"search", "method"}, false};
+       }});
 }
 
 }  // namespace tabletop::studies::shape_completion

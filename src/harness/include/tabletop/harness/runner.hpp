@@ -73,6 +73,12 @@ struct CompareOptions {
 /// beyond tolerance (or are missing on one side).
 int compare_runs(const std::filesystem::path& a, const std::filesystem::path& b,
                  const CompareOptions& options, std::ostream& out);
+/// `compare --summary`: the study's headline metric (Study::headline_metric) of two runs side by
+/// side per method - trials, means, B - A - and, over the trials both runs share (same key
+/// columns but the method's), the number where B is better and an exact Wilcoxon signed-rank
+/// p-value. Both runs must be of one study with the same headline metric (DataError otherwise).
+void compare_summary(const Registry& registry, const std::filesystem::path& a,
+                     const std::filesystem::path& b, std::ostream& out);
 
 /// The data root: explicit, else $TABLETOP_DATA, else the build's default when it exists.
 std::filesystem::path resolve_data_root(const std::filesystem::path& explicit_root);

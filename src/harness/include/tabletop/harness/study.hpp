@@ -100,6 +100,15 @@ struct Aggregation {
   std::string headline;
 };
 
+/// The metric `tabletop compare --summary` sets side by side: a trials.csv column, the key
+/// columns that name a method (the summary's rows; the other key columns name what the methods
+/// ran on, and pair the runs for the paired test), and which way is better.
+struct HeadlineMetric {
+  std::string metric;
+  std::vector<std::string> methods;
+  bool higher_is_better = true;
+};
+
 class Study {
  public:
   virtual ~Study() = default;
@@ -113,6 +122,10 @@ class Study {
   /// result is written).
   virtual std::unique_ptr<StudyPlan> plan(const Params& params, const RunEnv& env) const = 0;
   virtual Aggregation aggregate(const Params& params, const TrialTables& tables) const = 0;
+  /// The headline metric for `compare --summary`; none by default.
+  virtual std::optional<HeadlineMetric> headline_metric(const Params& params) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace tabletop::harness

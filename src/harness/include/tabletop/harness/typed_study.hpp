@@ -27,6 +27,8 @@ struct StudyDefinition {
   std::unique_ptr<StudyPlan> (*plan)(const O& options, const Params& params, const RunEnv& env);
   /// Tables and figures from the trial tables alone.
   Aggregation (*aggregate)(const O& options, const TrialTables& tables);
+  /// The metric `compare --summary` sets side by side (optional).
+  HeadlineMetric (*headline)(const O& options) = nullptr;
 };
 
 template <class O>
@@ -44,6 +46,10 @@ class TypedStudy final : public Study {
   }
   Aggregation aggregate(const Params& p, const TrialTables& t) const override {
     return d_.aggregate(d_.options().parse(p), t);
+  }
+  std::optional<HeadlineMetric> headline_metric(const Params& p) const override {
+    if (!d_.headline) return std::nullopt;
+    return d_.headline(d_.options().parse(p));
   }
 
  private:
