@@ -339,13 +339,42 @@ def draw_roc(run, spec):
     return fig
 
 
+UNITS = (("_deg", " [deg]"), ("_mm", " [mm]"), ("_m2", " [m²]"), ("_m", " [m]"),
+         ("_px", " [px]"), ("_s", " [s]"), ("_pct", " [%]"))
+WORDS = {"auc": "AUC", "smse": "SMSE", "msll": "MSLL", "gp": "GP", "sc": "SC", "n": "n",
+         "adds": "ADD-S", "add": "ADD", "ci95": "95% CI", "mse": "MSE", "yaw": "yaw",
+         "init": "initial pose", "gt": "ground truth"}
+
+
+def human(name):
+    """A column name as a person reads it: words for the underscores, the unit suffix as a unit
+    (yaw_deg -> 'yaw [deg]'), known abbreviations in capitals (smse_all -> 'SMSE all')."""
+    if not name:
+        return name
+    text, unit = str(name), ""
+    for suffix, shown in UNITS:
+        if text.endswith(suffix) and len(text) > len(suffix):
+            text, unit = text[: -len(suffix)], shown
+            break
+    words = [WORDS.get(w, w) for w in text.split("_") if w]
+    return " ".join(words) + unit
+
+
+def numeric_groups(groups):
+    """The group labels as numbers when every one is a number, else None."""
+    try:
+        return [float(g) for g in groups]
+    except (TypeError, ValueError):
+        return None
+
+
 def category_axes(spec, n_items):
     """A figure with one axis sized for ``n_items`` boxes or bars."""
     width = max(5.0, 0.5 + 0.55 * n_items)
     fig = Figure(figsize=(min(width, 16.0), 4.8), layout="constrained")
     ax = fig.add_subplot()
     ax.set_title(spec["title"])
-    ax.set_xlabel(spec["group"])
+    ax.set_xlabel(human(spec["group"]))
     ax.set_ylabel(spec["ylabel"])
     return fig, ax
 
@@ -418,12 +447,46 @@ def bar_and_error(run, spec, table, rows):
     return mean, below, above
 
 
+def draw_line_band(run, spec, table, groups, hues, numbers):
+    """``mean`` over a numeric group (e.g. the initial yaw) as one line per hue with its 95 %
+    CI as a band: a curve over an axis, not bars side by side."""
+    hue = spec.get("hue")
+    fig = Figure(figsize=(7.5, 4.6), layout="constrained")
+    ax = fig.add_subplot()
+    for j, hue_value in enumerate(hues):
+        points = []
+        for x, members in zip(numbers, groups.values()):
+            selected = hue_rows(members, hue, hue_value)
+            bar = bar_and_error(run, spec, table, selected) if selected else None
+            if bar is not None:
+                points.append((x, bar[0], bar[0] - bar[1], bar[0] + bar[2]))
+        points.sort()
+        xs = [p[0] for p in points]
+        ax.plot(xs, [p[1] for p in points], marker="o", markersize=4, color=color(j),
+                label=hue_value)
+        ax.fill_between(xs, [p[2] for p in points], [p[3] for p in points], color=color(j),
+                        alpha=0.15, linewidth=0)
+    ax.set_title(spec["title"])
+    ax.set_xlabel(human(spec["group"]))
+    ax.set_ylabel(spec["ylabel"])
+    ax.grid(color="0.9")
+    ax.set_axisbelow(True)
+    if hue:
+        ax.legend(title=human(hue), fontsize="small")
+    return fig
+
+
 def draw_bar_ci(run, spec):
-    """Bars of ``mean`` with asymmetric 95 % CI error bars."""
+    """``mean`` with its asymmetric 95 % CI as a point and an interval per group (and hue).
+    Points, not bars from zero: a bar's length would say the zero matters, and an axis from 0
+    hides a spread of 0.80-0.85; the y-axis spans the intervals."""
     group, hue = spec["group"], spec.get("hue")
     table, rows = run.select(spec, ["mean", "ci95_low", "ci95_high", group, hue])
     groups = group_rows(rows, group)
     hues = list(group_rows(rows, hue)) if hue else [None]
+    numbers = numeric_groups(groups)
+    if numbers is not None and len(numbers) >= 4:
+        return draw_line_band(run, spec, table, groups, hues, numbers)
     fig, ax = category_axes(spec, len(groups) * len(hues))
     step, shifts = offsets(len(hues), width=0.8 if hue else 0.6)
     for j, hue_value in enumerate(hues):
@@ -435,19 +498,23 @@ def draw_bar_ci(run, spec):
                 xs.append(i + shifts[j])
                 means.append(bar[0])
                 errors.append(bar[1:])
-        ax.bar(
+        ax.errorbar(
             xs,
             means,
-            width=0.9 * step,
             yerr=np.array(errors).T.reshape(2, -1),
+            fmt="o",
+            markersize=5,
             capsize=3,
             color=color(j),
             label=hue_value,
         )
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels(list(groups), **tick_style(groups))
+    ax.set_xlim(-0.6, len(groups) - 0.4)
+    ax.grid(axis="y", color="0.9")
+    ax.set_axisbelow(True)
     if hue:
-        ax.legend(title=hue, fontsize="small")
+        ax.legend(title=human(hue), fontsize="small")
     return fig
 
 
@@ -583,20 +650,31 @@ def draw_height_example(run, spec):
     top = top if top > 0 else 1.0
     columns = 4
     rows = (len(names) + columns - 1) // columns
-    fig = Figure(figsize=(3.4 * columns, 3.2 * rows), layout="constrained")
+    fig = Figure(figsize=(3.3 * columns + 1.2, 3.1 * rows), layout="constrained")
+    height_axes, height_image = [], None
+    titles = {"truth": "truth", "fused": "fused observation",
+              "fused_variance": "fused variance"}
     for k, name in enumerate(names):
         ax = fig.add_subplot(rows, columns, k + 1)
         if name == "fused_variance":
             image = ax.imshow(grids[name], origin="lower", cmap="magma",
                               interpolation="nearest")
-            fig.colorbar(image, ax=ax, shrink=0.8, label="variance [m^2]")
+            fig.colorbar(image, ax=ax, shrink=0.8, label="variance [m²]")
         else:
-            image = ax.imshow(grids[name], origin="lower", cmap="viridis",
-                              vmin=0.0, vmax=top, interpolation="nearest")
-            if k == 0:
-                fig.colorbar(image, ax=ax, shrink=0.8, label="height [m]")
-        label = name[5:] if name.startswith("pred_") else name.replace("_", " ")
-        ax.set(title=label, xticks=[], yticks=[])
+            # One scale for the truth, the fused map and every prediction: 0 to the tallest
+            # true height (taller predictions saturate).
+            height_image = ax.imshow(grids[name], origin="lower", cmap="viridis",
+                                     vmin=0.0, vmax=top, interpolation="nearest")
+            height_axes.append(ax)
+        ax.set_title(titles.get(name, name[5:] if name.startswith("pred_") else name),
+                     fontsize="medium")
+        ax.tick_params(labelsize="x-small")
+        if k % columns == 0:
+            ax.set_ylabel("cell v", fontsize="small")
+        if k >= len(names) - columns:
+            ax.set_xlabel("cell w", fontsize="small")
+    if height_image is not None:
+        fig.colorbar(height_image, ax=height_axes, shrink=0.6, label="height above the table [m]")
     fig.suptitle(spec["title"] + " (blank: unknown or not predicted)")
     return fig
 
@@ -772,6 +850,7 @@ def draw_grasp_maps(run, spec):
         raise SpecError(path, "no images")
     names = list(images)
     models = list(images[names[0]].get("models", {}))
+    overlay, legend_ax = None, None
     fig = Figure(figsize=(2.6 * max(1, len(models)), 2.1 * len(names)),
                  layout="constrained")
     for i, name in enumerate(names):
@@ -804,18 +883,19 @@ def draw_grasp_maps(run, spec):
             if m is not None:
                 grid = np.array([np.nan if v is None else v for v in m["p"]],
                                 dtype=float).reshape(rows, cols)[r0:r1, c0:c1]
-                ax.imshow(np.ma.masked_invalid(grid), cmap="jet", vmin=0, vmax=1,
-                          alpha=0.45, interpolation="nearest",
-                          extent=(c0 * px, c1 * px, r1 * px, r0 * px))
+                overlay = ax.imshow(np.ma.masked_invalid(grid), cmap="viridis", vmin=0,
+                                    vmax=1, alpha=0.55, interpolation="nearest",
+                                    extent=(c0 * px, c1 * px, r1 * px, r0 * px))
                 truth = entry.get("truth", [])
                 if truth:
                     ax.scatter([t[0] * scale for t in truth], [t[1] * scale for t in truth],
-                               marker="o", s=10, color="lime", edgecolors="black",
-                               linewidths=0.4)
+                               marker="o", s=12, color="#ff7f0e", edgecolors="black",
+                               linewidths=0.4, label="labelled grasp point")
                 top = m.get("top", [])
                 if top:
                     ax.scatter([t[0] * scale for t in top], [t[1] * scale for t in top],
-                               marker="x", s=18, color="white", linewidths=1.2)
+                               marker="x", s=22, color="white", linewidths=1.4,
+                               label="model's best points")
             ax.set_xlim(x0, x0 + crop.shape[1])
             ax.set_ylim(y0 + crop.shape[0], y0)
             ax.set_xticks([])
@@ -824,6 +904,12 @@ def draw_grasp_maps(run, spec):
                 ax.set_title(model, fontsize="small")
             if j == 0:
                 ax.set_ylabel(entry.get("class", name), fontsize="small")
+            if i == 0 and j == 0:
+                legend_ax = ax
+    if overlay is not None:
+        fig.colorbar(overlay, ax=fig.axes, shrink=0.5, label="P(grasp point) per patch")
+    if legend_ax is not None and legend_ax.get_legend_handles_labels()[0]:
+        legend_ax.legend(loc="upper left", fontsize="x-small", facecolor="0.85", framealpha=0.9)
     fig.suptitle(spec["title"])
     return fig
 
