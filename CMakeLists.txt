@@ -24,6 +24,21 @@ if(TABLETOP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for TABLETOP_SANITIZE below
+endif()
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize,
+# build-asan/): every project target instrumented; the Debian libraries are not.
+option(TABLETOP_SANITIZE "Build with -fsanitize=address,undefined (scripts/test --sanitize)" OFF)
+if(TABLETOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen replaces malloc by its own aligned allocator (it cannot assume glibc's
+  # 16-byte alignment then), while Debian's PCL was built without ASan: a PCL cloud grown inside
+  # libpcl_surface and freed here was freed by the wrong allocator (heap-buffer-overflow in
+  # handmade_aligned_free, found by the first sanitized run). glibc's and ASan's malloc both
+  # align to 16 bytes, so the uninstrumented libraries' choice holds for us too.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

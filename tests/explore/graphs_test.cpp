@@ -27,7 +27,8 @@ std::vector<WeightedEdge> edges_of(const nlohmann::json& c) {
 }
 
 TEST(Graphs, SpanningTreeWeightEqualsScipys) {
-  for (const auto& c : fixture()["cases"]) {
+  const nlohmann::json cases = fixture()["cases"];  // kept: the temporary dies before the loop
+  for (const auto& c : cases) {
     const std::size_t n = c["vertices"];
     const SpanningTree t = minimum_spanning_tree(n, edges_of(c), 0);
     EXPECT_NEAR(t.weight, c["mst_weight_from_0"].get<double>(), kSumTolerance) << n;
@@ -43,7 +44,8 @@ TEST(Graphs, SpanningTreeWeightEqualsScipys) {
 }
 
 TEST(Graphs, ShortestPathsEqualScipys) {
-  for (const auto& c : fixture()["cases"]) {
+  const nlohmann::json cases = fixture()["cases"];  // kept: the temporary dies before the loop
+  for (const auto& c : cases) {
     const std::size_t n = c["vertices"];
     const auto edges = edges_of(c);
     const ShortestPaths sp = shortest_paths(n, edges, 0);

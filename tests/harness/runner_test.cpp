@@ -164,6 +164,10 @@ class HungryPlan final : public StudyPlan {
 // at its allocation (memory_limit), the others are untouched; neither stop is kept for
 // --resume.
 TEST(RunTrials, TrialLimitsStopTheSlowAndTheHungryTrialOnly) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: a worker under "
+                  "RLIMIT_AS (--trial-memory) cannot start in this build";
+#endif
   HungryPlan plan;
   const auto t0 = std::chrono::steady_clock::now();
   const TrialTables t = run_trials(plan, 2, true, "limits", nullptr, nullptr, nullptr,

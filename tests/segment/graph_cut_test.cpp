@@ -19,7 +19,8 @@ nlohmann::json fixture() {
 }
 
 TEST(GraphCut, MaxFlowEqualsSciPyAndTheCutsCapacity) {
-  for (const auto& c : fixture()["cases"]) {
+  const nlohmann::json cases = fixture()["cases"];  // kept: the temporary dies before the loop
+  for (const auto& c : cases) {
     std::vector<FlowEdge> edges;
     for (const auto& e : c["edges"]) {
       edges.push_back({e[0].get<int>(), e[1].get<int>(), e[2].get<double>()});
