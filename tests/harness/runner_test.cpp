@@ -130,10 +130,13 @@ TEST(RunTrials, AWorkerThatDiesCostsOnlyItsTrial) {
   const TrialTables t = run_trials(procs, 2, true, "procs", nullptr);
   ASSERT_EQ(t.trials.size(), 6u);
   EXPECT_EQ(t.trials.text(5, "status"), "error");
-  EXPECT_EQ(
-      t.trials.text(5, "error").rfind("the worker process running this trial died (signal 11", 0),
-      0u)
-      << t.trials.text(5, "error");
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan catches the SIGSEGV, reports it and aborts (abort_on_error): the worker dies by SIGABRT.
+  const std::string died = "the worker process running this trial died (signal 6";
+#else
+  const std::string died = "the worker process running this trial died (signal 11";
+#endif
+  EXPECT_EQ(t.trials.text(5, "error").rfind(died, 0), 0u) << t.trials.text(5, "error");
   EXPECT_EQ(t.trials.text(3, "status"), "ok");
   EXPECT_EQ(t.trials.text(3, "value"), "9");
 }
