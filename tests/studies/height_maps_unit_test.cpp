@@ -29,7 +29,7 @@ TEST(HeightMapsOptions, ParseIntoTheTypedStruct) {
   EXPECT_EQ(o.camera.stereo.baseline_m, 0.12);
   EXPECT_EQ(o.gp.methods, (std::vector<std::string>{"sr", "nearest"}));
   EXPECT_EQ(Options().gp.methods, predictors().names());  // every predictor by default
-  EXPECT_EQ(o.recorded.folder.max_scenes, 0);  // all, as in every study
+  EXPECT_EQ(o.recorded.folder.max_scenes, 0);             // all, as in every study
   const Params bad = resolve("scenes: 2\neval:\n  example_scene: 5\n");
   EXPECT_THROW(check(options().parse(bad), bad), ConfigError);
 }
