@@ -584,54 +584,54 @@ Params resolve_params_text(const ParamSchema& schema, const std::string& yaml_te
   return resolve_root(schema, load_yaml(yaml_text, source_name), source_name, overrides);
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+namespace {
+
+// Edit distance with letter case ignored; with `swaps`, a swap of two neighbours costs one edit
+// (optimal string alignment) instead of two.
+std::size_t distance(const std::string& a, const std::string& b, bool swaps) {
+  auto same = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) ==
+           std::tolower(static_cast<unsigned char>(y));
+  };
+  std::vector<std::size_t> before(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub =
-          prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                                 std::tolower(static_cast<unsigned char>(b[j - 1]))
-                             ? 0
-                             : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
+      if (swaps && i > 1 && j > 1 && same(a[i - 1], b[j - 2]) && same(a[i - 2], b[j - 1]))
+        cur[j] = std::min(cur[j], before[j - 2] + 1);
     }
+    std::swap(before, prev);
     std::swap(prev, cur);
   }
   return prev[b.size()];
 }
 
+}  // namespace
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  return distance(a, b, false);
+}
+
 std::string closest_name(const std::string& name, const std::vector<std::string>& names) {
-  // Letter case aside, and a swap of two neighbours costing one edit (optimal string
-  // alignment): 'probti' is one edit from 'probit', 'EP' none from 'ep'; 'median' (two from
-  // 'mean') and 'prm_u4' (only its digit differs from 'prm_u1') are not suggested.
-  auto lower = [](std::string t) {
-    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return t;
-  };
-  const std::string a = lower(name);
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(1, a.size() / 4) + 1;
+  // Letter case aside, and a swap of two neighbours costing one edit: 'probti' is one edit from
+  // 'probit', 'EP' none from 'ep'; 'median' (two from 'mean') and 'prm_u4' (only its digit
+  // differs from 'prm_u1') are not suggested.
   auto letters = [](std::string t) {
     std::erase_if(t, [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; });
     return t;
   };
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(1, name.size() / 4) + 1;
   for (const auto& candidate : names) {
-    const std::string b = lower(candidate);
     // Names apart only in their digits are variants (prm_u4, prm_u1), not typos of each other.
-    if (a != b && letters(a) == letters(b)) continue;
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        d[i][j] = std::min(
-            {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    if (d[a.size()][b.size()] < best_d) best_d = d[a.size()][b.size()], best = candidate;
+    if (distance(name, candidate, false) > 0 &&
+        distance(letters(name), letters(candidate), false) == 0)
+      continue;
+    const std::size_t d = distance(name, candidate, true);
+    if (d < best_d) best_d = d, best = candidate;
   }
   return best;
 }

@@ -374,12 +374,17 @@ TEST(BadInput, RecordedFolderWithAGarbageCloud) {
   EXPECT_FALSE(fs::exists(dir / "results" / "occupancy-kernels"));
 }
 
+// A one-kernel occupancy-kernels config of `scenes` 16 x 16 scenes: seconds to run.
+std::string tiny_occupancy(int scenes) {
+  return "study: occupancy-kernels\nscenes: " + std::to_string(scenes) +
+         "\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\ngp:\n  kernels: [SE]\n"
+         "  free_samples: [20]\n  max_occupied_samples: 10\n";
+}
+
 TEST(BadInput, ExistingRunIsNotOverwrittenWithoutForce) {
   const fs::path dir = fresh_dir("badcfg_existing_run");
   const fs::path cfg = dir / "tiny.yaml";
-  write_text(cfg,
-             "study: occupancy-kernels\nscenes: 1\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
-             "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n");
+  write_text(cfg, tiny_occupancy(1));
   const std::string out = (dir / "results").string();
   const fs::path run_dir = dir / "results" / "occupancy-kernels" / "tiny";
   fs::create_directories(run_dir);
@@ -401,9 +406,7 @@ TEST(BadInput, ExistingRunIsNotOverwrittenWithoutForce) {
 TEST(Cli, RunEndsWithTheHeadlineTableTimeAndReport) {
   const fs::path dir = fresh_dir("cli_summary");
   const fs::path cfg = dir / "tiny.yaml";
-  write_text(cfg,
-             "study: occupancy-kernels\nscenes: 2\nscene:\n  cols: 16\n  rows: 16\n  objects: 2\n"
-             "gp:\n  kernels: [SE]\n  free_samples: [20]\n  max_occupied_samples: 10\n");
+  write_text(cfg, tiny_occupancy(2));
   const fs::path run_dir = dir / "results" / "occupancy-kernels" / "tiny";
   const CliResult r =
       run_tabletop({"run", cfg.string(), "--out", (dir / "results").string()}, dir / "io");
