@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tabletop/core/rng.hpp"
+
 namespace tabletop {
 namespace {
 
@@ -43,7 +45,78 @@ double student_t_975(double dof) {
   return boost::math::quantile(boost::math::students_t(dof), 0.975);
 }
 
-Summary summarize(const std::vector<double>& values) {
+namespace {
+
+// Type-7 quantile of sorted values.
+double quantile_sorted(const std::vector<double>& sorted, double p) {
+  const double h = (static_cast<double>(sorted.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+// The means of the bootstrap resamples of v: all n^n for n <= 5, else 4,000 seeded draws.
+std::vector<double> bootstrap_means(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  const double inv_n = 1.0 / static_cast<double>(n);
+  std::vector<double> means;
+  if (n <= 5) {
+    std::size_t total = 1;
+    for (std::size_t i = 0; i < n; ++i) total *= n;
+    means.reserve(total);
+    std::vector<std::size_t> pick(n, 0);
+    for (std::size_t r = 0; r < total; ++r) {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) sum += v[pick[i]];
+      means.push_back(sum * inv_n);
+      for (std::size_t i = 0; i < n && ++pick[i] == n; ++i) pick[i] = 0;  // next index tuple
+    }
+  } else {
+    constexpr std::size_t kResamples = 4000;
+    Rng rng(mix64(0x626f6f7473747261ULL ^ n));  // "bootstra": fixed, so intervals are reproducible
+    means.reserve(kResamples);
+    for (std::size_t r = 0; r < kResamples; ++r) {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) sum += v[rng.uniform_index(n)];
+      means.push_back(sum * inv_n);
+    }
+  }
+  std::sort(means.begin(), means.end());
+  return means;
+}
+
+}  // namespace
+
+Interval student_t_interval(const std::vector<double>& v) {
+  const Summary s = summarize(v, false);
+  if (s.n < 2) return {kNaN, kNaN};
+  const double half =
+      student_t_975(static_cast<double>(s.n - 1)) * s.stddev / std::sqrt(static_cast<double>(s.n));
+  return {s.mean - half, s.mean + half};
+}
+
+Interval mean_interval(const std::vector<double>& v, IntervalKind* kind) {
+  if (kind) *kind = IntervalKind::kNone;
+  if (v.size() < 2) return {kNaN, kNaN};
+  std::size_t ones = 0;
+  bool binary = true;
+  for (double x : v) {
+    binary = binary && (x == 0.0 || x == 1.0);
+    ones += x == 1.0;
+  }
+  if (binary) {
+    if (kind) *kind = IntervalKind::kWilson;
+    return wilson_interval(ones, v.size());
+  }
+  if (kind) *kind = IntervalKind::kBootstrap;
+  const double n = static_cast<double>(v.size());
+  const double z = std::sqrt(n / (n - 1)) * student_t_975(n - 1);
+  const double tail = 0.5 * std::erfc(z / std::sqrt(2.0));  // Phi(-z)
+  const std::vector<double> means = bootstrap_means(v);
+  return {quantile_sorted(means, tail), quantile_sorted(means, 1 - tail)};
+}
+
+Summary summarize(const std::vector<double>& values, bool with_interval) {
   std::vector<double> v;
   for (double x : values)
     if (!std::isnan(x)) v.push_back(x);
@@ -57,13 +130,11 @@ Summary summarize(const std::vector<double>& values) {
   double ss = 0;
   for (double x : v) ss += (x - s.mean) * (x - s.mean);
   s.stddev = s.n > 1 ? std::sqrt(ss / static_cast<double>(s.n - 1)) : kNaN;
-  if (s.n > 1) {
-    const double half = student_t_975(static_cast<double>(s.n - 1)) * s.stddev /
-                        std::sqrt(static_cast<double>(s.n));
-    s.ci95_low = s.mean - half;
-    s.ci95_high = s.mean + half;
-  } else {
-    s.ci95_low = s.ci95_high = kNaN;
+  s.ci95_low = s.ci95_high = kNaN;
+  if (with_interval && s.n > 1) {
+    const Interval ci = mean_interval(v, &s.interval);
+    s.ci95_low = ci.low;
+    s.ci95_high = ci.high;
   }
   s.median = median_of(v);
   s.min = *std::min_element(v.begin(), v.end());

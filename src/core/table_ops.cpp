@@ -175,7 +175,7 @@ Column stat(std::string name, std::string metric, Stat s, double scale, Where wi
             std::vector<double> v = values(t, metric, kept);
             if (scale != 1.0)
               for (auto& x : v) x *= scale;
-            return stat_cell(summarize(v), s);
+            return stat_cell(summarize(v, s == Stat::kCi95Low || s == Stat::kCi95High), s);
           }};
 }
 

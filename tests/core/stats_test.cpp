@@ -91,12 +91,90 @@ TEST(SummarizeTest, MeanSampleStdMedianAndTInterval) {
   // Sample variance (n - 1 denominator): (2.25 + 0.25 + 0.25 + 2.25) / 3 = 5 / 3.
   EXPECT_NEAR(s.stddev, std::sqrt(5.0 / 3.0), kArithmeticTolerance);
   const double half = t3 * std::sqrt(5.0 / 3.0) / 2.0;
-  EXPECT_NEAR(s.ci95_low, 2.5 - half, kIntervalTolerance);
-  EXPECT_NEAR(s.ci95_high, 2.5 + half, kIntervalTolerance);
+  const Interval t = student_t_interval({4.0, 1.0, 3.0, 2.0});
+  EXPECT_NEAR(t.low, 2.5 - half, kIntervalTolerance);
+  EXPECT_NEAR(t.high, 2.5 + half, kIntervalTolerance);
+  // The summary's own interval is the bootstrap one, inside the values' range.
+  EXPECT_EQ(s.interval, IntervalKind::kBootstrap);
+  EXPECT_GE(s.ci95_low, 1.0);
+  EXPECT_LE(s.ci95_high, 4.0);
   EXPECT_EQ(s.median, 2.5);
   EXPECT_EQ(s.min, 1.0);
   EXPECT_EQ(s.max, 4.0);
   EXPECT_EQ(summarize({5.0, 1.0, 3.0}).median, 3.0);
+}
+
+TEST(MeanInterval, TwoValuesGiveExactlyTheirRange) {
+  // The bootstrap means of {a, b} are a, (a + b) / 2 and b; the widened tails (t with 1 degree
+  // of freedom) reach past the 1/4 probability of each end.
+  IntervalKind kind{};
+  const Interval ci = mean_interval({0.9, 0.4}, &kind);
+  EXPECT_EQ(kind, IntervalKind::kBootstrap);
+  EXPECT_EQ(ci.low, 0.4);
+  EXPECT_EQ(ci.high, 0.9);
+}
+
+TEST(MeanInterval, ThreeValuesUseTheExactBootstrapDistribution) {
+  // n = 3: the 27 resample means, sorted, start 0.2, 0.3 (0.2 + 0.2 + 0.5) and end
+  // (0.9 + 0.9 + 0.5) / 3 = 0.7667, 0.9; the tail probability Phi(-sqrt(3/2) t_{0.975,2}) =
+  // Phi(-5.27) = 6.8e-8 puts each bound 26 * 6.8e-8 of the way from the extreme to its
+  // neighbour.
+  const Interval ci = mean_interval({0.5, 0.2, 0.9});
+  EXPECT_GT(ci.low, 0.2);
+  EXPECT_LT(ci.low, 0.2 + 1e-6);
+  EXPECT_LT(ci.high, 0.9);
+  EXPECT_GT(ci.high, 0.9 - 1e-6);
+}
+
+TEST(MeanInterval, ZeroOneValuesGetTheWilsonInterval) {
+  IntervalKind kind{};
+  const Interval ci = mean_interval({1, 0, 1, 1, 1, 1, 0, 1}, &kind);
+  const Interval w = wilson_interval(6, 8);
+  EXPECT_EQ(kind, IntervalKind::kWilson);
+  EXPECT_EQ(ci.low, w.low);
+  EXPECT_EQ(ci.high, w.high);
+  EXPECT_EQ(mean_interval({1, 1, 1}).high, 1.0);
+}
+
+TEST(MeanInterval, StaysInsideTheRangeWhereTheTIntervalLeavesIt) {
+  // Three AUCs near 1 (the report's 1.004 case) and two small distances.
+  const std::vector<double> aucs = {0.995, 0.93, 1.0};
+  EXPECT_GT(student_t_interval(aucs).high, 1.0);
+  EXPECT_LE(mean_interval(aucs).high, 1.0);
+  const std::vector<double> mm = {2.0, 30.0};
+  EXPECT_LT(student_t_interval(mm).low, 0.0);
+  EXPECT_EQ(mean_interval(mm).low, 2.0);
+}
+
+TEST(MeanInterval, AgreesWithTheTIntervalForManyNormalValues) {
+  // For 400 normal values both are about mean +- 1.97 sd / sqrt(n); the bootstrap's 4,000
+  // resamples estimate a 2.5% quantile to within about 3% of the half width.
+  Rng rng(7);
+  std::vector<double> v;
+  for (int i = 0; i < 400; ++i) v.push_back(rng.normal(10.0, 2.0));
+  const Interval t = student_t_interval(v), b = mean_interval(v);
+  const double half = 0.5 * (t.high - t.low);
+  EXPECT_NEAR(b.low, t.low, 0.05 * half);
+  EXPECT_NEAR(b.high, t.high, 0.05 * half);
+}
+
+TEST(MeanInterval, CoversTheTrueMeanAboutNinetyFivePercentAtTenValues) {
+  // 2,000 samples of 10 uniform values: the expanded percentile interval's coverage of 0.5
+  // is close to its nominal 95%: 0.949 in an independent NumPy/SciPy simulation of the same
+  // design, where the plain percentile interval covers 0.903. 0.93-0.97 is about four binomial
+  // standard errors (0.0049) around 0.95.
+  Rng rng(11);
+  int covered = 0;
+  constexpr int kSamples = 2000;
+  for (int s = 0; s < kSamples; ++s) {
+    std::vector<double> v;
+    for (int i = 0; i < 10; ++i) v.push_back(rng.uniform());
+    const Interval ci = mean_interval(v);
+    covered += ci.low <= 0.5 && 0.5 <= ci.high;
+  }
+  const double coverage = static_cast<double>(covered) / kSamples;
+  EXPECT_GT(coverage, 0.93);
+  EXPECT_LT(coverage, 0.97);
 }
 
 TEST(SummarizeTest, NaNEntriesAreIgnored) {

@@ -107,8 +107,9 @@ TEST(Summarise, IntervalAndStdAreMissingForOneValue) {
   EXPECT_FALSE(s.number(0, "std").has_value());
   EXPECT_FALSE(s.number(0, "ci95_low").has_value());
   EXPECT_EQ(*s.number(1, "std"), std::sqrt(2.0));
-  // mean 2, std sqrt(2), n = 2: half width t_{0.975,1} sqrt(2) / sqrt(2) = 12.7062...
-  EXPECT_NEAR(*s.number(1, "ci95_high") - 2.0, 12.706204736, 1e-6);
+  // Two values: the interval is their range (mean_interval).
+  EXPECT_EQ(*s.number(1, "ci95_low"), 1.0);
+  EXPECT_EQ(*s.number(1, "ci95_high"), 3.0);
 }
 
 TEST(SummariseLong, OneRowPerGroupAndMetricWithoutEmptyOnes) {

@@ -167,7 +167,7 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
       {"at_steps",
        "The map at the report steps, per scene model (panel) and strategy: AUC "
        "on the cells unseen by the camera and on every cell, and the sum of p "
-       "(1 - p) over cells (mean, std, 95% Student-t interval across scenes)",
+       "(1 - p) over cells (mean, std, 95% interval across scenes)",
        over_steps(tt.curves, {"auc_unknown", "auc_all", "variance_sum"}, o.eval.report_steps)});
   agg.tables.push_back({"paired",
                         "PRM-U3 against STC, PRM-U1 and PRM-U2 on the same scenes at the report "

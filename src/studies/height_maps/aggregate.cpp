@@ -65,7 +65,7 @@ Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
   agg.tables.push_back(
       {"summary",
        "Every metric per resolution, recognition and method across scenes (mean, sample std, 95% "
-       "Student-t interval, median). SMSE is the mean squared error over the variance of the "
+       "interval, median). SMSE is the mean squared error over the variance of the "
        "targets (thesis eq. 4.39); MSLL the mean standardised log loss (R&W eq. 2.34, against a "
        "Gaussian of the observed heights' mean and variance); coverage the fraction of cells "
        "predicted",
@@ -147,7 +147,7 @@ Aggregation exploration(const Options& o, const harness::TrialTables& tt) {
       {"over_steps",
        "Every method's map after each round of haptic measurements, per resolution, recognition "
        "and step: SMSE and MSLL against the truth on every cell and on the cells the camera left "
-       "unknown (unseen), mean, std and 95% Student-t interval across scenes",
+       "unknown (unseen), mean, std and 95% interval across scenes",
        summarise_long(tt.curves, {"resolution", "recognition", "method", "step"}, metrics)});
   agg.tables.push_back(
       {"method_table",

@@ -370,7 +370,7 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   agg.tables.push_back(
       {"pose",
        "Pose estimation with the identity known (the true model), per target and initial pose: "
-       "final (weighted) mean squared error [mm^2] (mean, 95% Student-t interval, median), "
+       "final (weighted) mean squared error [mm^2] (mean, 95% interval, median), "
        "median rotation error [deg], mean translation error and ADD-S [mm], and the poses with "
        "ADD-S under eval.success_adds of the model's diagonal (count, views, rate, Wilson 95%); "
        "add_ok / add_rate: the same with ADD, which counts turns about a symmetry axis as errors",

@@ -235,7 +235,7 @@ harness::Aggregation aggregate(const Options& o, const harness::TrialTables& tt)
   agg.tables.push_back(
       {"auc",
        "AUC of the predicted p(occ) against the ground truth per method, free-sample count and "
-       "cell subset, across scenes (mean, sample std, 95% Student-t interval)",
+       "cell subset, across scenes (mean, sample std, 95% interval)",
        auc_table(t, subsets(o))});
   const auto mean_std = [metric](const Table& t, const std::vector<std::size_t>& rows) {
     return mean_pm_std(summarize(values(t, metric, rows)), 3);

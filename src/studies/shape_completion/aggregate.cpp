@@ -238,7 +238,7 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   agg.headline = "summary";
   agg.tables.push_back(
       {"summary",
-       "Per search and method over every view: the mean (95% Student-t interval) and median of "
+       "Per search and method over every view: the mean (95% interval) and median of "
        "the per-mesh median deviation of the true surface from the mesh [mm], the means of the "
        "per-mesh mean, third quartile and maximum, the mean face count, and the mean centroid "
        "error [% of the bounding-box diagonal]; `cloud` is the partial cloud's own centroid; "
@@ -251,9 +251,9 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
                         panels_table(t)});
   agg.tables.push_back({"per_object",
                         "Per object: the mean over its orientations of the median deviation "
-                        "[mm] with a 95% Student-t interval",
+                        "[mm] with a 95% interval",
                         per_object_table(t)});
-  agg.tables.push_back({"faces", "Faces per mesh: mean with a 95% Student-t interval",
+  agg.tables.push_back({"faces", "Faces per mesh: mean with a 95% interval",
                         summarise(t, {"search", "method"},
                                   {stat("n", "faces", Stat::kN), stat("mean", "faces", Stat::kMean),
                                    stat("ci95_low", "faces", Stat::kCi95Low),

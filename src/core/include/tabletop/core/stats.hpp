@@ -5,14 +5,46 @@
 
 namespace tabletop {
 
+struct Interval {
+  double low = 0, high = 0;
+};
+
+/// How a summary's 95% interval of the mean was made.
+enum class IntervalKind {
+  kNone,      // fewer than two values
+  kWilson,    // every value is 0 or 1: the Wilson score interval of the proportion
+  kBootstrap  // otherwise: the expanded percentile bootstrap (see mean_interval)
+};
+
 struct Summary {
   std::size_t n = 0;
   double mean = 0, stddev = 0;         // stddev: sample (n - 1) standard deviation
-  double ci95_low = 0, ci95_high = 0;  // Student-t interval of the mean; NaN when n < 2
+  double ci95_low = 0, ci95_high = 0;  // mean_interval; NaN when n < 2 (or not asked for)
+  IntervalKind interval = IntervalKind::kNone;
   double median = 0, min = 0, max = 0;
 };
-/// NaN entries are ignored (they are failed or undefined trials).
-Summary summarize(const std::vector<double>& values);
+/// NaN entries are ignored (they are failed or undefined trials). `with_interval` false leaves
+/// the interval NaN (it is the one costly part: a bootstrap).
+Summary summarize(const std::vector<double>& values, bool with_interval = true);
+
+/// Below this many values a report notes that its intervals are rough (the bootstrap cannot
+/// see tails it has not sampled, and a Wilson interval of a handful of trials is wide).
+constexpr std::size_t kFewValuesForInterval = 10;
+
+/// 95% interval of the mean of `values` (no NaN; at least two) that never leaves the range the
+/// values can take, so an AUC's interval stays within [0, 1] and a distance's above 0:
+/// - all values 0 or 1 (successes of trials): the Wilson score interval of the proportion;
+/// - otherwise the expanded percentile bootstrap (Hesterberg 2015, "What teachers should know
+///   about the bootstrap", sec. 5): the alpha/2 and 1 - alpha/2 quantiles of the means of
+///   resamples, with alpha/2 = Phi(-sqrt(n / (n - 1)) t_{0.975, n-1}) widened from 0.025 to
+///   correct the plain percentile interval's narrowness at small n. It lies within
+///   [min, max] of the values (for n = 2 it is exactly [min, max]). The resamples are every one
+///   of the n^n equally likely ones for n <= 5 (the exact bootstrap distribution), else 4,000
+///   drawn with a fixed seed mixed with n (the same values give the same interval).
+/// Quantiles are interpolated between order statistics (type 7).
+Interval mean_interval(const std::vector<double>& values, IntervalKind* kind = nullptr);
+/// The Student-t interval of the mean (for reference: it can leave the metric's range).
+Interval student_t_interval(const std::vector<double>& values);
 
 /// Two-sided 0.975 quantile of Student's t with `dof` degrees of freedom.
 double student_t_975(double dof);
@@ -32,9 +64,6 @@ PairedTest wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<
 
 /// Wilson score interval (95%) of a proportion of k successes in n trials: {low, high}; {NaN,
 /// NaN} for n = 0. Throws std::invalid_argument for k > n.
-struct Interval {
-  double low = 0, high = 0;
-};
 Interval wilson_interval(std::size_t k, std::size_t n);
 
 /// Exact two-sided McNemar test of paired binary outcomes: `only_a` pairs where only A
