@@ -83,16 +83,22 @@ function(tabletop_module name)
 endfunction()
 
 tabletop_module(core DEPS Eigen3::Eigen Threads::Threads PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+# The checkout's commit and dirty state when the binary is built (not when it runs: a copied or
+# edited checkout must not change what an existing binary reports).
+add_custom_target(tabletop_git_state
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/git_state.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_state.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_state.h
+  COMMENT "Recording the checkout's git state")
+add_dependencies(tabletop_core tabletop_git_state)
+target_include_directories(tabletop_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(tabletop_core PRIVATE
-  TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TABLETOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   TABLETOP_CXX_FLAGS="${TABLETOP_CXX_FLAGS}"
-  TABLETOP_DEFAULT_DATA_ROOT="${TABLETOP_DEFAULT_DATA_ROOT}"
   TABLETOP_VERSION="${PROJECT_VERSION}")
 # The experiment harness: study interface, registry, runner, run directory assembly, resume,
 # worker processes, reports and compare. It depends on core only (no PCL, CGAL, OpenCV, libsvm).
 tabletop_module(harness DEPS tabletop::core PRIVATE_DEPS nlohmann_json::nlohmann_json)
-target_compile_definitions(tabletop_harness PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(tabletop_harness PRIVATE ${TABLETOP_DESIGNATED_INIT})
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
@@ -158,7 +164,12 @@ tabletop_module(studies DEPS tabletop::harness tabletop::studies_occupancy_kerne
 
 add_executable(tabletop src/app/main.cpp)
 target_link_libraries(tabletop PRIVATE tabletop::studies CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(tabletop PRIVATE TABLETOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# `cmake --install build --prefix P`: P/bin/tabletop, and under P/share/tabletop the plotting
+# script, the experiment configs, the docs and the README; the installed binary finds them
+# relative to itself (core/provenance.hpp: installed_share_dir).
+install(TARGETS tabletop RUNTIME DESTINATION bin)
+install(FILES scripts/plot.py README.md DESTINATION share/tabletop)
+install(DIRECTORY experiments docs DESTINATION share/tabletop)
 
 if(TABLETOP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

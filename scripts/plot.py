@@ -49,14 +49,18 @@ Kinds (keys required unless marked optional):
     ``ci95_high``), ``group``, ``title``, ``ylabel``; optional ``hue``,
     ``filter``.  Bars at ``mean`` with error bars to the CI bounds; at most
     one row per group/hue (filter the rest away).
+``occupancy_map``: ``table`` (columns ``w``, ``v`` cell indices, ``evidence``
+    free / occupied / occluded / unknown, ``gp_p`` 0..1, ``train_label`` empty,
+    1 or -1), ``title``.  A recorded scene: (a) what the sensor gave each
+    cell, (b) the GP probability of occupancy with the training cells.
 ``occupancy_example``: ``table`` (columns ``w``, ``v`` integer cell indices,
     w = x/column, v = y/row; ``truth`` 0/1; ``camera_p`` 0..1, empty =
     unobserved = 0.5; ``gp_p`` 0..1; ``gp_mean``, ``gp_std`` latent
     predictive mean/std; ``train_label`` empty, 1 or -1), ``row`` (a v
     index), ``title``.  Panels: (a) ground truth, (b) grid after the camera
     with the training points, (c) GP probability of occupancy, (d) the chosen
-    row: latent mean +/- 2 std, ground truth (+1 occupied / -1 free) and the
-    training points on that row.  Cells without a value are drawn orange.
+    row: GP P(occupied), ground truth (1 occupied / 0 free) and the training
+    points on that row, with the latent mean +/- 2 std on a second axis.  Cells without a value are drawn orange.
 ``height_example``: ``table`` (columns ``w``, ``v``, ``truth``, ``fused``,
     ``fused_variance`` and one ``pred_<method>`` per predictor; empty =
     unknown or not predicted), ``title``.  One panel per map, heights on a
@@ -120,6 +124,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import FuncFormatter, MaxNLocator  # noqa: E402
 
 DPI = 150
 FORMATS = ("png", "svg")
@@ -271,7 +276,7 @@ class Run:
     def label(self, spec, table, row, value):
         """Legend label of a series whose first row is ``row``."""
         if "label_format" not in spec:
-            return value
+            return human(value)
         try:
             return spec["label_format"].format(**table.values(row))
         except KeyError as error:
@@ -330,7 +335,7 @@ def draw_roc(run, spec):
         ax.set_xlabel("false positive rate")
         ax.legend(loc="lower right", fontsize="small")
         if facet:
-            ax.set_title(f"{facet}={facet_value}")
+            ax.set_title(facet_title(facet, facet_value))
     axes[0][0].set_ylabel("true positive rate")
     if facet:
         fig.suptitle(spec["title"])
@@ -339,25 +344,23 @@ def draw_roc(run, spec):
     return fig
 
 
-UNITS = (("_deg", " [deg]"), ("_mm", " [mm]"), ("_m2", " [m²]"), ("_m", " [m]"),
-         ("_px", " [px]"), ("_s", " [s]"), ("_pct", " [%]"))
-WORDS = {"auc": "AUC", "smse": "SMSE", "msll": "MSLL", "gp": "GP", "sc": "SC", "n": "n",
-         "adds": "ADD-S", "add": "ADD", "ci95": "95% CI", "mse": "MSE", "yaw": "yaw",
-         "init": "initial pose", "gt": "ground truth"}
+# The run's label table (figures.json "labels"): machine names -> what a person reads, written
+# by tabletop from the study's labels (harness/labels.hpp).
+LABELS = {}
 
 
 def human(name):
-    """A column name as a person reads it: words for the underscores, the unit suffix as a unit
-    (yaw_deg -> 'yaw [deg]'), known abbreviations in capitals (smse_all -> 'SMSE all')."""
-    if not name:
+    """A column name or key value as a person reads it: the run's label for it, else as it is
+    (tabletop labels every column name; a value such as a file name has no label)."""
+    if name is None or name == "":
         return name
-    text, unit = str(name), ""
-    for suffix, shown in UNITS:
-        if text.endswith(suffix) and len(text) > len(suffix):
-            text, unit = text[: -len(suffix)], shown
-            break
-    words = [WORDS.get(w, w) for w in text.split("_") if w]
-    return " ".join(words) + unit
+    text = str(name)
+    return LABELS.get(text, text)
+
+
+def facet_title(facet, value):
+    """The title of one facet's panel: "<facet> = <value>" in labels."""
+    return f"{human(facet)} = {human(value)}"
 
 
 def numeric_groups(groups):
@@ -384,6 +387,31 @@ def hue_rows(rows, hue, value):
     return rows if hue is None else [r for r in rows if r.cells[hue] == value]
 
 
+def clip_far_outliers(ax, whiskers, points):
+    """Keep the boxes readable when a few outliers lie far beyond every whisker: the axis ends
+    a little past the whiskers and each outlier beyond it is a triangle on the edge, labelled
+    with its value (so one outlier no longer flattens every box)."""
+    if not whiskers or not points:
+        return
+    low, high = min(whiskers), max(whiskers)
+    span = max(high - low, 1e-12)
+    top, bottom = high + 0.3 * span, low - 0.3 * span
+    above = [(x, v) for x, v in points if v > high + span]
+    below = [(x, v) for x, v in points if v < low - span]
+    if not above and not below:
+        return
+    values = [v for _, v in points]
+    ax.set_ylim(bottom if below else min(values) - 0.05 * span,
+                top if above else max(values) + 0.05 * span)
+    inset = 0.06 * span  # the triangles sit just inside the axis
+    for edge, far, marker, va in ((top - inset, above, "^", "center"),
+                                  (bottom + inset, below, "v", "center")):
+        for x, v in far:
+            ax.plot([x], [edge], marker=marker, color="black", markersize=6)
+            ax.annotate(f"{v:.3g}", (x, edge), xytext=(5, 0), textcoords="offset points",
+                        fontsize="x-small", va=va)
+
+
 def draw_box(run, spec):
     """Box plots of ``value`` per group (and hue)."""
     value, group, hue = spec["value"], spec["group"], spec.get("hue")
@@ -395,6 +423,7 @@ def draw_box(run, spec):
     hues = list(group_rows(rows, hue)) if hue else [None]
     fig, ax = category_axes(spec, len(groups) * len(hues))
     step, shifts = offsets(len(hues))
+    whiskers, points = [], []
     for j, hue_value in enumerate(hues):
         data, positions = [], []
         for i, members in enumerate(groups.values()):
@@ -414,13 +443,16 @@ def draw_box(run, spec):
         )
         for box in parts["boxes"]:
             box.set(facecolor=color(j), alpha=0.6)
+        whiskers.extend(y for line in parts["whiskers"] for y in line.get_ydata())
+        points.extend((x, v) for x, values in zip(positions, data) for v in values)
+    clip_far_outliers(ax, whiskers, points)
     ax.set_xticks(range(len(groups)))
     if hue:
-        ax.set_xticklabels(list(groups), **tick_style(groups))
+        ax.set_xticklabels([human(g) for g in groups], **tick_style(groups))
         handles = [Patch(facecolor=color(j), alpha=0.6) for j in range(len(hues))]
-        ax.legend(handles, hues, title=hue, fontsize="small")
+        ax.legend(handles, [human(h) for h in hues], title=human(hue), fontsize="small")
     else:
-        ax.set_xticklabels([f"{g}\nn={len(m)}" for g, m in groups.items()])
+        ax.set_xticklabels([f"{human(g)}\nn={len(m)}" for g, m in groups.items()])
     return fig
 
 
@@ -463,7 +495,7 @@ def draw_line_band(run, spec, table, groups, hues, numbers):
         points.sort()
         xs = [p[0] for p in points]
         ax.plot(xs, [p[1] for p in points], marker="o", markersize=4, color=color(j),
-                label=hue_value)
+                label=human(hue_value))
         ax.fill_between(xs, [p[2] for p in points], [p[3] for p in points], color=color(j),
                         alpha=0.15, linewidth=0)
     ax.set_title(spec["title"])
@@ -506,10 +538,10 @@ def draw_bar_ci(run, spec):
             markersize=5,
             capsize=3,
             color=color(j),
-            label=hue_value,
+            label=human(hue_value),
         )
     ax.set_xticks(range(len(groups)))
-    ax.set_xticklabels(list(groups), **tick_style(groups))
+    ax.set_xticklabels([human(g) for g in groups], **tick_style(groups))
     ax.set_xlim(-0.6, len(groups) - 0.4)
     ax.grid(axis="y", color="0.9")
     ax.set_axisbelow(True)
@@ -570,28 +602,89 @@ def column_array(table, rows, name):
 
 
 def draw_row_profile(ax, table, cells, row_index, train):
-    """Panel (d): latent mean +/- 2 std, truth and training labels on a row."""
+    """Panel (d), one row: the GP's P(occupied) beside the truth (0/1) and the training labels
+    on the probability scale, and on a second axis the latent mean +/- 2 std, whose scale
+    (often tens) would flatten the truth if they shared one."""
     on_row = sorted((w, row.line, row) for w, v, row in cells if v == row_index)
     ws = np.array([w for w, _, _ in on_row])
     rows = [row for _, _, row in on_row]
     mean = column_array(table, rows, "gp_mean")
     std = column_array(table, rows, "gp_std")
     truth = column_array(table, rows, "truth")
-    ax.fill_between(ws, mean - 2 * std, mean + 2 * std, color="C0", alpha=0.25,
-                    label="latent mean +/- 2 std")
-    ax.plot(ws, mean, color="C0", label="latent predictive mean")
-    ax.step(ws, 2 * truth - 1, where="mid", color="black", linewidth=1,
-            label="ground truth (occupied +1, free -1)")
-    ax.axhline(0, color="grey", linestyle=":", linewidth=0.8)
+    latent = ax.twinx()
+    latent.fill_between(ws, mean - 2 * std, mean + 2 * std, color="C0", alpha=0.15,
+                        label="latent mean +/- 2 std (right axis)")
+    latent.plot(ws, mean, color="C0", linestyle="--", linewidth=1,
+                label="latent mean (right axis)")
+    latent.axhline(0, color="C0", linestyle=":", linewidth=0.8)
+    latent.set_ylabel("latent f", color="C0")
+    latent.tick_params(axis="y", colors="C0")
+    ax.set_zorder(latent.get_zorder() + 1)  # the probability lines above the band
+    ax.patch.set_visible(False)
+    ax.step(ws, truth, where="mid", color="black", linewidth=1.2,
+            label="ground truth (occupied 1, free 0)")
+    ax.plot(ws, column_array(table, rows, "gp_p"), color="C3", linewidth=1.6,
+            label="GP P(occupied)")
     occupied, free = train
     mark_points(ax, [(w, 1.0) for w, v in occupied if v == row_index],
-                [(w, -1.0) for w, v in free if v == row_index], size=40)
+                [(w, 0.0) for w, v in free if v == row_index], size=40)
+    ax.set_ylim(-0.08, 1.08)
     ax.set_xlim(-0.5, max(w for w, _, _ in cells) + 0.5)
     ax.set_xlabel("w (cell column)")
-    ax.set_ylabel("latent f")
+    ax.set_ylabel("P(occupied)")
     ax.set_title(f"(d) row v = {row_index}")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=5,
-              fontsize="small")
+    handles, labels = ax.get_legend_handles_labels()
+    more, more_labels = latent.get_legend_handles_labels()
+    ax.legend(handles + more, labels + more_labels, loc="upper center",
+              bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize="small")
+
+
+EVIDENCE_COLOURS = {"free": (1.0, 1.0, 1.0), "occupied": (0.0, 0.0, 0.0),
+                    "occluded": matplotlib.colors.to_rgb("tab:orange"),
+                    "unknown": (0.82, 0.82, 0.82)}
+
+
+def grid_table(run, spec, columns):
+    """The figure's table of grid cells (columns ``w``, ``v`` and ``columns``): the table, its
+    (w, v, row) cells, and the grid's width and height."""
+    table = run.table(spec)
+    table.check_columns(("w", "v") + tuple(columns))
+    if not table.rows:
+        raise SpecError(table.path, "no data rows")
+    cells = [(table.index(r, "w"), table.index(r, "v"), r) for r in table.rows]
+    return (table, cells, max(w for w, _, _ in cells) + 1, max(v for _, v, _ in cells) + 1)
+
+
+def draw_occupancy_map(run, spec):
+    """A recorded scene: (a) what the sensor gave each cell, (b) the GP's P(occupied) of every
+    cell with the training cells."""
+    table, cells, cols, rows = grid_table(run, spec, ("evidence", "gp_p", "train_label"))
+    evidence = np.ones((rows, cols, 3))
+    gp = np.full((rows, cols), np.nan)
+    for w, v, row in cells:
+        kind = row.cells["evidence"]
+        if kind not in EVIDENCE_COLOURS:
+            raise SpecError(table.path, f"line {row.line}: evidence '{kind}' is not one of "
+                            + ", ".join(EVIDENCE_COLOURS))
+        evidence[v, w] = EVIDENCE_COLOURS[kind]
+        value = table.number(row, "gp_p")
+        gp[v, w] = np.nan if value is None else value
+    train = training_points(table, cells)
+    fig = Figure(figsize=(11.0, 5.2), layout="constrained")
+    left, right = fig.subplots(1, 2)
+    left.imshow(evidence, origin="lower", interpolation="nearest")
+    left.set(title="(a) the recorded cloud in the grid", xlabel="w [cell]", ylabel="v [cell]")
+    left.legend([Patch(facecolor=c, edgecolor="0.5") for c in EVIDENCE_COLOURS.values()],
+                ["observed free", "observed occupied", "occluded", "never seen"],
+                loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize="small")
+    image = right.imshow(gp, origin="lower", cmap=GRID_CMAP, vmin=0.0, vmax=1.0,
+                         interpolation="nearest")
+    mark_points(right, *train)
+    right.set(title="(b) GP P(occupied)", xlabel="w [cell]", ylabel="v [cell]")
+    right.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize="small")
+    fig.colorbar(image, ax=right, shrink=0.8, label="P(occupied)")
+    fig.suptitle(spec["title"])
+    return fig
 
 
 def draw_occupancy_example(run, spec):
@@ -632,13 +725,7 @@ def draw_occupancy_example(run, spec):
 
 def draw_height_example(run, spec):
     """Truth, fused map, fused variance and every predictor's map (columns pred_<method>)."""
-    table = run.table(spec)
-    table.check_columns(("w", "v", "truth", "fused", "fused_variance"))
-    if not table.rows:
-        raise SpecError(table.path, "no data rows")
-    cells = [(table.index(r, "w"), table.index(r, "v"), r) for r in table.rows]
-    height = max(v for _, v, _ in cells) + 1
-    width = max(w for w, _, _ in cells) + 1
+    table, cells, width, height = grid_table(run, spec, ("truth", "fused", "fused_variance"))
     names = ["truth", "fused", "fused_variance"] + [
         c for c in table.columns if c.startswith("pred_")]
     grids = {name: np.full((height, width), np.nan) for name in names}
@@ -749,7 +836,8 @@ def draw_completion_example(run, spec):
     path = os.path.join(run.run_dir, spec["meshes"])
     try:
         with open(path, encoding="utf-8") as stream:
-            meshes = json.load(stream).get("meshes", {})
+            document = json.load(stream)
+            meshes = document.get("meshes", {})
     except OSError as error:
         raise SpecError(path, error.strerror or str(error)) from None
     except ValueError as error:
@@ -768,19 +856,28 @@ def draw_completion_example(run, spec):
         if kind == "mirrored":
             plaus.append(points.number(row, "plausibility"))
     panels = 2 + len(meshes)
-    fig = Figure(figsize=(3.2 * panels, 3.6), layout="constrained")
+    fig = Figure(figsize=(3.6 * panels, 4.0), layout="constrained")
     every = [p for v in xyz.values() for p in v]
+    for mesh in meshes.values():  # the axes hold the meshes too (a Poisson surface can bulge)
+        if isinstance(mesh, dict) and isinstance(mesh.get("vertices"), list):
+            every.extend(tuple(v) for v in mesh["vertices"] if len(v) == 3)
     lo = [min(p[k] for p in every) if every else 0 for k in range(3)]
     hi = [max(p[k] for p in every) if every else 1 for k in range(3)]
+    lo[2] = min(lo[2], 0.0)  # down to the table
 
     def axes(index, title):
         ax = fig.add_subplot(1, panels, index, projection="3d")
         ax.set_title(title, fontsize="small")
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
-        ax.set_zlim(0, hi[2])
+        ax.set_zlim(lo[2], hi[2])
+        ax.set_box_aspect([max(h - l, 1e-6) for l, h in zip(lo, hi)])  # metres to scale
         ax.view_init(elev=25, azim=-150)
-        ax.tick_params(labelsize=5)
+        for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
+            axis.set_major_locator(MaxNLocator(3))
+            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{1000 * v:.0f}"))
+            axis.set_label_text(f"{name} [mm]", fontsize="x-small")
+        ax.tick_params(labelsize=6, pad=0)
         return ax
 
     def scatter(ax, pts, **kw):
@@ -800,11 +897,18 @@ def draw_completion_example(run, spec):
             tris = [[verts[a], verts[b], verts[c]] for a, b, c in faces]
         except (KeyError, TypeError, IndexError, ValueError):
             raise SpecError(path, f"mesh '{name}': not vertices and faces") from None
-        ax = axes(3 + i, f"{name} ({len(faces)} faces)")
+        ax = axes(3 + i, f"{human(name)} ({len(faces)} faces)")
         if tris:
             ax.add_collection3d(Poly3DCollection(
                 tris, facecolors=shade(tris), edgecolor="none"))
-    fig.suptitle(spec["title"])
+    view = [human(document.get("object", ""))]
+    if "orientation_deg" in document:
+        view.append(f"turned {float(document['orientation_deg']):g}°")
+    if "frame" in document:
+        view.append(f"frame {document['frame']}")
+    if "search" in document:
+        view.append(f"search: {human(document['search'])}")
+    fig.suptitle(spec["title"] + ": " + ", ".join(v for v in view if v))
     return fig
 
 
@@ -983,7 +1087,7 @@ def draw_confusion(run, spec):
         ax.set_yticklabels(labels, fontsize="x-small")
         ax.set_xlabel("recognised as")
         if facet:
-            ax.set_title(f"{facet}={facet_value}", fontsize="small")
+            ax.set_title(facet_title(facet, facet_value), fontsize="small")
     axes[0][0].set_ylabel("true object")
     fig.suptitle(spec["title"])
     return fig
@@ -1008,7 +1112,7 @@ def draw_curves(run, spec):
                 if table.number(r, spec["x"]) is not None
                 and table.number(r, spec["y"]) is not None)
             xs = [p[0] for p in points]
-            ax.plot(xs, [p[1] for p in points], color=colors[value], label=value)
+            ax.plot(xs, [p[1] for p in points], color=colors[value], label=human(value))
             band = [(p[0], p[2], p[3]) for p in points if p[2] is not None and p[3] is not None]
             if band:
                 ax.fill_between([b[0] for b in band], [b[1] for b in band],
@@ -1154,6 +1258,7 @@ KINDS = {
                {"hue", "filter"}),
     "occupancy_example": (draw_occupancy_example, {"table", "row", "title"},
                           set()),
+    "occupancy_map": (draw_occupancy_map, {"table", "title"}, set()),
     "height_example": (draw_height_example, {"table", "title"}, set()),
     "scatter": (draw_scatter, {"table", "x", "y", "title", "xlabel", "ylabel"},
                 {"series", "filter", "label_format", "logx", "logy", "fit"}),
@@ -1215,6 +1320,11 @@ def load_spec(run):
     figures = document.get("figures") if isinstance(document, dict) else None
     if not isinstance(figures, list):
         raise SpecError(run.spec_path, "top level must be {\"figures\": [...]}")
+    labels = document.get("labels", {})
+    if not isinstance(labels, dict) or not all(isinstance(v, str) for v in labels.values()):
+        raise SpecError(run.spec_path, "\"labels\" must map names to texts")
+    LABELS.clear()
+    LABELS.update(labels)
     names = set()
     for position, spec in enumerate(figures):
         if not isinstance(spec, dict):

@@ -44,3 +44,16 @@ foreach(_t app_tests harness_tests studies_tests)
     add_dependencies(${_t} tabletop)
   endif()
 endforeach()
+
+# The build moves: cmake --install into a prefix, the installed binary run from another folder,
+# and a binary in a copied checkout (tests/install/run.sh).
+add_test(NAME Install.InstalledAndCopiedBinariesUseTheirOwnFiles
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.InstalledAndCopiedBinariesUseTheirOwnFiles PROPERTIES LABELS app)
+
+# The README's bring-your-own-data commands: examples/byod/run.sh writes its own small inputs
+# (clouds, meshes, Jacquard and Cornell views) and runs every study that reads user files.
+add_test(NAME Examples.BringYourOwnDataRunsAsWritten
+         COMMAND bash ${CMAKE_SOURCE_DIR}/examples/byod/run.sh ${CMAKE_BINARY_DIR}/examples_byod
+                 ${CMAKE_BINARY_DIR}/tabletop)
+set_tests_properties(Examples.BringYourOwnDataRunsAsWritten PROPERTIES LABELS app TIMEOUT 1200)

@@ -6,6 +6,7 @@
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/interrupt.hpp"
+#include "tabletop/core/provenance.hpp"
 #include "tabletop/harness/runner.hpp"
 #include "tabletop/studies/registry.hpp"
 
@@ -18,7 +19,7 @@ fs::path experiments_dir() {
   if (const char* e = std::getenv("TABLETOP_EXPERIMENTS"); e && *e) return e;
   const fs::path here = fs::current_path() / "experiments";
   if (fs::is_directory(here)) return here;
-  return fs::path(TABLETOP_SOURCE_DIR) / "experiments";
+  return resources().experiments;  // beside the installed binary, or in its checkout
 }
 
 }  // namespace

@@ -128,7 +128,20 @@ ParamValue node_value(const ParamSpec& spec, const YAML::Node& node, const std::
   } else {
     fail_at(loc, spec.key, "expected a " + to_string(spec.type) + ", got a mapping");
   }
-  if (items.empty()) fail_at(loc, spec.key, "is an empty list; give at least one value");
+  // [] is a value only of a list whose default is empty (e.g. recorded.files: every file), as
+  // config.resolved.yaml writes it; elsewhere it is a slip.
+  const bool empty_default = std::visit(
+      [](const auto& v) {
+        if constexpr (requires { v.empty(); } &&
+                      !std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+          return v.empty();
+        return false;
+      },
+      spec.default_value);
+  if (items.empty()) {
+    if (empty_default) return spec.default_value;
+    fail_at(loc, spec.key, "is an empty list; give at least one value");
+  }
   const ParamType elem = spec.type == ParamType::kIntList      ? ParamType::kInt
                          : spec.type == ParamType::kDoubleList ? ParamType::kDouble
                                                                : ParamType::kString;

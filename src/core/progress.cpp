@@ -49,6 +49,38 @@ void Progress::advance(std::size_t count) {
   }
 }
 
+void Progress::beat(double quiet_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (finished_ || std::chrono::duration<double>(now - last_print_).count() < quiet_s) return;
+  last_print_ = now;
+  print_locked(false);
+}
+
+Heartbeat::Heartbeat(double interval_s, std::function<void(double)> beat) {
+  const auto start = std::chrono::steady_clock::now();
+  thread_ = std::thread([this, interval_s, start, beat = std::move(beat)] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto period = std::chrono::duration<double>(interval_s);
+    auto next = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    while (!wake_.wait_until(lock, next, [this] { return stop_; })) {
+      lock.unlock();
+      beat(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      lock.lock();
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    }
+  });
+}
+
+Heartbeat::~Heartbeat() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
 void Progress::skip(std::size_t count) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ += count;

@@ -8,24 +8,13 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "git_state.h"
+
 namespace tabletop {
-namespace {
-
-std::string run_command(const std::string& cmd) {
-  std::array<char, 256> buf{};
-  std::string out;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return out;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  ::pclose(pipe);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
-}  // namespace
 
 BuildInfo build_info() {
   BuildInfo b;
@@ -37,21 +26,49 @@ BuildInfo build_info() {
 #else
   b.compiler = std::string("g++ ") + __VERSION__;
 #endif
-  b.source_dir = TABLETOP_SOURCE_DIR;
-  b.default_data_root = TABLETOP_DEFAULT_DATA_ROOT;
+  b.git_commit = TABLETOP_GIT_COMMIT;
+  b.git_dirty = TABLETOP_GIT_DIRTY;
   b.libraries.emplace_back("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
                                         std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                         std::to_string(EIGEN_MINOR_VERSION));
   return b;
 }
 
-GitState git_state(const std::string& source_dir) {
-  GitState g;
-  const std::string base = "git -C '" + source_dir + "' ";
-  g.commit = run_command(base + "rev-parse HEAD 2>/dev/null");
-  if (!g.commit.empty())
-    g.dirty = !run_command(base + "status --porcelain --untracked-files=no 2>/dev/null").empty();
-  return g;
+std::string build_code() {
+  const BuildInfo b = build_info();
+  return b.git_commit.empty() ? b.version : b.git_commit + (b.git_dirty ? " (dirty)" : "");
+}
+
+Resources resources() {
+  namespace fs = std::filesystem;
+  Resources r;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return r;
+  r.program = exe.string();
+  const fs::path share = exe.parent_path().parent_path() / "share" / "tabletop";
+  if (fs::is_regular_file(share / "plot.py", ec)) {
+    r.layout = "installed";
+    r.plot_script = (share / "plot.py").string();
+    if (fs::is_directory(share / "experiments", ec))
+      r.experiments = (share / "experiments").string();
+    if (fs::is_directory(share / "data", ec)) r.default_data_root = (share / "data").string();
+    return r;
+  }
+  r.layout = "none";
+  for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / "scripts" / "plot.py", ec) &&
+        fs::is_regular_file(dir / "CMakeLists.txt", ec)) {
+      r.layout = "checkout";
+      r.plot_script = (dir / "scripts" / "plot.py").string();
+      r.experiments = (dir / "experiments").string();
+      const fs::path data = (dir.parent_path() / "shared" / "data").lexically_normal();
+      if (fs::is_directory(data, ec)) r.default_data_root = data.string();
+      break;
+    }
+  }
+  return r;
 }
 
 std::string host_name() {
@@ -71,7 +88,7 @@ std::string utc_now() {
 
 std::string manifest_json(const Manifest& m) {
   const BuildInfo b = build_info();
-  const GitState g = git_state(b.source_dir);
+  const Resources res = resources();
   nlohmann::ordered_json j;
   j["study"] = m.study;
   j["run_name"] = m.run_name;
@@ -81,7 +98,13 @@ std::string manifest_json(const Manifest& m) {
   j["end_time"] = m.end_time;
   j["jobs"] = m.jobs;
   j["data_root"] = m.data_root;
-  j["git"] = {{"commit", g.commit}, {"dirty", g.dirty}};
+  j["git"] = {{"commit", b.git_commit},
+              {"dirty", b.git_dirty},
+              {"recorded", "when the binary was built, from the checkout it was built from"}};
+  j["program"] = {{"path", res.program},
+                  {"layout", res.layout},
+                  {"plot_script", m.plot_script},
+                  {"experiments", res.experiments}};
   nlohmann::ordered_json libs;
   for (const auto& [name, version] : b.libraries) libs[name] = version;
   for (const auto& [name, version] : m.libraries) libs[name] = version;

@@ -95,16 +95,17 @@ Interval student_t_interval(const std::vector<double>& v) {
   return {s.mean - half, s.mean + half};
 }
 
-Interval mean_interval(const std::vector<double>& v, IntervalKind* kind) {
+Interval mean_interval(const std::vector<double>& v, IntervalKind* kind, bool proportion) {
   if (kind) *kind = IntervalKind::kNone;
   if (v.size() < 2) return {kNaN, kNaN};
-  std::size_t ones = 0;
-  bool binary = true;
-  for (double x : v) {
-    binary = binary && (x == 0.0 || x == 1.0);
-    ones += x == 1.0;
-  }
-  if (binary) {
+  if (proportion) {
+    std::size_t ones = 0;
+    for (double x : v) {
+      if (x != 0.0 && x != 1.0)
+        throw std::invalid_argument("mean_interval: a proportion's value " + std::to_string(x) +
+                                    " is neither 0 nor 1");
+      ones += x == 1.0;
+    }
     if (kind) *kind = IntervalKind::kWilson;
     return wilson_interval(ones, v.size());
   }
@@ -116,7 +117,7 @@ Interval mean_interval(const std::vector<double>& v, IntervalKind* kind) {
   return {quantile_sorted(means, tail), quantile_sorted(means, 1 - tail)};
 }
 
-Summary summarize(const std::vector<double>& values, bool with_interval) {
+Summary summarize(const std::vector<double>& values, bool with_interval, bool proportion) {
   std::vector<double> v;
   for (double x : values)
     if (!std::isnan(x)) v.push_back(x);
@@ -132,7 +133,7 @@ Summary summarize(const std::vector<double>& values, bool with_interval) {
   s.stddev = s.n > 1 ? std::sqrt(ss / static_cast<double>(s.n - 1)) : kNaN;
   s.ci95_low = s.ci95_high = kNaN;
   if (with_interval && s.n > 1) {
-    const Interval ci = mean_interval(v, &s.interval);
+    const Interval ci = mean_interval(v, &s.interval, proportion);
     s.ci95_low = ci.low;
     s.ci95_high = ci.high;
   }

@@ -221,13 +221,16 @@ Table summarise(const Table& t, const std::vector<std::string>& by,
 
 Table summarise_long(const Table& t, const std::vector<std::string>& by,
                      const std::vector<std::string>& metrics, const Where& where,
-                     const std::string& metric_column) {
+                     const std::string& metric_column,
+                     const std::vector<std::string>& proportions) {
   std::vector<std::string> keys = by;
   keys.push_back(metric_column);
   Table out(summary_columns(keys));
   for (const auto& g : group_by(t, by, where))
     for (const auto& m : metrics) {
-      const Summary s = summarize(values(t, m, g.rows));
+      const bool proportion =
+          std::find(proportions.begin(), proportions.end(), m) != proportions.end();
+      const Summary s = summarize(values(t, m, g.rows), true, proportion);
       if (s.n == 0) continue;
       std::vector<Cell> row = g.key;
       row.emplace_back(m);

@@ -101,6 +101,8 @@ std::string trial_to_json(const TrialOutput& out) {
   j["curves"] = rows_json(out.curves);
   j["timings"] = Json{{"_", row_json(out.timings)}};
   j["timing_rows"] = rows_json(out.timing_rows);
+  j["row_status"] = Json::array();
+  for (const auto& [status, error] : out.row_status) j["row_status"].push_back({status, error});
   Json artifacts = Json::object();
   for (const auto& [path, content] : out.artifacts) artifacts[path] = to_hex(content);
   j["artifacts"] = artifacts;
@@ -118,6 +120,9 @@ TrialOutput trial_from_json(const std::string& text, const std::string& where) {
     out.curves = json_rows(j.at("curves"));
     out.timings = json_row(j.at("timings"));
     out.timing_rows = json_rows(j.at("timing_rows"));
+    if (j.contains("row_status"))  // absent in trials saved before per-row statuses
+      for (const auto& pair : j.at("row_status"))
+        out.row_status.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
     for (const auto& [path, hex] : j.at("artifacts").items())
       out.artifacts[path] = from_hex(hex.get<std::string>());
     return out;

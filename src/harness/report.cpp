@@ -7,11 +7,15 @@
 
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/progress.hpp"
+#include "tabletop/core/provenance.hpp"
 #include "tabletop/core/run_dir.hpp"
+#include "tabletop/core/stats.hpp"
 #include "tabletop/harness/registry.hpp"
 #include "tabletop/harness/runner.hpp"
 
@@ -32,11 +36,15 @@ std::string python_path() {
   return p && *p ? p : "/usr/bin/python3";
 }
 
+}  // namespace
+
 fs::path plot_script() {
   const char* p = std::getenv("TABLETOP_PLOT_SCRIPT");
   if (p && *p) return p;
-  return fs::path(TABLETOP_SOURCE_DIR) / "scripts" / "plot.py";
+  return resources().plot_script;  // relative to the binary (installed or in its checkout)
 }
+
+namespace {
 
 // Makes the figures with scripts/plot.py; returns "" on success, else why not.
 std::string make_figures(const fs::path& dir, RunLog& log) {
@@ -68,6 +76,78 @@ std::string make_figures(const fs::path& dir, RunLog& log) {
 
 using Writer = std::function<void(const std::string&, const std::string&)>;
 
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// How the tables' 95% intervals were made, and a warning when some rest on few values: the
+// smallest `n` of a row that has an interval.
+std::string interval_note(const Aggregation& agg) {
+  bool any = false;
+  std::optional<double> fewest;
+  for (const auto& t : agg.tables) {
+    std::vector<std::size_t> ci;
+    for (std::size_t c = 0; c < t.table.columns().size(); ++c)
+      if (ends_with(t.table.columns()[c], "ci95_low")) ci.push_back(c);
+    if (ci.empty()) continue;
+    any = true;
+    if (!t.table.has_column("n")) continue;
+    for (std::size_t r = 0; r < t.table.size(); ++r) {
+      const auto n = t.table.number(r, "n");
+      bool has_interval = false;
+      for (auto c : ci)
+        has_interval =
+            has_interval || !std::holds_alternative<std::monostate>(t.table.rows()[r][c]);
+      if (n && has_interval && (!fewest || *n < *fewest)) fewest = *n;
+    }
+  }
+  if (!any) return "";
+  std::string note =
+      "Intervals (`ci95_low`, `ci95_high`) are 95% intervals of the mean that stay within the "
+      "range of the values: the Wilson score interval for proportions (success rates), "
+      "otherwise the expanded percentile bootstrap (Hesterberg 2015; exact for n <= 5, else 4,000 "
+      "resamples with a fixed seed).";
+  if (fewest && *fewest < static_cast<double>(kFewValuesForInterval)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  " **Some rest on few values (n = %.0f at the least):** with fewer than %zu "
+                  "they are rough, and with 2 they are just the two values.",
+                  *fewest, kFewValuesForInterval);
+    note += buf;
+  }
+  return note + "\n\n";
+}
+
+// `t` with labelled column headers and key values, for a person (the CSV keeps the names).
+Table labelled(const Table& t, const Labels& labels) {
+  std::vector<std::string> names;
+  for (const auto& c : t.columns()) names.push_back(label(labels, c));
+  Table out(names);
+  for (auto row : t.rows()) {
+    for (auto& cell : row)
+      if (const auto* text = std::get_if<std::string>(&cell)) {
+        const auto it = labels.find(*text);
+        if (it != labels.end()) cell = it->second;
+      }
+    out.add_row(std::move(row));
+  }
+  return out;
+}
+
+// Every name a figure may show, labelled: the tables' columns and key values, and the trial
+// tables' columns (plot.py shows these; a value without an entry it shows as it is).
+nlohmann::json figure_labels(const Aggregation& agg, const TrialTables& tables) {
+  nlohmann::json out = nlohmann::json::object();
+  auto add_columns = [&](const Table& t) {
+    for (const auto& c : t.columns()) out[c] = label(agg.labels, c);
+  };
+  for (const auto& t : agg.tables) add_columns(t.table);
+  add_columns(tables.trials);
+  add_columns(tables.curves);
+  for (const auto& [name, text] : agg.labels) out[name] = text;
+  return out;
+}
+
 // The headline table's name, caption and first rows as Markdown (a screen's worth).
 std::string headline_text(const Aggregation& agg) {
   const ReportTable* head = nullptr;
@@ -81,7 +161,8 @@ std::string headline_text(const Aggregation& agg) {
   Table shown(head->table.columns());
   for (std::size_t r = 0; r < std::min(kRows, head->table.size()); ++r)
     shown.add_row(head->table.rows()[r]);
-  std::string text = head->name + ": " + head->caption + "\n" + shown.to_markdown();
+  std::string text = label(agg.labels, head->name) + " (" + head->name + "): " + head->caption +
+                     "\n" + labelled(shown, agg.labels).to_markdown();
   if (head->table.size() > kRows)
     text += "(" + std::to_string(head->table.size() - kRows) + " more rows in tables/" +
             head->name + ".csv)\n";
@@ -109,13 +190,16 @@ std::string write_report(const Study& study, const Params& params, const TrialTa
      << " not ok; see `trials.csv`, columns `status` and `error`; " << tables.trials.size()
      << " rows).\n\n";
   if (!agg.notes_markdown.empty()) md << agg.notes_markdown << "\n\n";
+  md << interval_note(agg);
   for (const auto& t : agg.tables) {
     const std::string folder = t.deterministic ? "tables/" : "timing/";
     write(folder + t.name + ".csv", t.table.to_csv());
-    write(folder + t.name + ".md", t.table.to_markdown());
-    md << "## " << t.name << "\n\n" << t.caption << " (`" << folder << t.name << ".csv`)\n\n";
+    // The Markdown copy is for a person: labelled like the report (the CSV keeps the names).
+    write(folder + t.name + ".md", labelled(t.table, agg.labels).to_markdown());
+    md << "## " << label(agg.labels, t.name) << "\n\n"
+       << t.caption << " (`" << folder << t.name << ".csv`)\n\n";
     if (t.table.size() <= 60)
-      md << t.table.to_markdown() << "\n";
+      md << labelled(t.table, agg.labels).to_markdown() << "\n";
     else
       md << "(" << t.table.size() << " rows: see the CSV.)\n\n";
   }
@@ -125,8 +209,15 @@ std::string write_report(const Study& study, const Params& params, const TrialTa
     spec["name"] = f.name;
     figs.push_back(spec);
   }
-  write("figures.json", nlohmann::json{{"figures", figs}}.dump(2) + "\n");
-  const std::string figure_problem = agg.figures.empty() ? "" : make_figures(dir, log);
+  write("figures.json",
+        nlohmann::json{{"figures", figs}, {"labels", figure_labels(agg, tables)}}.dump(2) + "\n");
+  std::string figure_problem;
+  if (!agg.figures.empty()) {
+    const Heartbeat still(30.0, [&](double s) {
+      log.line("drawing " + std::to_string(agg.figures.size()) + " figures: " + format_duration(s));
+    });
+    figure_problem = make_figures(dir, log);
+  }
   if (!agg.figures.empty()) {
     md << "## Figures\n\n";
     if (!figure_problem.empty()) {
@@ -134,7 +225,7 @@ std::string write_report(const Study& study, const Params& params, const TrialTa
       log.line("figures: " + figure_problem);
     } else {
       for (const auto& f : agg.figures)
-        md << "### " << f.name << "\n\n"
+        md << "### " << label(agg.labels, f.name) << "\n\n"
            << f.caption << "\n\n![" << f.name << "](figures/" << f.name << ".png)\n\n";
     }
   }

@@ -42,6 +42,10 @@ std::string one_line(std::string s);
 
 using Writer = std::function<void(const std::string&, const std::string&)>;
 
+/// The plot.py that draws a run's figures: $TABLETOP_PLOT_SCRIPT, else the one beside the
+/// binary (resources()).
+std::filesystem::path plot_script();
+
 /// Tables, figures and report.md from the trial tables, each written through `write`; `dir` is
 /// where scripts/plot.py draws. Returns the headline table (Aggregation::headline) for the end of
 /// the run: its name, caption and at most 12 rows as Markdown; empty when the study has no table.

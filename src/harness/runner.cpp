@@ -28,6 +28,18 @@ namespace fs = std::filesystem;
 namespace tabletop::harness {
 namespace {
 
+// A slow stage (a plan that reads or makes data, a long trial, the figures) writes a line at
+// least this often.
+constexpr double kHeartbeatS = 30.0;
+
+std::unique_ptr<StudyPlan> plan_with_heartbeat(const Study& study, const Params& params,
+                                               const RunEnv& env, detail::RunLog& log) {
+  const Heartbeat still(kHeartbeatS, [&](double s) {
+    log.line("preparing the trials (reading data, making scenes): " + format_duration(s));
+  });
+  return study.plan(params, env);
+}
+
 using detail::one_line;
 using detail::RunLog;
 
@@ -123,6 +135,8 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
         " trials taken from the interrupted run");
   Progress progress = Progress::on_stderr(label, n, quiet);
   if (reused) progress.skip(reused);
+  // Trials that take minutes: the progress line still moves (elapsed time) while none finishes.
+  const Heartbeat still(kHeartbeatS, [&](double) { progress.beat(kHeartbeatS); });
   auto run_one = [&](std::size_t i) {
     TrialOutput out;
     try {
@@ -193,13 +207,17 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
       extra.emplace_back(out.error);
       tables.trials.add_row(row(extra, out.results, n_results));
     }
-    for (const auto& cells : out.rows) {
+    if (!out.row_status.empty() && out.row_status.size() != out.rows.size())
+      throw std::logic_error("a trial's row_status does not match its rows");
+    for (std::size_t k = 0; k < out.rows.size(); ++k) {
+      const auto& cells = out.rows[k];
       if (cells.size() < inner.size())
         throw std::logic_error("a trial row is shorter than the inner key columns");
       std::vector<Cell> extra(cells.begin(),
                               cells.begin() + static_cast<std::ptrdiff_t>(inner.size()));
-      extra.emplace_back(out.status);
-      extra.emplace_back(out.error);
+      const bool own = out.status == "ok" && !out.row_status.empty();
+      extra.emplace_back(own ? out.row_status[k].first : out.status);
+      extra.emplace_back(own ? out.row_status[k].second : out.error);
       tables.trials.add_row(row(
           extra,
           std::vector<Cell>(cells.begin() + static_cast<std::ptrdiff_t>(inner.size()), cells.end()),
@@ -240,9 +258,7 @@ fs::path resolve_data_root(const fs::path& explicit_root) {
       throw DataError("TABLETOP_DATA=" + std::string(env) + ": not a directory");
     return fs::absolute(env);
   }
-  const fs::path def = build_info().default_data_root;
-  if (fs::is_directory(def)) return def;
-  return {};
+  return resources().default_data_root;  // empty when none is found
 }
 
 fs::path run_config(const Registry& registry, const RunRequest& req) {
@@ -289,7 +305,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
 
   const InterruptScope interrupts;  // SIGINT / SIGTERM: stop cleanly, keep finished trials
   auto tp = std::chrono::steady_clock::now();
-  const std::unique_ptr<StudyPlan> plan = study.plan(params, env);
+  const std::unique_ptr<StudyPlan> plan = plan_with_heartbeat(study, params, env, log);
   stage("plan", tp);
   check_interrupt();
   const std::string estimate = check_memory(*plan, params, req);
@@ -301,9 +317,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   const detail::CheckpointStore store(req.out_dir / study.name() / ("." + name + ".trials"),
                                       "study: " + study.name() + "\n" + resolved_yaml, req.resume,
                                       req.force);
-  const GitState git = git_state(build_info().source_dir);
-  const std::string code =
-      git.commit.empty() ? build_info().version : git.commit + (git.dirty ? " (dirty)" : "");
+  const std::string code = build_code();
   if (store.found()) {
     const std::string earlier = store.code();
     manifest.notes.emplace_back("resumed", std::to_string(store.found()) +
@@ -348,6 +362,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
   stage("total", t0);
   manifest.end_time = utc_now();
   manifest.inputs = inputs_read(env.data_root);
+  manifest.plot_script = detail::plot_script().string();
   run.write("manifest.json", manifest_json(manifest));
   log.line("results in " + final_dir.string());
   run.write("log.txt", log.text());

@@ -202,19 +202,20 @@ INSTANTIATE_TEST_SUITE_P(
                   {},
                   "FILE:3: orientations_deg: is set but unused: it applies only when source is "
                   "'synthetic', and source is 'recorded'"},
-        BadConfig{"shape_recorded_example_view",
-                  "study: shape-completion\nsource: recorded\neval:\n  example_view: 7\n",
+        BadConfig{"shape_recorded_example_frame",
+                  "study: shape-completion\nsource: recorded\neval:\n  example_frame: '999999'\n",
                   {},
-                  "FILE:4: eval.example_view: 7 is not an index of the views (7 views)",
+                  "FILE:4: eval.example_frame: '999999' is not a frame of the views (7 frames, "
+                  "e.g. 000001)",
                   true},
         BadConfig{"shape_object_twice",
                   "study: shape-completion\nobjects: [box_tea, box_tea]\n",
                   {},
                   "FILE:2: objects: 'box_tea' is listed twice"},
         BadConfig{"shape_example_object_missing",
-                  "study: shape-completion\nobjects: [box_tea]\neval:\n  example_object: 3\n",
+                  "study: shape-completion\nobjects: [box_tea]\neval:\n  example_object: mug\n",
                   {},
-                  "FILE:4: eval.example_object: 3 is not an index of objects (1 listed)"},
+                  "FILE:4: eval.example_object: 'mug' is not in objects (box_tea)"},
         BadConfig{"shape_mesh_file_missing",
                   "study: shape-completion\nobjects: [/nonexistent/teapot.obj]\n",
                   {},
@@ -412,7 +413,11 @@ TEST(Cli, RunEndsWithTheHeadlineTableTimeAndReport) {
       run_tabletop({"run", cfg.string(), "--out", (dir / "results").string()}, dir / "io");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string table = slurp(run_dir / "tables" / "kernel_table.md");
-  EXPECT_NE(r.err.find("\nkernel_table: Mean ± std across scenes"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\nAUC of the unobserved cells per kernel (kernel_table): Mean ± std across "
+                       "scenes"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(table.find("| kernel | 20 free samples |"), std::string::npos) << table;
   EXPECT_NE(r.err.find(table), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("occupancy-kernels tiny: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("; report: " + (run_dir / "report.md").string() + "\n"), std::string::npos)

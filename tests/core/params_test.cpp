@@ -254,6 +254,21 @@ TEST(ParamsTest, EmptyListIsAnError) {
             "test.yaml:2: gp.kernels: is an empty list; give at least one value");
 }
 
+// A list whose default is empty (empty: every file) takes [], as config.resolved.yaml writes it,
+// so `tabletop report` and --resume read back a run that left it unset.
+TEST(ParamsTest, EmptyListIsTheValueOfAListWhoseDefaultIsEmpty) {
+  ParamSchema s;
+  s.add_choice_list("only", {}, {}, "names to keep; empty: all");
+  const auto read = [&](const std::string& yaml) {
+    return resolve_params_text(s, yaml, "test.yaml", {});
+  };
+  EXPECT_TRUE(read("only: []\n").get_string_list("only").empty());
+  EXPECT_EQ(read("only: [a]\n").get_string_list("only"), std::vector<std::string>{"a"});
+  const std::string written = read("{}\n").to_yaml(s);
+  EXPECT_NE(written.find("only: []"), std::string::npos) << written;
+  EXPECT_TRUE(read(written).get_string_list("only").empty());
+}
+
 TEST(ParamsTest, DuplicateListElementIsAnError) {
   EXPECT_EQ(config_error("gp:\n  kernels: [SE, NN, SE]\n"),
             "test.yaml:2: gp.kernels: 'SE' is listed twice");

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace tabletop {
 namespace {
@@ -37,6 +41,45 @@ TEST(Progress, QuietWritesNothing) {
   p.advance(2);
   p.finish();
   EXPECT_TRUE(out.str().empty());
+}
+
+TEST(Progress, BeatRewritesTheLineOnlyAfterTheQuietTime) {
+  std::ostringstream out;
+  Progress p("study", 10, out, /*is_terminal=*/false, /*log_interval_s=*/1e9);
+  p.advance(2);  // within the interval: nothing written
+  EXPECT_TRUE(out.str().empty());
+  p.beat(1e9);  // written less than 1e9 s ago (at construction): still nothing
+  EXPECT_TRUE(out.str().empty());
+  p.beat(0.0);
+  EXPECT_NE(out.str().find("study: 2/10 (20%)"), std::string::npos) << out.str();
+  p.finish();
+  const std::string before = out.str();
+  p.beat(0.0);  // after the final line: nothing more
+  EXPECT_EQ(out.str(), before);
+}
+
+TEST(Heartbeat, BeatsWhileAliveAndNotAfter) {
+  std::mutex m;
+  std::condition_variable cv;
+  int beats = 0;
+  double first_elapsed = -1;
+  {
+    const Heartbeat h(0.01, [&](double elapsed) {
+      std::lock_guard<std::mutex> lock(m);
+      if (beats++ == 0) first_elapsed = elapsed;
+      cv.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(m);
+    // Generous: the first beat is due after 10 ms; a loaded machine may take longer.
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(30), [&] { return beats >= 2; }));
+  }
+  EXPECT_GE(first_elapsed, 0.01);  // never before its interval
+  std::unique_lock<std::mutex> lock(m);
+  const int at_destruction = beats;
+  lock.unlock();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  lock.lock();
+  EXPECT_EQ(beats, at_destruction);  // the destructor stopped the thread
 }
 
 TEST(FormatDuration, Units) {

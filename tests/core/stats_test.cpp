@@ -126,14 +126,26 @@ TEST(MeanInterval, ThreeValuesUseTheExactBootstrapDistribution) {
   EXPECT_GT(ci.high, 0.9 - 1e-6);
 }
 
-TEST(MeanInterval, ZeroOneValuesGetTheWilsonInterval) {
+TEST(MeanInterval, AProportionGetsTheWilsonInterval) {
   IntervalKind kind{};
-  const Interval ci = mean_interval({1, 0, 1, 1, 1, 1, 0, 1}, &kind);
+  const Interval ci = mean_interval({1, 0, 1, 1, 1, 1, 0, 1}, &kind, /*proportion=*/true);
   const Interval w = wilson_interval(6, 8);
   EXPECT_EQ(kind, IntervalKind::kWilson);
   EXPECT_EQ(ci.low, w.low);
   EXPECT_EQ(ci.high, w.high);
-  EXPECT_EQ(mean_interval({1, 1, 1}).high, 1.0);
+  // Three successes of three: the Wilson interval is not the degenerate [1, 1].
+  EXPECT_EQ(mean_interval({1, 1, 1}, nullptr, true).high, 1.0);
+  EXPECT_LT(mean_interval({1, 1, 1}, nullptr, true).low, 0.5);
+  EXPECT_THROW(mean_interval({1, 0.5}, nullptr, true), std::invalid_argument);
+}
+
+TEST(MeanInterval, CountsThatHappenToBeZeroOrOneAreNoProportion) {
+  // Questions asked per scene, all 0: the mean is 0 and so is every resample's.
+  IntervalKind kind{};
+  const Interval ci = mean_interval({0, 0, 0, 0}, &kind);
+  EXPECT_EQ(kind, IntervalKind::kBootstrap);
+  EXPECT_EQ(ci.low, 0.0);
+  EXPECT_EQ(ci.high, 0.0);
 }
 
 TEST(MeanInterval, StaysInsideTheRangeWhereTheTIntervalLeavesIt) {

@@ -59,6 +59,7 @@ TEST(Checkpoint, ATrialRoundTripsBitForBit) {
   out.curves = {{0.5, 0.25}};
   out.timings = {1.2345678901234567};
   out.timing_rows = {{std::string("nearest"), 8.3e-3}};
+  out.row_status = {{"ok", ""}, {"no_data", "no observed cell"}};
   out.status = "no_convergence";
   out.error = "stopped at the iteration limit";
   out.artifacts = {{"example/map.csv", "x,y\n1,2\n"},
@@ -72,6 +73,7 @@ TEST(Checkpoint, ATrialRoundTripsBitForBit) {
   EXPECT_EQ(back.status, out.status);
   EXPECT_EQ(back.error, out.error);
   EXPECT_EQ(back.artifacts, out.artifacts);
+  EXPECT_EQ(back.row_status, out.row_status);
 }
 
 TEST(Checkpoint, AGarbledFileNamesItself) {

@@ -30,7 +30,8 @@ struct TinyOptions {
   int scenes = 3;
   std::vector<std::int64_t> draws{10, 100};
   std::vector<std::string> methods{"mean", "midrange"};
-  bool fail = false;  // every trial throws (a run none of whose trials succeeds)
+  bool fail = false;        // every trial throws (a run none of whose trials succeeds)
+  std::string fail_method;  // this method's rows fail in every trial (the others succeed)
 };
 
 const OptionSchema<TinyOptions>& tiny_options() {
@@ -40,6 +41,7 @@ const OptionSchema<TinyOptions>& tiny_options() {
     s.add("draws", {1, 100000}, "Draws per repetition.", &TinyOptions::draws);
     s.add_choice("methods", {"mean", "midrange"}, "Estimators.", &TinyOptions::methods);
     s.add("fail", "Every trial throws.", &TinyOptions::fail);
+    s.add("fail_method", "This method fails in every trial.", &TinyOptions::fail_method);
     return s;
   }();
   return s;
@@ -77,7 +79,10 @@ class TinyPlan final : public GridPlan {
       r["method"] = m;
       r["estimate"] = est;
       r["abs_error"] = std::abs(est - 0.5);
+      if (m == o_.fail_method) r["estimate"] = r["abs_error"] = Cell{};
       out.rows.push_back(r.cells());
+      out.row_status.emplace_back(m == o_.fail_method ? "error" : "ok",
+                                  m == o_.fail_method ? "no estimate" : "");
     }
     return out;
   }
@@ -113,7 +118,13 @@ const Registry& tiny_registry() {
              },
          .plan = [](const TinyOptions& o, const Params&, const RunEnv& env)
              -> std::unique_ptr<StudyPlan> { return std::make_unique<TinyPlan>(o, env.seed); },
-         .aggregate = &tiny_aggregate}));
+         .aggregate = &tiny_aggregate,
+         .labels = []() -> const Labels& {
+           static const Labels l = {{"summary", "Error per estimator"},
+                                    {"abs_error", "absolute error"},
+                                    {"midrange", "midrange of the draws"}};
+           return l;
+         }}));
     r.on_run([](Manifest& m) { m.notes.emplace_back("tiny", "prepared"); });
     return r;
   }();
@@ -177,6 +188,61 @@ TEST(TinyStudy, RunsIntoACompleteRunDirectory) {
   EXPECT_NE(slurp(run / "manifest.json").find("\"tiny\": \"prepared\""), std::string::npos);
   EXPECT_NE(slurp(run / "report.md").find("Figures were not made"), std::string::npos);
   EXPECT_NE(slurp(run / "config.resolved.yaml").find("draws: [10, 100]"), std::string::npos);
+}
+
+TEST(Labels, GenericReadingOfMachineNames) {
+  EXPECT_EQ(generic_label("yaw_deg"), "yaw [deg]");
+  EXPECT_EQ(generic_label("smse_pred_truth_all"), "SMSE pred truth all");
+  EXPECT_EQ(generic_label("mse_mm2"), "MSE [mm²]");
+  EXPECT_EQ(generic_label("ci95_low"), "95% CI low");
+  EXPECT_EQ(generic_label("_deg"), "deg");  // a suffix alone is not a unit
+  EXPECT_EQ(generic_label("mugs_cups"), "mugs cups");
+  EXPECT_EQ(label({{"mugs_cups", "mugs and cups"}}, "mugs_cups"), "mugs and cups");
+  EXPECT_EQ(label({}, "auc"), "AUC");
+}
+
+// What a person reads is labelled from the study's label table; the CSVs keep machine names.
+TEST(TinyStudy, ReportHeadingsHeadersAndFigureLabelsComeFromTheLabelTable) {
+  const fs::path dir = fresh("labels");
+  const fs::path run =
+      run_config(tiny_registry(), tiny_request(dir, "study: tiny\nscenes: 2\n", dir / "results"));
+  const std::string report = slurp(run / "report.md");
+  EXPECT_NE(report.find("## Error per estimator\n"), std::string::npos) << report;
+  EXPECT_EQ(report.find("## summary"), std::string::npos);
+  EXPECT_NE(report.find("| method | draws | metric | n | mean | std | 95% CI low | 95% CI high |"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| midrange of the draws | 10 | absolute error | 2 |"), std::string::npos)
+      << report;
+  // Two scenes per group: the report says the intervals rest on few values.
+  EXPECT_NE(report.find("n = 2 at the least"), std::string::npos) << report;
+  const std::string csv = slurp(run / "tables/summary.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "method,draws,metric,n,mean,std,ci95_low,ci95_high,median");
+  EXPECT_NE(csv.find("midrange,10,abs_error,2,"), std::string::npos) << csv;
+  const std::string figures = slurp(run / "figures.json");
+  EXPECT_NE(figures.find("\"abs_error\": \"absolute error\""), std::string::npos) << figures;
+  EXPECT_NE(figures.find("\"ci95_low\": \"95% CI low\""), std::string::npos) << figures;
+  EXPECT_NE(figures.find("\"midrange\": \"midrange of the draws\""), std::string::npos);
+}
+
+// A method that fails where the others of its trial succeed has its own status and error in
+// trials.csv, and the tables leave its rows out.
+TEST(TinyStudy, AMethodThatFailsHasItsOwnRowStatus) {
+  const fs::path dir = fresh("row_status");
+  const fs::path run = run_config(
+      tiny_registry(),
+      tiny_request(dir, "study: tiny\nscenes: 2\nfail_method: midrange\n", dir / "results"));
+  const Table t = Table::from_csv(slurp(run / "trials.csv"), "trials.csv");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const bool failed = t.text(r, "method") == "midrange";
+    EXPECT_EQ(t.text(r, "status"), failed ? "error" : "ok");
+    EXPECT_EQ(t.text(r, "error"), failed ? "no estimate" : "");
+  }
+  const Table s = Table::from_csv(slurp(run / "tables/summary.csv"), "summary.csv");
+  for (std::size_t r = 0; r < s.size(); ++r) EXPECT_EQ(s.text(r, "method"), "mean");
+  // The CSV row carries the method's own status and error.
+  EXPECT_NE(slurp(run / "trials.csv").find(",midrange,error,no estimate,"), std::string::npos);
 }
 
 // A run none of whose trials succeeds keeps its run directory (the errors are in trials.csv)

@@ -22,7 +22,7 @@ TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
   ASSERT_EQ(t.size(), 2u * 2u * 9u);  // 2 scenes x without/with recognition x 9 methods
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_EQ(t.text(r, "status"), "ok");
-    EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
+    EXPECT_EQ(t.text(r, "status"), "ok") << t.text(r, "method");
     const auto smse_all = t.number(r, "smse_pred_truth_all");
     ASSERT_TRUE(smse_all) << t.text(r, "method");
     EXPECT_GE(*smse_all, 0.0);
@@ -76,7 +76,7 @@ TEST(HeightMapsExploration, ScoresEveryMethodEveryRoundAndTheCameraMapAsThePredi
   ASSERT_EQ(c.size(), t.size() * 3u);  // steps 0, 10, 20
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_EQ(t.text(r, "status"), "ok") << t.text(r, "error");
-    EXPECT_EQ(t.text(r, "method_status"), "ok") << t.text(r, "method");
+    EXPECT_EQ(t.text(r, "status"), "ok") << t.text(r, "method");
     EXPECT_EQ(*t.number(r, "steps"), 20);
     EXPECT_EQ(*t.number(r, "path_length"), 20);  // one cell per measurement
     // Touch adds at most one known cell per measurement.
@@ -123,7 +123,7 @@ TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
       Table::from_csv(slurp(root / "out/height-maps/recorded/trials.csv"), "trials.csv");
   ASSERT_EQ(t.size(), 3u);
   for (std::size_t k = 0; k < t.size(); ++k) {
-    EXPECT_EQ(t.text(k, "method_status"), "ok") << t.text(k, "method");
+    EXPECT_EQ(t.text(k, "status"), "ok") << t.text(k, "method");
     EXPECT_GT(*t.number(k, "n_observed"), 1000.0);
     const double s = *t.number(k, "smse_heldout");
     // The trivial model's SMSE against held-out targets is ~1 by definition (0.1 for the

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "tabletop/core/inputs.hpp"
@@ -148,6 +150,22 @@ TEST(RecordedMode, RunsOnTwoMosdScenes) {
   EXPECT_NE(manifest.find("\"sha256\": \"" + sha256_file(data_root() / "mosd/learn/learn0.pcd")),
             std::string::npos);
   EXPECT_EQ(manifest.find("learn1.pcd"), std::string::npos);
+  // The map of the first cloud (what the sensor gave each cell, and the GP's p(occ)), and a
+  // report that says what was scored against what.
+  const fs::path run = root / "out/occupancy-kernels/mosd";
+  const Table map = Table::from_csv(slurp(run / "example/recorded_map.csv"), "recorded_map.csv");
+  std::set<std::string> kinds;
+  for (std::size_t k = 0; k < map.size(); ++k) kinds.insert(map.text(k, "evidence"));
+  EXPECT_EQ(kinds, (std::set<std::string>{"free", "occupied", "occluded", "unknown"}));
+  EXPECT_NE(slurp(run / "figures.json").find("\"title\": \"learn0.pcd, SE, 400 free samples\""),
+            std::string::npos);
+  const std::string report = slurp(run / "report.md");
+  EXPECT_NE(report.find("observed cells held out"), std::string::npos) << report;
+  EXPECT_EQ(report.find("against the ground truth"), std::string::npos) << report;
+  // The report re-derives from the run directory (its config.resolved.yaml has recorded.files:
+  // [], the empty default, which reads back).
+  const CliResult again = run_tabletop({"report", run.string()}, root / "io_report");
+  EXPECT_EQ(again.status, 0) << again.err;
 }
 
 // A 1000 x 1000 grid with 100,000 free samples needs about 2 TB per trial: refused before

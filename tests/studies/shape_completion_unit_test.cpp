@@ -27,13 +27,23 @@ TEST(ShapeCompletionOptions, ParseIntoTheTypedStruct) {
   EXPECT_EQ(o.delaunay.back, shape::DelaunayBack::kTable);
   EXPECT_EQ(o.completion.outlier_k, 8);
   EXPECT_EQ(o.view.stereo.disparity_noise_px, 0.5);
-  const Params bad = resolve("objects: [can]\neval:\n  example_object: 1\n");
+  // The example view is named; a name that is not listed fails when the plan is made.
+  const Params bad = resolve("objects: [can]\neval:\n  example_object: mug\n");
   try {
-    check(options().parse(bad), bad);
+    make_plan(options().parse(bad), bad, {});
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "test.yaml:3: eval.example_object: 1 is not an index of objects (1 listed)");
+              "test.yaml:3: eval.example_object: 'mug' is not in objects (can)");
+  }
+  const Params angle =
+      resolve("objects: [can]\norientations_deg: [0, 90]\neval:\n  example_orientation_deg: 45\n");
+  try {
+    make_plan(options().parse(angle), angle, {});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "test.yaml:4: eval.example_orientation_deg: '45' is not in orientations_deg (0, 90)");
   }
 }
 

@@ -104,7 +104,8 @@ TEST(ShapeContextAggregate, ThesisLayoutsAndRobustnessRows) {
   EXPECT_EQ(table_named(agg, "robustness").to_csv(),
             "training_set,model,level,deviation\npencils,SCSVM,dilated,0.1\n"
             "pencils,SCSVM,box,0.3\n");
-  EXPECT_EQ(table_named(agg, "repeatability").size(), 0u);  // not measured
+  // Not measured: no table (a switched-off part is absent from the report).
+  for (const auto& t : agg.tables) EXPECT_NE(t.name, "repeatability");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "example/study.hpp"
 
 #include "example/aggregate.hpp"
+#include "example/labels.hpp"
 #include "example/options.hpp"
 #include "example/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -14,7 +15,8 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .check = &check,
        .plan = &make_plan,
-       .aggregate = &aggregate});
+       .aggregate = &aggregate,
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::example

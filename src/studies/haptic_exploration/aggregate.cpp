@@ -1,4 +1,5 @@
 #include "haptic_exploration/aggregate.hpp"
+#include "haptic_exploration/labels.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -139,7 +140,8 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
     Json plan{{"kind", "exploration_plan"},
               {"plan", stem + "_plan.json"},
               {"frames", stem + "_frames.json"},
-              {"title", "First plan of " + strategy + " (" + model + "), scene " + scene}};
+              {"title", "First plan of " + harness::label(labels(), strategy) + " (" +
+                            harness::label(labels(), model) + "), scene " + scene}};
     agg.figures.push_back({"plan_" + strategy + "_" + model,
                            "The first plan over the camera's map: the spanning tree and its "
                            "circumnavigation, or the roadmap, the utilities and the chosen path.",
@@ -147,7 +149,8 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
     Json frames{{"kind", "exploration_frames"},
                 {"frames", stem + "_frames.json"},
                 {"gif", true},
-                {"title", strategy + " (" + model + "), scene " + scene}};
+                {"title", harness::label(labels(), strategy) + " (" +
+                              harness::label(labels(), model) + "), scene " + scene}};
     agg.figures.push_back({"frames_" + strategy + "_" + model,
                            "The map being explored: p(occ) at evenly spaced steps, the cells "
                            "touched so far and the plan ahead (also as an animated GIF).",

@@ -1,6 +1,7 @@
 #include "haptic_exploration/study.hpp"
 
 #include "haptic_exploration/aggregate.hpp"
+#include "haptic_exploration/labels.hpp"
 #include "haptic_exploration/options.hpp"
 #include "haptic_exploration/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -16,9 +17,12 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"auc_area_unknown", {"strategy", "model", "kernel"}, true};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{
+                 "auc_area_unknown", {"strategy", "model", "kernel"}, true};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::haptic_exploration

@@ -1,4 +1,5 @@
 #include "height_maps/aggregate.hpp"
+#include "height_maps/labels.hpp"
 
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -39,7 +40,8 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
              {"hue", "recognition"},
              {"filter", {{"resolution", res}}},
              {"title", label + ", " + res + " x " + res},
-             {"ylabel", metric}};
+             {"ylabel", harness::label(labels(), metric)}};
+      agg.labels[name + "_" + res] = label + ", " + res + " x " + res;
       agg.figures.push_back({name + "_" + res,
                              "Per-scene " + label + " per method at " + res + " x " + res +
                                  " (boxes with and without recognition).",
@@ -62,6 +64,12 @@ Aggregation synthetic(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
   agg.headline = "method_table";
+  for (const auto& res : distinct_values(t, "resolution"))
+    for (const auto& rec : distinct_values(t, "recognition"))
+      for (const auto& [name, what] :
+           {std::pair<std::string, std::string>{"smse_all", "SMSE"}, {"msll_all", "MSLL"}})
+        agg.labels[name + "_" + res + "_" + rec] =
+            what + ", " + res + " x " + res + ", " + rec + " recognition";
   agg.tables.push_back(
       {"summary",
        "Every metric per resolution, recognition and method across scenes (mean, sample std, 95% "

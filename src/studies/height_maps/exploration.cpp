@@ -197,10 +197,10 @@ class ExplorationPlan final : public harness::GridPlan {
                      .add("resolution", o.resolutions)
                      .add("recognition", o.fusion.recognition),
                  {.inner_keys = {"method"},
-                  .results = {"method_status", "n_cells", "n_seen", "n_known_final", "steps",
-                              "stop", "path_length", "plans", "smse_all_camera", "smse_all_final",
-                              "msll_all_camera", "msll_all_final", "smse_unseen_camera",
-                              "smse_unseen_final", "msll_unseen_camera", "msll_unseen_final"},
+                  .results = {"n_cells", "n_seen", "n_known_final", "steps", "stop", "path_length",
+                              "plans", "smse_all_camera", "smse_all_final", "msll_all_camera",
+                              "msll_all_final", "smse_unseen_camera", "smse_unseen_final",
+                              "msll_unseen_camera", "msll_unseen_final"},
                   .curves = {"method", "step", "smse_all", "msll_all", "smse_unseen", "msll_unseen",
                              "coverage", "n_known", "path_length", "plans"},
                   .timings = {"stage", "seconds"}}),
@@ -223,8 +223,10 @@ class ExplorationPlan final : public harness::GridPlan {
     f.x_all = cell_centres(m, f.all);
     const Outcome ex = explore_heights(f, std::move(m));
     TrialOutput out;
-    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k)
+    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k) {
       out.rows.push_back(result_row(f, ex, k).cells());
+      out.row_status.push_back(row_status(method_outcome(ex, k)));
+    }
     std::vector<double> predict_s(o_.gp.methods.size(), 0.0);
     for (const auto& cp : ex.checkpoints)
       for (std::size_t k = 0; k < cp.scores.size(); ++k) {
@@ -259,18 +261,18 @@ class ExplorationPlan final : public harness::GridPlan {
   }
 
  private:
+  // Method k's outcome over the exploration: its first checkpoint that was not ok, else ok.
+  static std::string method_outcome(const Outcome& ex, std::size_t k) {
+    for (const auto& cp : ex.checkpoints)
+      if (cp.scores[k].status != "ok") return cp.scores[k].status;
+    return "ok";
+  }
+
   Row result_row(const Frame& f, const Outcome& ex, std::size_t k) const {
     const Checkpoint& first = ex.checkpoints.front();
     const Checkpoint& last = ex.checkpoints.back();
-    std::string status = "ok";
-    for (const auto& cp : ex.checkpoints)
-      if (cp.scores[k].status != "ok") {
-        status = cp.scores[k].status;
-        break;
-      }
     Row row = this->row();
     row["method"] = o_.gp.methods[k];
-    row["method_status"] = status;
     row["n_cells"] = static_cast<std::int64_t>(f.truth.size());
     row["n_seen"] = static_cast<std::int64_t>(ex.seen);
     row["n_known_final"] = static_cast<std::int64_t>(last.known);

@@ -223,4 +223,10 @@ MethodOutcome run_method(const std::string& method, Problem& p) {
   return out;
 }
 
+std::pair<std::string, std::string> row_status(const std::string& outcome) {
+  const std::size_t colon = outcome.find(": ");
+  if (colon == std::string::npos) return {outcome, ""};
+  return {outcome.substr(0, colon), outcome.substr(colon + 2)};
+}
+
 }  // namespace tabletop::studies::height_maps

@@ -85,4 +85,8 @@ struct MethodOutcome {
 /// Runs `method` on the problem; an exception is the outcome "error".
 MethodOutcome run_method(const std::string& method, Problem& problem);
 
+/// A method's outcome ("ok", or "<word>: <message>") as its trials.csv row's status and error:
+/// a method that failed where the others of the trial succeeded is not shown as ok.
+std::pair<std::string, std::string> row_status(const std::string& outcome);
+
 }  // namespace tabletop::studies::height_maps

@@ -44,10 +44,9 @@ class SyntheticPlan final : public harness::GridPlan {
                      .add("resolution", o.resolutions)
                      .add("recognition", o.fusion.recognition),
                  {.inner_keys = {"method"},
-                  .results = {"method_status", "n_cells", "n_observed", "n_train", "coverage",
-                              "smse_obs_truth", "smse_pred_obs", "smse_pred_truth_observed",
-                              "smse_pred_truth_all", "msll_all", "msll_observed", "log_ell",
-                              "log_sf", "log_noise"},
+                  .results = {"n_cells", "n_observed", "n_train", "coverage", "smse_obs_truth",
+                              "smse_pred_obs", "smse_pred_truth_observed", "smse_pred_truth_all",
+                              "msll_all", "msll_observed", "log_ell", "log_sf", "log_noise"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed) {}
@@ -85,7 +84,6 @@ class SyntheticPlan final : public harness::GridPlan {
       const SubsetFit& subset = mo.prediction.fit ? *mo.prediction.fit : confidence;
       Row row = this->row();
       row["method"] = method;
-      row["method_status"] = mo.status;
       row["n_cells"] = static_cast<std::int64_t>(n);
       row["n_observed"] = static_cast<std::int64_t>(observed.size());
       row["n_train"] = static_cast<std::int64_t>(subset.cells().size());
@@ -108,6 +106,7 @@ class SyntheticPlan final : public harness::GridPlan {
         row["log_noise"] = number_cell(std::log(h->noise_std()));
       }
       out.rows.push_back(row.cells());
+      out.row_status.push_back(row_status(mo.status));
       Row t = timing_row();
       t["method"] = method;
       t["predict_s"] = mo.seconds;
@@ -168,9 +167,9 @@ class RecordedPlan final : public harness::GridPlan {
   RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
       : GridPlan(TrialGrid().add("scene", scene_names(scenes)),
                  {.inner_keys = {"method"},
-                  .results = {"method_status", "n_cells", "n_observed", "folds", "coverage_heldout",
-                              "smse_heldout", "msll_heldout", "n_shadow", "coverage_shadow",
-                              "smse_shadow", "msll_shadow"},
+                  .results = {"n_cells", "n_observed", "folds", "coverage_heldout", "smse_heldout",
+                              "msll_heldout", "n_shadow", "coverage_shadow", "smse_shadow",
+                              "msll_shadow"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed),
@@ -221,7 +220,6 @@ class RecordedPlan final : public harness::GridPlan {
       const Pool& sp = shadow.pools[k];
       Row row = this->row();
       row["method"] = o_.gp.methods[k];
-      row["method_status"] = pool.status != "ok" ? pool.status : sp.status;
       row["n_cells"] = static_cast<std::int64_t>(m.known.size());
       row["n_observed"] = static_cast<std::int64_t>(observed.size());
       row["folds"] = static_cast<std::int64_t>(folds);
@@ -229,6 +227,7 @@ class RecordedPlan final : public harness::GridPlan {
       row["n_shadow"] = static_cast<std::int64_t>(n_shadow);
       set_scores(row, sp, shadow, "shadow");
       out.rows.push_back(row.cells());
+      out.row_status.push_back(row_status(pool.status != "ok" ? pool.status : sp.status));
       Row t = timing_row();
       t["method"] = o_.gp.methods[k];
       t["predict_s"] = pool.seconds / folds;

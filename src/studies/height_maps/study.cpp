@@ -1,6 +1,7 @@
 #include "height_maps/study.hpp"
 
 #include "height_maps/aggregate.hpp"
+#include "height_maps/labels.hpp"
 #include "height_maps/options.hpp"
 #include "height_maps/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -15,15 +16,17 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options& o) {
-         if (o.source == Source::kRecorded)
-           return harness::HeadlineMetric{"smse_shadow", {"method"}, false};
-         if (o.mode == Mode::kExploration)
-           return harness::HeadlineMetric{
-               "smse_unseen_final", {"method", "resolution", "recognition"}, false};
-         return harness::HeadlineMetric{
-             "smse_pred_truth_all", {"method", "resolution", "recognition"}, false};
-       }});
+       .headline =
+           [](const Options& o) {
+             if (o.source == Source::kRecorded)
+               return harness::HeadlineMetric{"smse_shadow", {"method"}, false};
+             if (o.mode == Mode::kExploration)
+               return harness::HeadlineMetric{
+                   "smse_unseen_final", {"method", "resolution", "recognition"}, false};
+             return harness::HeadlineMetric{
+                 "smse_pred_truth_all", {"method", "resolution", "recognition"}, false};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::height_maps

@@ -1,4 +1,5 @@
 #include "icp_recognition/aggregate.hpp"
+#include "icp_recognition/labels.hpp"
 
 #include <algorithm>
 #include <array>
@@ -264,11 +265,12 @@ void add_recognition(const Options& o, const Table& t, const std::string& view_c
                         "recognition): views only a got right, only b, two-sided p",
                         std::move(rt.mcnemar)});
   for (const auto& init : conditions(o)) {
-    Json f{{"kind", "confusion"},
-           {"table", "tables/confusion.csv"},
-           {"facet", "target"},
-           {"filter", {{"init", init}}},
-           {"title", "Recognition by registration, initial pose " + init}};
+    Json f{
+        {"kind", "confusion"},
+        {"table", "tables/confusion.csv"},
+        {"facet", "target"},
+        {"filter", {{"init", init}}},
+        {"title", "Recognition by registration, initial pose " + harness::label(labels(), init)}};
     agg.figures.push_back({file_stem("confusion_" + init),
                            "Confusion matrices (rows: true object, columns: recognised "
                            "model; colour: share of the row) per target, initial pose " +
@@ -328,8 +330,8 @@ void add_basin(const Options& o, const Table& t, Aggregation& agg) {
              {"group", "yaw_deg"},
              {"hue", "target"},
              {"filter", {{"criterion", criterion}, {"shift_m", number_label(shift)}}},
-             {"title", "Correct poses (" + criterion + ") by initial yaw offset, shift " +
-                           number_label(shift) + " m"},
+             {"title", "Correct poses (" + harness::label(labels(), criterion) +
+                           ") by initial yaw offset, shift " + number_label(shift) + " m"},
              {"ylabel", "share of views with a correct pose"}};
       agg.figures.push_back(
           {file_stem("basin_" + std::string(criterion == "ADD" ? "add" : "adds") + "_shift_" +
@@ -394,8 +396,9 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
            {"group", view_col},
            {"hue", "target"},
            {"filter", {{"init", init}}},
-           {"title", "Final registration error, true model, initial pose " + init},
-           {"ylabel", "(weighted) mean squared error [mm^2]"}};
+           {"title",
+            "Final registration error, true model, initial pose " + harness::label(labels(), init)},
+           {"ylabel", "(weighted) mean squared error [mm²]"}};
     agg.figures.push_back({file_stem("pose_error_" + init),
                            "Final (weighted) mean squared error of the true model per "
                            "orientation and target, initial pose " +

@@ -1,6 +1,7 @@
 #include "icp_recognition/study.hpp"
 
 #include "icp_recognition/aggregate.hpp"
+#include "icp_recognition/labels.hpp"
 #include "icp_recognition/options.hpp"
 #include "icp_recognition/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -15,9 +16,11 @@ std::unique_ptr<harness::Study> make_study() {
        .options = &options,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"pose_ok", {"target", "init", "model"}, true};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"pose_ok", {"target", "init", "model"}, true};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::icp_recognition

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "recorded/recorded_scenes.hpp"
 #include "tabletop/core/console_capture.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/io/mesh_io.hpp"
@@ -99,7 +100,9 @@ std::vector<Object> load(const std::vector<std::string>& entries, const harness:
         p.fail("objects", "'" + entry + "': no YCB-Video model " + file.string());
       o = {model, "ycb_video", ycb_video_mesh(file)};
     } else if (is_mesh_path(entry)) {
-      o = {fs::path(entry).stem().string(), "file", io::read_mesh(entry)};
+      // The rule of every path in a config: a relative one is under the data root.
+      const fs::path file = recorded::resolve_path(entry, "objects", env, p);
+      o = {fs::path(entry).stem().string(), "file", io::read_mesh(file)};
     } else {
       std::string known;
       for (const auto& v : {kProcedural, kYcb})

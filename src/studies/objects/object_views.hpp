@@ -27,7 +27,8 @@ inline const char* kObjectsDoc =
     "<data root>/ycb_meshes/<name>/mesh.obj), a YCB-Video model as ycb_video/<model> (e.g. "
     "ycb_video/002_master_chef_can: its 2,621-point sample under <data root>/ycb_video/models/, "
     "meshed by Poisson at depth 7 with outward normals; right for convex shapes), or a mesh "
-    "file path (.obj, .ply, .stl, .off, metres; relative to the working directory).";
+    "file path (.obj, .ply, .stl, .off, metres; a relative path is under the data root, like "
+    "every path in a config).";
 
 /// `objects`, filling the std::vector<std::string> at `path` (names or mesh paths; its default,
 /// the field's, is the whole catalogue).

@@ -11,7 +11,7 @@ namespace tabletop::studies::objects {
 namespace fs = std::filesystem;
 
 RealViews read_real_views(const RealViewOptions& o, const harness::RunEnv& env, const Params& p) {
-  const fs::path dir = recorded::resolve_dir(o.dir, "recorded.dir", env, p);
+  const fs::path dir = recorded::resolve_path(o.dir, "recorded.dir", env, p);
   if (!fs::is_directory(dir / "frames") || !fs::is_directory(dir / "models"))
     p.fail("recorded.dir", "'" + dir.string() + "' has no frames/ and models/ folders");
   RealViews v;

@@ -1,5 +1,6 @@
 // Study 1's tables and figures, from trials.csv, curves.csv and timings.csv alone.
 #include "occupancy_kernels/aggregate.hpp"
+#include "occupancy_kernels/labels.hpp"
 
 #include <nlohmann/json.hpp>
 #include <set>
@@ -138,7 +139,7 @@ Table timing_table(const Table& timings) {
       Where::all(), {.keep_empty = true});
 }
 
-void add_figures(const Options& o, harness::Aggregation& agg) {
+void add_figures(const Options& o, const Table& t, harness::Aggregation& agg) {
   const bool recorded = o.source == Source::kRecorded;
   const std::string ex_free = std::to_string(example_free_samples(o));
   const std::string ex_kernel = example_kernel(o);
@@ -154,20 +155,24 @@ void add_figures(const Options& o, harness::Aggregation& agg) {
                          "Mean ROC curves of all kernels and of the camera-only grid at " +
                              ex_free + " free samples.",
                          roc_k.dump()});
-  Json roc_s{{"kind", "roc"},
-             {"table", "tables/roc_mean.csv"},
-             {"series", "n_free"},
-             {"filter", {{"method", ex_kernel}}},
-             {"facet", "subset"},
-             {"label_format", "{n_free:.0f} free"},
-             {"title", "ROC of " + ex_kernel + " across free-sample counts"}};
-  agg.figures.push_back(
-      {"roc_samples",
-       "Mean ROC curves of " + ex_kernel + " for each number of free training samples.",
-       roc_s.dump()});
-  Json box{{"kind", "box"},   {"table", "trials.csv"},
-           {"value", metric}, {"group", "kernel"},
-           {"hue", "n_free"}, {"title", metric + " per kernel and free-sample count"},
+  Json roc_s{
+      {"kind", "roc"},
+      {"table", "tables/roc_mean.csv"},
+      {"series", "n_free"},
+      {"filter", {{"method", ex_kernel}}},
+      {"facet", "subset"},
+      {"label_format", "{n_free:.0f} free"},
+      {"title", "ROC of " + harness::label(labels(), ex_kernel) + " across free-sample counts"}};
+  agg.figures.push_back({"roc_samples",
+                         "Mean ROC curves of " + harness::label(labels(), ex_kernel) +
+                             " for each number of free training samples.",
+                         roc_s.dump()});
+  Json box{{"kind", "box"},
+           {"table", "trials.csv"},
+           {"value", metric},
+           {"group", "kernel"},
+           {"hue", "n_free"},
+           {"title", harness::label(labels(), metric) + " per kernel and free-sample count"},
            {"ylabel", "AUC"}};
   agg.figures.push_back(
       {"auc_box",
@@ -184,7 +189,22 @@ void add_figures(const Options& o, harness::Aggregation& agg) {
   agg.figures.push_back({"camera_vs_gp",
                          "Mean AUC with 95% intervals of every kernel and of the camera-only grid.",
                          bars.dump()});
-  if (recorded) return;
+  if (recorded) {
+    Json map{{"kind", "occupancy_map"},
+             {"table", "example/recorded_map.csv"},
+             {"title",
+              (!o.eval.example_cloud.empty()         ? o.eval.example_cloud
+               : distinct_values(t, "scene").empty() ? std::string("?")
+                                                     : distinct_values(t, "scene").front()) +
+                  ", " + harness::label(labels(), ex_kernel) + ", " + ex_free + " free samples"}};
+    agg.figures.push_back(
+        {"map",
+         "The recorded scene as the sensor gave it (observed free and occupied cells, cells "
+         "occluded behind the objects, cells never seen) and the GP's p(occ) of every cell, "
+         "trained on samples of all observed cells.",
+         map.dump()});
+    return;
+  }
   Json ex{{"kind", "occupancy_example"},
           {"table", "example/example_grid.csv"},
           {"row", static_cast<std::int64_t>(o.scene.rows / 2)},
@@ -232,10 +252,17 @@ harness::Aggregation aggregate(const Options& o, const harness::TrialTables& tt)
   const std::string metric = main_metric(o);
   harness::Aggregation agg;
   agg.headline = "kernel_table";
+  for (auto n : o.gp.free_samples)
+    agg.labels["free_" + std::to_string(n)] = std::to_string(n) + " free samples";
   agg.tables.push_back(
       {"auc",
-       "AUC of the predicted p(occ) against the ground truth per method, free-sample count and "
-       "cell subset, across scenes (mean, sample std, 95% interval)",
+       o.source == Source::kRecorded
+           ? "AUC of the predicted p(occ) of observed cells held out (subset shadow: those in a "
+             "virtual camera's shadows; heldout: random folds) against their observation, per "
+             "method and free-sample count, across clouds (mean, sample std, 95% interval); "
+             "there is no ground truth behind the real occluders"
+           : "AUC of the predicted p(occ) against the ground truth per method, free-sample count "
+             "and cell subset, across scenes (mean, sample std, 95% interval)",
        auc_table(t, subsets(o))});
   const auto mean_std = [metric](const Table& t, const std::vector<std::size_t>& rows) {
     return mean_pm_std(summarize(values(t, metric, rows)), 3);
@@ -270,7 +297,7 @@ harness::Aggregation aggregate(const Options& o, const harness::TrialTables& tt)
                         "Wall time per trial of the hyperparameter fit and of the prediction of "
                         "every query cell [s], one BLAS thread per trial",
                         timing_table(tt.timings), false});
-  add_figures(o, agg);
+  add_figures(o, t, agg);
   agg.notes_markdown = notes(o);
   return agg;
 }

@@ -54,6 +54,11 @@ void declare(OptionSchema<O>& s) {
     s.add("eval.example_scene", {0, 100000}, "Scene of the example figure (synthetic).", &O::eval,
           &E::example_scene);
   });
+  s.when("source", "recorded", [&] {
+    s.add("eval.example_cloud",
+          "Cloud of the map figure, by file name (e.g. scene_01.pcd); empty: the first.", &O::eval,
+          &E::example_cloud);
+  });
   s.add_choice("eval.example_kernel", gp::kernel_names(),
                "Kernel of the example figure and of the ROC-across-sample-counts figure.", &O::eval,
                &E::example_kernel);

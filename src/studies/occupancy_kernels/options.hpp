@@ -32,6 +32,7 @@ struct GpOptions {
 struct EvalOptions {
   int roc_points = 101;  // false-positive rates at which each ROC curve is sampled
   int example_scene = 0;
+  std::string example_cloud;  // recorded: the map figure's cloud (file name; empty: the first)
   std::string example_kernel = "SEARD";
   std::int64_t example_free_samples = 400;
 };

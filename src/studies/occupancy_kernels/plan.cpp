@@ -292,7 +292,12 @@ class RecordedPlan final : public KernelPlan {
                    {"n_cells", "n_observed", "n_occupied_observed", "n_occluded", "n_unknown",
                     "folds", "auc_heldout", "baseline_auc_heldout", "mean_p_occluded", "n_shadow",
                     "n_occupied_shadow", "auc_shadow", "baseline_auc_shadow"}),
-        scenes_(std::move(scenes)) {}
+        scenes_(std::move(scenes)),
+        example_kernel_(example_kernel(o)),
+        example_free_(example_free_samples(o)) {
+    for (std::size_t s = 0; s < scenes_.size(); ++s)
+      if (scenes_[s].name == o.eval.example_cloud) example_ = s;
+  }
 
   double query_cells() const override {  // the largest scene's grid
     double m = 0;
@@ -365,10 +370,48 @@ class RecordedPlan final : public KernelPlan {
     add_curve(out, o_.gp.kernels[k], "shadow", sh.scores, sh.labels);
     if (k == 0)
       add_curve(out, "camera", "shadow", std::vector<double>(sh.labels.size(), 0.5), sh.labels);
+    if (s == example_ && o_.gp.kernels[k] == example_kernel_ && n_free == example_free_)
+      out.artifacts["example/recorded_map.csv"] = map_table(s, k, n_free, cells).to_csv();
     return out;
   }
 
  private:
+  // The map figure's cells: what the sensor gave each cell, its observed p(occ), and the
+  // kernel's p(occ) of every cell trained on n_free samples of all observed cells.
+  Table map_table(std::size_t s, std::size_t k, std::int64_t n_free,
+                  const RecordedCells& cells) const {
+    const maps::CloudGrid& g = scenes_[s].grid;
+    std::vector<Eigen::Vector2d> coords;
+    for (auto c : cells.observed)
+      coords.emplace_back(static_cast<double>(c % g.cols), static_cast<double>(c / g.cols));
+    Rng rng =
+        Rng::derive(seed_, "occupancy-kernels/map-sample", s, static_cast<std::uint64_t>(n_free));
+    const TrainingSet train = draw_training(coords, cells.prob, n_free, rng);
+    Eigen::MatrixXd query(static_cast<Eigen::Index>(g.evidence.size()), 2);
+    for (std::size_t c = 0; c < g.evidence.size(); ++c)
+      query.row(static_cast<Eigen::Index>(c)) << static_cast<double>(c % g.cols),
+          static_cast<double>(c / g.cols);
+    const GpOutcome fit = fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
+    std::vector<Cell> label(g.evidence.size()), observed_p(g.evidence.size());
+    for (Eigen::Index r = 0; r < train.x.rows(); ++r)
+      label[static_cast<std::size_t>(train.x(r, 1)) * g.cols +
+            static_cast<std::size_t>(train.x(r, 0))] = static_cast<std::int64_t>(train.y(r));
+    for (std::size_t j = 0; j < cells.observed.size(); ++j)
+      observed_p[cells.observed[j]] = cells.prob[j];
+    Table t({"w", "v", "evidence", "observed_p", "gp_p", "train_label"});
+    for (std::size_t c = 0; c < g.evidence.size(); ++c) {
+      const auto e = g.evidence[c];
+      const char* evidence = e == maps::CellEvidence::kOccupied   ? "occupied"
+                             : e == maps::CellEvidence::kFree     ? "free"
+                             : e == maps::CellEvidence::kOccluded ? "occluded"
+                                                                  : "unknown";
+      t.add_row({static_cast<std::int64_t>(c % g.cols), static_cast<std::int64_t>(c / g.cols),
+                 std::string(evidence), observed_p[c],
+                 fit.prediction.probability(static_cast<Eigen::Index>(c)), label[c]});
+    }
+    return t;
+  }
+
   // One hold-out: the observed cells j with held_out(j) are predicted (then the `extra` query
   // rows) by the kernel trained on n_free samples drawn from the other observed cells; `held`
   // gets their indices into cells.observed, in order.
@@ -450,6 +493,9 @@ class RecordedPlan final : public KernelPlan {
   }
 
   std::vector<RecordedScene> scenes_;
+  std::string example_kernel_;
+  std::int64_t example_free_;
+  std::size_t example_ = 0;
 };
 
 std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
@@ -477,7 +523,19 @@ const std::vector<std::string>& hyperparameter_columns() {
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kSynthetic) return std::make_unique<SyntheticPlan>(o, env);
-  return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
+  std::vector<RecordedScene> scenes = load_recorded(o, p, env);
+  if (!o.eval.example_cloud.empty()) {
+    std::string names;
+    bool found = false;
+    for (const auto& s : scenes) {
+      found = found || s.name == o.eval.example_cloud;
+      names += (names.empty() ? "" : ", ") + s.name;
+    }
+    if (!found)
+      p.fail("eval.example_cloud",
+             "'" + o.eval.example_cloud + "' is not one of the clouds read (" + names + ")");
+  }
+  return std::make_unique<RecordedPlan>(o, env, std::move(scenes));
 }
 
 }  // namespace tabletop::studies::occupancy_kernels

@@ -1,6 +1,7 @@
 #include "occupancy_kernels/study.hpp"
 
 #include "occupancy_kernels/aggregate.hpp"
+#include "occupancy_kernels/labels.hpp"
 #include "occupancy_kernels/options.hpp"
 #include "occupancy_kernels/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -15,9 +16,11 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"auc_unobserved", {"kernel", "n_free"}, true};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"auc_unobserved", {"kernel", "n_free"}, true};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::occupancy_kernels

@@ -9,8 +9,8 @@
 
 namespace tabletop::studies::recorded {
 
-std::filesystem::path resolve_dir(const std::string& dir, const std::string& key,
-                                  const harness::RunEnv& env, const Params& p) {
+std::filesystem::path resolve_path(const std::string& dir, const std::string& key,
+                                   const harness::RunEnv& env, const Params& p) {
   std::filesystem::path path = dir;
   if (path.is_relative()) {
     if (env.data_root.empty())
@@ -24,7 +24,7 @@ std::filesystem::path resolve_dir(const std::string& dir, const std::string& key
 
 std::vector<std::filesystem::path> files(const Folder& folder, const harness::RunEnv& env,
                                          const Params& p) {
-  const std::filesystem::path dir = resolve_dir(folder.dir, "recorded.dir", env, p);
+  const std::filesystem::path dir = resolve_path(folder.dir, "recorded.dir", env, p);
   if (!std::filesystem::is_directory(dir))
     p.fail("recorded.dir", "'" + dir.string() + "' is not a directory");
   if (!folder.file.empty()) {

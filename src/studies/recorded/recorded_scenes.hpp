@@ -96,10 +96,11 @@ std::vector<std::vector<std::uint8_t>> shadow_holdouts(const std::vector<double>
                                                        const Eigen::Vector3d& sensor_m,
                                                        const maps::VirtualViews& views);
 
-/// A folder named by a config key: relative ones are under the data root (Params::fail naming
-/// `key` when there is none).
-std::filesystem::path resolve_dir(const std::string& dir, const std::string& key,
-                                  const harness::RunEnv& env, const Params& p);
+/// The one rule for every path in a config (folders, files, meshes): an absolute path is used
+/// as it is, a relative one is under the data root (Params::fail naming `key` when there is no
+/// data root).
+std::filesystem::path resolve_path(const std::string& dir, const std::string& key,
+                                   const harness::RunEnv& env, const Params& p);
 
 /// The files of the folder (natural order), limited as it says; bad settings are ConfigErrors
 /// naming the key.

@@ -392,7 +392,8 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
        "right, hypotheses, questions, splits, scenes the person called right",
        summarise_long(tt.trials, {"source", "method"},
                       {"labelled_right", "hypotheses", "correct_hypotheses", "incorrect_hypotheses",
-                       "questions", "splits", "satisfied"})});
+                       "questions", "splits", "satisfied"},
+                      {}, "metric", {"satisfied"})});
   agg.tables.push_back({"repair_paired",
                         "Paired by scene: share of points labelled right, exact Wilcoxon, Holm "
                         "within each source",

@@ -152,7 +152,7 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     }
     mosd_files_ = mosd_list(o, p, env);
     if (std::find(o.sources.begin(), o.sources.end(), "ycb_video") != o.sources.end()) {
-      ycb_dir_ = recorded::resolve_dir(o.recorded.ycb_video_dir, "recorded.ycb_video_dir", env, p);
+      ycb_dir_ = recorded::resolve_path(o.recorded.ycb_video_dir, "recorded.ycb_video_dir", env, p);
     }
     if (std::find(o.repair.methods.begin(), o.repair.methods.end(), "dialog") !=
         o.repair.methods.end()) {
@@ -337,7 +337,7 @@ std::vector<std::vector<Cell>> scene_keys(const Options& o, const Params& p,
         keys.push_back({source, f.filename().string()});
     } else {
       const std::filesystem::path dir =
-          recorded::resolve_dir(o.recorded.ycb_video_dir, "recorded.ycb_video_dir", env, p);
+          recorded::resolve_path(o.recorded.ycb_video_dir, "recorded.ycb_video_dir", env, p);
       if (!std::filesystem::is_directory(dir / "frames") ||
           !std::filesystem::is_directory(dir / "models")) {
         p.fail("recorded.ycb_video_dir",

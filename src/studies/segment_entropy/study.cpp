@@ -1,6 +1,7 @@
 #include "segment_entropy/study.hpp"
 
 #include "segment_entropy/aggregate.hpp"
+#include "segment_entropy/labels.hpp"
 #include "segment_entropy/options.hpp"
 #include "segment_entropy/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -16,9 +17,11 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"labelled_right", {"source", "method"}, true};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"labelled_right", {"source", "method"}, true};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::segment_entropy

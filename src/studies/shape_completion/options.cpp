@@ -21,8 +21,10 @@ void declare(OptionSchema<O>& s) {
   });
   s.when("source", "recorded", [&] {
     objects::add_real_view_keys(s, &O::recorded);
-    s.add("eval.example_view", {0, 100000}, "Index of the view of the example figure.", &O::eval,
-          &EvalOptions::example_view);
+    s.add("eval.example_frame",
+          "Frame id of the example figure's view (e.g. 000001); empty: the first frame that shows "
+          "eval.example_object.",
+          &O::eval, &EvalOptions::example_frame);
   });
   s.add_choice("symmetry.searches", search_names(),
                "Searches compared: the shift only (alpha = 0), shift and orientation, and the "
@@ -57,11 +59,14 @@ void declare(OptionSchema<O>& s) {
           "Uniform samples of the true surface per mesh (MeshDev; recorded views use YCB-Video's "
           "model points).",
           &O::eval, &E::samples);
-    s.add("eval.example_object", {0, 100000}, "Index in `objects` of the example figure.", &O::eval,
-          &E::example_object);
-    s.add("eval.example_orientation", {0, 100000},
-          "Index in `orientations_deg` of the example figure.", &O::eval, &E::example_orientation);
+    s.add("eval.example_orientation_deg", {-360, 360},
+          "Orientation of the example figure's view, one of orientations_deg (unset: the first).",
+          &O::eval, &E::example_orientation_deg);
   });
+  s.add("eval.example_object",
+        "Object of the example figure's view, by name: one of objects (synthetic) or a model of "
+        "the recorded frames; empty: the first.",
+        &O::eval, &E::example_object);
   s.add("output.write_meshes",
         "Write every reconstructed mesh as meshes/<object>/<orientation>_<search>_<method>.ply "
         "(binary PLY, table frame, metres; open in MeshLab).",
@@ -86,15 +91,9 @@ const OptionSchema<Options>& options() { return declared_once(&declare); }
 
 void check(const Options& o, const Params& p) {
   if (o.searches.empty()) p.fail("symmetry.searches", "the list is empty");
-  if (o.source == Source::kRecorded) return;  // eval.example_view: checked against the views
+  if (o.source == Source::kRecorded) return;  // the example's names: checked against the views
   if (o.objects.empty()) p.fail("objects", "the list is empty");
   if (o.orientations_deg.empty()) p.fail("orientations_deg", "the list is empty");
-  const auto n_objects = static_cast<std::int64_t>(o.objects.size());
-  const auto n_orientations = static_cast<std::int64_t>(o.orientations_deg.size());
-  check_index(p, "eval.example_object", o.eval.example_object, n_objects, "an index of objects",
-              std::to_string(n_objects) + " listed");
-  check_index(p, "eval.example_orientation", o.eval.example_orientation, n_orientations,
-              "an index of orientations_deg", std::to_string(n_orientations) + " listed");
 }
 
 }  // namespace tabletop::studies::shape_completion

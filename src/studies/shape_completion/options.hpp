@@ -22,9 +22,12 @@ struct MeshOptions {
 
 struct EvalOptions {
   int samples = 20000;  // uniform samples of the true surface per mesh (MeshDev)
-  int example_object = 0;
-  int example_orientation = 0;
-  int example_view = 0;  // source: recorded
+  // The example figure's view, by name: an object of `objects` (synthetic) or a model of the
+  // recorded frames; empty: the first. Synthetic: one of orientations_deg (unset: the first);
+  // recorded: a frame id (empty: the first frame showing the object).
+  std::string example_object;
+  double example_orientation_deg = 0;
+  std::string example_frame;
 };
 
 enum class Source { kSynthetic, kRecorded };

@@ -26,6 +26,40 @@ using harness::TrialOutput;
 using Json = nlohmann::ordered_json;
 constexpr double kPi = 3.14159265358979323846;
 
+// The position of `name` in `names`, else Params::fail on `key` listing them.
+std::size_t position_of(const Params& p, const std::string& key, const std::string& name,
+                        const std::vector<std::string>& names, const std::string& what) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  std::string listed;
+  for (const auto& n : names) listed += (listed.empty() ? "" : ", ") + n;
+  p.fail(key, "'" + name + "' is not in " + what + " (" + listed + ")");
+}
+
+// The recorded view of the example figure: eval.example_object's first view (or its view in
+// eval.example_frame); the first view when both are empty.
+std::size_t recorded_example(const EvalOptions& e, const objects::RealViews& v, const Params& p) {
+  std::vector<std::string> models, frames;
+  for (const auto& [frame, object] : v.views) {
+    const std::string& m = v.frames[frame].objects[object].model;
+    if (std::find(models.begin(), models.end(), m) == models.end()) models.push_back(m);
+  }
+  if (!e.example_object.empty())
+    position_of(p, "eval.example_object", e.example_object, models, "the recorded views' models");
+  for (std::size_t i = 0; i < v.views.size(); ++i) {
+    const auto& f = v.frames[v.views[i].first];
+    const std::string& m = f.objects[v.views[i].second].model;
+    if (!e.example_object.empty() && m != e.example_object) continue;
+    if (e.example_frame.empty() || f.id == e.example_frame) return i;
+    frames.push_back(f.id);
+  }
+  p.fail("eval.example_frame",
+         "'" + e.example_frame + "' is not a frame of the views" +
+             (e.example_object.empty() ? std::string() : " of " + e.example_object) + " (" +
+             std::to_string(frames.size()) + " frames, e.g. " +
+             (frames.empty() ? std::string("none") : frames.front()) + ")");
+}
+
 // Vertices and faces of a mesh as JSON for the example figure.
 Json mesh_json(const TriangleMesh& m) {
   Json v = Json::array(), f = Json::array();
@@ -75,6 +109,8 @@ std::vector<Cell> object_names(const std::vector<objects::Object>& objs) {
 
 class ShapePlan : public harness::GridPlan {
  public:
+  /// The trial whose completion is drawn as the example figure.
+  void set_example(std::size_t trial) { example_ = trial; }
   ShapePlan(const Options& o, const harness::RunEnv& env, TrialGrid grid)
       : GridPlan(std::move(grid),
                  {.inner_keys = {"search", "method"},
@@ -178,10 +214,11 @@ class ShapePlan : public harness::GridPlan {
 
  protected:
   virtual ViewInput prepare(std::size_t i, harness::StageClock& clock) const = 0;
-  virtual bool is_example(std::size_t i) const = 0;
+  bool is_example(std::size_t i) const { return i == example_; }
 
   Options o_;
   std::uint64_t seed_;
+  std::size_t example_ = 0;
 
  private:
   // The partial cloud's own centroid: what a grasp planner without completion would use.
@@ -303,12 +340,6 @@ class SyntheticPlan final : public ShapePlan {
     return in;
   }
 
-  bool is_example(std::size_t i) const override {
-    const auto [object, orientation] = grid().split<2>(i);
-    return static_cast<int>(object) == o_.eval.example_object &&
-           static_cast<int>(orientation) == o_.eval.example_orientation;
-  }
-
  private:
   std::vector<objects::Object> objects_;
 };
@@ -343,10 +374,6 @@ class RecordedPlan final : public ShapePlan {
     return in;
   }
 
-  bool is_example(std::size_t i) const override {
-    return static_cast<int>(i) == o_.eval.example_view;
-  }
-
  private:
   objects::RealViews views_;
 };
@@ -357,12 +384,29 @@ std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kRecorded) {
     objects::RealViews v = objects::read_real_views(o.recorded, env, p);
-    check_index(p, "eval.example_view", o.eval.example_view,
-                static_cast<std::int64_t>(v.views.size()), "an index of the views",
-                std::to_string(v.views.size()) + " views");
-    return std::make_unique<RecordedPlan>(o, env, std::move(v));
+    const std::size_t example = recorded_example(o.eval, v, p);
+    auto plan = std::make_unique<RecordedPlan>(o, env, std::move(v));
+    plan->set_example(example);
+    return plan;
   }
-  return std::make_unique<SyntheticPlan>(o, env, objects::load(o.objects, env, p));
+  std::vector<objects::Object> objs = objects::load(o.objects, env, p);
+  std::size_t object = 0;
+  if (!o.eval.example_object.empty()) {
+    std::vector<std::string> names;
+    for (const auto& obj : objs) names.push_back(obj.name);
+    object = position_of(p, "eval.example_object", o.eval.example_object, names, "objects");
+  }
+  std::size_t orientation = 0;
+  if (p.was_set("eval.example_orientation_deg")) {
+    std::vector<std::string> shown;
+    for (double d : o.orientations_deg) shown.push_back(number_label(d));
+    orientation =
+        position_of(p, "eval.example_orientation_deg", number_label(o.eval.example_orientation_deg),
+                    shown, "orientations_deg");
+  }
+  auto plan = std::make_unique<SyntheticPlan>(o, env, std::move(objs));
+  plan->set_example(object * o.orientations_deg.size() + orientation);  // grid: object-major
+  return plan;
 }
 
 }  // namespace tabletop::studies::shape_completion

@@ -1,6 +1,7 @@
 #include "shape_completion/study.hpp"
 
 #include "shape_completion/aggregate.hpp"
+#include "shape_completion/labels.hpp"
 #include "shape_completion/options.hpp"
 #include "shape_completion/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -15,9 +16,11 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"dev_median_m", {"search", "method"}, false};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"dev_median_m", {"search", "method"}, false};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::shape_completion

@@ -1,4 +1,5 @@
 #include "shape_context/aggregate.hpp"
+#include "shape_context/labels.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -38,11 +39,12 @@ Table robustness_table(const Options& o, const Table& t) {
 void add_figures(const Options& o, const Table& t, Aggregation& agg) {
   const auto sets = distinct_values(t, "training_set");
   for (const auto& s : sets) {
-    Json f{{"kind", "roc"},
-           {"table", "curves.csv"},
-           {"series", "model"},
-           {"filter", {{"training_set", s}}},
-           {"title", "ROC of the grasping-point models, training set " + s}};
+    Json f{
+        {"kind", "roc"},
+        {"table", "curves.csv"},
+        {"series", "model"},
+        {"filter", {{"training_set", s}}},
+        {"title", "ROC of the grasping-point models, trained on " + harness::label(labels(), s)}};
     agg.figures.push_back({"roc_" + s,
                            "ROC over the test patches that show the object, one curve per model "
                            "(training set " +
@@ -73,7 +75,8 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
   for (const auto& s : sets) {
     Json f{{"kind", "grasp_maps"},
            {"maps", "example/maps_" + s + ".json"},
-           {"title", "Grasp probability and the best points, training set " + s}};
+           {"title",
+            "Grasp probability and the best points, trained on " + harness::label(labels(), s)}};
     agg.figures.push_back({"maps_" + s,
                            "Each model's grasp probability per patch (colour) and its best "
                            "points (crosses) on one image per class; the true grasp region is "
@@ -81,6 +84,62 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
                                s + ").",
                            f.dump()});
   }
+}
+
+// What was run on what, from the resolved options and the trials actually scored.
+std::string notes(const Options& o, const Table& t, bool repeat) {
+  std::string test;
+  switch (o.test_images) {
+    case TestImages::kSynthetic:
+      test = "the test set is " + std::to_string(o.test_per_class) +
+             " synthetic images per class drawn separately";
+      break;
+    case TestImages::kJacquard:
+      test = std::string("the test set is the Jacquard-format views under `") + o.jacquard_dir +
+             "` (relative paths are under the data root), positive patches those holding " +
+             (o.jacquard_label == JacquardLabel::kCentres ? "a grasp rectangle's centre"
+                                                          : "mostly grasp rectangles") +
+             (o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut
+                  ? ", trained and tested leaving one object out (the training_set column names "
+                    "the held-out object)"
+                  : ", scored by models trained on the synthetic images");
+      break;
+    case TestImages::kCornell:
+      test = "the test set is the Cornell-format views under `" + o.cornell_dir +
+             "` (relative paths are under the data root), positive patches those mostly inside "
+             "a positive grasp rectangle, scored by models trained on the synthetic images";
+      break;
+  }
+  const bool counted = t.has_column("test_patches") && t.has_column("test_positives");
+  const std::vector<double> patches = counted ? values(t, "test_patches") : std::vector<double>{},
+                            positives =
+                                counted ? values(t, "test_positives") : std::vector<double>{};
+  std::string counts;
+  if (!patches.empty()) {
+    const Summary n = summarize(patches, false), k = summarize(positives, false);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  " (%.0f-%.0f test patches per training set, %.0f-%.0f of them positive)", n.min,
+                  n.max, k.min, k.max);
+    counts = buf;
+  }
+  std::string text =
+      "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`, " +
+      std::to_string(o.train_per_class) +
+      " per class) train each model: per-patch shape-context and filter-bank descriptors "
+      "standardised with the training statistics, SVMs with C and gamma from a cross-validated "
+      "grid search, and logistic regression; " +
+      test + counts +
+      ". A patch is positive when enough of it is grasp region; every patch that shows the "
+      "object is scored.";
+  if (repeat)
+    text += " Repeatability: the best local maxima of each model's probability map on " +
+            std::to_string(o.repeat_images_per_class) +
+            " images of each of the 8 classes; robustness: how far those points move when the "
+            "true mask is replaced by degraded ones.";
+  else
+    text += " Repeatability and robustness were not run (repeat.images_per_class is 0).";
+  return text;
 }
 
 }  // namespace
@@ -111,30 +170,33 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
        pivot(
            t, {"training_set"}, {"model"},
            {first("balanced", "best_balanced_accuracy"), first("majority", "majority_accuracy")})});
-  agg.tables.push_back({"robustness",
-                        "Deviation of the best points under each degraded mask from those under "
-                        "the true mask: per image the mean over its points of the distance to "
-                        "the nearest reference point over the image diagonal (both in patches), "
-                        "averaged over the repeatability images (our reading of eq. 7.18-7.19); "
-                        "0 = unchanged, lower is more robust",
-                        robustness_table(o, t)});
-  agg.tables.push_back({"repeatability",
-                        "Repeatability h = sum over images and best points of exp(-d^2 / 2), d the "
-                        "distance to the nearest grasp label's border over twice its major axis "
-                        "(0 inside; points beyond 3 sigma count 0), split into the training set's "
-                        "classes and the others; higher is better",
-                        repeatability_table(t)});
+  // Repeatability and robustness run only with repeat.images_per_class > 0 (robustness also
+  // needs robust.levels): a part that was not run has no table.
+  const auto measured = [&](const std::string& col) {
+    return t.has_column(col) && !values(t, col).empty();
+  };
+  const bool repeat = o.repeat_images_per_class > 0 && measured("repeat_h");
+  const bool robust = o.repeat_images_per_class > 0 && !o.robust_levels.empty() &&
+                      (measured("robust_1") || measured("robust_2") || measured("robust_3"));
+  if (robust)
+    agg.tables.push_back({"robustness",
+                          "Deviation of the best points under each degraded mask from those "
+                          "under the true mask: per image the mean over its points of the "
+                          "distance to the nearest reference point over the image diagonal (both "
+                          "in patches), averaged over the repeatability images (our reading of "
+                          "eq. 7.18-7.19); 0 = unchanged, lower is more robust",
+                          robustness_table(o, t)});
+  if (repeat)
+    agg.tables.push_back({"repeatability",
+                          "Repeatability h = sum over images and best points of exp(-d^2 / 2), d "
+                          "the distance to the nearest grasp label's border over twice its major "
+                          "axis (0 inside; points beyond 3 sigma count 0), split into the "
+                          "training set's classes and the others; higher is better",
+                          repeatability_table(t)});
   agg.tables.push_back({"timing", "Wall time per stage and training set [s]",
                         harness::stage_timing_table(tt.timings), false});
   add_figures(o, t, agg);
-  agg.notes_markdown =
-      "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`), "
-      "per-patch shape-context and filter-bank descriptors standardised with the training "
-      "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
-      "regression; the test set is images drawn separately. A patch is positive when enough of "
-      "it is grasp region; every patch that shows the object is scored. Repeatability: the best "
-      "local maxima of each model's probability map on images of all 8 classes; robustness: how "
-      "far those points move when the true mask is replaced by degraded ones.";
+  agg.notes_markdown = notes(o, t, repeat);
   return agg;
 }
 

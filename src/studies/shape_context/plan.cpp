@@ -544,9 +544,9 @@ std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   std::vector<io::LabelledImage> jacquard;
   if (o.test_images == TestImages::kJacquard)
-    jacquard = io::load_jacquard(recorded::resolve_dir(o.jacquard_dir, "jacquard.dir", env, p));
+    jacquard = io::load_jacquard(recorded::resolve_path(o.jacquard_dir, "jacquard.dir", env, p));
   if (o.test_images == TestImages::kCornell)
-    jacquard = cornell_views(recorded::resolve_dir(o.cornell_dir, "cornell.dir", env, p));
+    jacquard = cornell_views(recorded::resolve_path(o.cornell_dir, "cornell.dir", env, p));
   if (leave_one_out(o) && objects_of(jacquard).size() < 2)
     p.fail("jacquard.protocol",
            "leave_one_object_out needs views of at least 2 objects in " + o.jacquard_dir);

@@ -1,6 +1,7 @@
 #include "shape_context/study.hpp"
 
 #include "shape_context/aggregate.hpp"
+#include "shape_context/labels.hpp"
 #include "shape_context/options.hpp"
 #include "shape_context/plan.hpp"
 #include "tabletop/harness/typed_study.hpp"
@@ -15,9 +16,11 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
-       .headline = [](const Options&) {
-         return harness::HeadlineMetric{"auc", {"model"}, true};
-       }});
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"auc", {"model"}, true};
+           },
+       .labels = &labels});
 }
 
 }  // namespace tabletop::studies::shape_context

@@ -10,16 +10,32 @@
 namespace tabletop {
 
 struct BuildInfo {
-  std::string version, build_type, cxx_flags, compiler, source_dir, default_data_root;
+  std::string version, build_type, cxx_flags, compiler;
+  // The commit and dirty state of the checkout the binary was built from, recorded when it was
+  // built (cmake/git_state.cmake): a later edit or a copy of the checkout does not change them.
+  // The commit is empty when the source was not a git checkout.
+  std::string git_commit;
+  bool git_dirty = false;
   std::vector<std::pair<std::string, std::string>> libraries;  // name, version
 };
 BuildInfo build_info();
+/// "<commit>" or "<commit> (dirty)", or the version when there is no commit: what a run's
+/// trials were computed by.
+std::string build_code();
 
-struct GitState {
-  std::string commit;  // empty when the source is not a git checkout
-  bool dirty = false;
+/// Where the running binary finds what it ships with, relative to itself (never the path of
+/// the checkout it was compiled in, which may have moved):
+/// - installed (`cmake --install`): <prefix>/bin/tabletop with <prefix>/share/tabletop/plot.py,
+///   experiments/ and docs/; default data root <prefix>/share/tabletop/data when it exists;
+/// - in a checkout: the nearest folder above the binary holding scripts/plot.py and
+///   CMakeLists.txt (build/ or any folder under the checkout); default data root ../shared/data
+///   beside that checkout when it exists.
+/// TABLETOP_PLOT_SCRIPT, TABLETOP_EXPERIMENTS and TABLETOP_DATA (or --data-root) override.
+struct Resources {
+  std::string layout;  // "installed", "checkout" or "none" (nothing found)
+  std::string program, plot_script, experiments, default_data_root;  // empty when absent
 };
-GitState git_state(const std::string& source_dir);
+Resources resources();
 
 std::string host_name();
 /// ISO-8601 UTC time of now, e.g. 2026-12-13T11:26:11Z.
@@ -27,6 +43,7 @@ std::string utc_now();
 
 struct Manifest {
   std::string study, run_name, command_line, start_time, end_time, data_root;
+  std::string plot_script;  // the plot.py that drew the figures (empty: none was run)
   std::uint64_t seed = 0;
   int jobs = 1;
   std::vector<std::pair<std::string, double>> stage_seconds;

@@ -12,7 +12,7 @@ struct Interval {
 /// How a summary's 95% interval of the mean was made.
 enum class IntervalKind {
   kNone,      // fewer than two values
-  kWilson,    // every value is 0 or 1: the Wilson score interval of the proportion
+  kWilson,    // a proportion (values 0 or 1, said by the caller): the Wilson score interval
   kBootstrap  // otherwise: the expanded percentile bootstrap (see mean_interval)
 };
 
@@ -24,8 +24,9 @@ struct Summary {
   double median = 0, min = 0, max = 0;
 };
 /// NaN entries are ignored (they are failed or undefined trials). `with_interval` false leaves
-/// the interval NaN (it is the one costly part: a bootstrap).
-Summary summarize(const std::vector<double>& values, bool with_interval = true);
+/// the interval NaN (it is the one costly part: a bootstrap); `proportion`: see mean_interval.
+Summary summarize(const std::vector<double>& values, bool with_interval = true,
+                  bool proportion = false);
 
 /// Below this many values a report notes that its intervals are rough (the bootstrap cannot
 /// see tails it has not sampled, and a Wilson interval of a handful of trials is wide).
@@ -33,7 +34,9 @@ constexpr std::size_t kFewValuesForInterval = 10;
 
 /// 95% interval of the mean of `values` (no NaN; at least two) that never leaves the range the
 /// values can take, so an AUC's interval stays within [0, 1] and a distance's above 0:
-/// - all values 0 or 1 (successes of trials): the Wilson score interval of the proportion;
+/// - `proportion` (each value a success 1 or a failure 0; std::invalid_argument otherwise): the
+///   Wilson score interval of the proportion. The caller says so: 0/1 values may as well be
+///   counts (a number of questions that happened to be 0 or 1), whose mean is no proportion;
 /// - otherwise the expanded percentile bootstrap (Hesterberg 2015, "What teachers should know
 ///   about the bootstrap", sec. 5): the alpha/2 and 1 - alpha/2 quantiles of the means of
 ///   resamples, with alpha/2 = Phi(-sqrt(n / (n - 1)) t_{0.975, n-1}) widened from 0.025 to
@@ -42,7 +45,8 @@ constexpr std::size_t kFewValuesForInterval = 10;
 ///   of the n^n equally likely ones for n <= 5 (the exact bootstrap distribution), else 4,000
 ///   drawn with a fixed seed mixed with n (the same values give the same interval).
 /// Quantiles are interpolated between order statistics (type 7).
-Interval mean_interval(const std::vector<double>& values, IntervalKind* kind = nullptr);
+Interval mean_interval(const std::vector<double>& values, IntervalKind* kind = nullptr,
+                       bool proportion = false);
 /// The Student-t interval of the mean (for reference: it can leave the metric's range).
 Interval student_t_interval(const std::vector<double>& values);
 

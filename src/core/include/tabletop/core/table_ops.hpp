@@ -104,9 +104,11 @@ Table summarise(const Table& t, const std::vector<std::string>& by,
 
 /// One row per group and metric: the key columns, `metric_column` (the metric's name), then
 /// n, mean, std, ci95_low, ci95_high, median; a (group, metric) without values is left out.
+/// The metrics in `proportions` (0/1 outcomes) get the Wilson interval (summarize).
 Table summarise_long(const Table& t, const std::vector<std::string>& by,
                      const std::vector<std::string>& metrics, const Where& where = {},
-                     const std::string& metric_column = "metric");
+                     const std::string& metric_column = "metric",
+                     const std::vector<std::string>& proportions = {});
 
 /// Rows: the groups of `by` (every distinct combination, empty ones too); columns: for every
 /// combination of the distinct values of `across` and every cell column c, one column named

@@ -13,6 +13,7 @@
 
 #include "tabletop/core/params.hpp"
 #include "tabletop/core/table.hpp"
+#include "tabletop/harness/labels.hpp"
 
 namespace tabletop::harness {
 
@@ -28,8 +29,12 @@ struct TrialOutput {
   std::vector<Cell> results;
   // A trial that evaluates several methods on the same data returns one row per method here
   // instead: each row is the plan's inner key cells followed by its result cells. Every row
-  // shares the trial's status and error.
+  // shares the trial's status and error, unless `row_status` gives it its own.
   std::vector<std::vector<Cell>> rows;
+  // Per row of `rows` (empty: none): that row's status and error, for a method that failed
+  // where the others of the same trial succeeded. A row's "ok" never hides a failed trial: a
+  // trial whose status is not ok gives every row its status.
+  std::vector<std::pair<std::string, std::string>> row_status;
   std::vector<std::vector<Cell>> curves;
   std::vector<Cell> timings;
   std::vector<std::vector<Cell>> timing_rows;  // several timing rows (e.g. one per method)
@@ -98,6 +103,10 @@ struct Aggregation {
   // The table a paper would show first: printed at the end of `tabletop run` (its name; empty:
   // the first deterministic table).
   std::string headline;
+  // The study's label table: its table names (report headings), column names (table headers,
+  // figure axes) and key values (legends) as a person reads them; others read by
+  // generic_label.
+  Labels labels;
 };
 
 /// The metric `tabletop compare --summary` sets side by side: a trials.csv column, the key

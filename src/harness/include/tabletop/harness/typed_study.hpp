@@ -29,6 +29,9 @@ struct StudyDefinition {
   Aggregation (*aggregate)(const O& options, const TrialTables& tables);
   /// The metric `compare --summary` sets side by side (optional).
   HeadlineMetric (*headline)(const O& options) = nullptr;
+  /// The study's label table (Aggregation::labels; optional). Labels the aggregation sets
+  /// itself (e.g. for names made from the config) win.
+  const Labels& (*labels)() = nullptr;
 };
 
 template <class O>
@@ -45,7 +48,9 @@ class TypedStudy final : public Study {
     return d_.plan(d_.options().parse(p), p, env);
   }
   Aggregation aggregate(const Params& p, const TrialTables& t) const override {
-    return d_.aggregate(d_.options().parse(p), t);
+    Aggregation agg = d_.aggregate(d_.options().parse(p), t);
+    if (d_.labels) agg.labels.insert(d_.labels().begin(), d_.labels().end());
+    return agg;
   }
   std::optional<HeadlineMetric> headline_metric(const Params& p) const override {
     if (!d_.headline) return std::nullopt;

@@ -1,0 +1,10 @@
+#pragma once
+// The template study: the label table (harness/labels.hpp) of its report headings, table and figure
+// names, column names and key values. CSVs keep the machine names.
+#include "tabletop/harness/labels.hpp"
+
+namespace tabletop::studies::example {
+
+const harness::Labels& labels();
+
+}  // namespace tabletop::studies::example

@@ -1,0 +1,10 @@
+#pragma once
+// Haptic exploration: the label table (harness/labels.hpp) of its report headings, table and figure
+// names, column names and key values. CSVs keep the machine names.
+#include "tabletop/harness/labels.hpp"
+
+namespace tabletop::studies::haptic_exploration {
+
+const harness::Labels& labels();
+
+}  // namespace tabletop::studies::haptic_exploration
