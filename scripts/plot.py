@@ -389,8 +389,9 @@ def hue_rows(rows, hue, value):
 
 def clip_far_outliers(ax, whiskers, points):
     """Keep the boxes readable when a few outliers lie far beyond every whisker: the axis ends
-    a little past the whiskers and each outlier beyond it is a triangle on the edge, labelled
-    with its value (so one outlier no longer flattens every box)."""
+    a little past the whiskers, and a box's outliers beyond it are one triangle on the edge,
+    labelled with their number and the extreme value (so one outlier no longer flattens every
+    box)."""
     if not whiskers or not points:
         return
     low, high = min(whiskers), max(whiskers)
@@ -404,12 +405,17 @@ def clip_far_outliers(ax, whiskers, points):
     ax.set_ylim(bottom if below else min(values) - 0.05 * span,
                 top if above else max(values) + 0.05 * span)
     inset = 0.06 * span  # the triangles sit just inside the axis
-    for edge, far, marker, va in ((top - inset, above, "^", "center"),
-                                  (bottom + inset, below, "v", "center")):
+    for edge, far, marker, extreme in ((top - inset, above, "^", max),
+                                       (bottom + inset, below, "v", min)):
+        by_x = {}
         for x, v in far:
+            by_x.setdefault(x, []).append(v)
+        for x, vs in by_x.items():  # one triangle per box: how many lie beyond, and the extreme
             ax.plot([x], [edge], marker=marker, color="black", markersize=6)
-            ax.annotate(f"{v:.3g}", (x, edge), xytext=(5, 0), textcoords="offset points",
-                        fontsize="x-small", va=va)
+            text = f"{extreme(vs):.3g}" if len(vs) == 1 else f"{len(vs)}, to {extreme(vs):.3g}"
+            ax.annotate(text, (x, edge), xytext=(0, -9 if marker == "^" else 9),
+                        textcoords="offset points", fontsize="x-small", ha="center",
+                        va="center")
 
 
 def draw_box(run, spec):

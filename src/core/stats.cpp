@@ -58,7 +58,7 @@ double quantile_sorted(const std::vector<double>& sorted, double p) {
 // The means of the bootstrap resamples of v: all n^n for n <= 5, else 4,000 seeded draws.
 std::vector<double> bootstrap_means(const std::vector<double>& v) {
   const std::size_t n = v.size();
-  const double inv_n = 1.0 / static_cast<double>(n);
+  const auto nn = static_cast<double>(n);  // sum / n, as summarize's mean is computed
   std::vector<double> means;
   if (n <= 5) {
     std::size_t total = 1;
@@ -68,7 +68,7 @@ std::vector<double> bootstrap_means(const std::vector<double>& v) {
     for (std::size_t r = 0; r < total; ++r) {
       double sum = 0;
       for (std::size_t i = 0; i < n; ++i) sum += v[pick[i]];
-      means.push_back(sum * inv_n);
+      means.push_back(sum / nn);
       for (std::size_t i = 0; i < n && ++pick[i] == n; ++i) pick[i] = 0;  // next index tuple
     }
   } else {
@@ -78,7 +78,7 @@ std::vector<double> bootstrap_means(const std::vector<double>& v) {
     for (std::size_t r = 0; r < kResamples; ++r) {
       double sum = 0;
       for (std::size_t i = 0; i < n; ++i) sum += v[rng.uniform_index(n)];
-      means.push_back(sum * inv_n);
+      means.push_back(sum / nn);
     }
   }
   std::sort(means.begin(), means.end());
@@ -114,7 +114,11 @@ Interval mean_interval(const std::vector<double>& v, IntervalKind* kind, bool pr
   const double z = std::sqrt(n / (n - 1)) * student_t_975(n - 1);
   const double tail = 0.5 * std::erfc(z / std::sqrt(2.0));  // Phi(-z)
   const std::vector<double> means = bootstrap_means(v);
-  return {quantile_sorted(means, tail), quantile_sorted(means, 1 - tail)};
+  // The sample mean lies inside the bootstrap distribution's range; min/max keep it inside the
+  // interval also against the last bit of rounding (equal values summed in another order).
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  return {std::min(quantile_sorted(means, tail), mean),
+          std::max(quantile_sorted(means, 1 - tail), mean)};
 }
 
 Summary summarize(const std::vector<double>& values, bool with_interval, bool proportion) {

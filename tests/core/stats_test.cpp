@@ -139,6 +139,16 @@ TEST(MeanInterval, AProportionGetsTheWilsonInterval) {
   EXPECT_THROW(mean_interval({1, 0.5}, nullptr, true), std::invalid_argument);
 }
 
+TEST(MeanInterval, HoldsTheMeanEvenForEqualValues) {
+  // Five equal AUCs (a transfer's fixed test set): every resample's mean is the mean, to the
+  // last bit, and so is the interval.
+  const std::vector<double> v(5, 0.9868852459016393);
+  const Summary s = summarize(v);
+  EXPECT_LE(s.ci95_low, s.mean);
+  EXPECT_GE(s.ci95_high, s.mean);
+  EXPECT_EQ(s.ci95_high - s.ci95_low, 0.0);
+}
+
 TEST(MeanInterval, CountsThatHappenToBeZeroOrOneAreNoProportion) {
   // Questions asked per scene, all 0: the mean is 0 and so is every resample's.
   IntervalKind kind{};
