@@ -73,7 +73,7 @@ std::vector<double> bootstrap_means(const std::vector<double>& v) {
     }
   } else {
     constexpr std::size_t kResamples = 4000;
-    Rng rng(mix64(0x626f6f7473747261ULL ^ n));  // "bootstra": fixed, so intervals are reproducible
+    Rng rng(mix64(0x626f6f7473747261ULL ^ n));  // deliberate-seed: fixed, reproducible intervals
     means.reserve(kResamples);
     for (std::size_t r = 0; r < kResamples; ++r) {
       double sum = 0;

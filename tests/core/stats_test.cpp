@@ -171,7 +171,7 @@ TEST(MeanInterval, StaysInsideTheRangeWhereTheTIntervalLeavesIt) {
 TEST(MeanInterval, AgreesWithTheTIntervalForManyNormalValues) {
   // For 400 normal values both are about mean +- 1.97 sd / sqrt(n); the bootstrap's 4,000
   // resamples estimate a 2.5% quantile to within about 3% of the half width.
-  Rng rng(7);
+  Rng rng(7);  // deliberate-seed: a fixed sample
   std::vector<double> v;
   for (int i = 0; i < 400; ++i) v.push_back(rng.normal(10.0, 2.0));
   const Interval t = student_t_interval(v), b = mean_interval(v);
@@ -185,7 +185,7 @@ TEST(MeanInterval, CoversTheTrueMeanAboutNinetyFivePercentAtTenValues) {
   // is close to its nominal 95%: 0.949 in an independent NumPy/SciPy simulation of the same
   // design, where the plain percentile interval covers 0.903. 0.93-0.97 is about four binomial
   // standard errors (0.0049) around 0.95.
-  Rng rng(11);
+  Rng rng(11);  // deliberate-seed: a fixed simulation
   int covered = 0;
   constexpr int kSamples = 2000;
   for (int s = 0; s < kSamples; ++s) {
