@@ -232,7 +232,7 @@ SCENES = {
 def make_clouds(out):
     os.makedirs(os.path.join(out, "clouds"), exist_ok=True)
     # scene_a: organised, in the sensor's optical frame, sensor at the origin.
-    rng = np.random.default_rng(11)
+    rng = np.random.default_rng(11)  # deliberate-seed: the example files are fixed
     pts_w, label, rgb, valid, r_wc = render_scene(SCENES["scene_a"], rng)
     sensor = np.array(SCENES["scene_a"]["sensor"])
     pts_c = (pts_w - sensor) @ r_wc  # rows: R_cw (p - c)
@@ -240,7 +240,7 @@ def make_clouds(out):
               (0, 0, 0, 1, 0, 0, 0))
     # scene_b: unorganised (valid points only), in the world frame; VIEWPOINT holds the sensor's
     # position (read) and orientation (written for completeness; tabletop does not apply it).
-    rng = np.random.default_rng(12)
+    rng = np.random.default_rng(12)  # deliberate-seed: the example files are fixed
     pts_w, label, rgb, valid, r_wc = render_scene(SCENES["scene_b"], rng)
     sensor = SCENES["scene_b"]["sensor"]
     write_pcd(os.path.join(out, "clouds", "scene_b.pcd"), pts_w[valid], label[valid],
@@ -395,7 +395,7 @@ JACQUARD_SIZE = 320
 
 
 def make_jacquard(out):
-    rng = np.random.default_rng(21)
+    rng = np.random.default_rng(21)  # deliberate-seed: the example files are fixed
     ys, xs = np.mgrid[0:JACQUARD_SIZE, 0:JACQUARD_SIZE].astype(float)
     for name, obj in JACQUARD_OBJECTS.items():
         d = os.path.join(out, "jacquard", name)
@@ -423,7 +423,7 @@ def make_jacquard(out):
 
 def make_cornell(out):
     """A dark remote control on a white board, a darker floor around the board (640 x 480)."""
-    rng = np.random.default_rng(31)
+    rng = np.random.default_rng(31)  # deliberate-seed: the example files are fixed
     d = os.path.join(out, "cornell")
     os.makedirs(d, exist_ok=True)
     w, h = 640, 480
