@@ -2,6 +2,7 @@
 // with the same inducing inputs (the grid's points) and the same SE kernel.
 #include "tabletop/gp/grid_regression.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -98,6 +99,116 @@ void compare(bool repeat_cells, double lx, double ly) {
 
 TEST(GridGpTest, FitcAndSrEqualTheGenericEquationsOnTheGrid) { compare(false, 0.2, 0.2); }
 TEST(GridGpTest, RepeatedCellsAndAnisotropicLengthScales) { compare(true, 0.3, 0.15); }
+
+// log N(y | 0, Q + Lambda) written out densely, independently of the Woodbury algebra of both
+// implementations: Q = K_fu K_uu^-1 K_uf with K_uu = (Kx + jx I) (x) (Ky + jy I) (inducing index
+// b + gy a), Lambda = diag(max(K_ff - Q, 0)) + sigma^2, and a Cholesky of the n x n covariance.
+struct DenseLml {
+  double total = 0, data_fit = 0, log_det = 0;
+};
+DenseLml dense_fitc_lml(const VectorXd& xs, const VectorXd& ys, const VectorXd& y,
+                        const VectorXd& ux, const VectorXd& uy, const GridSeParams& gp, double jx,
+                        double jy) {
+  const Eigen::Index n = y.size(), gx = ux.size(), gy = uy.size(), m = gx * gy;
+  const double sf2 = gp.signal_std * gp.signal_std;
+  auto se = [](double a, double b, double l) {
+    return std::exp(-0.5 * (a - b) * (a - b) / (l * l));
+  };
+  MatrixXd kuu(m, m), kuf(m, n);
+  for (Eigen::Index a = 0; a < gx; ++a)
+    for (Eigen::Index b = 0; b < gy; ++b) {
+      for (Eigen::Index a2 = 0; a2 < gx; ++a2)
+        for (Eigen::Index b2 = 0; b2 < gy; ++b2)
+          kuu(b + gy * a, b2 + gy * a2) =
+              (sf2 * se(ux(a), ux(a2), gp.length_scale_x) + (a == a2 ? jx : 0.0)) *
+              (se(uy(b), uy(b2), gp.length_scale_y) + (b == b2 ? jy : 0.0));
+      for (Eigen::Index k = 0; k < n; ++k)
+        kuf(b + gy * a, k) =
+            sf2 * se(ux(a), xs(k), gp.length_scale_x) * se(uy(b), ys(k), gp.length_scale_y);
+    }
+  const MatrixXd q = kuf.transpose() * kuu.ldlt().solve(kuf);
+  MatrixXd c = q;
+  for (Eigen::Index k = 0; k < n; ++k)
+    c(k, k) += std::max(sf2 - q(k, k), 0.0) + gp.noise_std * gp.noise_std;
+  const Eigen::LLT<MatrixXd> llt(c);
+  const MatrixXd l = llt.matrixL();
+  const VectorXd z = l.triangularView<Eigen::Lower>().solve(y);
+  DenseLml r;
+  r.data_fit = -0.5 * z.squaredNorm();
+  r.log_det = -l.diagonal().array().log().sum();
+  r.total = r.data_fit + r.log_det - 0.5 * static_cast<double>(n) * std::log(2 * M_PI);
+  return r;
+}
+
+TEST(GridGpTest, FitcLogMarginalLikelihoodEqualsTheDenseFormula) {
+  for (const bool repeat : {false, true}) {
+    const Problem p = problem(repeat);
+    const GridSeParams gp{
+        .length_scale_x = 0.25, .length_scale_y = 0.2, .signal_std = 0.7, .noise_std = 0.1};
+    const GridGpResult g =
+        grid_gp_regression(gp, GridApproximation::kFitc, p.lx, p.ly, p.cells, p.y, p.ux, p.uy);
+    ASSERT_TRUE(g.ok) << g.message;
+    const DenseLml d = dense_fitc_lml(p.x_data.col(0), p.x_data.col(1), p.y, p.ux, p.uy, gp,
+                                      g.jitter_x, g.jitter_y);
+    EXPECT_NEAR(g.log_marginal_likelihood, d.total, 1e-10 * std::abs(d.total)) << repeat;
+  }
+}
+
+// The case of the height maps (issue 17: +212,482 with 34 x 34 inducing inputs, -299,567 with
+// 50 x 50 on the same cells): many cells, a small noise, steps in the data (object edges) and
+// hyperparameters fixed elsewhere. Each inducing grid is another model Q + Lambda, and FITC's
+// Lambda_ii = K_ii - Q_ii + sigma^2 is noise the model may use: with inducing inputs further
+// apart than a length scale it is large and the steps cost little; with more, Q -> K,
+// Lambda -> sigma^2 and the steps are misfit at the small noise. So the evidence falls by many
+// nats per cell as the grid gets denser, and every value is right: each equals the dense
+// formula, and the densest grid reaches the exact GP's evidence (FITC's limit).
+TEST(GridGpTest, FitcEvidenceOfStepDataFallsToTheExactGpsAsInducingInputsAreAdded) {
+  const int nx = 40, ny = 6;
+  const double ell = 0.03;
+  const VectorXd lx = VectorXd::LinSpaced(nx, 0.0, 0.39), ly = VectorXd::LinSpaced(ny, 0.0, 0.05);
+  std::vector<std::size_t> cells;
+  VectorXd xs(nx * ny), ys(nx * ny), y(nx * ny);
+  std::mt19937 gen(5);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (int v = 0; v < ny; ++v)
+    for (int w = 0; w < nx; ++w) {
+      const auto k = static_cast<Eigen::Index>(cells.size());
+      cells.push_back(static_cast<std::size_t>(v * nx + w));
+      xs(k) = lx(w), ys(k) = ly(v);
+      y(k) = ((w / 10) % 2 ? 0.1 : 0.0) + noise(gen);  // boxes 10 cells wide, 10 cm high
+    }
+  const GridSeParams gp{
+      .length_scale_x = ell, .length_scale_y = ell, .signal_std = 0.05, .noise_std = 0.002};
+  const VectorXd uy = inducing_axis(0.0, 0.06, 6);
+  std::vector<double> lml;
+  for (const int count : {4, 13, 40}) {  // inducing spacing 3.3, 1 and 0.33 length scales
+    const VectorXd ux = inducing_axis(0.0, 0.4, count);
+    const GridGpResult g =
+        grid_gp_regression(gp, GridApproximation::kFitc, lx, ly, cells, y, ux, uy);
+    ASSERT_TRUE(g.ok) << g.message;
+    const DenseLml d = dense_fitc_lml(xs, ys, y, ux, uy, gp, g.jitter_x, g.jitter_y);
+    // The densest grid's K_uu is ill-conditioned: the two routes agree to about 1e-8.
+    EXPECT_NEAR(g.log_marginal_likelihood, d.total, 1e-7 * std::abs(d.total)) << count;
+    lml.push_back(g.log_marginal_likelihood);
+  }
+  // The exact GP's evidence, log N(y | 0, K + sigma^2 I).
+  const Eigen::Index n = y.size();
+  MatrixXd c(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double r2 = (xs(i) - xs(j)) * (xs(i) - xs(j)) + (ys(i) - ys(j)) * (ys(i) - ys(j));
+      c(i, j) = gp.signal_std * gp.signal_std * std::exp(-0.5 * r2 / (ell * ell)) +
+                (i == j ? gp.noise_std * gp.noise_std : 0.0);
+    }
+  const MatrixXd l = Eigen::LLT<MatrixXd>(c).matrixL();
+  const double exact = -0.5 * l.triangularView<Eigen::Lower>().solve(y).squaredNorm() -
+                       l.diagonal().array().log().sum() -
+                       0.5 * static_cast<double>(n) * std::log(2 * M_PI);
+  EXPECT_GT(lml[0], lml[1]);
+  EXPECT_GT(lml[1], lml[2]);
+  EXPECT_GT(lml[0] - lml[2], 5.0 * static_cast<double>(n));  // over 5 nats per cell
+  EXPECT_LT(std::abs(lml[2] - exact), 0.01 * std::abs(lml[0] - exact));
+}
 
 TEST(GridGpTest, FarFromDataTheFitcVarianceReturnsToThePrior) {
   // Data in the columns x <= 0.9 only. Far from them Sigma -> K_uu^-1, so FITC's variance
