@@ -93,15 +93,19 @@ PatchFeatures filter_bank_patches(const RgbImage& image, const FilterBankParams&
     const GrayImage resp = filter_response(
         channels[static_cast<std::size_t>(filters[static_cast<std::size_t>(f)].channel)],
         filters[static_cast<std::size_t>(f)]);
+    // Patch by patch along each row: every patch's sums take its pixels in the same order as a
+    // pixel-by-pixel sweep would, without a division per pixel.
     for (int y = 0; y < rows * params.patch_px; ++y) {
       const float* row = resp.data.data() + static_cast<std::size_t>(y) * resp.width;
       const int r = y / params.patch_px;
-      for (int x = 0; x < cols * params.patch_px; ++x) {
-        const double v = row[x];
-        double* dst =
-            field.data() + (static_cast<std::size_t>(r) * cols + x / params.patch_px) * 2 * nf;
-        dst[2 * f] += std::abs(v);
-        dst[2 * f + 1] += v * v;
+      for (int c = 0; c < cols; ++c) {
+        double* dst = field.data() + (static_cast<std::size_t>(r) * cols + c) * 2 * nf + 2 * f;
+        const float* px = row + static_cast<std::size_t>(c) * params.patch_px;
+        for (int x = 0; x < params.patch_px; ++x) {
+          const double v = px[x];
+          dst[0] += std::abs(v);
+          dst[1] += v * v;
+        }
       }
     }
   }

@@ -2,6 +2,7 @@
 
 #include <libsvm/svm.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -53,6 +54,61 @@ std::unique_ptr<Problem> make_problem(const Eigen::MatrixXd& x, const std::vecto
   p->prob.y = p->y.data();
   p->prob.x = p->pointers.data();
   return p;
+}
+
+// The exponent's distances of libsvm's RBF training kernel, x_i'x_i + x_j'x_j - 2 x_i'x_j with
+// each dot product summed in node order as libsvm's Kernel::dot sums it, so that
+// exp(-gamma * d_ij) is bit for bit the kernel value libsvm's solver would compute.
+Eigen::MatrixXd libsvm_rbf_distances(const Problem& p) {
+  const auto n = static_cast<Eigen::Index>(p.rows.size());
+  auto dot = [](const svm_node* a, const svm_node* b) {
+    double sum = 0;
+    while (a->index != -1 && b->index != -1) {
+      if (a->index == b->index) {
+        sum += a->value * b->value;
+        ++a, ++b;
+      } else if (a->index > b->index) {
+        ++b;
+      } else {
+        ++a;
+      }
+    }
+    return sum;
+  };
+  Eigen::VectorXd square(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    square(i) =
+        dot(p.pointers[static_cast<std::size_t>(i)], p.pointers[static_cast<std::size_t>(i)]);
+  Eigen::MatrixXd d(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i < n; ++i)
+      d(i, j) = d(j, i) =
+          square(i) + square(j) -
+          2 * dot(p.pointers[static_cast<std::size_t>(i)], p.pointers[static_cast<std::size_t>(j)]);
+  return d;
+}
+
+// The same samples with libsvm's precomputed kernel: row i is (0: serial number i + 1), then
+// exp(-gamma d_ij) for every j.
+std::unique_ptr<Problem> precomputed_problem(const Problem& p, const Eigen::MatrixXd& d,
+                                             double gamma) {
+  auto q = std::make_unique<Problem>();
+  const auto n = static_cast<Eigen::Index>(p.rows.size());
+  q->rows.resize(p.rows.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    auto& row = q->rows[static_cast<std::size_t>(i)];
+    row.resize(static_cast<std::size_t>(n) + 2);
+    row[0] = {0, static_cast<double>(i + 1)};
+    for (Eigen::Index j = 0; j < n; ++j)
+      row[static_cast<std::size_t>(j) + 1] = {static_cast<int>(j) + 1, std::exp(-gamma * d(i, j))};
+    row.back() = {-1, 0.0};
+  }
+  for (auto& r : q->rows) q->pointers.push_back(r.data());
+  q->y = p.y;
+  q->prob.l = p.prob.l;
+  q->prob.y = q->y.data();
+  q->prob.x = q->pointers.data();
+  return q;
 }
 
 svm_parameter make_param(double c, double gamma, bool probability, double eps, double cache_mb) {
@@ -144,21 +200,41 @@ SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& 
     throw std::invalid_argument("grid_search_svm: folds = " + std::to_string(params.folds) +
                                 " (must be in [2, samples = " + std::to_string(problem->prob.l) +
                                 "])");
-  SvmGridResult out;
+  // Every C of one gamma shares the kernel matrix: it is computed once per gamma (from the
+  // distances, computed once) and handed to libsvm as a precomputed kernel, instead of libsvm
+  // evaluating kernel rows over the features in every fold of every C. The solver sees the
+  // values it would have computed itself; only the held-out predictions differ in rounding
+  // (libsvm predicts with sum (x_k - y_k)^2 rather than the training form), which changes a
+  // predicted label only for a decision value within ~1e-15 of 0. Above kMaxPrecomputed samples
+  // (the matrix's memory, 24 n^2 bytes) or when switched off, libsvm computes the RBF kernel.
+  constexpr int kMaxPrecomputed = 4000;
+  const std::size_t nc = params.log2_c.size(), ng = params.log2_gamma.size();
+  std::vector<SvmGridPoint> grid(nc * ng);
   std::vector<double> target(static_cast<std::size_t>(problem->prob.l));
-  for (double lc : params.log2_c)
-    for (double lg : params.log2_gamma) {
-      const svm_parameter param = make_param(std::exp2(lc), std::exp2(lg), false, 1e-3, 100);
-      check(problem->prob, param, "grid_search_svm");
+  const bool precompute = params.precomputed_kernel && problem->prob.l <= kMaxPrecomputed;
+  const Eigen::MatrixXd d = precompute ? libsvm_rbf_distances(*problem) : Eigen::MatrixXd();
+  for (std::size_t ig = 0; ig < ng; ++ig) {
+    const double gamma = std::exp2(params.log2_gamma[ig]);
+    const auto pre = precompute ? precomputed_problem(*problem, d, gamma) : nullptr;
+    const svm_problem& prob = pre ? pre->prob : problem->prob;
+    for (std::size_t ic = 0; ic < nc; ++ic) {
+      const double c = std::exp2(params.log2_c[ic]);
+      check(problem->prob, make_param(c, gamma, false, 1e-3, 100), "grid_search_svm");
+      svm_parameter param = make_param(c, gamma, false, 1e-3, 100);
+      if (pre) param.kernel_type = PRECOMPUTED;
       std::srand(static_cast<unsigned>(params.seed));  // deliberate-seed: libsvm draws from rand()
-      svm_cross_validation(&problem->prob, &param, params.folds, target.data());
+      svm_cross_validation(&prob, &param, params.folds, target.data());
       int right = 0;
       for (std::size_t i = 0; i < target.size(); ++i) right += target[i] == problem->y[i];
-      const SvmGridPoint g{param.C, param.gamma, static_cast<double>(right) / target.size()};
-      out.grid.push_back(g);
-      if (out.grid.size() == 1 || g.accuracy > out.accuracy)
-        out.c = g.c, out.gamma = g.gamma, out.accuracy = g.accuracy;
+      grid[ic * ng + ig] = {c, gamma, static_cast<double>(right) / target.size()};
     }
+  }
+  SvmGridResult out;
+  for (const SvmGridPoint& g : grid) {
+    out.grid.push_back(g);
+    if (out.grid.size() == 1 || g.accuracy > out.accuracy)
+      out.c = g.c, out.gamma = g.gamma, out.accuracy = g.accuracy;
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "tabletop/core/rng.hpp"
@@ -72,6 +73,31 @@ TEST(Svm, GridSearchIsReproducibleAndFindsAPerfectPoint) {
   for (std::size_t k = 0; k < a.grid.size(); ++k) EXPECT_EQ(a.grid[k].accuracy, b.grid[k].accuracy);
   EXPECT_EQ(a.grid[0].c, 0.5);
   EXPECT_EQ(a.grid[0].gamma, 1.0 / 32);
+}
+
+// The precomputed kernel gives libsvm's solver the values it computes itself: on overlapping
+// classes, where accuracies vary over the grid, every grid point's cross-validated accuracy is
+// the same with either path.
+TEST(Svm, GridSearchWithThePrecomputedKernelEqualsLibsvmsOwnRbf) {
+  Eigen::MatrixXd x;
+  std::vector<int> y;
+  blobs(120, 1.5, 9, &x, &y);
+  SvmGridParams gp{{-3, -1, 1, 3, 5}, {-7, -5, -3, -1, 1}, 5, 3};
+  gp.precomputed_kernel = false;
+  const SvmGridResult own = grid_search_svm(x, y, gp);
+  gp.precomputed_kernel = true;
+  const SvmGridResult pre = grid_search_svm(x, y, gp);
+  ASSERT_EQ(own.grid.size(), pre.grid.size());
+  std::set<double> distinct;
+  for (std::size_t k = 0; k < own.grid.size(); ++k) {
+    EXPECT_EQ(own.grid[k].c, pre.grid[k].c);
+    EXPECT_EQ(own.grid[k].gamma, pre.grid[k].gamma);
+    EXPECT_EQ(own.grid[k].accuracy, pre.grid[k].accuracy) << k;
+    distinct.insert(own.grid[k].accuracy);
+  }
+  EXPECT_GT(distinct.size(), 3u);  // the grid is not flat: the comparison means something
+  EXPECT_EQ(own.c, pre.c);
+  EXPECT_EQ(own.gamma, pre.gamma);
 }
 
 TEST(Svm, RejectsBadInput) {

@@ -59,6 +59,9 @@ struct SvmGridParams {
   std::vector<double> log2_gamma = {-15, -13, -11, -9, -7, -5, -3, -1, 1, 3};
   int folds = 5;
   std::uint64_t seed = 1;
+  // Hand libsvm each gamma's kernel matrix, computed once, instead of letting it evaluate the
+  // kernel in every fold of every C (same solver input; see grid_search_svm). Off: libsvm's RBF.
+  bool precomputed_kernel = true;
 };
 
 struct SvmGridPoint {
