@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -93,10 +94,21 @@ RegressionPrediction regression_predict(const Kernel& kernel, const MatrixXd& x,
                                         const MatrixXd& x_star) {
   if (!posterior.ok) throw std::logic_error("regression_predict without a posterior");
   RegressionPrediction p;
-  MatrixXd ks = kernel.cross(x, x_star);
-  p.mean = ks.transpose() * posterior.alpha;
-  solve_lower(posterior.chol, ks);
-  p.variance = (kernel.diag(x_star) - ks.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  // A block of test points at a time: the n x block cross-covariance stays in memory once
+  // (a 500 x 500 map against 1000 training points would otherwise take 2 GB, three times over,
+  // and most of the time went to faulting it in).
+  constexpr Eigen::Index kBlock = 1024;
+  const Eigen::Index m = x_star.rows();
+  p.mean.resize(m);
+  p.variance = kernel.diag(x_star);
+  for (Eigen::Index start = 0; start < m; start += kBlock) {
+    const Eigen::Index rows = std::min(kBlock, m - start);
+    MatrixXd ks = kernel.cross(x, x_star.middleRows(start, rows));  // n x rows
+    p.mean.segment(start, rows) = ks.transpose() * posterior.alpha;
+    solve_lower(posterior.chol, ks);
+    p.variance.segment(start, rows) =
+        (p.variance.segment(start, rows) - ks.colwise().squaredNorm().transpose()).cwiseMax(0.0);
+  }
   return p;
 }
 

@@ -108,6 +108,36 @@ TEST(Regression, OracleInterpolatesNoiseFreeDrawsFromTheKernel) {
   EXPECT_LE(p.variance.maxCoeff(), 1e-8);
 }
 
+// The prediction runs over blocks of test points (1024 at a time): across block edges and in a
+// short last block it equals the whole-matrix formulas (alg. 2.1 lines 4-6) written out here.
+TEST(Regression, BlockedPredictionEqualsTheWholeMatrixFormulas) {
+  Rng rng(21);
+  const int n = 40, m = 2 * 1024 + 77;
+  Eigen::MatrixXd x(n, 2), xs(m, 2);
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) {
+    x.row(i) << rng.uniform(0, 1), rng.uniform(0, 1);
+    y(i) = std::sin(5 * x(i, 0)) + rng.normal(0, 0.05);
+  }
+  for (int i = 0; i < m; ++i) xs.row(i) << rng.uniform(-0.2, 1.2), rng.uniform(-0.2, 1.2);
+  KernelInit init;
+  init.length_scale = 0.3;
+  const auto k = make_kernel("SE", 2, init);
+  const RegressionPosterior post = regression_posterior(*k, 0.05, x, y, false);
+  ASSERT_TRUE(post.ok);
+  const RegressionPrediction p = regression_predict(*k, x, post, xs);
+  const Eigen::MatrixXd ks = k->cross(x, xs);
+  const Eigen::VectorXd mean = ks.transpose() * post.alpha;
+  const Eigen::MatrixXd v = post.chol.triangularView<Eigen::Lower>().solve(ks);
+  const Eigen::VectorXd var = k->diag(xs) - v.colwise().squaredNorm().transpose();
+  ASSERT_EQ(p.mean.size(), m);
+  ASSERT_EQ(p.variance.size(), m);
+  for (int i = 0; i < m; ++i) {
+    EXPECT_NEAR(p.mean(i), mean(i), 1e-12) << i;
+    EXPECT_NEAR(p.variance(i), std::max(var(i), 0.0), 1e-12) << i;
+  }
+}
+
 TEST(Regression, LearnsTheNoiseLevelOfSyntheticData) {
   Rng rng(12);
   const Eigen::MatrixXd x = random_inputs(200, 13);
