@@ -207,7 +207,7 @@ SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& 
   // (libsvm predicts with sum (x_k - y_k)^2 rather than the training form), which changes a
   // predicted label only for a decision value within ~1e-15 of 0. Above kMaxPrecomputed samples
   // (the matrix's memory, 24 n^2 bytes) or when switched off, libsvm computes the RBF kernel.
-  constexpr int kMaxPrecomputed = 4000;
+  constexpr int kMaxPrecomputed = 8000;  // 1.5 GB at most
   const std::size_t nc = params.log2_c.size(), ng = params.log2_gamma.size();
   std::vector<SvmGridPoint> grid(nc * ng);
   std::vector<double> target(static_cast<std::size_t>(problem->prob.l));
