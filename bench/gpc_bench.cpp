@@ -16,9 +16,12 @@
 #include "tabletop/core/stats.hpp"
 #include "tabletop/gp/classifier.hpp"
 #include "tabletop/gp/linalg.hpp"
+#include "tabletop/gp/profile.hpp"
 #include "tabletop/maps/occupancy_grid.hpp"
 #include "tabletop/maps/training_samples.hpp"
 #include "tabletop/synth/scene2d.hpp"
+
+#include "export_main.hpp"
 
 namespace {
 
@@ -79,17 +82,51 @@ const Data& data() {
 
 constexpr double kInitEll = 3.0, kInitSf = 1.0;
 
-void fit_predict(benchmark::State& state, gp::Likelihood lik) {
+// --predictions-out=FILE: the test cells' probabilities of the last repetition, one per line.
+std::string& predictions_path() {
+  static std::string path;
+  return path;
+}
+
+// The breakdown of the last repetition (thread CPU seconds per part) and the rate of the dense
+// algebra in it: n^3/3 flops per factorisation, 2n^3/3 per inverse, n^2 per solved column.
+void report_profile(benchmark::State& state, const gp::LaplaceProfile& p, double n) {
+  const double gflop = 1e-9;
+  auto rate = [&](double flops, double s) { return s > 0 ? flops * gflop / s : 0.0; };
+  state.counters["cpu_kernel_s"] = p.kernel_s;
+  state.counters["cpu_factor_s"] = p.factor_s;
+  state.counters["cpu_mode_other_s"] = p.mode_other_s;
+  state.counters["cpu_gradient_s"] = p.gradient_s;
+  state.counters["cpu_predict_kernel_s"] = p.predict_kernel_s;
+  state.counters["cpu_predict_solve_s"] = p.predict_solve_s;
+  state.counters["cpu_predict_other_s"] = p.predict_other_s;
+  state.counters["factorizations"] = static_cast<double>(p.factorizations);
+  state.counters["inverses"] = static_cast<double>(p.inverses);
+  state.counters["gflops_factor"] = rate(p.factorizations * n * n * n / 3.0, p.factor_s);
+  state.counters["gflops_gradient"] = rate(p.inverses * 2.0 * n * n * n / 3.0, p.gradient_s);
+  state.counters["gflops_predict_solve"] =
+      rate(static_cast<double>(p.solved_columns) * n * n, p.predict_solve_s);
+  state.counters["mentries_per_s_kernel"] =
+      rate(static_cast<double>(p.kernel_entries) * 1e3,
+           p.kernel_s + p.predict_kernel_s);  // 1e-9 * 1e3: millions of entries per second
+}
+
+void fit_predict(benchmark::State& state, gp::Likelihood lik, bool learn) {
   const Data& d = data();
   double auc_value = 0, ell = 0, sf = 0, lml = 0, fit_s = 0, predict_s = 0;
   int evaluations = 0, newton = 0;
+  gp::LaplaceProfile profile;
   for (auto _ : state) {
+    profile = {};
+    gp::set_laplace_profile(&profile);
     gp::KernelInit init;
     init.length_scale = kInitEll;
     init.signal_std = kInitSf;
     gp::GpClassifier gpc(gp::make_kernel("SE", 2, init), lik);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto report = gpc.fit(d.x, d.y);
+    gp::HyperFitOptions options;
+    options.optimise = learn;
+    const auto report = gpc.fit(d.x, d.y, options);
     const auto t1 = std::chrono::steady_clock::now();
     const auto pred = gpc.predict(d.grid);
     predict_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -100,10 +137,16 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik) {
     std::vector<double> p(pred.probability.data(),
                           pred.probability.data() + pred.probability.size());
     auc_value = auc(p, d.truth);
+    if (!predictions_path().empty()) {  // the peer compares its probabilities with these
+      std::ofstream out = tabletop::bench::open_export(predictions_path(), "gpc_bench");
+      for (double v : p) out << v << "\n";
+    }
     ell = std::exp(gpc.kernel().params()(0));
     sf = std::exp(gpc.kernel().params()(1));
     lml = report.final_lml;
+    gp::set_laplace_profile(nullptr);
   }
+  report_profile(state, profile, static_cast<double>(d.x.rows()));
   state.counters["auc"] = auc_value;
   state.counters["ell"] = ell;
   state.counters["sf"] = sf;
@@ -115,19 +158,21 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik) {
   state.counters["n_train"] = static_cast<double>(d.x.rows());
 }
 
-void BM_GpcFitPredictLogistic(benchmark::State& s) { fit_predict(s, gp::Likelihood::kLogistic); }
-void BM_GpcFitPredictProbit(benchmark::State& s) { fit_predict(s, gp::Likelihood::kProbit); }
+void BM_GpcFitPredictLogistic(benchmark::State& s) {
+  fit_predict(s, gp::Likelihood::kLogistic, true);
+}
+void BM_GpcFitPredictProbit(benchmark::State& s) { fit_predict(s, gp::Likelihood::kProbit, true); }
+// At the start's hyperparameters (ell = 3, sf = 1), no search: one mode and one prediction.
+void BM_GpcFitPredictLogisticFixed(benchmark::State& s) {
+  fit_predict(s, gp::Likelihood::kLogistic, false);
+}
 BENCHMARK(BM_GpcFitPredictLogistic)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK(BM_GpcFitPredictProbit)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_GpcFitPredictLogisticFixed)->Unit(benchmark::kSecond)->Iterations(5);
 
 void export_data(const std::string& path) {
   const Data& d = data();
-  std::ofstream out(path);
-  if (!out) {
-    std::cerr << "gpc_bench: cannot write " << path << "\n";
-    std::exit(2);
-  }
-  out.precision(17);
+  std::ofstream out = tabletop::bench::open_export(path, "gpc_bench");
   out << "# kernel=SE sf=" << kInitSf << " ell=" << kInitEll << " likelihood=logistic\n";
   out << "set,w,v,label\n";
   for (Eigen::Index i = 0; i < d.x.rows(); ++i)
@@ -144,16 +189,13 @@ int main(int argc, char** argv) {
   gp::use_single_threaded_blas();
   std::vector<char*> rest;
   for (int i = 0; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--export-data=", 14) == 0)
-      export_data(argv[i] + 14);
-    else if (std::strncmp(argv[i], "--blas-threads=", 15) == 0)
+    if (std::strncmp(argv[i], "--blas-threads=", 15) == 0)
       openblas_set_num_threads(std::atoi(argv[i] + 15));  // one fit on several cores
+    else if (std::strncmp(argv[i], "--predictions-out=", 18) == 0)
+      predictions_path() = argv[i] + 18;
     else
       rest.push_back(argv[i]);
   }
-  int n = static_cast<int>(rest.size());
-  benchmark::Initialize(&n, rest.data());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return tabletop::bench::main_with_export(static_cast<int>(rest.size()), rest.data(),
+                                           &export_data);
 }

@@ -4,6 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
 
 #include "tabletop/core/rng.hpp"
 #include "tabletop/gp/compact_kernel.hpp"
@@ -12,9 +16,12 @@
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/gp/sparse_regression.hpp"
 #include "tabletop/maps/height_map.hpp"
+#include "tabletop/maps/interpolation.hpp"
 #include "tabletop/maps/kalman_height.hpp"
 #include "tabletop/synth/scene3d.hpp"
 #include "tabletop/synth/stereo_camera.hpp"
+
+#include "export_main.hpp"
 
 namespace {
 
@@ -171,12 +178,46 @@ BENCHMARK(BM_PredictWholeMap500GridFitc)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
+// The baseline interpolators on the same map: every cell from the observed ones (the peer
+// comparison of scripts/bench, against scipy's griddata).
+void BM_InterpolateWholeMap500(benchmark::State& state) {
+  const MapData& d = map_data();
+  const bool natural = state.range(0) != 0;
+  maps::Interpolated r;
+  for (auto _ : state) {
+    r = natural ? maps::interpolate_natural_neighbor(d.x_obs, d.y_obs, d.x_all)
+                : maps::interpolate_nearest(d.x_obs, d.y_obs, d.x_all);
+    benchmark::DoNotOptimize(r.value.data());
+  }
+  double sum = 0;
+  for (double v : r.value)
+    if (std::isfinite(v)) sum += v;
+  state.counters["observed_cells"] = static_cast<double>(d.x_obs.rows());
+  state.counters["coverage"] = r.coverage;
+  state.counters["value_sum"] = sum;  // a checksum against the peer's
+}
+BENCHMARK(BM_InterpolateWholeMap500)
+    ->ArgNames({"natural"})
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// The map's observed cells and their heights, then the query cells, for a peer
+// (scripts/bench_scipy_griddata.py): "site x y z" and "query x y" lines.
+void export_data(const std::string& path) {
+  const MapData& d = map_data();
+  std::ofstream out = tabletop::bench::open_export(path, "height_bench");
+  for (Eigen::Index i = 0; i < d.x_obs.rows(); ++i)
+    out << "site " << d.x_obs(i, 0) << " " << d.x_obs(i, 1) << " " << d.y_obs(i) << "\n";
+  for (Eigen::Index i = 0; i < d.x_all.rows(); ++i)
+    out << "query " << d.x_all(i, 0) << " " << d.x_all(i, 1) << "\n";
+}
+
 }  // namespace
 
 // BLAS runs on the two cores here (the study's trials are single-threaded, in parallel).
+// `--export-data=FILE` writes the interpolation benchmark's input for scripts/bench.
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return tabletop::bench::main_with_export(argc, argv, &export_data);
 }

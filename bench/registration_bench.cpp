@@ -5,11 +5,17 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
 
 #include "tabletop/core/rng.hpp"
 #include "tabletop/registration/icp.hpp"
 #include "tabletop/shape/mesh_deviation.hpp"
 #include "tabletop/synth/household_meshes.hpp"
+
+#include "export_main.hpp"
 
 namespace {
 
@@ -46,17 +52,39 @@ void BM_Icp(benchmark::State& state) {
   const registration::ModelIndex index(d.model);
   const bool weighted = state.range(0) != 0;
   std::size_t queries = 0;
+  registration::IcpResult last;
   for (auto _ : state) {
-    const auto r = registration::icp(index, d.target, weighted ? d.weights : std::vector<double>{},
-                                     d.initial, {});
-    queries += r.queries;
-    benchmark::DoNotOptimize(r.mse);
+    last = registration::icp(index, d.target, weighted ? d.weights : std::vector<double>{},
+                             d.initial, {});
+    queries += last.queries;
+    benchmark::DoNotOptimize(last.mse);
   }
   state.counters["target_points"] = static_cast<double>(d.target.size());
+  state.counters["iterations"] = last.iterations;
+  state.counters["rmse_mm"] = 1000 * std::sqrt(last.mse);
   state.counters["queries_per_registration"] =
       static_cast<double>(queries) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Icp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Plain ICP with the model's k-d tree built in the timed region, as Open3D's registration_icp
+// builds its own on every call (the peer comparison of scripts/bench).
+void BM_IcpIncludingIndex(benchmark::State& state) {
+  const Data& d = data();
+  registration::IcpResult last;
+  for (auto _ : state) {
+    const registration::ModelIndex index(d.model);
+    last = registration::icp(index, d.target, {}, d.initial, {});
+    benchmark::DoNotOptimize(last.mse);
+  }
+  state.counters["iterations"] = last.iterations;
+  state.counters["rmse_mm"] = 1000 * std::sqrt(last.mse);
+  const Eigen::Matrix4d m = last.pose.matrix();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      state.counters["pose" + std::to_string(r) + std::to_string(c)] = m(r, c);
+}
+BENCHMARK(BM_IcpIncludingIndex)->Unit(benchmark::kMillisecond);
 
 void BM_ClosestPoints1000(benchmark::State& state) {
   const Data& d = data();
@@ -71,6 +99,21 @@ void BM_ClosestPoints1000(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosestPoints1000)->Unit(benchmark::kMicrosecond);
 
+// The plain ICP's inputs for a peer (scripts/bench_open3d.py icp): "model x y z" and
+// "target x y z" lines, then "initial" and the 4 x 4 model -> data pose, row by row.
+void export_data(const std::string& path) {
+  const Data& d = data();
+  std::ofstream out = tabletop::bench::open_export(path, "registration_bench");
+  for (const auto& p : d.model) out << "model " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (const auto& p : d.target) out << "target " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  out << "initial";
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out << " " << d.initial.matrix()(r, c);
+  out << "\n";
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return tabletop::bench::main_with_export(argc, argv, &export_data);
+}

@@ -4,12 +4,19 @@
 // as the study's default view sees them. Target: under 1 s per view on this machine.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
 #include "tabletop/core/rng.hpp"
 #include "tabletop/shape/completion.hpp"
 #include "tabletop/shape/mesh_deviation.hpp"
 #include "tabletop/shape/surface.hpp"
 #include "tabletop/synth/household_meshes.hpp"
 #include "tabletop/synth/object_view.hpp"
+
+#include "export_main.hpp"
 
 namespace {
 
@@ -79,6 +86,60 @@ BENCHMARK(BM_CompleteMeshAndScoreOneView)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 
+// Poisson alone (depth 7) on a view's completed, oriented points: the part of the study a peer
+// (Open3D's create_from_point_cloud_poisson, scripts/bench_open3d.py poisson) can run on the
+// same input.
+const shape::Completion& completed(int which) {
+  static const auto make = [](int w) {
+    const View& v = view(w, 1);
+    shape::CompletionParams cp;
+    cp.symmetry.shifts = 33;
+    cp.symmetry.max_shift_m = 0.08;
+    const Eigen::Vector3d eye = v.view.camera.table_from_camera.translation();
+    shape::Completion c = shape::complete_by_symmetry(v.view.cloud, v.geometry, eye, cp);
+    // Only the oriented points (a normal where the plane fit found a plane): both sides then
+    // reconstruct from exactly the same input.
+    std::vector<Eigen::Vector3d> points, normals;
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+      if (c.normals[i].allFinite()) points.push_back(c.points[i]), normals.push_back(c.normals[i]);
+    c.points = std::move(points), c.normals = std::move(normals);
+    return c;
+  };
+  static const shape::Completion box = make(0), mug = make(1);
+  return which == 0 ? box : mug;
+}
+
+void BM_PoissonDepth7(benchmark::State& state) {
+  const shape::Completion& c = completed(static_cast<int>(state.range(0)));
+  shape::PoissonParams pp;
+  pp.depth = 7;
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const TriangleMesh mesh = shape::poisson_mesh(c.points, c.normals, {}, pp);
+    faces = mesh.faces.size();
+    benchmark::DoNotOptimize(mesh.faces.data());
+  }
+  state.counters["points"] = static_cast<double>(c.points.size());
+  state.counters["faces"] = static_cast<double>(faces);
+}
+BENCHMARK(BM_PoissonDepth7)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgNames({"object(0=box,1=mug)"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// The box's completed points and normals for a peer: "x y z nx ny nz" per line.
+void export_data(const std::string& path) {
+  const shape::Completion& c = completed(0);
+  std::ofstream out = tabletop::bench::open_export(path, "shape_bench");
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+    out << c.points[i].x() << " " << c.points[i].y() << " " << c.points[i].z() << " "
+        << c.normals[i].x() << " " << c.normals[i].y() << " " << c.normals[i].z() << "\n";
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return tabletop::bench::main_with_export(argc, argv, &export_data);
+}

@@ -3,7 +3,8 @@
 
 Usage::
 
-    /usr/bin/python3 scripts/bench_sklearn_gpc.py DATA.csv [--repeat N]
+    /usr/bin/python3 scripts/bench_sklearn_gpc.py DATA.csv [--repeat N] [--fixed]
+                                                  [--compare PREDICTIONS]
 
 DATA.csv has the header ``set,w,v,label`` (``set`` is ``train`` or
 ``test``, ``w``/``v`` are coordinates, ``label`` is -1 or 1; for test rows
@@ -14,9 +15,16 @@ sklearn's ConstantKernel starts at sf**2; defaults sf=1, ell=1).  Only the
 SE kernel and the logistic likelihood are available in sklearn.
 
 The classifier ``ConstantKernel(sf**2) * RBF(ell)`` (bounds 1e-5..1e5) is
-fitted with L-BFGS-B (no restarts) and evaluated with ROC AUC on the test
-rows.  Fit and predict are timed separately; each time is the best of N
-repeats, ``total_s`` is the fastest single repeat (fit + predict).  One
+fitted with L-BFGS-B (no restarts), or with ``--fixed`` kept at the start
+(``optimizer=None``), and evaluated with ROC AUC on the test rows.  Fit and
+predict are timed separately, in wall time (``*_s``) and in the process's
+CPU time (``*_cpu_s``); each time is the best of N repeats, ``total_s`` and
+``total_cpu_s`` the fastest single repeat (fit + predict).  Set
+OPENBLAS_NUM_THREADS=1 for one BLAS thread (scripts/bench does).  With
+``--compare`` (a file of the test rows' probabilities, one per line, as
+tabletop_bench_gpc --predictions-out writes), the result also gives the
+largest absolute difference between those and scikit-learn's
+(``max_abs_probability_difference``).  One
 JSON object is printed to stdout (``warnings`` lists sklearn's warnings,
 e.g. a hyperparameter stuck at a bound); on bad input one line goes to
 stderr and the exit status is 2.
@@ -105,26 +113,26 @@ def read_data(path):
     return kernel_start(settings), arrays["train"], arrays["test"]
 
 
-def run_once(start, train, test):
-    """Fit and predict once; returns (model, probabilities, fit_s, predict_s,
-    warning messages)."""
+def run_once(start, train, test, fixed):
+    """Fit and predict once; returns (model, probabilities, (fit_s, predict_s),
+    (fit_cpu_s, predict_cpu_s), warning messages)."""
     sf, ell = start
     kernel = ConstantKernel(sf**2, BOUNDS) * RBF(ell, BOUNDS)
     gpc = GaussianProcessClassifier(
         kernel,
-        optimizer="fmin_l_bfgs_b",
+        optimizer=None if fixed else "fmin_l_bfgs_b",
         n_restarts_optimizer=0,
         max_iter_predict=100,
     )
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         gpc.fit(train[0], (train[1] > 0).astype(int))
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         probabilities = gpc.predict_proba(test[0])[:, 1]
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
     messages = sorted({str(w.message) for w in caught})
-    return gpc, probabilities, t1 - t0, t2 - t1, messages
+    return gpc, probabilities, (t1 - t0, t2 - t1), (c1 - c0, c2 - c1), messages
 
 
 def blas_info():
@@ -140,21 +148,25 @@ def blas_info():
     )
 
 
-def benchmark(path, repeat):
+def benchmark(path, repeat, fixed):
     """The benchmark result as a dict."""
     start, train, test = read_data(path)
-    runs = [run_once(start, train, test) for _ in range(repeat)]
+    runs = [run_once(start, train, test, fixed) for _ in range(repeat)]
     gpc, probabilities = runs[-1][0], runs[-1][1]
     learned = gpc.kernel_
     return {
         "impl": "scikit-learn",
         "version": sklearn.__version__,
+        "hyperparameters": "fixed" if fixed else "learned",
         "n_train": len(train[1]),
         "n_test": len(test[1]),
         "repeat": repeat,
-        "fit_s": min(r[2] for r in runs),
-        "predict_s": min(r[3] for r in runs),
-        "total_s": min(r[2] + r[3] for r in runs),
+        "fit_s": min(r[2][0] for r in runs),
+        "predict_s": min(r[2][1] for r in runs),
+        "total_s": min(sum(r[2]) for r in runs),
+        "fit_cpu_s": min(r[3][0] for r in runs),
+        "predict_cpu_s": min(r[3][1] for r in runs),
+        "total_cpu_s": min(sum(r[3]) for r in runs),
         "auc": float(roc_auc_score(test[1] > 0, probabilities)),
         "learned": {
             "sf": float(np.sqrt(learned.k1.constant_value)),
@@ -163,7 +175,20 @@ def benchmark(path, repeat):
         "lml": float(gpc.log_marginal_likelihood_value_),
         "blas": blas_info(),
         "warnings": runs[-1][4],
+        "probabilities": probabilities,
     }
+
+
+def compare(path, probabilities):
+    """The largest |p - q| between probabilities and those in the file."""
+    try:
+        other = np.loadtxt(path, ndmin=1)
+    except ValueError as error:
+        raise InputError(f"{path}: {error}") from None
+    if other.shape != probabilities.shape:
+        raise InputError(f"{path}: {other.size} probabilities, the test set has "
+                         f"{probabilities.size}")
+    return float(np.max(np.abs(other - probabilities)))
 
 
 def parse_args(argv):
@@ -174,6 +199,10 @@ def parse_args(argv):
     parser.add_argument("data", help="CSV with header set,w,v,label")
     parser.add_argument("--repeat", type=int, default=1,
                         help="take the best time of N runs (default 1)")
+    parser.add_argument("--fixed", action="store_true",
+                        help="keep the start's hyperparameters (no search)")
+    parser.add_argument("--compare", metavar="PREDICTIONS",
+                        help="probabilities to compare with, one per line")
     args = parser.parse_args(argv)
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
@@ -184,7 +213,12 @@ def main(argv):
     """Entry point; returns the exit status."""
     args = parse_args(argv)
     try:
-        result = benchmark(args.data, args.repeat)
+        result = benchmark(args.data, args.repeat, args.fixed)
+        if args.compare:
+            result["max_abs_probability_difference"] = compare(
+                args.compare, result.pop("probabilities"))
+        else:
+            result.pop("probabilities")
     except OSError as error:
         print(f"bench_sklearn_gpc.py: {args.data}: {error.strerror}",
               file=sys.stderr)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tabletop/gp/linalg.hpp"
+#include "tabletop/gp/profile.hpp"
 
 namespace tabletop::gp {
 namespace {
@@ -70,6 +71,8 @@ LikTerms likelihood_terms(Likelihood lik, const VectorXd& y, const VectorXd& f) 
 // B = I + sW K sW, factored; false when not positive definite (it always is in exact
 // arithmetic, W >= 0 for both log-concave likelihoods).
 bool factor_b(const MatrixXd& k, const VectorXd& sw, MatrixXd& l) {
+  ProfileTimer timer(&LaplaceProfile::factor_s);
+  if (LaplaceProfile* p = laplace_profile()) ++p->factorizations;
   // Only the lower triangle is formed: potrf reads nothing else.
   const Eigen::Index n = k.rows();
   l.resize(n, n);
@@ -98,8 +101,9 @@ bool find_mode(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmS
                const LaplaceOptions& options, LaplaceFit& fit, LikTerms& t, double& psi,
                MatrixXd& l) {
   const Eigen::Index n = k.rows();
-  // Newton step from f (alg. 3.1 lines 4-8): the new a, or nothing when B is not PD.
-  auto newton_step = [&](const VectorXd& f_from, const LikTerms& t_from, VectorXd& a_out) {
+  // The Newton point from f (alg. 3.1 lines 4-8), with B factored at f into l; false when B is
+  // not positive definite.
+  auto newton_point = [&](const VectorXd& f_from, const LikTerms& t_from, VectorXd& a_out) {
     const VectorXd sw = t_from.w.array().sqrt().matrix();
     if (!factor_b(k, sw, l)) return false;
     const VectorXd b = t_from.w.cwiseProduct(f_from) + t_from.d1;
@@ -121,21 +125,23 @@ bool find_mode(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmS
   VectorXd f = VectorXd::Zero(n);
   t = likelihood_terms(lik, y, f);
   psi = t.log_p;
+  auto offer = [&](VectorXd a_c) {
+    VectorXd f_c;
+    LikTerms t_c;
+    const double psi_c = objective(a_c, f_c, t_c);
+    if (psi_c > psi) a = std::move(a_c), f = std::move(f_c), t = std::move(t_c), psi = psi_c;
+  };
   if (warm && warm->alpha.size() == n && warm->f.size() == n) {
-    VectorXd f_w;
-    LikTerms t_w;
-    const double psi_w = objective(warm->alpha, f_w, t_w);
-    if (psi_w > psi) a = warm->alpha, f = std::move(f_w), t = std::move(t_w), psi = psi_w;
+    offer(warm->alpha);
     VectorXd a_s;
-    if (newton_step(warm->f, likelihood_terms(lik, y, warm->f), a_s)) {
+    if (newton_point(warm->f, likelihood_terms(lik, y, warm->f), a_s)) {
       ++fit.newton_iterations;
-      const double psi_s = objective(a_s, f_w, t_w);
-      if (psi_s > psi) a = std::move(a_s), f = std::move(f_w), t = std::move(t_w), psi = psi_s;
+      offer(std::move(a_s));
     }
   }
   for (int it = 0; it < options.max_newton_iterations; ++it) {
     VectorXd a_new;
-    if (!newton_step(f, t, a_new)) break;
+    if (!newton_point(f, t, a_new)) break;
     // Step halving keeps the objective from decreasing.
     double psi_new = 0;
     VectorXd f_new;
@@ -169,6 +175,21 @@ bool find_mode(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmS
   return true;
 }
 
+// find_mode, its time outside the factorisations counted as mode_other_s.
+bool find_mode_timed(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmStart* warm,
+                     const LaplaceOptions& options, LaplaceFit& fit, LikTerms& t, double& psi,
+                     MatrixXd& l) {
+  LaplaceProfile* p = laplace_profile();
+  const double factor_before = p ? p->factor_s : 0.0;
+  bool ok = false;
+  {
+    ProfileTimer timer(&LaplaceProfile::mode_other_s);
+    ok = find_mode(k, y, lik, warm, options, fit, t, psi, l);
+  }
+  if (p) p->mode_other_s -= p->factor_s - factor_before;
+  return ok;
+}
+
 }  // namespace
 
 LaplaceFit laplace_fit_gram(const MatrixXd& k, const VectorXd& y, Likelihood lik,
@@ -179,7 +200,7 @@ LaplaceFit laplace_fit_gram(const MatrixXd& k, const VectorXd& y, Likelihood lik
   LikTerms t;
   double psi = 0;
   MatrixXd l;
-  find_mode(k, y, lik, warm, options, fit, t, psi, l);
+  find_mode_timed(k, y, lik, warm, options, fit, t, psi, l);
   return fit;
 }
 
@@ -189,15 +210,21 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   if (y.size() != n) throw std::invalid_argument("laplace_fit: labels and inputs differ in size");
   MatrixXd k;
   std::vector<MatrixXd> dk;
-  if (with_gradient)
-    kernel.matrix_and_gradients(x, k, dk);
-  else
-    k = kernel.matrix(x);
+  {
+    ProfileTimer timer(&LaplaceProfile::kernel_s);
+    if (with_gradient)
+      kernel.matrix_and_gradients(x, k, dk);
+    else
+      k = kernel.matrix(x);
+    if (LaplaceProfile* p = laplace_profile()) p->kernel_entries += n * (n + 1) / 2;
+  }
   LaplaceFit fit;
   LikTerms t;
   double psi = 0;
   MatrixXd l;
-  if (!find_mode(k, y, lik, warm, options, fit, t, psi, l) || !with_gradient) return fit;
+  if (!find_mode_timed(k, y, lik, warm, options, fit, t, psi, l) || !with_gradient) return fit;
+  ProfileTimer timer(&LaplaceProfile::gradient_s);
+  if (LaplaceProfile* p = laplace_profile()) ++p->inverses;
   const VectorXd& a = fit.alpha;
 
   // Alg. 5.1 with R = sW B^-1 sW from one inverse (instead of two triangular solves with n
@@ -227,13 +254,24 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   return fit;
 }
 
-LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
-                                  const MatrixXd& x_star, Likelihood lik) {
+namespace {
+
+LaplacePrediction predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
+                          const MatrixXd& x_star, Likelihood lik) {
   LaplacePrediction p;
-  const MatrixXd ks = kernel.cross(x, x_star);  // n x m
+  MatrixXd ks;  // n x m
+  {
+    ProfileTimer timer(&LaplaceProfile::predict_kernel_s);
+    ks = kernel.cross(x, x_star);
+    if (LaplaceProfile* prof = laplace_profile()) prof->kernel_entries += ks.size();
+  }
   p.mean = ks.transpose() * fit.dlogp;
   MatrixXd v = fit.sqrt_w.asDiagonal() * ks;
-  solve_lower(fit.chol_b, v);
+  {
+    ProfileTimer solve_timer(&LaplaceProfile::predict_solve_s);
+    solve_lower(fit.chol_b, v);
+    if (LaplaceProfile* prof = laplace_profile()) prof->solved_columns += v.cols();
+  }
   p.variance = (kernel.diag(x_star) - v.colwise().squaredNorm().transpose()).cwiseMax(0.0);
   p.probability.resize(p.mean.size());
   // Logistic: sigmoid(f) ~ sum_i c_i Phi(kappa_i f) with kappa_i = sqrt(2) lambda_i, whose
@@ -254,6 +292,21 @@ LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const
       p.probability(i) = std::clamp(sum, 0.0, 1.0);
     }
   }
+  return p;
+}
+
+}  // namespace
+
+LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
+                                  const MatrixXd& x_star, Likelihood lik) {
+  LaplaceProfile* prof = laplace_profile();
+  const double parts_before = prof ? prof->predict_kernel_s + prof->predict_solve_s : 0.0;
+  LaplacePrediction p;
+  {
+    ProfileTimer timer(&LaplaceProfile::predict_other_s);
+    p = predict(kernel, x, fit, x_star, lik);
+  }
+  if (prof) prof->predict_other_s -= prof->predict_kernel_s + prof->predict_solve_s - parts_before;
   return p;
 }
 

@@ -1,0 +1,415 @@
+#!/usr/bin/python3
+"""tabletop against its peers on identical inputs, one thread each, interleaved.
+
+Usage::
+
+    /usr/bin/python3 scripts/bench.py --build BUILD_DIR --out DIR [--repeat N]
+                                      [--only NAME[,NAME...]]
+
+Each comparison runs tabletop's Google Benchmark program and the peer's
+script alternately, N times (default 3), every process with one BLAS/OpenMP
+thread.  The time compared is the CPU time of the timed region that each
+side reports itself (the benchmark's cpu_time; the peer's
+time.process_time() around the same work), so that other work on a busy
+machine does not count; wall times and the load average (before and after
+each run) are recorded beside it.  Writes DIR/bench.json (every repetition)
+and DIR/bench.md (medians, the ratio peer / tabletop, and whether the two
+results agree).  A comparison whose peer is not installed is reported as
+skipped with the reason.  Exit status 2 on bad arguments or a failed run.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
+              "MKL_NUM_THREADS": "1"}
+
+
+class BenchError(Exception):
+    """A run that failed or printed no result."""
+
+
+def run(cmd, env_extra=None):
+    """Runs cmd with one thread; returns (stdout, wall seconds, load before,
+    load after)."""
+    env = dict(os.environ, **ONE_THREAD, **(env_extra or {}))
+    load0 = os.getloadavg()[0]
+    start = datetime.datetime.now()
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True,
+                          check=False)
+    wall = (datetime.datetime.now() - start).total_seconds()
+    if proc.returncode != 0:
+        tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:]
+        raise BenchError(f"{' '.join(cmd)}: exit {proc.returncode}: "
+                         f"{tail[0] if tail else ''}")
+    return proc.stdout, wall, load0, os.getloadavg()[0]
+
+
+def google_benchmark(binary, name, work, extra=()):
+    """One run of a Google Benchmark filter; returns the benchmark's JSON
+    entry (cpu_time and real_time in seconds) and its process wall time."""
+    out = os.path.join(work, "gb.json")
+    _, wall, l0, l1 = run([binary, f"--benchmark_filter=^{name}$",
+                           "--benchmark_format=json",
+                           f"--benchmark_out={out}", *extra])
+    with open(out, encoding="utf-8") as stream:
+        entries = [b for b in json.load(stream)["benchmarks"]
+                   if b.get("run_type", "iteration") == "iteration"]
+    if not entries:
+        raise BenchError(f"{binary}: no benchmark matches {name}")
+    b = entries[0]
+    scale = {"s": 1.0, "ms": 1e-3, "us": 1e-6, "ns": 1e-9}[b["time_unit"]]
+    b["cpu_s"] = b["cpu_time"] * scale
+    b["wall_s"] = b["real_time"] * scale
+    return b, wall, (l0, l1)
+
+
+def ours_from(binary, name, work, result_keys):
+    """One run of tabletop's side: CPU and wall time of the benchmark and the
+    counters named in result_keys as its result."""
+    b, wall, load = google_benchmark(binary, name, work)
+    return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"], "process_wall_s": wall,
+            "load": load, "result": {k: b[k] for k in result_keys}}
+
+
+def peer_from(cmd, prefix, result_keys, cpu_key="cpu_s", wall_key="wall_s"):
+    """One run of a peer script printing one JSON object: its CPU and wall
+    time and the fields named in result_keys as its result."""
+    out, wall, l0, l1 = run(cmd)
+    s = json.loads(out)
+    return {"cpu_s": s[cpu_key], "wall_s": s[wall_key], "process_wall_s": wall,
+            "load": (l0, l1), "result": {k: s.get(k) for k in result_keys},
+            "version": f"{prefix} {s['version']}"}
+
+
+def gpc_comparison(build, work, fixed):
+    """tabletop's Laplace GPC against scikit-learn's on the same 1000 cells,
+    70 x 70 grid and start."""
+    binary = os.path.join(build, "tabletop_bench_gpc")
+    data = os.path.join(work, "gpc.csv")
+    if not os.path.exists(data):
+        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    name = ("BM_GpcFitPredictLogisticFixed/iterations:5" if fixed
+            else "BM_GpcFitPredictLogistic/iterations:3")
+    peer_cmd = ["/usr/bin/python3", os.path.join(HERE, "bench_sklearn_gpc.py"),
+                data] + (["--fixed"] if fixed else [])
+
+    predictions = os.path.join(work, "gpc-predictions.txt")
+    peer_cmd += ["--compare", predictions]
+
+    def ours():
+        b, wall, load = google_benchmark(binary, name, work,
+                                         [f"--predictions-out={predictions}"])
+        return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"],
+                "process_wall_s": wall, "load": load,
+                "result": {"auc": b["auc"], "ell": b["ell"], "sf": b["sf"],
+                           "lml": b["lml"]},
+                "breakdown": {k: v for k, v in b.items()
+                              if k.startswith(("cpu_", "gflops_", "mentries"))
+                              and k not in ("cpu_time", "cpu_s")}}
+
+    def peer():
+        r = peer_from(peer_cmd, "scikit-learn",
+                      ("auc", "lml", "learned", "max_abs_probability_difference"),
+                      "total_cpu_s", "total_s")
+        r["result"].update(r["result"].pop("learned"))  # ell, sf
+        return r
+
+    def agree(a, b):
+        # The AUC to 1e-6, or where near-tied cells make the ranking depend on
+        # rounding (at fixed hyperparameters 239 cells lie within 1e-6 of 0.5),
+        # every probability to 1e-9; and the same optimum.
+        auc = abs(a["auc"] - b["auc"]) <= 1e-6
+        probs = b["max_abs_probability_difference"] <= 1e-9
+        opt = all(abs(a[k] - b[k]) <= 1e-3 * abs(b[k]) for k in ("ell", "sf"))
+        return (auc or probs) and opt, (f"AUC {a['auc']:.6f} / {b['auc']:.6f}, "
+                             f"ell {a['ell']:.4f} / {b['ell']:.4f}, "
+                             f"sf {a['sf']:.4f} / {b['sf']:.4f}, probabilities "
+                             f"within {b['max_abs_probability_difference']:.1e}")
+
+    what = "fixed" if fixed else "learned"
+    return {"name": f"gpc-{what}",
+            "task": f"GP classification, hyperparameters {what}: fit on 1000 "
+                    "cells + predict 4,900 (SE, logistic)",
+            "peer": "scikit-learn GaussianProcessClassifier",
+            "target": 8.0 if fixed else 10.0,
+            "ours": ours, "theirs": peer, "agree": agree,
+            "needs": ["sklearn"]}
+
+
+def icp_comparison(build, work):
+    """tabletop's plain ICP against Open3D's point-to-point ICP, the same
+    1000 points to the same 2000-point model from the same pose."""
+    binary = os.path.join(build, "tabletop_bench_registration")
+    data = os.path.join(work, "icp.txt")
+    if not os.path.exists(data):
+        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+
+    def ours():
+        b, wall, load = google_benchmark(binary, "BM_IcpIncludingIndex", work)
+        pose = [[b[f"pose{r}{c}"] for c in range(4)] for r in range(3)]
+        return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"],
+                "process_wall_s": wall, "load": load,
+                "result": {"rmse_mm": b["rmse_mm"], "pose": pose,
+                           "iterations": b["iterations"]}}
+
+    def peer():
+        return peer_from(["/usr/bin/python3",
+                          os.path.join(HERE, "bench_open3d.py"), "icp", data],
+                         "Open3D", ("rmse_mm", "pose"))
+
+    def agree(a, b):
+        rmse = abs(a["rmse_mm"] - b["rmse_mm"]) <= 1e-3 * b["rmse_mm"]
+        shift = max(abs(a["pose"][r][3] - b["pose"][r][3]) for r in range(3))
+        turn = max(abs(a["pose"][r][c] - b["pose"][r][c])
+                   for r in range(3) for c in range(3))
+        return rmse and shift < 1e-5 and turn < 1e-4, (
+            f"RMSE {a['rmse_mm']:.5f} / {b['rmse_mm']:.5f} mm, poses within "
+            f"{1000 * shift:.2g} mm and {turn:.2g} (rotation entries); "
+            f"tabletop: {a['iterations']:.0f} iterations")
+
+    return {"name": "icp", "peer": "Open3D registration_icp",
+            "task": "point-to-point ICP, 1000 points to a 2000-point model "
+                    "(k-d tree built inside)",
+            "target": 1.0, "ours": ours, "theirs": peer, "agree": agree,
+            "needs": ["open3d"]}
+
+
+def poisson_comparison(build, work):
+    """PCL's Poisson (tabletop's) against Open3D's, depth 7, the same oriented
+    points (a completed tea box)."""
+    binary = os.path.join(build, "tabletop_bench_shape")
+    data = os.path.join(work, "poisson.txt")
+    if not os.path.exists(data):
+        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    name = "BM_PoissonDepth7/object\\(0=box,1=mug\\):0/min_time:2.000"
+
+    def ours():
+        return ours_from(binary, name, work, ("faces", "points"))
+
+    def peer():
+        return peer_from(["/usr/bin/python3",
+                          os.path.join(HERE, "bench_open3d.py"), "poisson",
+                          data], "Open3D", ("faces", "points"))
+
+    def agree(a, b):
+        # Two implementations of screened Poisson (PCL's of PoissonRecon 6,
+        # Open3D's of a later one): the same input, comparable meshes, not
+        # the same bits.
+        return a["points"] == b["points"], (
+            f"same {a['points']:.0f} points; faces {a['faces']:.0f} / "
+            f"{b['faces']:.0f} (different implementations)")
+
+    return {"name": "poisson", "peer": "Open3D create_from_point_cloud_poisson",
+            "task": "screened Poisson, depth 7, 11,908 oriented points",
+            "target": 1.0, "ours": ours, "theirs": peer, "agree": agree,
+            "needs": ["open3d"]}
+
+
+def griddata_comparison(build, work, natural):
+    """tabletop's nearest / natural-neighbour height map against scipy's
+    griddata (nearest / linear) on the same 500 x 500 map."""
+    binary = os.path.join(build, "tabletop_bench_height")
+    data = os.path.join(work, "heights.txt")
+    if not os.path.exists(data):
+        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    name = ("BM_InterpolateWholeMap500/natural:" + ("1" if natural else "0")
+            + "/iterations:1")
+    method = "linear" if natural else "nearest"
+
+    def ours():
+        return ours_from(binary, name, work, ("coverage", "value_sum"))
+
+    def peer():
+        return peer_from(["/usr/bin/python3",
+                          os.path.join(HERE, "bench_scipy_griddata.py"), data,
+                          method], "scipy",
+                         ("coverage", "value_sum", "tied_queries",
+                          "value_sum_lowest_index"))
+
+    def agree(a, b):
+        detail = (f"coverage {a['coverage']:.4f} / {b['coverage']:.4f}, "
+                  f"sum of heights {a['value_sum']:.6g} / {b['value_sum']:.6g}")
+        if natural:
+            return True, detail + " (natural neighbour vs linear: different methods)"
+        # Equidistant sites are common on a lattice: scipy picks any of them,
+        # tabletop the lowest site index. Under tabletop's rule the sums agree.
+        lowest = b["value_sum_lowest_index"]
+        same = abs(a["value_sum"] - lowest) <= 1e-9 * abs(lowest)
+        return same and a["coverage"] == b["coverage"], (
+            detail + f"; {b['tied_queries']} queries have tied nearest sites, "
+            f"with ties to the lowest index scipy's sum is {lowest:.6g}")
+
+    return {"name": "heightmap-" + ("natural" if natural else "nearest"),
+            "peer": f"scipy griddata ({method})",
+            "task": "the whole 500 x 500 map from its observed cells by "
+                    + ("natural-neighbour" if natural else "nearest-neighbour")
+                    + " interpolation",
+            "target": 1.0, "ours": ours, "theirs": peer, "agree": agree,
+            "needs": ["scipy"]}
+
+
+COMPARISONS = {
+    "gpc-learned": lambda build, work: gpc_comparison(build, work, False),
+    "gpc-fixed": lambda build, work: gpc_comparison(build, work, True),
+    "icp": icp_comparison,
+    "poisson": poisson_comparison,
+    "heightmap-nearest": lambda build, work: griddata_comparison(build, work, False),
+    "heightmap-natural": lambda build, work: griddata_comparison(build, work, True),
+}
+
+
+def missing_modules(names):
+    """The Python modules among names that /usr/bin/python3 cannot import."""
+    missing = []
+    for name in names:
+        proc = subprocess.run(["/usr/bin/python3", "-c", f"import {name}"],
+                              capture_output=True, check=False)
+        if proc.returncode != 0:
+            missing.append(name)
+    return missing
+
+
+def measure(comparison, repeat):
+    """Interleaved repetitions: ours, theirs, ours, theirs, ..."""
+    rows = {"ours": [], "theirs": []}
+    for _ in range(repeat):
+        rows["ours"].append(comparison["ours"]())
+        rows["theirs"].append(comparison["theirs"]())
+    return rows
+
+
+def summarise(comparison, rows):
+    """Medians, the ratio and agreement of one comparison."""
+    ours = statistics.median(r["cpu_s"] for r in rows["ours"])
+    theirs = statistics.median(r["cpu_s"] for r in rows["theirs"])
+    ok, detail = comparison["agree"](rows["ours"][-1]["result"],
+                                     rows["theirs"][-1]["result"])
+    loads = [x for side in rows.values() for r in side for x in r["load"]]
+    return {"name": comparison["name"], "task": comparison["task"],
+            "peer": rows["theirs"][-1].get("version", comparison["peer"]),
+            "ours_cpu_s": ours, "theirs_cpu_s": theirs,
+            "ours_wall_s": statistics.median(r["wall_s"] for r in rows["ours"]),
+            "theirs_wall_s": statistics.median(r["wall_s"]
+                                               for r in rows["theirs"]),
+            "ratio": theirs / ours, "target": comparison.get("target"),
+            "agree": ok, "agreement": detail,
+            "load_min": min(loads), "load_max": max(loads)}
+
+
+def markdown(summary, meta):
+    """bench.md."""
+    lines = [f"# tabletop against its peers ({meta['date']})", "",
+             f"Machine: {meta['machine']}, {meta['cpus']} CPUs; one thread "
+             f"per process; {meta['repeat']} interleaved repetitions; median "
+             "CPU time of the timed region (wall time beside it); ratio = "
+             "peer CPU / tabletop CPU (above 1: tabletop is faster).", "",
+             "| comparison | peer | tabletop CPU [s] | peer CPU [s] | ratio "
+             "| target | tabletop wall [s] | peer wall [s] | same result | "
+             "load (1 min) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for s in summary:
+        if "skipped" in s:
+            lines.append(f"| {s['name']} | {s['peer']} | | | | | | | "
+                         f"skipped: {s['skipped']} | |")
+            continue
+        target = f">= {s['target']:g}x" if s.get("target") else ""
+        met = "" if not s.get("target") else (
+            " (met)" if s["ratio"] >= s["target"] else " (not met)")
+        lines.append(
+            f"| {s['name']} | {s['peer']} | {s['ours_cpu_s']:.3f} | "
+            f"{s['theirs_cpu_s']:.3f} | {s['ratio']:.2f}x{met} | {target} | "
+            f"{s['ours_wall_s']:.3f} | {s['theirs_wall_s']:.3f} | "
+            f"{'yes' if s['agree'] else 'NO'}: {s['agreement']} | "
+            f"{s['load_min']:.1f}-{s['load_max']:.1f} |")
+    lines.append("")
+    for s in summary:
+        if s.get("breakdown"):
+            lines += [f"## {s['name']}: where tabletop's time goes (last "
+                      "repetition, thread CPU seconds and rates)", "",
+                      "| part | value |", "|---|---|"]
+            lines += [f"| {k} | {v:.4g} |" for k, v in s["breakdown"].items()]
+            lines.append("")
+    return "\n".join(lines)
+
+
+def parse_args(argv):
+    """Command-line arguments."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", required=True, help="tabletop build folder")
+    parser.add_argument("--out", required=True, help="output folder")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--only", default="",
+                        help="comma-separated comparisons (default: all of "
+                        + ", ".join(COMPARISONS) + ")")
+    args = parser.parse_args(argv)
+    if args.repeat < 1:
+        parser.error(f"--repeat must be at least 1, got {args.repeat}")
+    names = [n for n in args.only.split(",") if n] or list(COMPARISONS)
+    unknown = [n for n in names if n not in COMPARISONS]
+    if unknown:
+        parser.error(f"--only: unknown comparison '{unknown[0]}' (one of: "
+                     + ", ".join(COMPARISONS) + ")")
+    args.names = names
+    return args
+
+
+def main(argv):
+    """Entry point; returns the exit status."""
+    args = parse_args(argv)
+    meta = {"date": datetime.datetime.now().isoformat(timespec="seconds"),
+            "machine": platform.processor() or platform.machine(),
+            "cpus": os.cpu_count(), "repeat": args.repeat}
+    summary, raw = [], {}
+    with tempfile.TemporaryDirectory() as work:
+        for name in args.names:
+            comparison = COMPARISONS[name](args.build, work)
+            missing = missing_modules(comparison.get("needs", []))
+            if missing:
+                summary.append({"name": name, "peer": comparison["peer"],
+                                "skipped": "Python module " + missing[0]
+                                + " is not installed (scripts/setup "
+                                "--bench installs it)"})
+                continue
+            print(f"bench: {name} ({args.repeat} x tabletop and "
+                  f"{comparison['peer']}, interleaved)", flush=True)
+            try:
+                rows = measure(comparison, args.repeat)
+            except BenchError as error:
+                print(f"bench: {name}: {error}", file=sys.stderr)
+                return 2
+            s = summarise(comparison, rows)
+            s["breakdown"] = dict(rows["ours"][-1].get("breakdown", {}))
+            parts = [v for k, v in s["breakdown"].items()
+                     if k.startswith("cpu_") and k.endswith("_s")]
+            if parts:  # Ceres, the AUC, the benchmark's own bookkeeping
+                s["breakdown"]["cpu_outside_these_parts_s"] = (
+                    rows["ours"][-1]["cpu_s"] - sum(parts))
+            summary.append(s)
+            raw[name] = rows
+            print(f"bench: {name}: tabletop {s['ours_cpu_s']:.3f} s, peer "
+                  f"{s['theirs_cpu_s']:.3f} s CPU: {s['ratio']:.2f}x",
+                  flush=True)
+    os.makedirs(args.out, exist_ok=True)
+    tmp = os.path.join(args.out, ".bench.json.tmp")
+    with open(tmp, "w", encoding="utf-8") as stream:
+        json.dump({"meta": meta, "summary": summary, "runs": raw}, stream,
+                  indent=2, default=list)
+    os.replace(tmp, os.path.join(args.out, "bench.json"))
+    tmp = os.path.join(args.out, ".bench.md.tmp")
+    with open(tmp, "w", encoding="utf-8") as stream:
+        stream.write(markdown(summary, meta) + "\n")
+    os.replace(tmp, os.path.join(args.out, "bench.md"))
+    print(f"bench: wrote {args.out}/bench.md and bench.json")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

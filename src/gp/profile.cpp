@@ -1,0 +1,34 @@
+#include "tabletop/gp/profile.hpp"
+
+#include <ctime>
+
+namespace tabletop::gp {
+namespace {
+
+thread_local LaplaceProfile* sink = nullptr;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+LaplaceProfile* set_laplace_profile(LaplaceProfile* s) {
+  LaplaceProfile* previous = sink;
+  sink = s;
+  return previous;
+}
+
+LaplaceProfile* laplace_profile() { return sink; }
+
+ProfileTimer::ProfileTimer(double LaplaceProfile::*slot) : sink_(sink), slot_(slot) {
+  if (sink_) start_ = thread_cpu_seconds();
+}
+
+ProfileTimer::~ProfileTimer() {
+  if (sink_) sink_->*slot_ += thread_cpu_seconds() - start_;
+}
+
+}  // namespace tabletop::gp

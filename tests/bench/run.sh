@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# scripts/bench.py as scripts/bench runs it, on its two cheapest comparisons (the height map's
+# nearest neighbour against scipy's griddata, ICP against Open3D, which is skipped with its reason
+# where Open3D is not installed), and its refusals of bad arguments.
+#   tests/bench/run.sh BUILD_DIR
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+/usr/bin/python3 "$root/scripts/bench.py" --build "$build" --out "$work/out" --repeat 1 \
+  --only heightmap-nearest,icp > "$work/log" 2>&1 || { cat "$work/log"; fail "bench.py failed"; }
+md="$work/out/bench.md"
+[ -f "$md" ] && [ -f "$work/out/bench.json" ] || fail "no bench.md / bench.json"
+# Both sides ran and gave the same map (under tabletop's tie rule).
+grep -q "^| heightmap-nearest | scipy .* | yes: coverage 1.0000 / 1.0000" "$md" ||
+  { cat "$md"; fail "heightmap-nearest row missing or the results disagree"; }
+if /usr/bin/python3 -c "import open3d" 2>/dev/null; then
+  grep -q "^| icp | Open3D .* | yes: RMSE" "$md" || { cat "$md"; fail "icp row"; }
+else
+  grep -q "^| icp | .*skipped: Python module open3d is not installed" "$md" ||
+    { cat "$md"; fail "icp not reported as skipped"; }
+fi
+/usr/bin/python3 -c "
+import json, sys
+j = json.load(open('$work/out/bench.json'))
+s = {r['name']: r for r in j['summary']}
+r = s['heightmap-nearest']
+assert r['ours_cpu_s'] > 0 and r['theirs_cpu_s'] > 0, r
+assert abs(r['ratio'] - r['theirs_cpu_s'] / r['ours_cpu_s']) < 1e-12, r
+assert len(j['runs']['heightmap-nearest']['ours']) == 1, j['runs']
+" || fail "bench.json"
+
+# Bad arguments: an error naming the argument and its value, exit status 2, nothing written.
+check_refusal() {  # ARGS EXPECTED_MESSAGE
+  set +e
+  /usr/bin/python3 "$root/scripts/bench.py" --build "$build" --out "$work/bad" $1 \
+    > "$work/bad.log" 2>&1
+  local status=$?
+  set -e
+  [ "$status" = 2 ] || fail "'$1' exited $status, not 2"
+  [ ! -e "$work/bad" ] || fail "'$1' wrote $work/bad"
+  grep -q "$2" "$work/bad.log" || { cat "$work/bad.log"; fail "'$1': no '$2'"; }
+}
+check_refusal "--only bogus" "unknown comparison 'bogus'"
+check_refusal "--repeat 0" "repeat must be at least 1, got 0"
+echo "bench: ok"
