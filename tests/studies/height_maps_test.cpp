@@ -140,21 +140,21 @@ TEST(HeightMapsRecorded, ScoresHeldOutCellsOfTheStereoMugScene) {
   }
 }
 
-// A 2000 x 2000 map (in grid.resolutions' documented range) needs at least 60 GiB per trial for
-// the subset GP's prediction of every cell: refused before anything runs, naming the key; the
-// quick scale's lower bound is in the log line.
+// A 2000 x 2000 map (in grid.resolutions' documented range) needs at least 18 GiB per trial for
+// the dense voxel block of its 800 voxels per column; three jobs need 54 GiB: refused before
+// anything runs, naming the key; the quick scale's lower bound is in the log line.
 TEST(HeightMapsMemory, AnImpossibleRunIsRefusedWithItsLowerBound) {
   const fs::path dir = fresh_dir("height_memory_" + std::to_string(::getpid()));
   const fs::path cfg = dir / "big.yaml";
   write_text(cfg, "study: height-maps\nscenes: 1\ngrid:\n  resolutions: [2000]\n");
-  const CliResult r =
-      run_tabletop({"run", cfg.string(), "--out", (dir / "out").string(), "-q"}, dir / "io");
+  const CliResult r = run_tabletop(
+      {"run", cfg.string(), "--out", (dir / "out").string(), "-q", "--jobs", "3"}, dir / "io");
   EXPECT_EQ(r.status, 2);
   const std::string head =
       "tabletop: error: " + cfg.string() +
-      ":4: grid.resolutions: the estimated peak memory, 60.0 GiB per trial x 1 job(s) (at least: "
-      "4000000 cells, GP prediction from 1000 samples; the compact GP's sparse factor comes on "
-      "top), exceeds this machine's ";
+      ":4: grid.resolutions: the estimated peak memory, 18.2 GiB per trial x 3 job(s) (at least: "
+      "4000000 cells, 800 voxels per column; the compact GP's sparse factor comes on top), "
+      "exceeds this machine's ";
   EXPECT_EQ(r.err.rfind(head, 0), 0u) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

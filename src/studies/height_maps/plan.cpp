@@ -319,7 +319,11 @@ harness::MemoryEstimate trial_memory(const Options& o, double cells, double quer
   const double column = std::ceil(o.votes.max_height_m / cell_m);
   const double voxel_phase = voxels ? 6.0 * cells * column : 0.0;
   const double n = std::min(cells, static_cast<double>(o.gp.free_samples + o.gp.occupied_samples));
-  const double gp_phase = 8.0 * (2.0 * n * queries + 7.0 * n * n);
+  // The predictors hold an n x block cross-covariance (and two working copies) of at most 4096
+  // query cells at a time (the sparse GPs' blocks; the exact GP's are 1024), and mean and
+  // variance of every query.
+  const double block = std::min(queries, 4096.0);
+  const double gp_phase = 8.0 * (3.0 * n * block + 7.0 * n * n + 2.0 * queries);
   const double maps = 10.0 * 8.0 * cells;
   const bool voxels_lead = voxel_phase > gp_phase;
   return {std::max(voxel_phase, gp_phase) + maps, key,
