@@ -20,6 +20,7 @@ const harness::Labels& labels() {
       {"stc", "STC (circumnavigation)"},
       {"og", "occupancy grid"},
       {"gp SE", "GP (SE)"},
+      {"gp SEARD", "GP (SEARD)"},
       {"gp", "GP"},
       {"panel", "map"},
       {"strategy", "strategy"},
