@@ -168,7 +168,7 @@ TEST(GridGpTest, FitcEvidenceOfStepDataFallsToTheExactGpsAsInducingInputsAreAdde
   const VectorXd lx = VectorXd::LinSpaced(nx, 0.0, 0.39), ly = VectorXd::LinSpaced(ny, 0.0, 0.05);
   std::vector<std::size_t> cells;
   VectorXd xs(nx * ny), ys(nx * ny), y(nx * ny);
-  std::mt19937 gen(5);
+  std::mt19937 gen(5);  // deliberate-seed: a fixed sample
   std::normal_distribution<double> noise(0.0, 0.002);
   for (int v = 0; v < ny; ++v)
     for (int w = 0; w < nx; ++w) {

@@ -111,7 +111,7 @@ TEST(Regression, OracleInterpolatesNoiseFreeDrawsFromTheKernel) {
 // The prediction runs over blocks of test points (1024 at a time): across block edges and in a
 // short last block it equals the whole-matrix formulas (alg. 2.1 lines 4-6) written out here.
 TEST(Regression, BlockedPredictionEqualsTheWholeMatrixFormulas) {
-  Rng rng(21);
+  Rng rng(21);  // deliberate-seed: a fixed sample
   const int n = 40, m = 2 * 1024 + 77;
   Eigen::MatrixXd x(n, 2), xs(m, 2);
   Eigen::VectorXd y(n);
