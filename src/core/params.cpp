@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -542,11 +543,28 @@ void Params::fail(const std::string& key, const std::string& problem) const {
 }
 
 std::string Params::to_yaml(const ParamSchema& schema) const {
-  // Build nested maps in declaration order, then emit.
+  // Keys in declaration order, except that a group's keys are emitted together where its first
+  // key is declared (a group declared in two places must not become two maps of one name):
+  // each key sorts by the declaration index of the first key of each of its enclosing groups.
+  std::map<std::string, std::size_t> first;  // group path (and key) -> first declaration index
+  std::vector<std::pair<std::vector<std::size_t>, const ParamSpec*>> ordered;
+  for (const auto& spec : schema.specs()) {
+    std::vector<std::size_t> rank;
+    for (std::size_t dot = 0;; ++dot) {
+      dot = spec.key.find('.', dot);
+      const std::string prefix = spec.key.substr(0, dot);
+      rank.push_back(first.emplace(prefix, first.size()).first->second);
+      if (dot == std::string::npos) break;
+    }
+    ordered.emplace_back(std::move(rank), &spec);
+  }
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   YAML::Emitter out;
   out << YAML::BeginMap;
   std::vector<std::string> open;  // currently open section path components
-  for (const auto& spec : schema.specs()) {
+  for (const auto& [rank, spec_ptr] : ordered) {
+    const ParamSpec& spec = *spec_ptr;
     // A key that does not apply (its only_if condition is false) is left out, so the resolved
     // config reads back under the same strict rules.
     if (!spec.active_if_key.empty() && format_value(at(spec.active_if_key)) != spec.active_if_value)

@@ -269,6 +269,23 @@ TEST(ParamsTest, EmptyListIsTheValueOfAListWhoseDefaultIsEmpty) {
   EXPECT_TRUE(read(written).get_string_list("only").empty());
 }
 
+// A group whose keys are declared in two places (shape-context's patches.*, around
+// shape_context.*) is written as one map where its first key is declared: written twice, the
+// resolved config would not read back ("patches: is set twice").
+TEST(ParamsTest, AGroupDeclaredInTwoPlacesIsWrittenOnce) {
+  ParamSchema s;
+  s.add_int("patches.count", 1, 0, 10, "a");
+  s.add_int("context.bins", 2, 0, 10, "b");
+  s.add_int("patches.size", 3, 0, 10, "c");
+  s.add_int("seed", 4, 0, 10, "d");
+  const auto read = [&](const std::string& yaml) {
+    return resolve_params_text(s, yaml, "test.yaml", {});
+  };
+  const std::string written = read("patches:\n  size: 7\n").to_yaml(s);
+  EXPECT_EQ(written, "patches:\n  count: 1\n  size: 7\ncontext:\n  bins: 2\nseed: 4\n");
+  EXPECT_EQ(read(written).get_int("patches.size"), 7);
+}
+
 TEST(ParamsTest, DuplicateListElementIsAnError) {
   EXPECT_EQ(config_error("gp:\n  kernels: [SE, NN, SE]\n"),
             "test.yaml:2: gp.kernels: 'SE' is listed twice");

@@ -35,7 +35,7 @@ const harness::Labels& labels() {
       {"h_trained", "h (trained objects)"},
       {"h_untrained", "h (new objects)"},
       {"h_per_point", "h per point"},
-      {"deviation", "deviation [px]"}};
+      {"deviation", "deviation (share of the image diagonal)"}};
   return table;
 }
 
