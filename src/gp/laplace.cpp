@@ -175,21 +175,6 @@ bool find_mode(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmS
   return true;
 }
 
-// find_mode, its time outside the factorisations counted as mode_other_s.
-bool find_mode_timed(const MatrixXd& k, const VectorXd& y, Likelihood lik, const WarmStart* warm,
-                     const LaplaceOptions& options, LaplaceFit& fit, LikTerms& t, double& psi,
-                     MatrixXd& l) {
-  LaplaceProfile* p = laplace_profile();
-  const double factor_before = p ? p->factor_s : 0.0;
-  bool ok = false;
-  {
-    ProfileTimer timer(&LaplaceProfile::mode_other_s);
-    ok = find_mode(k, y, lik, warm, options, fit, t, psi, l);
-  }
-  if (p) p->mode_other_s -= p->factor_s - factor_before;
-  return ok;
-}
-
 }  // namespace
 
 LaplaceFit laplace_fit_gram(const MatrixXd& k, const VectorXd& y, Likelihood lik,
@@ -200,7 +185,8 @@ LaplaceFit laplace_fit_gram(const MatrixXd& k, const VectorXd& y, Likelihood lik
   LikTerms t;
   double psi = 0;
   MatrixXd l;
-  find_mode_timed(k, y, lik, warm, options, fit, t, psi, l);
+  const ProfileTimer timer(&LaplaceProfile::mode_other_s);  // factorisations count apart
+  find_mode(k, y, lik, warm, options, fit, t, psi, l);
   return fit;
 }
 
@@ -222,7 +208,12 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   LikTerms t;
   double psi = 0;
   MatrixXd l;
-  if (!find_mode_timed(k, y, lik, warm, options, fit, t, psi, l) || !with_gradient) return fit;
+  bool found = false;
+  {
+    const ProfileTimer timer(&LaplaceProfile::mode_other_s);  // factorisations count apart
+    found = find_mode(k, y, lik, warm, options, fit, t, psi, l);
+  }
+  if (!found || !with_gradient) return fit;
   ProfileTimer timer(&LaplaceProfile::gradient_s);
   if (LaplaceProfile* p = laplace_profile()) ++p->inverses;
   const VectorXd& a = fit.alpha;
@@ -254,21 +245,20 @@ LaplaceFit laplace_fit(const Kernel& kernel, const MatrixXd& x, const VectorXd& 
   return fit;
 }
 
-namespace {
-
-LaplacePrediction predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
-                          const MatrixXd& x_star, Likelihood lik) {
+LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
+                                  const MatrixXd& x_star, Likelihood lik) {
+  const ProfileTimer timer(&LaplaceProfile::predict_other_s);  // kernel and solve count apart
   LaplacePrediction p;
   MatrixXd ks;  // n x m
   {
-    ProfileTimer timer(&LaplaceProfile::predict_kernel_s);
+    const ProfileTimer kernel_timer(&LaplaceProfile::predict_kernel_s);
     ks = kernel.cross(x, x_star);
     if (LaplaceProfile* prof = laplace_profile()) prof->kernel_entries += ks.size();
   }
   p.mean = ks.transpose() * fit.dlogp;
   MatrixXd v = fit.sqrt_w.asDiagonal() * ks;
   {
-    ProfileTimer solve_timer(&LaplaceProfile::predict_solve_s);
+    const ProfileTimer solve_timer(&LaplaceProfile::predict_solve_s);
     solve_lower(fit.chol_b, v);
     if (LaplaceProfile* prof = laplace_profile()) prof->solved_columns += v.cols();
   }
@@ -292,21 +282,6 @@ LaplacePrediction predict(const Kernel& kernel, const MatrixXd& x, const Laplace
       p.probability(i) = std::clamp(sum, 0.0, 1.0);
     }
   }
-  return p;
-}
-
-}  // namespace
-
-LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const LaplaceFit& fit,
-                                  const MatrixXd& x_star, Likelihood lik) {
-  LaplaceProfile* prof = laplace_profile();
-  const double parts_before = prof ? prof->predict_kernel_s + prof->predict_solve_s : 0.0;
-  LaplacePrediction p;
-  {
-    ProfileTimer timer(&LaplaceProfile::predict_other_s);
-    p = predict(kernel, x, fit, x_star, lik);
-  }
-  if (prof) prof->predict_other_s -= prof->predict_kernel_s + prof->predict_solve_s - parts_before;
   return p;
 }
 

@@ -6,6 +6,7 @@ namespace tabletop::gp {
 namespace {
 
 thread_local LaplaceProfile* sink = nullptr;
+thread_local ProfileTimer* innermost = nullptr;  // the running timer nested deepest
 
 double thread_cpu_seconds() {
   timespec ts{};
@@ -24,11 +25,18 @@ LaplaceProfile* set_laplace_profile(LaplaceProfile* s) {
 LaplaceProfile* laplace_profile() { return sink; }
 
 ProfileTimer::ProfileTimer(double LaplaceProfile::*slot) : sink_(sink), slot_(slot) {
-  if (sink_) start_ = thread_cpu_seconds();
+  if (!sink_) return;
+  parent_ = innermost;
+  innermost = this;
+  start_ = thread_cpu_seconds();
 }
 
 ProfileTimer::~ProfileTimer() {
-  if (sink_) sink_->*slot_ += thread_cpu_seconds() - start_;
+  if (!sink_) return;
+  const double elapsed = thread_cpu_seconds() - start_;
+  sink_->*slot_ += elapsed - nested_;
+  if (parent_) parent_->nested_ += elapsed;
+  innermost = parent_;
 }
 
 }  // namespace tabletop::gp

@@ -24,7 +24,9 @@ struct LaplaceProfile {
 LaplaceProfile* set_laplace_profile(LaplaceProfile* sink);
 LaplaceProfile* laplace_profile();
 
-/// Adds the thread CPU time of its lifetime to `*slot` when a sink is set.
+/// Adds the thread CPU time of its lifetime to `*slot` when a sink is set, less the time of the
+/// timers nested inside it (each part counts its own time only; nested parts are not counted
+/// twice).
 class ProfileTimer {
  public:
   explicit ProfileTimer(double LaplaceProfile::*slot);
@@ -35,7 +37,8 @@ class ProfileTimer {
  private:
   LaplaceProfile* sink_;
   double LaplaceProfile::*slot_;
-  double start_ = 0;
+  ProfileTimer* parent_ = nullptr;  // the enclosing timer, if any
+  double start_ = 0, nested_ = 0;   // nested_: the time of the timers inside this one
 };
 
 }  // namespace tabletop::gp
