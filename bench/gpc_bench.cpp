@@ -2,7 +2,8 @@
 // grid from 1000 training cells (200 occupied, 800 free), the thesis's largest setting.
 // `--blas-threads=N` lets that one fit use N cores (trials of a study run one BLAS thread each).
 // `--export-data=FILE` also writes the data set for scripts/bench_sklearn_gpc.py, so that
-// scripts/bench-gpc times scikit-learn on exactly the same cells, kernel and start.
+// scripts/bench times scikit-learn on exactly the same cells, kernel and start, and
+// `--predictions-out=FILE` the test cells' probabilities it compares with scikit-learn's.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -116,6 +117,7 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik, bool learn) {
   double auc_value = 0, ell = 0, sf = 0, lml = 0, fit_s = 0, predict_s = 0;
   int evaluations = 0, newton = 0;
   gp::LaplaceProfile profile;
+  std::vector<double> p;  // the last repetition's probabilities
   for (auto _ : state) {
     profile = {};
     gp::set_laplace_profile(&profile);
@@ -134,17 +136,17 @@ void fit_predict(benchmark::State& state, gp::Likelihood lik, bool learn) {
     evaluations = report.evaluations;
     newton = report.newton_iterations;
     benchmark::DoNotOptimize(pred.probability.data());
-    std::vector<double> p(pred.probability.data(),
-                          pred.probability.data() + pred.probability.size());
-    auc_value = auc(p, d.truth);
-    if (!predictions_path().empty()) {  // the peer compares its probabilities with these
-      std::ofstream out = tabletop::bench::open_export(predictions_path(), "gpc_bench");
-      for (double v : p) out << v << "\n";
-    }
+    p.assign(pred.probability.data(), pred.probability.data() + pred.probability.size());
     ell = std::exp(gpc.kernel().params()(0));
     sf = std::exp(gpc.kernel().params()(1));
     lml = report.final_lml;
     gp::set_laplace_profile(nullptr);
+  }
+  // Scoring and writing the probabilities are not part of the timed work.
+  auc_value = auc(p, d.truth);
+  if (!predictions_path().empty()) {
+    std::ofstream out = tabletop::bench::open_export(predictions_path(), "gpc_bench");
+    for (double v : p) out << v << "\n";
   }
   report_profile(state, profile, static_cast<double>(d.x.rows()));
   state.counters["auc"] = auc_value;

@@ -5,9 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
-#include <iostream>
 #include <string>
 
 #include "tabletop/core/rng.hpp"

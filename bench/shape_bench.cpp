@@ -4,9 +4,7 @@
 // as the study's default view sees them. Target: under 1 s per view on this machine.
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <fstream>
-#include <iostream>
 #include <string>
 
 #include "tabletop/core/rng.hpp"
