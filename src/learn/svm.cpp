@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace tabletop::learn {
 namespace {
@@ -29,6 +30,14 @@ std::vector<svm_node> nodes(const Eigen::VectorXd& x) {
   return v;
 }
 
+// Points libsvm's problem at the rows and labels (once they are all in place).
+void link_problem(Problem& p) {
+  for (auto& r : p.rows) p.pointers.push_back(r.data());
+  p.prob.l = static_cast<int>(p.rows.size());
+  p.prob.y = p.y.data();
+  p.prob.x = p.pointers.data();
+}
+
 std::unique_ptr<Problem> make_problem(const Eigen::MatrixXd& x, const std::vector<int>& labels,
                                       const char* who) {
   if (x.rows() == 0) throw std::invalid_argument(std::string(who) + ": no samples");
@@ -49,10 +58,7 @@ std::unique_ptr<Problem> make_problem(const Eigen::MatrixXd& x, const std::vecto
   }
   if (!zero || !one)
     throw std::invalid_argument(std::string(who) + ": needs samples of both classes");
-  for (auto& r : p->rows) p->pointers.push_back(r.data());
-  p->prob.l = static_cast<int>(x.rows());
-  p->prob.y = p->y.data();
-  p->prob.x = p->pointers.data();
+  link_problem(*p);
   return p;
 }
 
@@ -103,11 +109,8 @@ std::unique_ptr<Problem> precomputed_problem(const Problem& p, const Eigen::Matr
       row[static_cast<std::size_t>(j) + 1] = {static_cast<int>(j) + 1, std::exp(-gamma * d(i, j))};
     row.back() = {-1, 0.0};
   }
-  for (auto& r : q->rows) q->pointers.push_back(r.data());
   q->y = p.y;
-  q->prob.l = p.prob.l;
-  q->prob.y = q->y.data();
-  q->prob.x = q->pointers.data();
+  link_problem(*q);
   return q;
 }
 
@@ -218,23 +221,21 @@ SvmGridResult grid_search_svm(const Eigen::MatrixXd& x, const std::vector<int>& 
     const auto pre = precompute ? precomputed_problem(*problem, d, gamma) : nullptr;
     const svm_problem& prob = pre ? pre->prob : problem->prob;
     for (std::size_t ic = 0; ic < nc; ++ic) {
-      const double c = std::exp2(params.log2_c[ic]);
-      check(problem->prob, make_param(c, gamma, false, 1e-3, 100), "grid_search_svm");
-      svm_parameter param = make_param(c, gamma, false, 1e-3, 100);
+      svm_parameter param = make_param(std::exp2(params.log2_c[ic]), gamma, false, 1e-3, 100);
+      check(problem->prob, param, "grid_search_svm");  // C and gamma, as the RBF they stand for
       if (pre) param.kernel_type = PRECOMPUTED;
       std::srand(static_cast<unsigned>(params.seed));  // deliberate-seed: libsvm draws from rand()
       svm_cross_validation(&prob, &param, params.folds, target.data());
       int right = 0;
       for (std::size_t i = 0; i < target.size(); ++i) right += target[i] == problem->y[i];
-      grid[ic * ng + ig] = {c, gamma, static_cast<double>(right) / target.size()};
+      grid[ic * ng + ig] = {param.C, gamma, static_cast<double>(right) / target.size()};
     }
   }
   SvmGridResult out;
-  for (const SvmGridPoint& g : grid) {
-    out.grid.push_back(g);
-    if (out.grid.size() == 1 || g.accuracy > out.accuracy)
+  out.grid = std::move(grid);
+  for (const SvmGridPoint& g : out.grid)
+    if (&g == &out.grid.front() || g.accuracy > out.accuracy)
       out.c = g.c, out.gamma = g.gamma, out.accuracy = g.accuracy;
-  }
   return out;
 }
 
