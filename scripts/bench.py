@@ -36,10 +36,10 @@ class BenchError(Exception):
     """A run that failed or printed no result."""
 
 
-def run(cmd, env_extra=None):
+def run(cmd):
     """Runs cmd with one thread; returns (stdout, wall seconds, load before,
     load after)."""
-    env = dict(os.environ, **ONE_THREAD, **(env_extra or {}))
+    env = dict(os.environ, **ONE_THREAD)
     load0 = os.getloadavg()[0]
     start = datetime.datetime.now()
     proc = subprocess.run(cmd, env=env, capture_output=True, text=True,
@@ -71,12 +71,35 @@ def google_benchmark(binary, name, work, extra=()):
     return b, wall, (l0, l1)
 
 
-def ours_from(binary, name, work, result_keys):
-    """One run of tabletop's side: CPU and wall time of the benchmark and the
-    counters named in result_keys as its result."""
-    b, wall, load = google_benchmark(binary, name, work)
+def exported(binary, work, filename):
+    """The benchmark's input as its --export-data writes it (once per run)."""
+    path = os.path.join(work, filename)
+    if not os.path.exists(path):
+        run([binary, f"--export-data={path}", "--benchmark_filter=NONE"])
+    return path
+
+
+def peer_script(script, *args):
+    """The command line of one of scripts/'s peer scripts."""
+    return ["/usr/bin/python3", os.path.join(HERE, script), *args]
+
+
+def ours_from(binary, name, work, result_keys, extra=()):
+    """One run of tabletop's side: CPU and wall time of the benchmark, the
+    counters named in result_keys as its result, and, where the benchmark
+    reports where its time goes (cpu_<part>_s counters, rates), that
+    breakdown with the time outside those parts."""
+    b, wall, load = google_benchmark(binary, name, work, extra)
+    breakdown = {k: v for k, v in b.items()
+                 if k.startswith(("cpu_", "gflops_", "mentries"))
+                 and k not in ("cpu_time", "cpu_s")}
+    parts = [v for k, v in breakdown.items()
+             if k.startswith("cpu_") and k.endswith("_s")]
+    if parts:  # Ceres, the benchmark's own bookkeeping
+        breakdown["cpu_outside_these_parts_s"] = b["cpu_s"] - sum(parts)
     return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"], "process_wall_s": wall,
-            "load": load, "result": {k: b[k] for k in result_keys}}
+            "load": load, "result": {k: b[k] for k in result_keys},
+            "breakdown": breakdown}
 
 
 def peer_from(cmd, prefix, result_keys, cpu_key="cpu_s", wall_key="wall_s"):
@@ -93,27 +116,16 @@ def gpc_comparison(build, work, fixed):
     """tabletop's Laplace GPC against scikit-learn's on the same 1000 cells,
     70 x 70 grid and start."""
     binary = os.path.join(build, "tabletop_bench_gpc")
-    data = os.path.join(work, "gpc.csv")
-    if not os.path.exists(data):
-        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    data = exported(binary, work, "gpc.csv")
     name = ("BM_GpcFitPredictLogisticFixed/iterations:5" if fixed
             else "BM_GpcFitPredictLogistic/iterations:3")
-    peer_cmd = ["/usr/bin/python3", os.path.join(HERE, "bench_sklearn_gpc.py"),
-                data] + (["--fixed"] if fixed else [])
-
     predictions = os.path.join(work, "gpc-predictions.txt")
-    peer_cmd += ["--compare", predictions]
+    peer_cmd = peer_script("bench_sklearn_gpc.py", data, "--compare",
+                           predictions, *(["--fixed"] if fixed else []))
 
     def ours():
-        b, wall, load = google_benchmark(binary, name, work,
-                                         [f"--predictions-out={predictions}"])
-        return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"],
-                "process_wall_s": wall, "load": load,
-                "result": {"auc": b["auc"], "ell": b["ell"], "sf": b["sf"],
-                           "lml": b["lml"]},
-                "breakdown": {k: v for k, v in b.items()
-                              if k.startswith(("cpu_", "gflops_", "mentries"))
-                              and k not in ("cpu_time", "cpu_s")}}
+        return ours_from(binary, name, work, ("auc", "ell", "sf", "lml"),
+                         [f"--predictions-out={predictions}"])
 
     def peer():
         r = peer_from(peer_cmd, "scikit-learn",
@@ -148,22 +160,19 @@ def icp_comparison(build, work):
     """tabletop's plain ICP against Open3D's point-to-point ICP, the same
     1000 points to the same 2000-point model from the same pose."""
     binary = os.path.join(build, "tabletop_bench_registration")
-    data = os.path.join(work, "icp.txt")
-    if not os.path.exists(data):
-        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    data = exported(binary, work, "icp.txt")
+    pose_keys = [f"pose{r}{c}" for r in range(3) for c in range(4)]
 
     def ours():
-        b, wall, load = google_benchmark(binary, "BM_IcpIncludingIndex", work)
-        pose = [[b[f"pose{r}{c}"] for c in range(4)] for r in range(3)]
-        return {"cpu_s": b["cpu_s"], "wall_s": b["wall_s"],
-                "process_wall_s": wall, "load": load,
-                "result": {"rmse_mm": b["rmse_mm"], "pose": pose,
-                           "iterations": b["iterations"]}}
+        o = ours_from(binary, "BM_IcpIncludingIndex", work,
+                      ["rmse_mm", "iterations", *pose_keys])
+        flat = [o["result"].pop(k) for k in pose_keys]
+        o["result"]["pose"] = [flat[4 * r:4 * r + 4] for r in range(3)]
+        return o
 
     def peer():
-        return peer_from(["/usr/bin/python3",
-                          os.path.join(HERE, "bench_open3d.py"), "icp", data],
-                         "Open3D", ("rmse_mm", "pose"))
+        return peer_from(peer_script("bench_open3d.py", "icp", data), "Open3D",
+                         ("rmse_mm", "pose"))
 
     def agree(a, b):
         rmse = abs(a["rmse_mm"] - b["rmse_mm"]) <= 1e-3 * b["rmse_mm"]
@@ -186,18 +195,15 @@ def poisson_comparison(build, work):
     """PCL's Poisson (tabletop's) against Open3D's, depth 7, the same oriented
     points (a completed tea box)."""
     binary = os.path.join(build, "tabletop_bench_shape")
-    data = os.path.join(work, "poisson.txt")
-    if not os.path.exists(data):
-        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    data = exported(binary, work, "poisson.txt")
     name = "BM_PoissonDepth7/object\\(0=box,1=mug\\):0/min_time:2.000"
 
     def ours():
         return ours_from(binary, name, work, ("faces", "points"))
 
     def peer():
-        return peer_from(["/usr/bin/python3",
-                          os.path.join(HERE, "bench_open3d.py"), "poisson",
-                          data], "Open3D", ("faces", "points"))
+        return peer_from(peer_script("bench_open3d.py", "poisson", data),
+                         "Open3D", ("faces", "points"))
 
     def agree(a, b):
         # Two implementations of screened Poisson (PCL's of PoissonRecon 6,
@@ -217,9 +223,7 @@ def griddata_comparison(build, work, natural):
     """tabletop's nearest / natural-neighbour height map against scipy's
     griddata (nearest / linear) on the same 500 x 500 map."""
     binary = os.path.join(build, "tabletop_bench_height")
-    data = os.path.join(work, "heights.txt")
-    if not os.path.exists(data):
-        run([binary, f"--export-data={data}", "--benchmark_filter=NONE"])
+    data = exported(binary, work, "heights.txt")
     name = ("BM_InterpolateWholeMap500/natural:" + ("1" if natural else "0")
             + "/iterations:1")
     method = "linear" if natural else "nearest"
@@ -228,9 +232,8 @@ def griddata_comparison(build, work, natural):
         return ours_from(binary, name, work, ("coverage", "value_sum"))
 
     def peer():
-        return peer_from(["/usr/bin/python3",
-                          os.path.join(HERE, "bench_scipy_griddata.py"), data,
-                          method], "scipy",
+        return peer_from(peer_script("bench_scipy_griddata.py", data, method),
+                         "scipy",
                          ("coverage", "value_sum", "tied_queries",
                           "value_sum_lowest_index"))
 
@@ -361,6 +364,14 @@ def parse_args(argv):
     return args
 
 
+def write_atomic(path, text):
+    """Writes text to path through a temporary file and a rename."""
+    tmp = os.path.join(os.path.dirname(path), "." + os.path.basename(path) + ".tmp")
+    with open(tmp, "w", encoding="utf-8") as stream:
+        stream.write(text)
+    os.replace(tmp, path)
+
+
 def main(argv):
     """Entry point; returns the exit status."""
     args = parse_args(argv)
@@ -386,27 +397,18 @@ def main(argv):
                 print(f"bench: {name}: {error}", file=sys.stderr)
                 return 2
             s = summarise(comparison, rows)
-            s["breakdown"] = dict(rows["ours"][-1].get("breakdown", {}))
-            parts = [v for k, v in s["breakdown"].items()
-                     if k.startswith("cpu_") and k.endswith("_s")]
-            if parts:  # Ceres, the AUC, the benchmark's own bookkeeping
-                s["breakdown"]["cpu_outside_these_parts_s"] = (
-                    rows["ours"][-1]["cpu_s"] - sum(parts))
+            s["breakdown"] = rows["ours"][-1]["breakdown"]
             summary.append(s)
             raw[name] = rows
             print(f"bench: {name}: tabletop {s['ours_cpu_s']:.3f} s, peer "
                   f"{s['theirs_cpu_s']:.3f} s CPU: {s['ratio']:.2f}x",
                   flush=True)
     os.makedirs(args.out, exist_ok=True)
-    tmp = os.path.join(args.out, ".bench.json.tmp")
-    with open(tmp, "w", encoding="utf-8") as stream:
-        json.dump({"meta": meta, "summary": summary, "runs": raw}, stream,
-                  indent=2, default=list)
-    os.replace(tmp, os.path.join(args.out, "bench.json"))
-    tmp = os.path.join(args.out, ".bench.md.tmp")
-    with open(tmp, "w", encoding="utf-8") as stream:
-        stream.write(markdown(summary, meta) + "\n")
-    os.replace(tmp, os.path.join(args.out, "bench.md"))
+    write_atomic(os.path.join(args.out, "bench.json"),
+                 json.dumps({"meta": meta, "summary": summary, "runs": raw},
+                            indent=2, default=list))
+    write_atomic(os.path.join(args.out, "bench.md"),
+                 markdown(summary, meta) + "\n")
     print(f"bench: wrote {args.out}/bench.md and bench.json")
     return 0
 

@@ -24,16 +24,12 @@ stderr, exit status 2. Set OMP_NUM_THREADS=1 for one thread (scripts/bench
 does).
 """
 import argparse
-import json
 import sys
-import time
 
 import numpy as np
 import open3d as o3d
 
-
-class InputError(Exception):
-    """A data file that does not parse."""
+from peer_common import InputError, run_main, timed
 
 
 def read_icp(path):
@@ -66,17 +62,6 @@ def cloud(points, normals=None):
     if normals is not None:
         pcd.normals = o3d.utility.Vector3dVector(normals)
     return pcd
-
-
-def timed(call, repeat):
-    """(result of the last call, best CPU seconds, best wall seconds)."""
-    cpu, wall, result = [], [], None
-    for _ in range(repeat):
-        c0, w0 = time.process_time(), time.perf_counter()
-        result = call()
-        cpu.append(time.process_time() - c0)
-        wall.append(time.perf_counter() - w0)
-    return result, min(cpu), min(wall)
 
 
 def icp(path, repeat):
@@ -127,16 +112,9 @@ def main(argv):
     args = parser.parse_args(argv)
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
-    try:
-        result = (icp if args.task == "icp" else poisson)(args.data, args.repeat)
-    except OSError as error:
-        print(f"bench_open3d.py: {args.data}: {error.strerror}", file=sys.stderr)
-        return 2
-    except InputError as error:
-        print(f"bench_open3d.py: {args.data}: {error}", file=sys.stderr)
-        return 2
-    print(json.dumps(result))
-    return 0
+    task = icp if args.task == "icp" else poisson
+    return run_main("bench_open3d.py", args.data,
+                    lambda: task(args.data, args.repeat))
 
 
 if __name__ == "__main__":

@@ -18,17 +18,13 @@ distance and the sum under tabletop's rule for them (the lowest site index),
 which must equal tabletop's sum. Bad input: one line on stderr, exit status 2.
 """
 import argparse
-import json
 import sys
-import time
 
 import numpy as np
 import scipy
 from scipy.interpolate import griddata
 
-
-class InputError(Exception):
-    """A data file that does not parse."""
+from peer_common import InputError, run_main, timed
 
 
 def read(path):
@@ -62,30 +58,23 @@ def main(argv):
     args = parser.parse_args(argv)
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
-    try:
-        sites, values, queries = read(args.data)
-    except OSError as error:
-        print(f"bench_scipy_griddata.py: {args.data}: {error.strerror}",
-              file=sys.stderr)
-        return 2
-    except InputError as error:
-        print(f"bench_scipy_griddata.py: {args.data}: {error}", file=sys.stderr)
-        return 2
-    cpu, wall, out = [], [], None
-    for _ in range(args.repeat):
-        c0, w0 = time.process_time(), time.perf_counter()
-        out = griddata(sites, values, queries, method=args.method)
-        cpu.append(time.process_time() - c0)
-        wall.append(time.perf_counter() - w0)
+    return run_main("bench_scipy_griddata.py", args.data,
+                    lambda: interpolate(args.data, args.method, args.repeat))
+
+
+def interpolate(path, method, repeat):
+    """griddata on the exported map, timed, with its checksums."""
+    sites, values, queries = read(path)
+    out, cpu, wall = timed(
+        lambda: griddata(sites, values, queries, method=method), repeat)
     finite = np.isfinite(out)
-    result = {"impl": "scipy", "version": scipy.__version__,
-              "method": args.method, "cpu_s": min(cpu), "wall_s": min(wall),
-              "sites": len(sites), "coverage": float(finite.mean()),
+    result = {"impl": "scipy", "version": scipy.__version__, "method": method,
+              "cpu_s": cpu, "wall_s": wall, "sites": len(sites),
+              "coverage": float(finite.mean()),
               "value_sum": float(out[finite].sum())}
-    if args.method == "nearest":
+    if method == "nearest":
         result.update(ties_lowest_index(sites, values, queries))
-    print(json.dumps(result))
-    return 0
+    return result
 
 
 def ties_lowest_index(sites, values, queries):

@@ -31,7 +31,6 @@ stderr and the exit status is 2.
 """
 import argparse
 import csv
-import json
 import sys
 import time
 import warnings
@@ -42,14 +41,12 @@ from sklearn.gaussian_process import GaussianProcessClassifier
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 from sklearn.metrics import roc_auc_score
 
+from peer_common import InputError, run_main
+
 BOUNDS = (1e-5, 1e5)
 DEFAULT_START = {"kernel": "SE", "sf": "1.0", "ell": "1.0",
                  "likelihood": "logistic"}
 COLUMNS = ("set", "w", "v", "label")
-
-
-class InputError(Exception):
-    """Bad command-line input or data file."""
 
 
 def parse_comment(line):
@@ -183,11 +180,13 @@ def compare(path, probabilities):
     """The largest |p - q| between probabilities and those in the file."""
     try:
         other = np.loadtxt(path, ndmin=1)
+    except OSError:  # numpy's own message repeats the path
+        raise InputError("cannot read it", path) from None
     except ValueError as error:
-        raise InputError(f"{path}: {error}") from None
+        raise InputError(str(error), path) from None
     if other.shape != probabilities.shape:
-        raise InputError(f"{path}: {other.size} probabilities, the test set has "
-                         f"{probabilities.size}")
+        raise InputError(f"{other.size} probabilities, the test set has "
+                         f"{probabilities.size}", path)
     return float(np.max(np.abs(other - probabilities)))
 
 
@@ -212,22 +211,16 @@ def parse_args(argv):
 def main(argv):
     """Entry point; returns the exit status."""
     args = parse_args(argv)
-    try:
+
+    def work():
         result = benchmark(args.data, args.repeat, args.fixed)
+        probabilities = result.pop("probabilities")
         if args.compare:
-            result["max_abs_probability_difference"] = compare(
-                args.compare, result.pop("probabilities"))
-        else:
-            result.pop("probabilities")
-    except OSError as error:
-        print(f"bench_sklearn_gpc.py: {args.data}: {error.strerror}",
-              file=sys.stderr)
-        return 2
-    except InputError as error:
-        print(f"bench_sklearn_gpc.py: {args.data}: {error}", file=sys.stderr)
-        return 2
-    print(json.dumps(result))
-    return 0
+            result["max_abs_probability_difference"] = compare(args.compare,
+                                                               probabilities)
+        return result
+
+    return run_main("bench_sklearn_gpc.py", args.data, work)
 
 
 if __name__ == "__main__":
