@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lbfgs.hpp"
+#include "tabletop/gp/blocks.hpp"
 #include "tabletop/gp/linalg.hpp"
 
 namespace tabletop::gp {
@@ -97,12 +98,11 @@ RegressionPrediction regression_predict(const Kernel& kernel, const MatrixXd& x,
   // A block of test points at a time: the n x block cross-covariance stays in memory once
   // (a 500 x 500 map against 1000 training points would otherwise take 2 GB, three times over,
   // and most of the time went to faulting it in).
-  constexpr Eigen::Index kBlock = 1024;
   const Eigen::Index m = x_star.rows();
   p.mean.resize(m);
   p.variance = kernel.diag(x_star);
-  for (Eigen::Index start = 0; start < m; start += kBlock) {
-    const Eigen::Index rows = std::min(kBlock, m - start);
+  for (Eigen::Index start = 0; start < m; start += kExactPredictionBlock) {
+    const Eigen::Index rows = std::min(kExactPredictionBlock, m - start);
     MatrixXd ks = kernel.cross(x, x_star.middleRows(start, rows));  // n x rows
     p.mean.segment(start, rows) = ks.transpose() * posterior.alpha;
     solve_lower(posterior.chol, ks);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "jitter.hpp"
+#include "tabletop/gp/blocks.hpp"
 #include "tabletop/gp/linalg.hpp"
 
 namespace tabletop::gp {
@@ -74,9 +75,6 @@ void check_prediction_arguments(const std::string& who, const MatrixXd& u, Eigen
   check_finite(x_star, who, "x_star");
 }
 
-// Rows of data or queries handled at a time: an m x 4096 block is 32 MB at m = 1000.
-constexpr Eigen::Index kRowBlock = 4096;
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -94,8 +92,8 @@ SrPosterior sr_posterior(const Kernel& kernel, double noise_std, const MatrixXd&
   // memory stays O(block m) however many data there are.
   MatrixXd a = noise_var * kuu;
   VectorXd kuf_y = VectorXd::Zero(u.rows());
-  for (Eigen::Index start = 0; start < x.rows(); start += kRowBlock) {
-    const Eigen::Index rows = std::min(kRowBlock, x.rows() - start);
+  for (Eigen::Index start = 0; start < x.rows(); start += kSparseBlock) {
+    const Eigen::Index rows = std::min(kSparseBlock, x.rows() - start);
     const MatrixXd kfu = kernel.cross(x.middleRows(start, rows), u);  // rows x m
     a += gram(kfu);
     kuf_y += kfu.transpose() * y.segment(start, rows);
@@ -119,8 +117,8 @@ RegressionPrediction sr_predict(const Kernel& kernel, const MatrixXd& u,
   RegressionPrediction p;
   p.mean.resize(x_star.rows());
   p.variance.resize(x_star.rows());
-  for (Eigen::Index start = 0; start < x_star.rows(); start += kRowBlock) {
-    const Eigen::Index rows = std::min(kRowBlock, x_star.rows() - start);
+  for (Eigen::Index start = 0; start < x_star.rows(); start += kSparseBlock) {
+    const Eigen::Index rows = std::min(kSparseBlock, x_star.rows() - start);
     MatrixXd kus = kernel.cross(u, x_star.middleRows(start, rows));  // m x rows
     p.mean.segment(start, rows) = kus.transpose() * posterior.weights;
     // var = K_*u Sigma K_u* = sigma^2 ||L_A^-1 K_u*||^2.
@@ -150,8 +148,8 @@ FitcPosterior fitc_posterior(const Kernel& kernel, double noise_std, const Matri
   post.lambda.resize(n);
   post.chol_b = MatrixXd::Identity(m, m);
   MatrixXd beta = MatrixXd::Zero(m, 1);
-  for (Eigen::Index start = 0; start < n; start += kRowBlock) {
-    const Eigen::Index rows = std::min(kRowBlock, n - start);
+  for (Eigen::Index start = 0; start < n; start += kSparseBlock) {
+    const Eigen::Index rows = std::min(kSparseBlock, n - start);
     const MatrixXd xb = x.middleRows(start, rows);
     MatrixXd v = kernel.cross(u, xb);  // m x rows
     solve_lower(post.chol_uu, v);
@@ -189,8 +187,8 @@ RegressionPrediction fitc_predict(const Kernel& kernel, const MatrixXd& u,
   RegressionPrediction p;
   p.mean.resize(x_star.rows());
   p.variance.resize(x_star.rows());
-  for (Eigen::Index start = 0; start < x_star.rows(); start += kRowBlock) {
-    const Eigen::Index rows = std::min(kRowBlock, x_star.rows() - start);
+  for (Eigen::Index start = 0; start < x_star.rows(); start += kSparseBlock) {
+    const Eigen::Index rows = std::min(kSparseBlock, x_star.rows() - start);
     const MatrixXd xs = x_star.middleRows(start, rows);
     MatrixXd a = kernel.cross(u, xs);  // m x rows
     p.mean.segment(start, rows) = a.transpose() * posterior.weights;

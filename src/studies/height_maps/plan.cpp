@@ -13,6 +13,7 @@
 #include "height_maps/methods.hpp"
 #include "tabletop/core/regression_metrics.hpp"
 #include "tabletop/core/rng.hpp"
+#include "tabletop/gp/blocks.hpp"
 #include "tabletop/harness/typed_study.hpp"
 
 namespace tabletop::studies::height_maps {
@@ -319,10 +320,11 @@ harness::MemoryEstimate trial_memory(const Options& o, double cells, double quer
   const double column = std::ceil(o.votes.max_height_m / cell_m);
   const double voxel_phase = voxels ? 6.0 * cells * column : 0.0;
   const double n = std::min(cells, static_cast<double>(o.gp.free_samples + o.gp.occupied_samples));
-  // The predictors hold an n x block cross-covariance (and two working copies) of at most 4096
-  // query cells at a time (the sparse GPs' blocks; the exact GP's are 1024), and mean and
-  // variance of every query.
-  const double block = std::min(queries, 4096.0);
+  // The predictors hold an n x block cross-covariance (and two working copies) of a block of
+  // query cells at a time (gp/blocks.hpp; the larger of the exact and the sparse GPs' blocks),
+  // and mean and variance of every query.
+  const double block =
+      std::min(queries, static_cast<double>(std::max(gp::kExactPredictionBlock, gp::kSparseBlock)));
   const double gp_phase = 8.0 * (3.0 * n * block + 7.0 * n * n + 2.0 * queries);
   const double maps = 10.0 * 8.0 * cells;
   const bool voxels_lead = voxel_phase > gp_phase;
