@@ -100,15 +100,19 @@ void compare(bool repeat_cells, double lx, double ly) {
 TEST(GridGpTest, FitcAndSrEqualTheGenericEquationsOnTheGrid) { compare(false, 0.2, 0.2); }
 TEST(GridGpTest, RepeatedCellsAndAnisotropicLengthScales) { compare(true, 0.3, 0.15); }
 
+// log N(y | 0, C) by a Cholesky of the n x n covariance C.
+double gaussian_log_density(const MatrixXd& c, const VectorXd& y) {
+  const MatrixXd l = Eigen::LLT<MatrixXd>(c).matrixL();
+  return -0.5 * l.triangularView<Eigen::Lower>().solve(y).squaredNorm() -
+         l.diagonal().array().log().sum() -
+         0.5 * static_cast<double>(y.size()) * std::log(2 * M_PI);
+}
+
 // log N(y | 0, Q + Lambda) written out densely, independently of the Woodbury algebra of both
 // implementations: Q = K_fu K_uu^-1 K_uf with K_uu = (Kx + jx I) (x) (Ky + jy I) (inducing index
-// b + gy a), Lambda = diag(max(K_ff - Q, 0)) + sigma^2, and a Cholesky of the n x n covariance.
-struct DenseLml {
-  double total = 0, data_fit = 0, log_det = 0;
-};
-DenseLml dense_fitc_lml(const VectorXd& xs, const VectorXd& ys, const VectorXd& y,
-                        const VectorXd& ux, const VectorXd& uy, const GridSeParams& gp, double jx,
-                        double jy) {
+// b + gy a), Lambda = diag(max(K_ff - Q, 0)) + sigma^2.
+double dense_fitc_lml(const VectorXd& xs, const VectorXd& ys, const VectorXd& y, const VectorXd& ux,
+                      const VectorXd& uy, const GridSeParams& gp, double jx, double jy) {
   const Eigen::Index n = y.size(), gx = ux.size(), gy = uy.size(), m = gx * gy;
   const double sf2 = gp.signal_std * gp.signal_std;
   auto se = [](double a, double b, double l) {
@@ -130,14 +134,7 @@ DenseLml dense_fitc_lml(const VectorXd& xs, const VectorXd& ys, const VectorXd& 
   MatrixXd c = q;
   for (Eigen::Index k = 0; k < n; ++k)
     c(k, k) += std::max(sf2 - q(k, k), 0.0) + gp.noise_std * gp.noise_std;
-  const Eigen::LLT<MatrixXd> llt(c);
-  const MatrixXd l = llt.matrixL();
-  const VectorXd z = l.triangularView<Eigen::Lower>().solve(y);
-  DenseLml r;
-  r.data_fit = -0.5 * z.squaredNorm();
-  r.log_det = -l.diagonal().array().log().sum();
-  r.total = r.data_fit + r.log_det - 0.5 * static_cast<double>(n) * std::log(2 * M_PI);
-  return r;
+  return gaussian_log_density(c, y);
 }
 
 TEST(GridGpTest, FitcLogMarginalLikelihoodEqualsTheDenseFormula) {
@@ -148,9 +145,9 @@ TEST(GridGpTest, FitcLogMarginalLikelihoodEqualsTheDenseFormula) {
     const GridGpResult g =
         grid_gp_regression(gp, GridApproximation::kFitc, p.lx, p.ly, p.cells, p.y, p.ux, p.uy);
     ASSERT_TRUE(g.ok) << g.message;
-    const DenseLml d = dense_fitc_lml(p.x_data.col(0), p.x_data.col(1), p.y, p.ux, p.uy, gp,
-                                      g.jitter_x, g.jitter_y);
-    EXPECT_NEAR(g.log_marginal_likelihood, d.total, 1e-10 * std::abs(d.total)) << repeat;
+    const double d = dense_fitc_lml(p.x_data.col(0), p.x_data.col(1), p.y, p.ux, p.uy, gp,
+                                    g.jitter_x, g.jitter_y);
+    EXPECT_NEAR(g.log_marginal_likelihood, d, 1e-10 * std::abs(d)) << repeat;
   }
 }
 
@@ -186,9 +183,9 @@ TEST(GridGpTest, FitcEvidenceOfStepDataFallsToTheExactGpsAsInducingInputsAreAdde
     const GridGpResult g =
         grid_gp_regression(gp, GridApproximation::kFitc, lx, ly, cells, y, ux, uy);
     ASSERT_TRUE(g.ok) << g.message;
-    const DenseLml d = dense_fitc_lml(xs, ys, y, ux, uy, gp, g.jitter_x, g.jitter_y);
+    const double d = dense_fitc_lml(xs, ys, y, ux, uy, gp, g.jitter_x, g.jitter_y);
     // The densest grid's K_uu is ill-conditioned: the two routes agree to about 1e-8.
-    EXPECT_NEAR(g.log_marginal_likelihood, d.total, 1e-7 * std::abs(d.total)) << count;
+    EXPECT_NEAR(g.log_marginal_likelihood, d, 1e-7 * std::abs(d)) << count;
     lml.push_back(g.log_marginal_likelihood);
   }
   // The exact GP's evidence, log N(y | 0, K + sigma^2 I).
@@ -200,10 +197,7 @@ TEST(GridGpTest, FitcEvidenceOfStepDataFallsToTheExactGpsAsInducingInputsAreAdde
       c(i, j) = gp.signal_std * gp.signal_std * std::exp(-0.5 * r2 / (ell * ell)) +
                 (i == j ? gp.noise_std * gp.noise_std : 0.0);
     }
-  const MatrixXd l = Eigen::LLT<MatrixXd>(c).matrixL();
-  const double exact = -0.5 * l.triangularView<Eigen::Lower>().solve(y).squaredNorm() -
-                       l.diagonal().array().log().sum() -
-                       0.5 * static_cast<double>(n) * std::log(2 * M_PI);
+  const double exact = gaussian_log_density(c, y);
   EXPECT_GT(lml[0], lml[1]);
   EXPECT_GT(lml[1], lml[2]);
   EXPECT_GT(lml[0] - lml[2], 5.0 * static_cast<double>(n));  // over 5 nats per cell
