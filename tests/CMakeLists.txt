@@ -63,3 +63,11 @@ add_test(NAME Examples.BringYourOwnDataRunsAsWritten
          COMMAND bash ${CMAKE_SOURCE_DIR}/examples/byod/run.sh ${CMAKE_BINARY_DIR}/examples_byod
                  ${CMAKE_BINARY_DIR}/tabletop)
 set_tests_properties(Examples.BringYourOwnDataRunsAsWritten PROPERTIES LABELS app TIMEOUT 1200)
+
+# A real one-node Slurm cluster (slurm-wlm and munge, started and stopped by the script): two
+# studies submitted as 3 shards by `tabletop slurm`, merged, equal to unsharded runs; a failed
+# shard resubmitted. Skips (77) only without root or without the packages.
+add_test(NAME Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/run.sh ${CMAKE_BINARY_DIR}/tabletop)
+set_tests_properties(Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults PROPERTIES
+                     LABELS app TIMEOUT 1200 SKIP_RETURN_CODE 77)

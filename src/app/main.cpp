@@ -1,5 +1,6 @@
-// The `tabletop` command: run experiment configs, list and describe studies, re-derive reports,
-// compare runs. Bad input prints one line and exits 2; `compare` exits 1 when runs differ.
+// The `tabletop` command: run experiment configs (whole or as shards), merge shards, list and
+// describe studies, re-derive reports, compare runs. Bad input prints one line and exits 2;
+// `compare` exits 1 when runs differ.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -59,6 +60,55 @@ int main(int argc, char** argv) {
                    "(status memory_limit; trials then run in worker processes)")
       ->check(CLI::PositiveNumber);
 
+  std::string shard;
+  auto* shard_option =
+      run_cmd->add_option("--shard", shard,
+                          "Run only shard K of N (K/N; trial i is in shard i mod N + 1) into "
+                          "<out>/<study>/<name>.shard-K-of-N/, for `tabletop merge`");
+
+  harness::MergeRequest merge;
+  std::vector<std::string> shard_dirs;
+  std::string merge_out, merge_data_root;
+  auto* merge_cmd =
+      app.add_subcommand("merge",
+                         "Merge the shard directories of one run into its run directory (the same "
+                         "results as an unsharded run)");
+  merge_cmd->add_option("shards", shard_dirs, "Shard directories (<name>.shard-K-of-N)")
+      ->required();
+  merge_cmd->add_option("--out", merge_out, "Results root (default: the shards' results root)");
+  merge_cmd->add_option("--name", merge.name, "Run name (default: the shards' run name)");
+  merge_cmd->add_flag("--force", merge.force, "Replace an existing run directory");
+  merge_cmd->add_option("--data-root", merge_data_root,
+                        "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
+  merge_cmd->add_flag("--quiet,-q", merge.quiet, "No log lines on stderr");
+
+  harness::SlurmRequest slurm;
+  std::string slurm_config, slurm_data_root;
+  auto* slurm_cmd = app.add_subcommand(
+      "slurm", "Submit a run to Slurm: a job array of --shards shards and a merge job after them");
+  slurm_cmd->add_option("config", slurm_config, "Experiment config (YAML)")->required();
+  slurm_cmd->add_option("--shards", slurm.shards, "Number of shards (array tasks)")->required();
+  slurm_cmd->add_option("--partition", slurm.partition, "sbatch --partition (default: Slurm's)");
+  slurm_cmd->add_option("--time", slurm.time, "sbatch --time per shard, e.g. 2:00:00");
+  slurm_cmd->add_option("--cpus-per-task", slurm.cpus_per_task,
+                        "sbatch --cpus-per-task per shard (default 1)");
+  slurm_cmd->add_option("--mem", slurm.mem, "sbatch --mem per shard, e.g. 8G");
+  slurm_cmd->add_flag("--dry-run", slurm.dry_run, "Print the job scripts; submit nothing");
+  slurm_cmd->add_option("--set", slurm.run.overrides, "Override a config key: key=value");
+  slurm_cmd->add_option("--out", slurm.run.out_dir, "Results root (default: results)");
+  slurm_cmd->add_option("--name", slurm.run.name, "Run name (default: the config file's stem)");
+  slurm.run.jobs = 0;
+  slurm_cmd->add_option("--jobs,-j", slurm.run.jobs,
+                        "Trials in parallel per shard (default: --cpus-per-task)");
+  slurm_cmd->add_option("--data-root", slurm_data_root, "Recorded-data root (as for run)");
+  slurm_cmd->add_flag("--force", slurm.run.force,
+                      "Start over: replace the run directory and shards of an earlier submission");
+  slurm_cmd->add_option("--trial-timeout", slurm.run.limits.timeout_s, "As for run")
+      ->check(CLI::PositiveNumber);
+  slurm_cmd->add_option("--trial-memory", slurm.run.limits.memory_mb, "As for run")
+      ->check(CLI::PositiveNumber);
+  slurm_cmd->add_flag("--no-memory-check", slurm.run.no_memory_check, "As for run");
+
   auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
   std::string study;
   auto* describe_cmd =
@@ -96,8 +146,20 @@ int main(int argc, char** argv) {
       run.config = config;
       run.data_root = data_root;
       run.command_line = command_line;
+      if (shard_option->count() > 0) run.shard = harness::parse_shard(shard);
       const fs::path out = harness::run_config(studies::registry(), run);
       std::cout << out.string() << "\n";
+    } else if (slurm_cmd->parsed()) {
+      slurm.run.config = slurm_config;
+      slurm.run.data_root = slurm_data_root;
+      slurm.run.command_line = command_line;
+      harness::submit_slurm(studies::registry(), slurm, std::cout);
+    } else if (merge_cmd->parsed()) {
+      merge.shards.assign(shard_dirs.begin(), shard_dirs.end());
+      merge.out_dir = merge_out;
+      merge.data_root = merge_data_root;
+      merge.command_line = command_line;
+      std::cout << harness::merge_shards(studies::registry(), merge).string() << "\n";
     } else if (list_cmd->parsed()) {
       harness::list_studies(studies::registry(), experiments_dir(), std::cout);
     } else if (describe_cmd->parsed()) {

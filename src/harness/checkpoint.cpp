@@ -161,15 +161,20 @@ CheckpointStore::CheckpointStore(fs::path dir, std::string identity, bool resume
   write_file_atomic(id_file, identity);
 }
 
-fs::path CheckpointStore::file(std::size_t trial) const {
+std::string trial_file_name(std::size_t trial) {
   char name[40];
   std::snprintf(name, sizeof name, "trial-%06zu.json", trial);
-  return dir_ / name;
+  return name;
 }
 
-std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
-  const fs::path f = file(trial);
-  if (!fs::exists(f)) return std::nullopt;
+fs::path CheckpointStore::file(std::size_t trial) const { return dir_ / trial_file_name(trial); }
+
+std::string trial_file_text(const TrialOutput& out) {
+  const std::string json = trial_to_json(out);
+  return "sha256 " + sha256_hex(json) + "\n" + json;
+}
+
+TrialOutput load_trial_file(const fs::path& f) {
   const std::string text = read_file(f);
   const std::string tag = "sha256 ";
   const auto eol = text.find('\n');
@@ -185,11 +190,16 @@ std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
   return trial_from_json(json, f.string());
 }
 
+std::optional<TrialOutput> CheckpointStore::load(std::size_t trial) const {
+  const fs::path f = file(trial);
+  if (!fs::exists(f)) return std::nullopt;
+  return load_trial_file(f);
+}
+
 void CheckpointStore::save(std::size_t trial, const TrialOutput& out) const {
   // Errors and the limits' stops are not results of the trial: a resumed run retries them.
   if (out.status == "error" || out.status == "timeout" || out.status == "memory_limit") return;
-  const std::string json = trial_to_json(out);
-  write_file_atomic(file(trial), "sha256 " + sha256_hex(json) + "\n" + json);
+  write_file_atomic(file(trial), trial_file_text(out));
 }
 
 std::size_t CheckpointStore::count() const {

@@ -23,6 +23,13 @@ std::string trial_to_json(const TrialOutput& out);
 /// Inverse of trial_to_json; DataError naming `where` when the text is not one.
 TrialOutput trial_from_json(const std::string& text, const std::string& where);
 
+/// "trial-000042.json": the file name of trial 42 in a store or a shard.
+std::string trial_file_name(std::size_t trial);
+/// A trial file: the line `sha256 <hex>` of the JSON, then trial_to_json.
+std::string trial_file_text(const TrialOutput& out);
+/// Reads a trial file, checking its checksum; DataError naming the file when it is not one.
+TrialOutput load_trial_file(const std::filesystem::path& file);
+
 class CheckpointStore final : public TrialStore {
  public:
   /// Opens (resume) or starts (fresh) the store at `dir` for a run of identity `identity`.

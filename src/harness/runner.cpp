@@ -6,6 +6,7 @@
 #include "worker_processes.hpp"
 
 #include "report.hpp"
+#include "run_steps.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -52,18 +53,6 @@ Table make_table(const std::vector<std::string>& a, const std::vector<std::strin
   return Table(cols);
 }
 
-// A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a
-// success: exit status 2 with the first error.
-void refuse_all_failed(const std::vector<TrialOutput>& outputs, const fs::path& final_dir) {
-  const auto ok = std::count_if(outputs.begin(), outputs.end(),
-                                [](const TrialOutput& o) { return o.status == "ok"; });
-  if (outputs.empty() || ok > 0) return;
-  const TrialOutput& first = outputs.front();
-  throw DataError("all " + std::to_string(outputs.size()) +
-                  " trials failed (trial 0: " + first.status + ": " + first.error +
-                  "); their errors are in " + (final_dir / "trials.csv").string());
-}
-
 // Every input file the readers noted, with paths under the data root made relative to it.
 std::vector<InputFile> inputs_read(const fs::path& data_root) {
   std::vector<InputFile> inputs = describe_noted_inputs();
@@ -103,16 +92,6 @@ std::string check_memory(const StudyPlan& plan, const Params& params, const RunR
   return "; estimated peak memory " + gib_text(e->bytes) + " per trial (" + e->basis + ")";
 }
 
-// The one line an interrupted run ends with: how far it got and how to continue.
-std::string interrupted_message(int sig, const detail::CheckpointStore& store, std::size_t n,
-                                const RunRequest& req) {
-  std::string again =
-      req.command_line.empty() ? "tabletop run " + req.config.string() : req.command_line;
-  if (again.find(" --resume") == std::string::npos) again += " --resume";
-  return "interrupted by " + signal_name(sig) + ": " + std::to_string(store.count()) + " of " +
-         std::to_string(n) + " trials finished and kept; continue with: " + again;
-}
-
 }  // namespace
 
 TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::string& label,
@@ -130,9 +109,7 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
         done[i] = 1;
         ++reused;
       }
-  if (reused && log)
-    log("resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
-        " trials taken from the interrupted run");
+  if (reused && log) log(store->reused_line(reused, n));
   Progress progress = Progress::on_stderr(label, n, quiet);
   if (reused) progress.skip(reused);
   // Trials that take minutes: the progress line still moves (elapsed time) while none finishes.
@@ -261,123 +238,170 @@ fs::path resolve_data_root(const fs::path& explicit_root) {
   return resources().default_data_root;  // empty when none is found
 }
 
-fs::path run_config(const Registry& registry, const RunRequest& req) {
-  RunLog log(req.quiet);
-  Manifest manifest;
-  manifest.start_time = utc_now();
-  manifest.command_line = req.command_line;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto stage = [&](const std::string& name, std::chrono::steady_clock::time_point since) {
-    manifest.stage_seconds.emplace_back(
-        name, std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count());
-  };
+namespace detail {
 
+// A run none of whose trials succeeded is kept (its errors are in trials.csv) but is not a
+// success: exit status 2 with the first error.
+void refuse_all_failed(const std::vector<TrialOutput>& outputs, const fs::path& final_dir) {
+  const auto ok = std::count_if(outputs.begin(), outputs.end(),
+                                [](const TrialOutput& o) { return o.status == "ok"; });
+  if (outputs.empty() || ok > 0) return;
+  const TrialOutput& first = outputs.front();
+  throw DataError("all " + std::to_string(outputs.size()) +
+                  " trials failed (trial 0: " + first.status + ": " + first.error +
+                  "); their errors are in " + (final_dir / "trials.csv").string());
+}
+
+// The one line an interrupted run ends with: how far it got and how to continue.
+std::string interrupted_message(int sig, std::size_t kept, std::size_t n, const RunRequest& req) {
+  std::string again =
+      req.command_line.empty() ? "tabletop run " + req.config.string() : req.command_line;
+  if (again.find(" --resume") == std::string::npos) again += " --resume";
+  return "interrupted by " + signal_name(sig) + ": " + std::to_string(kept) + " of " +
+         std::to_string(n) + " trials finished and kept; continue with: " + again;
+}
+
+void PreparedRun::stage(const std::string& what, std::chrono::steady_clock::time_point since) {
+  manifest.stage_seconds.emplace_back(
+      what, std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count());
+}
+
+std::string shard_dir_name(const std::string& name, const ShardSpec& shard) {
+  return name + ".shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
+}
+
+PreparedRun prepare_run(const Registry& registry, const RunRequest& req, RunLog& log) {
+  PreparedRun p;
+  p.t0 = std::chrono::steady_clock::now();
+  p.manifest.start_time = utc_now();
+  p.manifest.command_line = req.command_line;
   if (!fs::exists(req.config)) throw ConfigError(req.config.string() + ": no such config file");
   const std::string study_name = read_config_study(req.config);
-  const Study& study = registry.find(study_name, req.config.string());
-  const ParamSchema schema = config_schema(study);
-  const Params params = resolve_params(schema, req.config, req.overrides);
-  study.validate(params);
+  p.study = &registry.find(study_name, req.config.string());
+  p.schema = config_schema(*p.study);
+  p.params = resolve_params(p.schema, req.config, req.overrides);
+  p.study->validate(p.params);
   if (req.jobs < 1) throw ConfigError("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
 
-  const std::string name = req.name.empty() ? req.config.stem().string() : req.name;
-  if (name.find('/') != std::string::npos || name.empty() || name[0] == '.')
-    throw ConfigError("--name '" + name + "': must be a plain directory name");
-  const fs::path final_dir = req.out_dir / study.name() / name;
-  if (fs::exists(final_dir) && !req.force)
-    throw IoError(final_dir.string() +
-                  ": the run directory exists; choose another --name or pass --force");
+  p.name = req.name.empty() ? req.config.stem().string() : req.name;
+  if (p.name.find('/') != std::string::npos || p.name.empty() || p.name[0] == '.')
+    throw ConfigError("--name '" + p.name + "': must be a plain directory name");
+  p.dir_name = req.shard.any() ? shard_dir_name(p.name, req.shard) : p.name;
+  p.root = req.out_dir / p.study->name();
+  if (fs::exists(p.final_dir()) && !req.force)
+    throw IoError(p.final_dir().string() + ": the " + (req.shard.any() ? "shard" : "run") +
+                  " directory exists; choose another --name or pass --force");
 
-  RunEnv env;
-  env.seed = static_cast<std::uint64_t>(params.get_int("seed"));
-  env.data_root = resolve_data_root(req.data_root);
-  manifest.study = study.name();
-  manifest.run_name = name;
-  manifest.seed = env.seed;
-  manifest.jobs = req.jobs;
-  manifest.data_root = env.data_root.string();
-  registry.prepare_run(manifest);
+  p.env.seed = static_cast<std::uint64_t>(p.params.get_int("seed"));
+  p.env.data_root = resolve_data_root(req.data_root);
+  p.manifest.study = p.study->name();
+  p.manifest.run_name = p.name;
+  p.manifest.seed = p.env.seed;
+  p.manifest.jobs = req.jobs;
+  p.manifest.data_root = p.env.data_root.string();
+  registry.prepare_run(p.manifest);
   if (req.limits.any())
-    manifest.notes.emplace_back("trial_limits",
-                                "timeout " + std::to_string(req.limits.timeout_s) + " s, memory " +
-                                    std::to_string(req.limits.memory_mb) + " MiB (0: none)");
+    p.manifest.notes.emplace_back(
+        "trial_limits", "timeout " + std::to_string(req.limits.timeout_s) + " s, memory " +
+                            std::to_string(req.limits.memory_mb) + " MiB (0: none)");
   clear_noted_inputs();  // the readers note every file from here on (manifest.inputs)
 
-  const InterruptScope interrupts;  // SIGINT / SIGTERM: stop cleanly, keep finished trials
-  auto tp = std::chrono::steady_clock::now();
-  const std::unique_ptr<StudyPlan> plan = plan_with_heartbeat(study, params, env, log);
-  stage("plan", tp);
+  const auto tp = std::chrono::steady_clock::now();
+  p.plan = plan_with_heartbeat(*p.study, p.params, p.env, log);
+  p.stage("plan", tp);
   check_interrupt();
-  const std::string estimate = check_memory(*plan, params, req);
+  p.estimate = check_memory(*p.plan, p.params, req);
+  p.resolved_yaml = p.params.to_yaml(p.schema);
+  return p;
+}
+
+std::string write_run(PreparedRun& p, const RunDirectory& run, std::vector<TrialOutput>& outputs,
+                      TrialTables& tables, RunLog& log, const std::string& config_shown) {
+  run.write("config.resolved.yaml", p.resolved_yaml);
+  for (const auto& o : outputs)
+    for (const auto& [path, content] : o.artifacts) run.write(path, content);
+  tables.dir = run.staging();
+  run.write("trials.csv", tables.trials.to_csv());
+  if (!p.plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
+  if (!p.plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
+
+  const auto tp = std::chrono::steady_clock::now();
+  const std::string headline = write_report(
+      *p.study, p.params, tables, run.staging(),
+      [&](const std::string& rel, const std::string& content) { run.write(rel, content); }, log,
+      "Run `" + p.name + "` of config `" + config_shown + "`, seed " + std::to_string(p.env.seed) +
+          ".");
+  p.stage("report", tp);
+  p.stage("total", p.t0);
+  p.manifest.end_time = utc_now();
+  for (InputFile& f : inputs_read(p.env.data_root)) {
+    const bool listed = std::any_of(p.manifest.inputs.begin(), p.manifest.inputs.end(),
+                                    [&](const InputFile& g) { return g.path == f.path; });
+    if (!listed) p.manifest.inputs.push_back(std::move(f));
+  }
+  p.manifest.plot_script = plot_script().string();
+  run.write("manifest.json", manifest_json(p.manifest));
+  log.line("results in " + p.final_dir().string());
+  run.write("log.txt", log.text());
+  return headline;
+}
+
+void print_summary(const RunRequest& req, const PreparedRun& p, const std::string& headline,
+                   const RunLog& log) {
+  if (req.quiet || headline.empty()) return;
+  std::cerr << "\n"
+            << headline << "\n"
+            << p.study->name() << " " << p.name << ": " << format_duration(log.seconds())
+            << "; report: " << (p.final_dir() / "report.md").string() << "\n";
+}
+
+}  // namespace detail
+
+fs::path run_config(const Registry& registry, const RunRequest& req) {
+  RunLog log(req.quiet);
+  const InterruptScope interrupts;  // SIGINT / SIGTERM: stop cleanly, keep finished trials
+  detail::PreparedRun p = detail::prepare_run(registry, req, log);
   // One run of this name at a time: the lock is held until this process (and its workers) end.
-  const RunLock lock(req.out_dir / study.name() / ("." + name + ".lock"), final_dir);
+  const RunLock lock(p.root / ("." + p.dir_name + ".lock"), p.final_dir());
 
   // The finished trials of this run, kept until the run directory is committed (--resume).
-  const std::string resolved_yaml = params.to_yaml(schema);
-  const detail::CheckpointStore store(req.out_dir / study.name() / ("." + name + ".trials"),
-                                      "study: " + study.name() + "\n" + resolved_yaml, req.resume,
-                                      req.force);
+  const detail::CheckpointStore store(p.root / ("." + p.dir_name + ".trials"), p.identity(),
+                                      req.resume, req.force);
   const std::string code = build_code();
   if (store.found()) {
     const std::string earlier = store.code();
-    manifest.notes.emplace_back("resumed", std::to_string(store.found()) +
-                                               " trial(s) from an interrupted run of " + earlier);
+    p.manifest.notes.emplace_back("resumed", std::to_string(store.found()) +
+                                                 " trial(s) from an interrupted run of " + earlier);
     if (earlier != code && earlier.find(code) == std::string::npos)
       log.line("warning: the interrupted run was built from " + earlier + ", this one from " +
                code + "; manifest.json records both");
   }
   store.set_code(code);
+  if (req.shard.any()) return detail::run_shard(p, req, store, log);
 
-  RunDirectory run(final_dir, req.force);
-  run.write("config.resolved.yaml", resolved_yaml);
-  const std::size_t n = plan->num_trials();
-  log.line("study " + study.name() + ", run " + name + ": " + std::to_string(n) + " trials on " +
-           std::to_string(req.jobs) + " job(s)" + estimate);
-
-  tp = std::chrono::steady_clock::now();
+  RunDirectory run(p.final_dir(), req.force);
+  const std::size_t n = p.plan->num_trials();
+  log.line("study " + p.study->name() + ", run " + p.name + ": " + std::to_string(n) +
+           " trials on " + std::to_string(req.jobs) + " job(s)" + p.estimate);
+  const auto tp = std::chrono::steady_clock::now();
   std::vector<TrialOutput> outputs;
   TrialTables tables;
   try {
     tables = run_trials(
-        *plan, req.jobs, req.quiet, study.name(), [&](const std::string& l) { log.line(l); },
+        *p.plan, req.jobs, req.quiet, p.study->name(), [&](const std::string& l) { log.line(l); },
         &outputs, &store, req.limits);
   } catch (const Interrupted& e) {
-    throw Interrupted(e.signal(), interrupted_message(e.signal(), store, n, req));
+    throw Interrupted(e.signal(), detail::interrupted_message(e.signal(), store.count(), n, req));
   }
-  stage("trials", tp);
-  for (const auto& o : outputs)
-    for (const auto& [path, content] : o.artifacts) run.write(path, content);
-  tables.dir = run.staging();
-  run.write("trials.csv", tables.trials.to_csv());
-  if (!plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
-  if (!plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
-
-  tp = std::chrono::steady_clock::now();
-  const std::string headline = detail::write_report(
-      study, params, tables, run.staging(),
-      [&](const std::string& rel, const std::string& content) { run.write(rel, content); }, log,
-      "Run `" + name + "` of config `" + req.config.string() + "`, seed " +
-          std::to_string(env.seed) + ".");
-  stage("report", tp);
-  stage("total", t0);
-  manifest.end_time = utc_now();
-  manifest.inputs = inputs_read(env.data_root);
-  manifest.plot_script = detail::plot_script().string();
-  run.write("manifest.json", manifest_json(manifest));
-  log.line("results in " + final_dir.string());
-  run.write("log.txt", log.text());
+  p.stage("trials", tp);
+  const std::string headline = detail::write_run(p, run, outputs, tables, log, req.config.string());
   if (const int sig = interrupt_signal())  // during the report: the trials are all kept
-    throw Interrupted(sig, interrupted_message(sig, store, n, req));
+    throw Interrupted(sig, detail::interrupted_message(sig, store.count(), n, req));
   run.commit();
   store.remove();
-  refuse_all_failed(outputs, final_dir);
-  // The one-screen summary: the headline table, the time, where the report is.
-  if (!req.quiet && !headline.empty())
-    std::cerr << "\n"
-              << headline << "\n"
-              << study.name() << " " << name << ": " << format_duration(log.seconds())
-              << "; report: " << (final_dir / "report.md").string() << "\n";
-  return final_dir;
+  detail::refuse_all_failed(outputs, p.final_dir());
+  detail::print_summary(req, p, headline, log);  // the headline table, the time, the report
+  return p.final_dir();
 }
 
 }  // namespace tabletop::harness

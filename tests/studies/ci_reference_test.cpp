@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../cli_util.hpp"
+#include "every_study.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -46,16 +47,7 @@ TEST_P(CiReference, MatchesTheCommittedReferenceResults) {
   EXPECT_GT(tables, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference,
-                         ::testing::Values("occupancy-kernels", "height-maps", "segment-entropy",
-                                           "shape-completion", "icp-recognition", "shape-context",
-                                           "haptic-exploration", "example"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference, every_study(), study_test_name);
 
 }  // namespace
 }  // namespace tabletop::testing

@@ -21,6 +21,19 @@ struct TrialLimits {
   bool any() const { return timeout_s > 0 || memory_mb > 0; }
 };
 
+/// `--shard K/N` (1 <= K <= N): a run of only the trials of shard K of N. Trial i belongs to shard
+/// (i mod N) + 1: interleaved, so each shard gets every N-th trial of each scene, method and
+/// setting alike, and shards cost about the same when trials differ in cost.
+struct ShardSpec {
+  int index = 0, count = 0;  // K and N; count 0: the whole run
+  bool any() const { return count > 0; }
+  bool has(std::size_t trial) const {
+    return !any() || static_cast<int>(trial % static_cast<std::size_t>(count)) + 1 == index;
+  }
+};
+/// Parses "K/N"; ConfigError naming --shard and the text otherwise.
+ShardSpec parse_shard(const std::string& text);
+
 struct RunRequest {
   std::filesystem::path config;
   std::vector<std::string> overrides;  // key=value
@@ -34,15 +47,56 @@ struct RunRequest {
   bool quiet = false;  // no progress lines
   TrialLimits limits;
   bool no_memory_check = false;  // run even when the memory estimate exceeds the machine's
+  ShardSpec shard;  // a shard: its trials into <out>/<study>/<name>.shard-K-of-N/, no tables
 };
 
 /// The memory this process may use: the smaller of the physical memory and the cgroup's limit
 /// (memory.max), in bytes; 0 when unknown.
 double machine_memory_bytes();
 
-/// Runs the study; returns the final run directory. Bad input throws tabletop::Error before
-/// anything is written.
+/// Runs the study; returns the final run directory (a shard's directory with request.shard). Bad
+/// input throws tabletop::Error before anything is written.
 std::filesystem::path run_config(const Registry& registry, const RunRequest& request);
+
+/// `tabletop merge`: shard directories of one run into its ordinary run directory.
+struct MergeRequest {
+  std::vector<std::filesystem::path> shards;
+  std::filesystem::path out_dir;  // empty: the results root the shards are in
+  std::string name;               // empty: the shards' run name
+  bool force = false;
+  std::filesystem::path data_root;
+  std::string command_line;
+  bool quiet = false;
+};
+
+/// Checks that the shards are of one config (study, resolved values, seed) and together hold
+/// every trial exactly once, then writes the run directory an unsharded run of that config writes
+/// (the same trials.csv, curves.csv, tables, figures and report; manifest.json lists every
+/// shard's host and build). A missing, repeated, foreign, unfinished or damaged shard is a
+/// DataError naming it, before anything is written. Returns the run directory.
+std::filesystem::path merge_shards(const Registry& registry, const MergeRequest& request);
+
+/// `tabletop slurm`: a run as a Slurm job array, one task per shard, and a merge job.
+struct SlurmRequest {
+  RunRequest run;  // config, overrides, out, name, data root, limits, force; jobs 0: cpus_per_task
+  int shards = 0;
+  std::string partition, time, mem;  // sbatch's --partition, --time, --mem (empty: its default)
+  int cpus_per_task = 1;
+  bool dry_run = false;  // print the scripts, submit nothing, write nothing
+};
+struct SlurmSubmission {
+  std::string array_job, merge_job;  // the job ids (empty on a dry run)
+  std::filesystem::path scripts_dir, run_dir;
+  std::string array_script, merge_script;
+};
+/// Resolves the config (ConfigError before anything is queued), writes
+/// <out>/<study>/<name>.slurm/{shards.sbatch,merge.sbatch} and submits them with sbatch, the merge
+/// with --dependency=afterok on the array. Each task runs `tabletop run CONFIG --shard K/N
+/// --resume` (a task whose shard is already finished exits 0), so resubmitting a failed task
+/// (`sbatch --array=K shards.sbatch`) and then merge.sbatch completes the run. Prints the job
+/// ids and where the run directory will be.
+SlurmSubmission submit_slurm(const Registry& registry, const SlurmRequest& request,
+                             std::ostream& out);
 
 /// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
 class TrialStore {
@@ -50,6 +104,11 @@ class TrialStore {
   virtual ~TrialStore() = default;
   virtual std::optional<TrialOutput> load(std::size_t trial) const = 0;
   virtual void save(std::size_t trial, const TrialOutput& out) const = 0;
+  /// The log line of a run that took `reused` of its `n` trials from the store.
+  virtual std::string reused_line(std::size_t reused, std::size_t n) const {
+    return "resumed: " + std::to_string(reused) + " of " + std::to_string(n) +
+           " trials taken from the interrupted run";
+  }
 };
 
 /// Runs every trial of `plan` on `jobs` threads (progress on stderr unless quiet) and assembles
