@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
                    "(status memory_limit; trials then run in worker processes)")
       ->check(CLI::PositiveNumber);
 
+  run_cmd->add_option("--sweep", run.sweeps,
+                      "Sweep a key: key=v1,v2,... (repeatable: the cartesian product), each "
+                      "combination its own run under <out>/<study>/<name>/ with index.csv");
   std::string shard;
   auto* shard_option =
       run_cmd->add_option("--shard", shard,
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
   slurm_cmd->add_option("--mem", slurm.mem, "sbatch --mem per shard, e.g. 8G");
   slurm_cmd->add_flag("--dry-run", slurm.dry_run, "Print the job scripts; submit nothing");
   slurm_cmd->add_option("--set", slurm.run.overrides, "Override a config key: key=value");
+  slurm_cmd->add_option("--sweep", slurm.run.sweeps,
+                        "Sweep a key (as for run): every task runs its shard of every run");
   slurm_cmd->add_option("--out", slurm.run.out_dir, "Results root (default: results)");
   slurm_cmd->add_option("--name", slurm.run.name, "Run name (default: the config file's stem)");
   slurm.run.jobs = 0;
@@ -108,6 +113,17 @@ int main(int argc, char** argv) {
   slurm_cmd->add_option("--trial-memory", slurm.run.limits.memory_mb, "As for run")
       ->check(CLI::PositiveNumber);
   slurm_cmd->add_flag("--no-memory-check", slurm.run.no_memory_check, "As for run");
+
+  harness::SummarizeRequest summarize;
+  std::vector<std::string> summarize_inputs;
+  std::string summarize_out = summarize.out_dir.string();
+  auto* summarize_cmd = app.add_subcommand(
+      "summarize", "One table and figure of the headline metric per method across runs and sweeps");
+  summarize_cmd->add_option("runs", summarize_inputs, "Run directories and sweep folders")
+      ->required();
+  summarize_cmd->add_option("--out", summarize_out, "Where to write (default: results/summary)");
+  summarize_cmd->add_flag("--force", summarize.force, "Replace an existing summary");
+  summarize_cmd->add_flag("--quiet,-q", summarize.quiet, "No log lines on stderr");
 
   auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
   std::string study;
@@ -147,13 +163,19 @@ int main(int argc, char** argv) {
       run.data_root = data_root;
       run.command_line = command_line;
       if (shard_option->count() > 0) run.shard = harness::parse_shard(shard);
-      const fs::path out = harness::run_config(studies::registry(), run);
+      const fs::path out = run.sweeps.empty() ? harness::run_config(studies::registry(), run)
+                                              : harness::run_sweep(studies::registry(), run);
       std::cout << out.string() << "\n";
     } else if (slurm_cmd->parsed()) {
       slurm.run.config = slurm_config;
       slurm.run.data_root = slurm_data_root;
       slurm.run.command_line = command_line;
       harness::submit_slurm(studies::registry(), slurm, std::cout);
+    } else if (summarize_cmd->parsed()) {
+      summarize.inputs.assign(summarize_inputs.begin(), summarize_inputs.end());
+      summarize.out_dir = summarize_out;
+      const fs::path out = harness::summarize_runs(studies::registry(), summarize);
+      std::cout << (out / "summary.md").string() << "\n";
     } else if (merge_cmd->parsed()) {
       merge.shards.assign(shard_dirs.begin(), shard_dirs.end());
       merge.out_dir = merge_out;

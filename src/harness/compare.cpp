@@ -17,11 +17,13 @@
 #include "tabletop/harness/registry.hpp"
 #include "tabletop/harness/runner.hpp"
 
+#include "headline.hpp"
+
 namespace fs = std::filesystem;
 
 namespace tabletop::harness {
 
-namespace {
+namespace detail {
 
 // The study a run directory's manifest names; empty when it has none (e.g. a committed
 // reference, which holds only tables/).
@@ -35,27 +37,6 @@ std::string study_of(const fs::path& dir) {
     throw DataError(manifest.string() + ": not valid JSON: " + e.what());
   }
 }
-
-void check_tolerance(const char* flag, double v) {
-  if (!(std::isfinite(v) && v >= 0))
-    throw ConfigError(std::string(flag) + " " + std::to_string(v) +
-                      ": must be a finite number >= 0");
-}
-
-std::string g4(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-// One run's headline values: per method, per pair (what the method ran on), the metric of each
-// ok row; methods in order of first appearance.
-struct HeadlineValues {
-  std::vector<std::string> key_columns;
-  std::vector<std::string> method_order;
-  std::map<std::string, std::map<std::string, double>> by_method;  // method -> pair -> value
-};
 
 HeadlineValues headline_values(const fs::path& dir, const HeadlineMetric& h) {
   const fs::path path = dir / "trials.csv";
@@ -88,6 +69,33 @@ HeadlineValues headline_values(const fs::path& dir, const HeadlineMetric& h) {
   return v;
 }
 
+std::optional<HeadlineMetric> run_headline(const Study& study, const fs::path& dir) {
+  const fs::path config = dir / "config.resolved.yaml";
+  if (!fs::is_regular_file(config)) throw DataError(config.string() + ": missing");
+  return study.headline_metric(resolve_params(config_schema(study), config, {}));
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::headline_values;
+using detail::HeadlineValues;
+using detail::study_of;
+
+void check_tolerance(const char* flag, double v) {
+  if (!(std::isfinite(v) && v >= 0))
+    throw ConfigError(std::string(flag) + " " + std::to_string(v) +
+                      ": must be a finite number >= 0");
+}
+
+std::string g4(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 double mean_of(const std::map<std::string, double>& values) {
   double sum = 0;
   for (const auto& [pair, x] : values) sum += x;
@@ -106,9 +114,7 @@ void compare_summary(const Registry& registry, const fs::path& a, const fs::path
                     ": runs of different studies cannot be compared");
   const Study& study = registry.find(sa, (a / "manifest.json").string());
   auto headline = [&](const fs::path& dir) {
-    const fs::path config = dir / "config.resolved.yaml";
-    if (!fs::is_regular_file(config)) throw DataError(config.string() + ": missing");
-    const auto h = study.headline_metric(resolve_params(config_schema(study), config, {}));
+    const auto h = detail::run_headline(study, dir);
     if (!h)
       throw DataError(sa + " defines no headline metric: compare the tables without --summary");
     return *h;

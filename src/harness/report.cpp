@@ -44,9 +44,6 @@ fs::path plot_script() {
   return resources().plot_script;  // relative to the binary (installed or in its checkout)
 }
 
-namespace {
-
-// Makes the figures with scripts/plot.py; returns "" on success, else why not.
 std::string make_figures(const fs::path& dir, RunLog& log) {
   const std::string py = python_path();
   const std::string probe = shell_quote(py) + " -c 'import matplotlib' >/dev/null 2>&1";
@@ -73,6 +70,8 @@ std::string make_figures(const fs::path& dir, RunLog& log) {
   if (message.empty()) log.line("figures written");
   return message;
 }
+
+namespace {
 
 using Writer = std::function<void(const std::string&, const std::string&)>;
 

@@ -46,6 +46,10 @@ using Writer = std::function<void(const std::string&, const std::string&)>;
 /// binary (resources()).
 std::filesystem::path plot_script();
 
+/// Draws the figures of `dir`/figures.json with scripts/plot.py; returns "" on success, else
+/// why not (no matplotlib, no plot.py, plot.py's error).
+std::string make_figures(const std::filesystem::path& dir, RunLog& log);
+
 /// Tables, figures and report.md from the trial tables, each written through `write`; `dir` is
 /// where scripts/plot.py draws. Returns the headline table (Aggregation::headline) for the end of
 /// the run: its name, caption and at most 12 rows as Markdown; empty when the study has no table.

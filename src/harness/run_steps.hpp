@@ -68,6 +68,19 @@ std::string interrupted_message(int sig, std::size_t kept, std::size_t n, const 
 std::filesystem::path run_shard(PreparedRun& p, const RunRequest& req, const CheckpointStore& store,
                                 RunLog& log);
 
+/// A sweep resolved: its axes, runs, name, study and folder.
+struct SweepPlan {
+  std::vector<SweepAxis> axes;
+  std::vector<SweepRun> runs;
+  std::string name, study;
+  std::filesystem::path dir;
+};
+/// Parses and expands request.sweeps and resolves every run's config (ConfigError, naming the
+/// sweep run, before anything runs or is written).
+SweepPlan plan_sweep(const Registry& registry, const RunRequest& request);
+/// index.csv: run, then one column per swept key.
+std::string sweep_index_csv(const SweepPlan& plan);
+
 /// "<name>.shard-K-of-N".
 std::string shard_dir_name(const std::string& name, const ShardSpec& shard);
 

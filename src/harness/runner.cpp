@@ -287,7 +287,7 @@ PreparedRun prepare_run(const Registry& registry, const RunRequest& req, RunLog&
   if (p.name.find('/') != std::string::npos || p.name.empty() || p.name[0] == '.')
     throw ConfigError("--name '" + p.name + "': must be a plain directory name");
   p.dir_name = req.shard.any() ? shard_dir_name(p.name, req.shard) : p.name;
-  p.root = req.out_dir / p.study->name();
+  p.root = req.root_dir.empty() ? req.out_dir / p.study->name() : req.root_dir;
   if (fs::exists(p.final_dir()) && !req.force)
     throw IoError(p.final_dir().string() + ": the " + (req.shard.any() ? "shard" : "run") +
                   " directory exists; choose another --name or pass --force");

@@ -294,7 +294,10 @@ fs::path merge_shards(const Registry& registry, const MergeRequest& req) {
   RunRequest run;
   run.config = first.dir / "config.resolved.yaml";
   run.name = req.name.empty() ? first.run_name : req.name;
-  run.out_dir = req.out_dir.empty() ? first.dir.parent_path().parent_path() : req.out_dir;
+  if (req.out_dir.empty())
+    run.root_dir = first.dir.parent_path();  // beside the shards
+  else
+    run.out_dir = req.out_dir;
   run.force = req.force;
   run.data_root = req.data_root;
   run.command_line = req.command_line;

@@ -98,79 +98,111 @@ std::string run_options(const SlurmRequest& req, const fs::path& data_root, int 
   return o;
 }
 
-}  // namespace
+// What the scripts are written from: the run (or the sweep's runs) and where they go.
+struct Layout {
+  std::string study, n;
+  fs::path root;                   // where the shard and run directories go
+  std::vector<std::string> names;  // the run, or every run of the sweep
+  fs::path shown;                  // the run directory, or the sweep folder
+  fs::path data_root, program;
+  int jobs = 1;
+};
 
-SlurmSubmission submit_slurm(const Registry& registry, const SlurmRequest& in, std::ostream& out) {
-  SlurmRequest req = in;
+// The job array: task K runs shard K (of every run of a sweep). Without --force a task whose
+// shard has finished exits at once (a sweep skips its finished shards itself under --resume).
+std::string array_script(const SlurmRequest& req, const Layout& l, const fs::path& scripts) {
+  const RunRequest& run = req.run;
+  std::string s =
+      sbatch_header(req, "tabletop-" + l.study + "-" + run.name,
+                    scripts / "logs" / ("shard-%a-of-" + l.n + ".out"), req.cpus_per_task);
+  s += "#SBATCH --array=1-" + l.n + "\n";
+  s += "# Shard K of " + l.n + " of " + fs::absolute(run.config).string() +
+       " (trial i is in shard i mod " + l.n + " + 1). Rerun a failed one with\n" +
+       "#   sbatch --array=K " + (scripts / "shards.sbatch").string() +
+       "\n# and then the merge: sbatch " + (scripts / "merge.sbatch").string() +
+       "\nset -euo pipefail\n";
+  if (!run.force && run.sweeps.empty()) {
+    const std::string dir =
+        (l.root / l.names.front()).string() + ".shard-${SLURM_ARRAY_TASK_ID}-of-" + l.n;
+    s += "if [ -f \"" + dir + "/shard.json\" ]; then\n  echo \"" + dir +
+         ": finished earlier\"\n  exit 0\nfi\n";
+  }
+  // The config as given: the jobs run in this directory (--chdir), and the report names it so.
+  s += "exec " + quote(l.program) + " run " + quote(run.config) +
+       " --shard \"${SLURM_ARRAY_TASK_ID}/" + l.n + "\"" + (run.force ? " --force" : " --resume");
+  for (const std::string& sweep : run.sweeps) s.append(" --sweep ").append(quote(sweep));
+  return s + run_options(req, l.data_root, l.jobs) + "\n";
+}
+
+// The merge job: one `tabletop merge` per run, beside its shards.
+std::string merge_script(const SlurmRequest& req, const Layout& l, const fs::path& scripts) {
+  std::string s = sbatch_header(req, "tabletop-" + l.study + "-" + req.run.name + "-merge",
+                                scripts / "logs" / "merge.out", 1);
+  s += "# " + l.shown.string() + " from the " + l.n +
+       " shards, once every shard has succeeded.\nset -euo pipefail\n";
+  for (const std::string& name : l.names) {
+    s += quote(l.program) + " merge";
+    for (int k = 1; k <= req.shards; ++k)
+      s.append(" ").append(quote(l.root / detail::shard_dir_name(name, {k, req.shards})));
+    if (!l.data_root.empty()) s.append(" --data-root ").append(quote(l.data_root));
+    if (req.run.force) s += " --force";
+    s += "\n";
+  }
+  return s;
+}
+
+// Resolves the config (every run of a sweep) and lays out the runs; ConfigError or IoError
+// before anything is written or queued.
+Layout layout(const Registry& registry, SlurmRequest& req) {
   RunRequest& run = req.run;
   if (req.shards < 1)
     throw ConfigError("--shards " + std::to_string(req.shards) + ": must be >= 1");
   if (req.cpus_per_task < 1)
     throw ConfigError("--cpus-per-task " + std::to_string(req.cpus_per_task) + ": must be >= 1");
-  // The config must resolve here, before anything is queued.
-  if (!fs::exists(run.config)) throw ConfigError(run.config.string() + ": no such config file");
-  const Study& study = registry.find(read_config_study(run.config), run.config.string());
-  const Params params = resolve_params(config_schema(study), run.config, run.overrides);
-  study.validate(params);
-  if (run.name.empty()) run.name = run.config.stem().string();
-  if (run.name.find('/') != std::string::npos || run.name[0] == '.')
-    throw ConfigError("--name '" + run.name + "': must be a plain directory name");
-  const int jobs = run.jobs > 0 ? run.jobs : req.cpus_per_task;
-  const fs::path root = fs::absolute(run.out_dir) / study.name();
-  const fs::path run_dir = root / run.name;
-  if (fs::exists(run_dir) && !run.force)
-    throw IoError(run_dir.string() +
-                  ": the run directory exists; choose another --name or pass --force");
-  const fs::path data_root = resolve_data_root(run.data_root);
+  Layout l;
+  l.n = std::to_string(req.shards);
+  run.out_dir = fs::absolute(run.out_dir);
+  if (!run.sweeps.empty()) {
+    const detail::SweepPlan plan = detail::plan_sweep(registry, run);
+    run.name = plan.name;
+    l.study = plan.study;
+    l.root = l.shown = plan.dir;
+    for (const SweepRun& r : plan.runs) l.names.push_back(r.name);
+  } else {
+    if (!fs::exists(run.config)) throw ConfigError(run.config.string() + ": no such config file");
+    const Study& study = registry.find(read_config_study(run.config), run.config.string());
+    study.validate(resolve_params(config_schema(study), run.config, run.overrides));
+    if (run.name.empty()) run.name = run.config.stem().string();
+    if (run.name.find('/') != std::string::npos || run.name[0] == '.')
+      throw ConfigError("--name '" + run.name + "': must be a plain directory name");
+    l.study = study.name();
+    l.root = run.out_dir / study.name();
+    l.names = {run.name};
+    l.shown = l.root / run.name;
+  }
+  if (fs::exists(l.shown) && !run.force)
+    throw IoError(l.shown.string() + ": the " + (run.sweeps.empty() ? "run directory" : "sweep") +
+                  " exists; choose another --name or pass --force");
+  l.jobs = run.jobs > 0 ? run.jobs : req.cpus_per_task;
+  l.data_root = resolve_data_root(run.data_root);
+  l.program = this_program();
+  return l;
+}
+
+}  // namespace
+
+SlurmSubmission submit_slurm(const Registry& registry, const SlurmRequest& in, std::ostream& out) {
+  SlurmRequest req = in;
+  const Layout l = layout(registry, req);
   if (!req.dry_run && !on_path("sbatch"))
     throw IoError(
         "sbatch: not found on PATH (is this a Slurm login node?); --dry-run prints the "
         "job scripts without submitting them");
-
   SlurmSubmission s;
-  s.scripts_dir = root / (run.name + ".slurm");
-  s.run_dir = run_dir;
-  const std::string n = std::to_string(req.shards);
-  const fs::path program = this_program();
-  // As given: the jobs run in this directory (--chdir), and the report names the config so.
-  const fs::path config = run.config;
-  const std::string shard_dir =
-      (root / run.name).string() + ".shard-${SLURM_ARRAY_TASK_ID}-of-" + n;
-
-  s.array_script =
-      sbatch_header(req, "tabletop-" + study.name() + "-" + run.name,
-                    s.scripts_dir / "logs" / ("shard-%a-of-" + n + ".out"), req.cpus_per_task);
-  s.array_script += "#SBATCH --array=1-" + n + "\n";
-  s.array_script += "# Shard K of " + n + " of " + fs::absolute(config).string() +
-                    " (trial i is in shard i mod " + n + " + 1). Rerun a failed one with\n" +
-                    "#   sbatch --array=K " + (s.scripts_dir / "shards.sbatch").string() +
-                    "\n# and then the merge: sbatch " + (s.scripts_dir / "merge.sbatch").string() +
-                    "\nset -euo pipefail\n";
-  if (run.force) {
-    s.array_script += "exec " + quote(program) + " run " + quote(config) +
-                      " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --force" +
-                      run_options(req, data_root, jobs) + "\n";
-  } else {
-    s.array_script += "if [ -f \"" + shard_dir + "/shard.json\" ]; then\n  echo \"" + shard_dir +
-                      ": finished earlier\"\n  exit 0\nfi\n";
-    s.array_script += "exec " + quote(program) + " run " + quote(config) +
-                      " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --resume" +
-                      run_options(req, data_root, jobs) + "\n";
-  }
-
-  s.merge_script = sbatch_header(req, "tabletop-" + study.name() + "-" + run.name + "-merge",
-                                 s.scripts_dir / "logs" / "merge.out", 1);
-  s.merge_script += "# The run directory " + run_dir.string() + " from the " + n +
-                    " shards, once every shard has succeeded.\nset -euo pipefail\n";
-  s.merge_script += "exec " + quote(program) + " merge";
-  for (int k = 1; k <= req.shards; ++k)
-    s.merge_script.append(" ").append(
-        quote(root / detail::shard_dir_name(run.name, {k, req.shards})));
-  s.merge_script += " --out " + quote(run.out_dir) + " --name " + quote(run.name);
-  if (!data_root.empty()) s.merge_script += " --data-root " + quote(data_root);
-  if (run.force) s.merge_script += " --force";
-  s.merge_script += "\n";
-
+  s.scripts_dir = (req.run.sweeps.empty() ? l.root / req.run.name : l.root).string() + ".slurm";
+  s.run_dir = l.shown;
+  s.array_script = array_script(req, l, s.scripts_dir);
+  s.merge_script = merge_script(req, l, s.scripts_dir);
   const fs::path array_file = s.scripts_dir / "shards.sbatch";
   const fs::path merge_file = s.scripts_dir / "merge.sbatch";
   if (req.dry_run) {
@@ -191,10 +223,11 @@ SlurmSubmission submit_slurm(const Registry& registry, const SlurmRequest& in, s
   const std::string submit_merge =
       "sbatch --parsable --dependency=afterok:" + s.array_job + " " + quote(merge_file);
   s.merge_job = job_id(run_command(submit_merge), submit_merge);
-  out << "submitted: job array " << s.array_job << " (" << n << " shards of " << study.name() << " "
-      << run.name << "), merge job " << s.merge_job << " (when all have succeeded)\n"
+  out << "submitted: job array " << s.array_job << " (" << l.n << " shards of " << l.study << " "
+      << req.run.name << "), merge job " << s.merge_job << " (when all have succeeded)\n"
       << "scripts and logs: " << s.scripts_dir.string() << "\n"
-      << "run directory (after the merge): " << run_dir.string() << "\n";
+      << (req.run.sweeps.empty() ? "run directory" : "sweep folder")
+      << " (after the merge): " << s.run_dir.string() << "\n";
   return s;
 }
 

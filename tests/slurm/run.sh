@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The real-Slurm test: a one-node Slurm cluster (Debian's slurm-wlm and munge) started here with a
 # private slurm.conf (ports on localhost, state and spool under a temporary folder), and two
-# studies' ci.yaml submitted as 3 shards each through `tabletop slurm`. Each merged run must equal
-# an unsharded run (`tabletop compare`, and the trial tables byte for byte). One study's shard 2
-# is made to fail first (its shard directory is occupied by a file): its merge job must never
-# start, and resubmitting that task and the merge must complete the run.
+# studies' ci.yaml submitted as 3 shards each through `tabletop slurm`, and a sweep of two seeds
+# as 3 shards. Each merged run must equal an unsharded run (`tabletop compare`, and the trial
+# tables byte for byte). One study's shard 2 is made to fail first (its shard directory is
+# occupied by a file): its merge job must never start, and resubmitting that task and the merge
+# must complete the run.
 # Exactly the daemons this script started are stopped, by their pids.
 #   tests/slurm/run.sh TABLETOP_BINARY
 # Exit 77 (a ctest skip) only where the daemons cannot be started: not root, or no slurm-wlm.
@@ -115,19 +116,20 @@ wait_done() {  # JOB [SECONDS]: until the job is neither pending nor running
     sleep 1; waited=$((waited + 1))
   done
 }
-submit() {  # CONFIG NAME: `tabletop slurm`; sets array_job and merge_job
-  local out
-  out="$(cd "$root" && "$tabletop" slurm "$1" --shards 3 --out "$tmp/results" --name "$2" \
-    --time 0:20:00)"
+submit() {  # CONFIG NAME [OPTIONS]: `tabletop slurm`; sets array_job and merge_job
+  local out config="$1" name="$2"
+  shift 2
+  out="$(cd "$root" && "$tabletop" slurm "$config" --shards 3 --out "$tmp/results" --name "$name" \
+    --time 0:20:00 "$@")"
   echo "$out"
   array_job="$(echo "$out" | sed -n 's/^submitted: job array \([0-9]*\).*/\1/p')"
   merge_job="$(echo "$out" | sed -n 's/.*merge job \([0-9]*\).*/\1/p')"
   [ -n "$array_job" ] && [ -n "$merge_job" ] || fail "no job ids in: $out"
 }
-same_as_unsharded() {  # STUDY CONFIG NAME
-  local merged="$tmp/results/$1/$3" single="$tmp/single/$1/$3"
+same_as_unsharded() {  # STUDY CONFIG NAME [MERGED SINGLE]: the single run is made here unless given
+  local merged="${4:-$tmp/results/$1/$3}" single="${5:-$tmp/single/$1/$3}"
   [ -f "$merged/trials.csv" ] || fail "$merged: no merged run"
-  (cd "$root" && "$tabletop" run "$2" --out "$tmp/single" --name "$3" --quiet >/dev/null)
+  [ -n "${5:-}" ] || (cd "$root" && "$tabletop" run "$2" --out "$tmp/single" --name "$3" --quiet >/dev/null)
   "$tabletop" compare "$merged" "$single" >"$tmp/compare-$1.txt" ||
     fail "$1: the merged run differs from the unsharded one: $(tail -n 3 "$tmp/compare-$1.txt")"
   for f in trials.csv curves.csv; do
@@ -168,4 +170,15 @@ merge_again="$(sbatch --parsable --dependency=afterok:"$retry" "$scripts/merge.s
 state="$(wait_done "$merge_again")"
 [[ "$state" == *COMPLETED* ]] || fail "segment-entropy: the merge after the resubmitted shard ended $state"
 same_as_unsharded segment-entropy experiments/segment-entropy/ci.yaml ci
-echo "PASS: two studies as 3 Slurm shards each, merged = unsharded; a failed shard resubmitted"
+# A sweep of two seeds, each run as 3 shards; the merge job merges every run of the sweep.
+submit experiments/example/ci.yaml seeds --sweep seed=1,2
+state="$(wait_done "$merge_job")"
+[[ "$state" == *COMPLETED* ]] || fail "example sweep: merge job $merge_job ended $state"
+(cd "$root" && "$tabletop" run experiments/example/ci.yaml --sweep seed=1,2 --out "$tmp/single" \
+  --name seeds --quiet >/dev/null)
+for run in seed=1 seed=2; do
+  same_as_unsharded example - "$run" "$tmp/results/example/seeds/$run" "$tmp/single/example/seeds/$run"
+done
+cmp -s "$tmp/results/example/seeds/index.csv" "$tmp/single/example/seeds/index.csv" ||
+  fail "example sweep: the index differs from the unsharded sweep's"
+echo "PASS: two studies and a sweep as 3 Slurm shards each, merged = unsharded; a failed shard resubmitted"

@@ -16,6 +16,12 @@ std::unique_ptr<harness::Study> make_study() {
        .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
+       // What `compare --summary` and `summarize` put side by side: the error on the hidden
+       // cells, per method (the pairs are the same scene and camera height).
+       .headline =
+           [](const Options&) {
+             return harness::HeadlineMetric{"rmse_hidden_m", {"method"}, false};
+           },
        .labels = &labels});
 }
 

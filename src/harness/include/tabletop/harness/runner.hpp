@@ -48,7 +48,35 @@ struct RunRequest {
   TrialLimits limits;
   bool no_memory_check = false;  // run even when the memory estimate exceeds the machine's
   ShardSpec shard;  // a shard: its trials into <out>/<study>/<name>.shard-K-of-N/, no tables
+  std::vector<std::string> sweeps;  // --sweep key=v1,v2,...: run_sweep
+  /// The folder the run directory goes in instead of <out_dir>/<study>: a sweep's runs, a merge
+  /// beside its shards. Empty: <out_dir>/<study>.
+  std::filesystem::path root_dir;
 };
+
+/// One swept key and its values (YAML, as --set takes them), in the order given.
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+/// One run of a sweep: its name ("key=value+key2=value2", the values reduced to letters, digits,
+/// '.', '-' and '_'), its overrides and its values in the axes' order.
+struct SweepRun {
+  std::string name;
+  std::vector<std::string> overrides, values;
+};
+/// Parses --sweep key=v1,v2,... (commas inside [], {} or quotes do not split); ConfigError for
+/// a malformed spec, a key swept twice or also given by --set, a value twice.
+std::vector<SweepAxis> parse_sweeps(const std::vector<std::string>& specs,
+                                    const std::vector<std::string>& overrides);
+/// The cartesian product, the last axis varying fastest; ConfigError when two names collide.
+std::vector<SweepRun> expand_sweep(const std::vector<SweepAxis>& axes);
+/// Runs every combination of request.sweeps as its own run (with request.shard: its shard) in
+/// <out>/<study>/<name>/ (name default: "<config stem>-sweep") and writes index.csv there (run
+/// name, then one column per swept key). Every combination's config is resolved first: a bad
+/// key or value is the usual one-line ConfigError and nothing runs. Existing runs are an
+/// IoError unless --resume (they are skipped) or --force. Returns the sweep folder.
+std::filesystem::path run_sweep(const Registry& registry, const RunRequest& request);
 
 /// The memory this process may use: the smaller of the physical memory and the cgroup's limit
 /// (memory.max), in bytes; 0 when unknown.
@@ -61,7 +89,7 @@ std::filesystem::path run_config(const Registry& registry, const RunRequest& req
 /// `tabletop merge`: shard directories of one run into its ordinary run directory.
 struct MergeRequest {
   std::vector<std::filesystem::path> shards;
-  std::filesystem::path out_dir;  // empty: the results root the shards are in
+  std::filesystem::path out_dir;  // empty: beside the shards; else <out_dir>/<study>/<name>
   std::string name;               // empty: the shards' run name
   bool force = false;
   std::filesystem::path data_root;
@@ -97,6 +125,20 @@ struct SlurmSubmission {
 /// ids and where the run directory will be.
 SlurmSubmission submit_slurm(const Registry& registry, const SlurmRequest& request,
                              std::ostream& out);
+
+/// `tabletop summarize`: the headline metric of runs and sweeps side by side.
+struct SummarizeRequest {
+  std::vector<std::filesystem::path> inputs;  // run directories and sweep folders
+  std::filesystem::path out_dir = "results/summary";
+  bool force = false;  // replace an existing summary
+  bool quiet = false;
+};
+/// For every run (a sweep folder stands for the runs of its index.csv that exist), the study's
+/// headline metric per method: n, mean and 95% interval over the ok trials. Writes
+/// summary.csv, summary.md and one figure per study and metric (figures/<study>-<metric>.png)
+/// into out_dir, assembled in staging and committed whole. DataError for an argument that is
+/// neither a run nor a sweep (a shard: merge it first). Returns out_dir.
+std::filesystem::path summarize_runs(const Registry& registry, const SummarizeRequest& request);
 
 /// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
 class TrialStore {
