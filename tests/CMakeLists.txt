@@ -71,3 +71,10 @@ add_test(NAME Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/run.sh ${CMAKE_BINARY_DIR}/tabletop)
 set_tests_properties(Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults PROPERTIES
                      LABELS app TIMEOUT 1200 SKIP_RETURN_CODE 77)
+
+# The outside methods of examples/external/ (Python: SciPy PCHIP, scikit-learn k-NN) end to end
+# at ci.yaml scale: tabletop export, the method, tabletop score.
+add_test(NAME Examples.OutsideMethodsExportPredictAndScore
+         COMMAND bash ${CMAKE_SOURCE_DIR}/examples/external/run.sh ${CMAKE_BINARY_DIR}/tabletop
+                 ${CMAKE_BINARY_DIR}/examples_external)
+set_tests_properties(Examples.OutsideMethodsExportPredictAndScore PROPERTIES LABELS app TIMEOUT 600)

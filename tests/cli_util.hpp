@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,50 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// fresh_dir named after `prefix` and the running test: one folder per test, since ctest runs
+/// the tests of one fixture in parallel processes.
+inline std::filesystem::path per_test_dir(const std::string& prefix) {
+  return fresh_dir(prefix + "_" +
+                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+}
+
+/// The environment of a run whose figures are not drawn (the plot script points at nothing):
+/// for tests that check tables, not figures.
+inline std::vector<std::string> without_figures(const std::filesystem::path& root) {
+  return {"TABLETOP_PLOT_SCRIPT=" + (root / "no-plot.py").string()};
+}
+
+/// A CSV read naively (split at every comma; no quoted fields): for the tests' own checks of
+/// tables whose cells hold no commas.
+struct PlainCsv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // each as long as the header
+  std::size_t column(const std::string& name) const {
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name) return c;
+    throw std::out_of_range("no column " + name);
+  }
+};
+inline PlainCsv read_plain_csv(const std::filesystem::path& file) {
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::istringstream in(slurp(file));
+  PlainCsv csv;
+  std::string line;
+  std::getline(in, line);
+  csv.header = split(line);
+  while (std::getline(in, line)) {
+    csv.rows.push_back(split(line));
+    csv.rows.back().resize(csv.header.size());
+  }
+  return csv;
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {

@@ -125,6 +125,41 @@ int main(int argc, char** argv) {
   summarize_cmd->add_flag("--force", summarize.force, "Replace an existing summary");
   summarize_cmd->add_flag("--quiet,-q", summarize.quiet, "No log lines on stderr");
 
+  harness::ExportRequest exporting;
+  std::string export_config, export_out, export_data_root;
+  auto* export_cmd = app.add_subcommand(
+      "export", "Write what an outside method may see of every trial (no ground truth): a bundle");
+  export_cmd->add_option("config", export_config, "Experiment config (YAML)")->required();
+  export_cmd->add_option("--out", export_out, "The bundle folder to write")->required();
+  export_cmd->add_option("--set", exporting.run.overrides, "Override a config key: key=value");
+  export_cmd->add_option("--predictions-of", exporting.predictions_of,
+                         "Also write this built-in method's predictions in the format score "
+                         "reads, under predictions/<method>/ (repeatable)");
+  export_cmd->add_option("--data-root", export_data_root, "Recorded-data root (as for run)");
+  export_cmd->add_flag("--force", exporting.run.force, "Replace an existing bundle");
+  export_cmd->add_flag("--quiet,-q", exporting.run.quiet, "No log lines on stderr");
+
+  harness::RunRequest scoring;
+  std::string score_config, score_data_root, score_method, score_predictions, score_bundle;
+  auto* score_cmd = app.add_subcommand(
+      "score", "Run a config with an outside method's predictions as one more method");
+  score_cmd->add_option("config", score_config, "Experiment config (YAML) the bundle is of")
+      ->required();
+  score_cmd->add_option("--bundle", score_bundle, "The bundle (tabletop export) predicted from")
+      ->required();
+  score_cmd
+      ->add_option("--predictions", score_predictions,
+                   "The method's predictions: one folder per unit of the bundle")
+      ->required();
+  score_cmd->add_option("--method", score_method, "The method's name in the tables")->required();
+  score_cmd->add_option("--set", scoring.overrides, "Override a config key (as for the export)");
+  score_cmd->add_option("--out", scoring.out_dir, "Results root (default: results)");
+  score_cmd->add_option("--name", scoring.name, "Run name (default: <config stem>-<method>)");
+  score_cmd->add_option("--jobs,-j", scoring.jobs, "Trials run in parallel (default: 1)");
+  score_cmd->add_option("--data-root", score_data_root, "Recorded-data root (as for run)");
+  score_cmd->add_flag("--force", scoring.force, "Replace an existing run directory");
+  score_cmd->add_flag("--quiet,-q", scoring.quiet, "No progress or log lines on stderr");
+
   auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
   std::string study;
   auto* describe_cmd =
@@ -176,6 +211,21 @@ int main(int argc, char** argv) {
       summarize.out_dir = summarize_out;
       const fs::path out = harness::summarize_runs(studies::registry(), summarize);
       std::cout << (out / "summary.md").string() << "\n";
+    } else if (export_cmd->parsed()) {
+      exporting.run.config = export_config;
+      exporting.run.data_root = export_data_root;
+      exporting.run.command_line = command_line;
+      exporting.out = export_out;
+      std::cout << harness::export_bundle(studies::registry(), exporting).string() << "\n";
+    } else if (score_cmd->parsed()) {
+      scoring.config = score_config;
+      scoring.data_root = score_data_root;
+      scoring.command_line = command_line;
+      scoring.external = harness::ExternalMethod{score_method, score_predictions};
+      scoring.bundle = score_bundle;
+      if (scoring.name.empty())
+        scoring.name = fs::path(score_config).stem().string() + "-" + score_method;
+      std::cout << harness::run_config(studies::registry(), scoring).string() << "\n";
     } else if (merge_cmd->parsed()) {
       merge.shards.assign(shard_dirs.begin(), shard_dirs.end());
       merge.out_dir = merge_out;

@@ -36,8 +36,14 @@ struct PreparedRun {
   std::chrono::steady_clock::time_point t0;
 
   std::filesystem::path final_dir() const { return root / dir_name; }
-  /// What a resumable store and a shard are tied to: the study and every resolved value.
-  std::string identity() const { return "study: " + study->name() + "\n" + resolved_yaml; }
+  /// What a bundle is tied to: the study and every resolved value.
+  std::string config_identity() const { return "study: " + study->name() + "\n" + resolved_yaml; }
+  /// What a resumable store and a shard are tied to: the config and an outside method scored.
+  std::string identity() const {
+    if (!env.external) return config_identity();
+    return config_identity() + "external: " + env.external->name + " from " +
+           env.external->predictions.string() + "\n";
+  }
   void stage(const std::string& what, std::chrono::steady_clock::time_point since);
 };
 
@@ -67,6 +73,11 @@ std::string interrupted_message(int sig, std::size_t kept, std::size_t n, const 
 /// directory: trials/trial-<i>.json, config.resolved.yaml, shard.json, log.txt.
 std::filesystem::path run_shard(PreparedRun& p, const RunRequest& req, const CheckpointStore& store,
                                 RunLog& log);
+
+/// `score`: checks the bundle (of this config, with the plan's units) and the predictions
+/// (every unit's files read and checked by the plan, no file left over); DataError naming the
+/// file otherwise. Adds the method and the bundle to the manifest's notes.
+void check_external(PreparedRun& p, const RunRequest& req);
 
 /// A sweep resolved: its axes, runs, name, study and folder.
 struct SweepPlan {

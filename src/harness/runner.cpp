@@ -294,6 +294,7 @@ PreparedRun prepare_run(const Registry& registry, const RunRequest& req, RunLog&
 
   p.env.seed = static_cast<std::uint64_t>(p.params.get_int("seed"));
   p.env.data_root = resolve_data_root(req.data_root);
+  p.env.external = req.external;
   p.manifest.study = p.study->name();
   p.manifest.run_name = p.name;
   p.manifest.seed = p.env.seed;
@@ -312,6 +313,7 @@ PreparedRun prepare_run(const Registry& registry, const RunRequest& req, RunLog&
   check_interrupt();
   p.estimate = check_memory(*p.plan, p.params, req);
   p.resolved_yaml = p.params.to_yaml(p.schema);
+  if (req.external) check_external(p, req);
   return p;
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "checkpoint.hpp"
+#include "manifest_file.hpp"
 #include "run_steps.hpp"
 
 #include "tabletop/core/error.hpp"
@@ -125,14 +126,7 @@ ShardInfo read_shard(fs::path dir) {
     throw DataError(dir.string() +
                     ": not a finished shard (no shard.json; a task that failed or was stopped "
                     "leaves none): rerun it with `tabletop run CONFIG --shard K/N --resume`");
-  Json j;
-  try {
-    j = Json::parse(read_file(file));
-  } catch (const Json::exception& e) {
-    throw DataError(file.string() + ": not JSON (" + e.what() + ")");
-  }
-  if (!j.is_object() || !j.contains("format") || j["format"] != kShardFormat)
-    throw DataError(file.string() + ": field 'format' is not " + kShardFormat);
+  const Json j = detail::read_manifest(file, kShardFormat);
   ShardInfo s;
   s.dir = dir;
   s.index = field<int>(j, "shard", file);

@@ -18,10 +18,8 @@ const std::string kConfig =
 class ShardMerge : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test: ctest runs the tests of this fixture in parallel processes.
-    root_ = fresh_dir("shard_merge_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    env_ = {"TABLETOP_PLOT_SCRIPT=" + (root_ / "no-plot.py").string()};
+    root_ = per_test_dir("shard_merge");
+    env_ = without_figures(root_);
   }
   // Runs shard K of N of the example ci.yaml into root/<out>; returns its directory.
   fs::path shard(int k, int n, const std::string& out = "shards",

@@ -21,10 +21,8 @@ const std::string kHeights = "camera_heights_m=[0.3],[0.3, 0.6]";
 class Sweep : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test: ctest runs the tests of this fixture in parallel processes.
-    root_ = fresh_dir("sweep_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    env_ = {"TABLETOP_PLOT_SCRIPT=" + (root_ / "no-plot.py").string()};
+    root_ = per_test_dir("sweep");
+    env_ = without_figures(root_);
   }
   CliResult tabletop(std::vector<std::string> args) {
     return run_tabletop(args, root_ / "io", env_);
@@ -151,24 +149,13 @@ TEST_F(Sweep, ShardedSweepRunsMergeToTheUnshardedOnes) {
 // The mean of `metric` per `method` over the ok rows of a trials.csv, read here independently.
 std::map<std::string, std::pair<int, double>> means(const fs::path& trials,
                                                     const std::string& metric) {
-  std::istringstream in(slurp(trials));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream h(line);
-  for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
-  const auto at = [&](const std::string& c) {
-    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), c) - cols.begin());
-  };
+  const PlainCsv csv = read_plain_csv(trials);
   std::map<std::string, std::pair<int, double>> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    if (cells[at("status")] != "ok") continue;
-    auto& [n, sum] = out[cells[at("method")]];
+  for (const auto& cells : csv.rows) {
+    if (cells[csv.column("status")] != "ok") continue;
+    auto& [n, sum] = out[cells[csv.column("method")]];
     ++n;
-    sum += std::stod(cells[at(metric)]);
+    sum += std::stod(cells[csv.column(metric)]);
   }
   for (auto& [m, v] : out) v.second /= v.first;
   return out;

@@ -26,7 +26,7 @@ void expect_same_file(const fs::path& a, const fs::path& b) {
 TEST_P(CiShards, MergedShardsGiveTheUnshardedRunsTables) {
   const std::string study = GetParam();
   const fs::path root = fresh_dir("shards_" + study);
-  const std::vector<std::string> env{"TABLETOP_PLOT_SCRIPT=" + (root / "no-plot.py").string()};
+  const std::vector<std::string> env = without_figures(root);
   const std::string config =
       (fs::path(TABLETOP_SOURCE_DIR) / "experiments" / study / "ci.yaml").string();
   const CliResult single =

@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "example/methods.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 
@@ -52,6 +54,13 @@ double rmse(const std::vector<double>& truth, const std::vector<double>& pred,
   return n ? std::sqrt(sum / static_cast<double>(n)) : NAN;
 }
 
+// What the methods of one trial see (x, y: the seen cells) and are scored against.
+struct Inputs {
+  std::vector<double> truth;
+  std::vector<bool> seen;
+  Eigen::VectorXd x, y, query;
+};
+
 class ExamplePlan final : public harness::GridPlan {
  public:
   ExamplePlan(const Options& o, const harness::RunEnv& env)
@@ -62,49 +71,107 @@ class ExamplePlan final : public harness::GridPlan {
                   .results = {"n_cells", "n_seen", "rmse_hidden_m", "rmse_all_m"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
-        seed_(env.seed) {}
+        seed_(env.seed),
+        external_(env.external) {
+    if (external_)
+      for (const auto& name : methods().names())
+        if (name == external_->name)
+          throw ConfigError("--method " + name +
+                            ": a built-in method of the example study has that name");
+  }
 
   harness::TrialOutput run_trial(std::size_t i) const override {
-    const auto [scene, camera] = grid().split<2>(i);
-    // The profile depends on the scene only: every camera height sees the same one (paired).
-    Rng profile_rng = Rng::derive(seed_, "example/profile", scene);
-    const std::vector<double> truth = random_profile(o_.profile, profile_rng);
-    const std::vector<bool> seen = seen_from(truth, o_.camera_heights_m[camera]);
-    Rng noise_rng = Rng::derive(seed_, "example/noise", scene, camera);
-    std::vector<double> xs, ys;
-    Eigen::VectorXd query(static_cast<Eigen::Index>(truth.size()));
-    for (std::size_t c = 0; c < truth.size(); ++c) {
-      query(static_cast<Eigen::Index>(c)) = (static_cast<double>(c) + 0.5) / truth.size();
-      if (seen[c])
-        xs.push_back(query(static_cast<Eigen::Index>(c))),
-            ys.push_back(truth[c] + noise_rng.normal(0, o_.noise_m));
-    }
-    const Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(xs.data(), xs.size());
-    const Eigen::VectorXd y = Eigen::Map<Eigen::VectorXd>(ys.data(), ys.size());
-    std::vector<bool> hidden(seen.size()), all(seen.size(), true);
-    for (std::size_t c = 0; c < seen.size(); ++c) hidden[c] = !seen[c];
+    const Inputs in = inputs(i);
+    std::vector<bool> hidden(in.seen.size()), all(in.seen.size(), true);
+    for (std::size_t c = 0; c < in.seen.size(); ++c) hidden[c] = !in.seen[c];
     harness::TrialOutput out;
-    for (const auto& name : o_.methods) {
-      const auto t0 = harness::Clock::now();
-      const std::vector<double> pred = methods().at(name)(x, y, query);
+    auto score = [&](const std::string& name, const std::vector<double>& pred, double seconds) {
       Row r = row();
       r["method"] = name;
-      r["n_cells"] = static_cast<std::int64_t>(truth.size());
-      r["n_seen"] = static_cast<std::int64_t>(xs.size());
-      r["rmse_hidden_m"] = number_cell(rmse(truth, pred, hidden));
-      r["rmse_all_m"] = number_cell(rmse(truth, pred, all));
+      r["n_cells"] = static_cast<std::int64_t>(in.truth.size());
+      r["n_seen"] = static_cast<std::int64_t>(in.x.size());
+      r["rmse_hidden_m"] = number_cell(rmse(in.truth, pred, hidden));
+      r["rmse_all_m"] = number_cell(rmse(in.truth, pred, all));
       out.rows.push_back(r.cells());
       Row t = timing_row();
       t["method"] = name;
-      t["predict_s"] = harness::seconds_since(t0);
+      t["predict_s"] = number_cell(seconds);
       out.timing_rows.push_back(t.cells());
+    };
+    for (const auto& name : o_.methods) {
+      const auto t0 = harness::Clock::now();
+      const std::vector<double> pred = methods().at(name)(in.x, in.y, in.query);
+      score(name, pred, harness::seconds_since(t0));
     }
+    if (external_)  // the outside method's time is its own: not measured here
+      score(external_->name, read_prediction(external_->predictions / unit(i), in), NAN);
     return out;
   }
 
+  // ---- outside methods: a unit is a trial (every method sees the same seen cells)
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::vector<harness::ExportUnit> units;
+    for (std::size_t i = 0; i < num_trials(); ++i) units.push_back({unit(i), unit_key(i)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t i) const override {
+    const Inputs in = inputs(i);
+    const std::vector<double> x(in.x.data(), in.x.data() + in.x.size()),
+        y(in.y.data(), in.y.data() + in.y.size()),
+        q(in.query.data(), in.query.data() + in.query.size());
+    return {{"observed.csv", harness::csv_columns({"x_m", "height_m"}, {x, y})},
+            {"query.csv", harness::csv_columns({"x_m"}, {q})}};
+  }
+  harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
+    const auto names = methods().names();
+    if (std::find(names.begin(), names.end(), method) == names.end())
+      throw ConfigError("--predictions-of " + method + ": not a method of the example study");
+    const Inputs in = inputs(i);
+    return {{"prediction.csv",
+             harness::csv_columns({"height_m"}, {methods().at(method)(in.x, in.y, in.query)})}};
+  }
+  std::vector<std::string> check_predictions(std::size_t i,
+                                             const std::filesystem::path& dir) const override {
+    (void)read_prediction(dir, inputs(i));
+    return {"prediction.csv"};
+  }
+
  private:
+  Inputs inputs(std::size_t i) const {
+    const auto [scene, camera] = grid().split<2>(i);
+    Inputs in;
+    // The profile depends on the scene only: every camera height sees the same one (paired).
+    Rng profile_rng = Rng::derive(seed_, "example/profile", scene);
+    in.truth = random_profile(o_.profile, profile_rng);
+    in.seen = seen_from(in.truth, o_.camera_heights_m[camera]);
+    Rng noise_rng = Rng::derive(seed_, "example/noise", scene, camera);
+    std::vector<double> xs, ys;
+    in.query.resize(static_cast<Eigen::Index>(in.truth.size()));
+    for (std::size_t c = 0; c < in.truth.size(); ++c) {
+      in.query(static_cast<Eigen::Index>(c)) =
+          (static_cast<double>(c) + 0.5) / static_cast<double>(in.truth.size());
+      if (in.seen[c])
+        xs.push_back(in.query(static_cast<Eigen::Index>(c))),
+            ys.push_back(in.truth[c] + noise_rng.normal(0, o_.noise_m));
+    }
+    in.x = Eigen::Map<Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
+    in.y = Eigen::Map<Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size()));
+    return in;
+  }
+  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t i) const {
+    const std::vector<Cell> key = grid().key(i);
+    return {{"scene", key[0]}, {"camera_height_m", key[1]}};
+  }
+  std::string unit(std::size_t i) const { return harness::unit_id(unit_key(i)); }
+  // prediction.csv: the height of every query cell, in query.csv's order.
+  static std::vector<double> read_prediction(const std::filesystem::path& dir, const Inputs& in) {
+    return harness::read_prediction_column(dir / "prediction.csv", "height_m",
+                                           static_cast<std::size_t>(in.query.size()));
+  }
+
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;
 };
 
 }  // namespace

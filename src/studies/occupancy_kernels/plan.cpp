@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/gp/classifier.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 #include "tabletop/maps/cloud_grid.hpp"
@@ -45,6 +47,19 @@ struct GpOutcome {
 
 using grid_scenes::TrainingSet;
 
+// The kernel column's values: the config's kernels, then an outside method scored from files
+// (`tabletop score`), compared with them like one more kernel.
+std::vector<std::string> kernel_values(const Options& o, const harness::RunEnv& env) {
+  std::vector<std::string> k = o.gp.kernels;
+  if (env.external) {
+    for (const std::string& name : gp::kernel_names())
+      if (name == env.external->name)
+        throw ConfigError("--method " + name + ": a kernel of occupancy-kernels has that name");
+    k.push_back(env.external->name);
+  }
+  return k;
+}
+
 // What the synthetic and recorded plans share: the trial grid (scene x n_free x kernel, keyed
 // scene, kernel, n_free), the GP fit, the training draw, and the fit's columns and ROC curves.
 class KernelPlan : public harness::GridPlan {
@@ -54,13 +69,14 @@ class KernelPlan : public harness::GridPlan {
       : GridPlan(TrialGrid()
                      .add("scene", std::move(scenes))
                      .add("n_free", o.gp.free_samples)
-                     .add("kernel", o.gp.kernels)
+                     .add("kernel", kernel_values(o, env))
                      .columns_in_order({"scene", "kernel", "n_free"}),
                  {.results = with_fit_columns(std::move(results)),
                   .curves = {"method", "subset", "fpr", "tpr"},
                   .timings = {"fit_s", "predict_s"}}),
         o_(o),
-        seed_(env.seed) {
+        seed_(env.seed),
+        external_(env.external) {
     for (int i = 0; i < o.eval.roc_points; ++i)
       fpr_grid_.push_back(static_cast<double>(i) / (o.eval.roc_points - 1));
   }
@@ -139,6 +155,7 @@ class KernelPlan : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;
   std::vector<double> fpr_grid_;
 };
 
@@ -166,32 +183,24 @@ class SyntheticPlan final : public KernelPlan {
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, f, k] = grid().split<3>(i);
     const std::int64_t n_free = o_.gp.free_samples[f];
-    const std::string& kernel = o_.gp.kernels[k];
-    // The scene and its observation depend on the scene only; the training draw on the scene
-    // and the sample count: every kernel sees the same data (paired comparisons).
-    const grid_scenes::GridScene gs =
-        grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_, "occupancy-kernels/scene", s);
-    const synth::Scene2D& scene = gs.scene;
-    const maps::OccupancyGrid& camera = gs.camera;
+    const bool outside = k == o_.gp.kernels.size();  // the method scored from files
+    const std::string kernel = outside ? external_->name : o_.gp.kernels[k];
+    const Inputs in = inputs(s, f);
+    const synth::Scene2D& scene = in.gs.scene;
+    const maps::OccupancyGrid& camera = in.gs.camera;
     const std::size_t n = camera.size();
-    std::vector<Eigen::Vector2d> coords(n), cand_coords;
-    std::vector<double> prob(n), cand_prob;
-    std::size_t observed = 0;
-    for (std::size_t c = 0; c < n; ++c) {
-      coords[c] = Eigen::Vector2d(static_cast<double>(c % camera.cols),
-                                  static_cast<double>(c / camera.cols));
-      prob[c] = camera.probability(c);
-      if (!camera.observed(c)) continue;
-      ++observed;
-      cand_coords.push_back(coords[c]), cand_prob.push_back(prob[c]);
+    const std::vector<Eigen::Vector2d>& coords = in.coords;
+    const std::vector<double>& prob = in.prob;
+    const std::size_t observed = in.observed;
+    const TrainingSet& train = in.train;
+    GpOutcome gp;
+    if (outside) {
+      const std::vector<double> p = read_prediction(external_->predictions / unit(s, f), n);
+      gp.prediction.probability = Eigen::Map<const Eigen::VectorXd>(p.data(), p.size());
+      gp.fit_s = gp.predict_s = NAN;  // the outside method's time is its own
+    } else {
+      gp = fit_and_predict(kernel, train.x, train.y, all_cells(coords));
     }
-    Rng sample_rng =
-        Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(n_free));
-    const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
-    Eigen::MatrixXd all(static_cast<Eigen::Index>(n), 2);
-    for (std::size_t c = 0; c < n; ++c)
-      all.row(static_cast<Eigen::Index>(c)) = coords[c].transpose();
-    const GpOutcome gp = fit_and_predict(kernel, train.x, train.y, all);
 
     std::vector<int> truth(scene.occupied.begin(), scene.occupied.end());
     std::vector<double> gp_p(gp.prediction.probability.data(),
@@ -223,7 +232,7 @@ class SyntheticPlan final : public KernelPlan {
     r["auc_observed"] = number_cell(auc(gp_obs, truth_obs));
     r["camera_auc_all"] = number_cell(auc(prob, truth));
     r["camera_auc_unobserved"] = number_cell(auc(cam_un, truth_un));
-    set_fit(r, gp);
+    if (!outside) set_fit(r, gp);
     out.rows.push_back(r.cells());
     add_timing(out, gp.fit_s, gp.predict_s);
     add_curve(out, kernel, "all", gp_p, truth);
@@ -232,14 +241,113 @@ class SyntheticPlan final : public KernelPlan {
       add_curve(out, "camera", "all", prob, truth);
       add_curve(out, "camera", "unobserved", cam_un, truth_un);
     }
-    if (static_cast<int>(s) == o_.eval.example_scene && kernel == example_kernel_ &&
+    if (!outside && static_cast<int>(s) == o_.eval.example_scene && kernel == example_kernel_ &&
         n_free == example_free_)
       out.artifacts["example/example_grid.csv"] =
           example_table(camera, truth, gp, train, coords).to_csv();
     return out;
   }
 
+  // ---- outside methods: a unit is a (scene, n_free): every kernel sees its training draw
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::vector<harness::ExportUnit> units;
+    for (std::size_t s = 0; s < static_cast<std::size_t>(o_.scenes); ++s)
+      for (std::size_t f = 0; f < o_.gp.free_samples.size(); ++f)
+        units.push_back({unit(s, f), unit_key(s, f)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t u) const override {
+    const auto [s, f] = unit_of(u);
+    const Inputs in = inputs(s, f);
+    const maps::OccupancyGrid& camera = in.gs.camera;
+    std::vector<double> w, v, observed, p_sensor, tw, tv, label;
+    for (std::size_t c = 0; c < camera.size(); ++c) {
+      w.push_back(in.coords[c].x()), v.push_back(in.coords[c].y());
+      observed.push_back(camera.observed(c) ? 1 : 0), p_sensor.push_back(in.prob[c]);
+    }
+    for (Eigen::Index r = 0; r < in.train.x.rows(); ++r)
+      tw.push_back(in.train.x(r, 0)), tv.push_back(in.train.x(r, 1)),
+          label.push_back(in.train.y(r));
+    return {{"grid.json", "{\"cols\": " + std::to_string(camera.cols) +
+                              ", \"rows\": " + std::to_string(camera.rows) + "}\n"},
+            {"cells.csv",
+             harness::csv_columns({"w", "v", "observed", "p_sensor"}, {w, v, observed, p_sensor})},
+            {"training.csv", harness::csv_columns({"w", "v", "label"}, {tw, tv, label})}};
+  }
+  harness::UnitFiles method_predictions(std::size_t u, const std::string& method) const override {
+    if (std::find(o_.gp.kernels.begin(), o_.gp.kernels.end(), method) == o_.gp.kernels.end())
+      throw ConfigError("--predictions-of " + method + ": not one of the config's gp.kernels");
+    const auto [s, f] = unit_of(u);
+    const Inputs in = inputs(s, f);
+    const GpOutcome gp = fit_and_predict(method, in.train.x, in.train.y, all_cells(in.coords));
+    const Eigen::VectorXd& p = gp.prediction.probability;
+    return {{"p_occupied.csv",
+             harness::csv_columns({"p_occupied"},
+                                  {std::vector<double>(p.data(), p.data() + p.size())})}};
+  }
+  std::vector<std::string> check_predictions(std::size_t u,
+                                             const std::filesystem::path& dir) const override {
+    (void)u;  // every unit has the grid's cells
+    (void)read_prediction(dir, static_cast<std::size_t>(o_.scene.cols * o_.scene.rows));
+    return {"p_occupied.csv"};
+  }
+
  private:
+  // What every kernel of a (scene, n_free) sees: the scene's camera grid and the training draw.
+  // The scene and its observation depend on the scene only; the draw on the scene and the sample
+  // count (paired comparisons).
+  struct Inputs {
+    grid_scenes::GridScene gs;
+    std::vector<Eigen::Vector2d> coords;
+    std::vector<double> prob;
+    std::size_t observed = 0;
+    TrainingSet train;
+  };
+  Inputs inputs(std::size_t s, std::size_t f) const {
+    const std::int64_t n_free = o_.gp.free_samples[f];
+    Inputs in{
+        grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_, "occupancy-kernels/scene", s),
+        {},
+        {},
+        0,
+        {}};
+    const maps::OccupancyGrid& camera = in.gs.camera;
+    const std::size_t n = camera.size();
+    in.coords.resize(n);
+    in.prob.resize(n);
+    std::vector<Eigen::Vector2d> cand_coords;
+    std::vector<double> cand_prob;
+    for (std::size_t c = 0; c < n; ++c) {
+      in.coords[c] = Eigen::Vector2d(static_cast<double>(c % camera.cols),
+                                     static_cast<double>(c / camera.cols));
+      in.prob[c] = camera.probability(c);
+      if (!camera.observed(c)) continue;
+      ++in.observed;
+      cand_coords.push_back(in.coords[c]), cand_prob.push_back(in.prob[c]);
+    }
+    Rng sample_rng =
+        Rng::derive(seed_, "occupancy-kernels/sample", s, static_cast<std::uint64_t>(n_free));
+    in.train = draw_training(cand_coords, cand_prob, n_free, sample_rng);
+    return in;
+  }
+  static Eigen::MatrixXd all_cells(const std::vector<Eigen::Vector2d>& coords) {
+    Eigen::MatrixXd all(static_cast<Eigen::Index>(coords.size()), 2);
+    for (std::size_t c = 0; c < coords.size(); ++c)
+      all.row(static_cast<Eigen::Index>(c)) = coords[c].transpose();
+    return all;
+  }
+  std::pair<std::size_t, std::size_t> unit_of(std::size_t u) const {
+    return {u / o_.gp.free_samples.size(), u % o_.gp.free_samples.size()};
+  }
+  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t s, std::size_t f) const {
+    return {{"scene", static_cast<std::int64_t>(s)}, {"n_free", o_.gp.free_samples[f]}};
+  }
+  std::string unit(std::size_t s, std::size_t f) const { return harness::unit_id(unit_key(s, f)); }
+  // p_occupied.csv: p(occupied) of every cell, in cells.csv's order (c = v * cols + w).
+  static std::vector<double> read_prediction(const std::filesystem::path& dir, std::size_t n) {
+    return harness::read_prediction_column(dir / "p_occupied.csv", "p_occupied", n, 0.0, 1.0);
+  }
+
   // Every cell of the example scene: truth, camera grid, GP prediction and training labels.
   static Table example_table(const maps::OccupancyGrid& camera, const std::vector<int>& truth,
                              const GpOutcome& gp, const TrainingSet& train,
@@ -523,6 +631,10 @@ const std::vector<std::string>& hyperparameter_columns() {
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kSynthetic) return std::make_unique<SyntheticPlan>(o, env);
+  if (env.external)
+    p.fail("source",
+           "outside methods (tabletop export / score) read synthetic scenes only so "
+           "far; recorded clouds are not exported yet");
   std::vector<RecordedScene> scenes = load_recorded(o, p, env);
   if (!o.eval.example_cloud.empty()) {
     std::string names;

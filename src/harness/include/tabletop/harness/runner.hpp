@@ -52,6 +52,9 @@ struct RunRequest {
   /// The folder the run directory goes in instead of <out_dir>/<study>: a sweep's runs, a merge
   /// beside its shards. Empty: <out_dir>/<study>.
   std::filesystem::path root_dir;
+  /// `tabletop score`: the outside method, and the bundle its predictions were made from.
+  std::optional<ExternalMethod> external;
+  std::filesystem::path bundle;
 };
 
 /// One swept key and its values (YAML, as --set takes them), in the order given.
@@ -139,6 +142,18 @@ struct SummarizeRequest {
 /// into out_dir, assembled in staging and committed whole. DataError for an argument that is
 /// neither a run nor a sweep (a shard: merge it first). Returns out_dir.
 std::filesystem::path summarize_runs(const Registry& registry, const SummarizeRequest& request);
+
+/// `tabletop export`: what an outside method may see of every trial of a config.
+struct ExportRequest {
+  RunRequest run;  // config, overrides, data root, quiet, force (replace `out`)
+  std::filesystem::path out;
+  std::vector<std::string> predictions_of;  // built-in methods whose predictions to write too
+};
+/// Writes the bundle `out`: bundle.json (study, config identity, seed, build, every unit with
+/// its key and its files' sizes and SHA-256), config.resolved.yaml, units/<id>/..., and with
+/// predictions_of, predictions/<method>/<id>/... in the format `score` reads. Assembled in
+/// staging and committed whole. ConfigError when the study cannot be exported. Returns `out`.
+std::filesystem::path export_bundle(const Registry& registry, const ExportRequest& request);
 
 /// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
 class TrialStore {

@@ -17,11 +17,29 @@
 
 namespace tabletop::harness {
 
+/// An outside method scored by `tabletop score`: its name in the tables and the folder of its
+/// prediction files, one subfolder per export unit (checked before any trial runs).
+struct ExternalMethod {
+  std::string name;
+  std::filesystem::path predictions;
+};
+
 /// What a study may know about the run it is part of.
 struct RunEnv {
   std::uint64_t seed = 1;
-  std::filesystem::path data_root;  // empty when no data root exists
+  std::filesystem::path data_root;         // empty when no data root exists
+  std::optional<ExternalMethod> external;  // `tabletop score`: one more method, from files
 };
+
+/// One input an outside method predicts from (`tabletop export`): its folder under units/ and
+/// the trial key cells it stands for (e.g. scene 3 at camera height 0.6).
+struct ExportUnit {
+  std::string id;
+  std::vector<std::pair<std::string, Cell>> key;
+};
+
+/// The files of one unit: relative path -> content.
+using UnitFiles = std::map<std::string, std::string>;
 
 /// The output of one trial. `results` are the trial's result columns (status and error are added
 /// by the harness); `curves` and `timings` rows follow the plan's curve and timing columns.
@@ -73,6 +91,22 @@ class StudyPlan {
   /// The peak memory of one trial, for plans whose cost is predictable (the run is refused
   /// before any trial when jobs x this exceeds the machine's memory); none by default.
   virtual std::optional<MemoryEstimate> memory_estimate() const { return std::nullopt; }
+
+  // ---- outside methods (`tabletop export` and `tabletop score`; docs/external-methods.md)
+  /// The inputs an outside method works from, one unit per distinct input; empty: this study
+  /// (or this source) cannot be exported yet.
+  virtual std::vector<ExportUnit> export_units() const { return {}; }
+  /// What a method may see of unit u, as files: never the ground truth.
+  virtual UnitFiles export_files(std::size_t) const { return {}; }
+  /// A built-in method's predictions of unit u in the format `score` reads (`export
+  /// --predictions-of`); ConfigError when the study has no such method.
+  virtual UnitFiles method_predictions(std::size_t, const std::string&) const { return {}; }
+  /// Reads and checks an outside method's files of unit u in `dir` (DataError naming the file:
+  /// missing, mis-sized, not finite, not parseable); returns the file names it read.
+  virtual std::vector<std::string> check_predictions(std::size_t,
+                                                     const std::filesystem::path&) const {
+    return {};
+  }
 };
 
 /// The per-trial tables a run wrote, as read back by `tabletop report`.

@@ -1,0 +1,30 @@
+#pragma once
+// The plain files outside methods read and write (`tabletop export` / `tabletop score`): unit
+// names, CSV columns written exactly (%.17g: strtod reads back the same double), and the checked
+// reading of a prediction column (every problem a DataError naming the file and the line).
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tabletop/core/table.hpp"
+
+namespace tabletop::harness {
+
+/// A unit's folder name from its key: "scene=3+camera_height_m=0.6".
+std::string unit_id(const std::vector<std::pair<std::string, Cell>>& key);
+
+/// A CSV with a header line and one row per index of the (equally long) columns, each value
+/// written with %.17g (integral columns too: they read back as numbers).
+std::string csv_columns(const std::vector<std::string>& names,
+                        const std::vector<std::vector<double>>& columns);
+
+/// Reads `file`, a CSV whose header is exactly `column` and which has `rows` numeric rows, each
+/// finite and within [low, high]; DataError naming the file (and the line) otherwise.
+std::vector<double> read_prediction_column(const std::filesystem::path& file,
+                                           const std::string& column, std::size_t rows,
+                                           double low = -std::numeric_limits<double>::infinity(),
+                                           double high = std::numeric_limits<double>::infinity());
+
+}  // namespace tabletop::harness
