@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -117,6 +118,10 @@ inline std::filesystem::path run_ci_config(const std::string& study, int jobs) {
                                      ("tabletop_" + study + "_ci_" + std::to_string(::getpid()));
   const std::filesystem::path out = root / ("jobs" + std::to_string(jobs));
   const std::filesystem::path dir = out / study / "ci";
+  // A folder left by an earlier process of the same pid (pids wrap; /tmp keeps them) is not
+  // this build's run: the first call of this process starts afresh.
+  static std::set<std::string> made;
+  if (made.insert(out.string()).second) std::filesystem::remove_all(out);
   if (!std::filesystem::exists(dir / "trials.csv")) {
     const std::filesystem::path config =
         std::filesystem::path(TABLETOP_SOURCE_DIR) / "experiments" / study / "ci.yaml";

@@ -13,25 +13,28 @@ def units(bundle):
         yield unit["id"], os.path.join(bundle, "units", unit["id"]), unit["key"]
 
 
-def write_column(path, name, values):
-    """One CSV column with a header, each value exact (repr round-trips a float)."""
+def write_columns(path, names, columns):
+    """A CSV with a header and one row per value, each exact (repr round-trips a float)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     tmp = path + ".tmp"
     with open(tmp, "w", encoding="utf-8") as f:
-        f.write(name + "\n")
-        for v in values:
-            f.write(repr(float(v)) + "\n")
+        f.write(",".join(names) + "\n")
+        for row in zip(*columns):
+            f.write(",".join(repr(float(v)) for v in row) + "\n")
     os.replace(tmp, path)
 
 
 def main(predict):
-    """predict.py BUNDLE OUT: predict(unit_folder) -> {file name: (column, values)} per unit."""
+    """predict.py BUNDLE OUT: predict(unit_folder) -> {file name: (column, values)} per unit, or
+    {file name: ((column, ...), (values, ...))} for several columns."""
     if len(sys.argv) != 3:
         sys.exit(f"usage: {sys.argv[0]} BUNDLE OUT")
     bundle, out = sys.argv[1], sys.argv[2]
     n = 0
     for uid, folder, _ in units(bundle):
-        for name, (column, values) in predict(folder).items():
-            write_column(os.path.join(out, uid, name), column, values)
+        for name, (columns, values) in predict(folder).items():
+            if isinstance(columns, str):
+                columns, values = (columns,), (values,)
+            write_columns(os.path.join(out, uid, name), columns, values)
         n += 1
     print(f"{sys.argv[0]}: {n} units predicted into {out}")

@@ -28,12 +28,13 @@ while read -r study method script; do
   [ "$rows" -gt 0 ] || fail "$study: no row of $method in $trials"
   bad="$(grep ",$method," "$trials" | grep -vc ",ok," || true)"
   [ "$bad" -eq 0 ] || fail "$study: $bad row(s) of $method are not ok in $trials"
-  "$tabletop" compare "$run" "$run" --summary | grep -q "| $method " ||
+  "$tabletop" compare "$run" "$run" --summary | grep -qE "[| ]$method[ |]" ||
     fail "$study: $method is not in the headline comparison"
   grep -q "$method" "$run/report.md" || fail "$study: $method is not in the report"
   echo "$study: $method scored on $rows rows; $(grep -c '' "$trials") rows in all"
 done <<'METHODS'
 example pchip example.py
 occupancy-kernels knn occupancy-kernels.py
+height-maps griddata height-maps.py
 METHODS
 echo "PASS: every outside method exported, predicted and scored"

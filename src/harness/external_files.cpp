@@ -42,40 +42,64 @@ std::string csv_columns(const std::vector<std::string>& names,
   return out;
 }
 
-std::vector<double> read_prediction_column(const fs::path& file, const std::string& column,
-                                           std::size_t rows, double low, double high) {
+std::vector<std::vector<double>> read_prediction_table(const fs::path& file,
+                                                       const std::vector<PredictionColumn>& columns,
+                                                       std::size_t rows) {
   if (!fs::is_regular_file(file)) throw DataError(file.string() + ": missing");
+  std::string required, all;
+  std::size_t n_required = 0;
+  for (const PredictionColumn& c : columns) {
+    all += (all.empty() ? "" : ",") + c.name;
+    if (!c.optional) required += (required.empty() ? "" : ",") + c.name, ++n_required;
+  }
   std::istringstream in(read_file(file));
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != column)
+  if (line != required && line != all)
     throw DataError(file.string() + ": line 1: the header is '" + line.substr(0, 60) +
-                    "', expected '" + column + "'");
-  std::vector<double> values;
+                    "', expected '" + required + "'" +
+                    (all != required ? " or '" + all + "'" : std::string()));
+  const std::size_t width = line == all ? columns.size() : n_required;
+  std::vector<std::vector<double>> values(columns.size());
+  std::size_t count = 0;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    char* end = nullptr;
-    const double v = std::strtod(line.c_str(), &end);
-    if (end == line.c_str() || *end != '\0')
-      throw DataError(file.string() + ": line " + std::to_string(n) + ": '" + line.substr(0, 40) +
-                      "' is not a number");
-    if (!std::isfinite(v))
-      throw DataError(file.string() + ": line " + std::to_string(n) + ": " + line +
-                      " is not finite");
-    if (v < low || v > high) {
-      char range[64];
-      std::snprintf(range, sizeof range, "[%g, %g]", low, high);
-      throw DataError(file.string() + ": line " + std::to_string(n) + ": " + line + " is outside " +
-                      range);
+    const char* p = line.c_str();
+    for (std::size_t c = 0; c < width; ++c) {
+      char* end = nullptr;
+      const double v = std::strtod(p, &end);
+      const bool last = c + 1 == width;
+      if (end == p || (last ? *end != '\0' : *end != ','))
+        throw DataError(file.string() + ": line " + std::to_string(n) + ": '" + line.substr(0, 40) +
+                        "' is not " + std::to_string(width) +
+                        (width == 1 ? " number" : " numbers separated by ','"));
+      const PredictionColumn& col = columns[c];
+      const std::string text(p, static_cast<std::size_t>(end - p));
+      if (!std::isfinite(v))
+        throw DataError(file.string() + ": line " + std::to_string(n) + ": " + col.name + " " +
+                        text + " is not finite");
+      if (v < col.low || v > col.high) {
+        char range[64];
+        std::snprintf(range, sizeof range, "[%g, %g]", col.low, col.high);
+        throw DataError(file.string() + ": line " + std::to_string(n) + ": " + col.name + " " +
+                        text + " is outside " + range);
+      }
+      values[c].push_back(v);
+      p = end + (last ? 0 : 1);
     }
-    values.push_back(v);
+    ++count;
   }
-  if (values.size() != rows)
-    throw DataError(file.string() + ": " + std::to_string(values.size()) + " values, expected " +
+  if (count != rows)
+    throw DataError(file.string() + ": " + std::to_string(count) + " rows, expected " +
                     std::to_string(rows) + " (one per query row)");
   return values;
+}
+
+std::vector<double> read_prediction_column(const fs::path& file, const std::string& column,
+                                           std::size_t rows, double low, double high) {
+  return read_prediction_table(file, {{column, low, high}}, rows).front();
 }
 
 }  // namespace tabletop::harness

@@ -114,6 +114,33 @@ TEST_F(External, OccupancyBuiltInPredictionsScoredAsAnOutsideMethodGiveItsRowsEx
   EXPECT_NE(slurp(run / "tables" / "paired_kernels.csv").find("SE_outside"), std::string::npos);
 }
 
+TEST_F(External, HeightMapsBuiltInPredictionsScoredAsAnOutsideMethodGiveItsRowsExactly) {
+  const fs::path b = bundle("height-maps", "sod_confidence");
+  const CliResult r = score("height-maps", b, b / "predictions" / "sod_confidence", "sod_outside");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run = root_ / "results" / "height-maps" / "ci-sod_outside";
+  // MSLL too: the exported file carries the predictive variance.
+  expect_same_rows(run / "trials.csv", "method", {"scene", "resolution", "recognition"},
+                   {"status", "coverage", "smse_pred_obs", "smse_pred_truth_observed",
+                    "smse_pred_truth_all", "msll_all", "msll_observed"},
+                   "sod_confidence", "sod_outside");
+  // The fused map holds no truth: unknown cells have neither a height nor a variance.
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  for (const auto& unit : m.at("units")) {
+    const PlainCsv map = read_plain_csv(b / "units" / unit.at("id").get<std::string>() / "map.csv");
+    EXPECT_EQ(map.header, (std::vector<std::string>{"w", "v", "x_m", "y_m", "known", "height_m",
+                                                    "variance_m2"}));
+    int unknown = 0;
+    for (const auto& row : map.rows) {
+      if (row[map.column("known")] != "0") continue;
+      EXPECT_EQ(row[map.column("height_m")], "nan");
+      EXPECT_EQ(row[map.column("variance_m2")], "nan");
+      ++unknown;
+    }
+    EXPECT_GT(unknown, 0);
+  }
+}
+
 // The header line of a CSV.
 std::string header_of(const fs::path& csv) {
   const std::string text = slurp(csv);
@@ -192,9 +219,8 @@ TEST_F(External, ScoreRefusesMissingMisSizedNonFiniteAndExtraPredictions) {
   std::string text = slurp(short_file / unit / "prediction.csv");
   text.erase(text.rfind('\n', text.size() - 2) + 1);  // drop the last value
   write_text(short_file / unit / "prediction.csv", text);
-  expect_refused(score("example", b, short_file),
-                 (short_file / unit / "prediction.csv").string() +
-                     ": 59 values, expected 60 (one per query row)");
+  expect_refused(score("example", b, short_file), (short_file / unit / "prediction.csv").string() +
+                                                      ": 59 rows, expected 60 (one per query row)");
 
   const fs::path nan = copy("nan");
   text = slurp(nan / unit / "prediction.csv");
@@ -202,7 +228,7 @@ TEST_F(External, ScoreRefusesMissingMisSizedNonFiniteAndExtraPredictions) {
                "nan");
   write_text(nan / unit / "prediction.csv", text);
   expect_refused(score("example", b, nan),
-                 (nan / unit / "prediction.csv").string() + ": line 2: nan is not finite");
+                 (nan / unit / "prediction.csv").string() + ": line 2: height_m nan is not finite");
 
   const fs::path header = copy("header");
   text = slurp(header / unit / "prediction.csv");
@@ -227,8 +253,9 @@ TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
   std::string text = slurp(p / unit / "p_occupied.csv");
   write_text(p / unit / "p_occupied.csv",
              "p_occupied\n1.5\n" + text.substr(text.find('\n', text.find('\n') + 1) + 1));
-  expect_refused(score("occupancy-kernels", b, p),
-                 (p / unit / "p_occupied.csv").string() + ": line 2: 1.5 is outside [0, 1]");
+  expect_refused(
+      score("occupancy-kernels", b, p),
+      (p / unit / "p_occupied.csv").string() + ": line 2: p_occupied 1.5 is outside [0, 1]");
   expect_refused(score("occupancy-kernels", b, b / "predictions" / "SE", "SE"),
                  "--method SE: a kernel of occupancy-kernels has that name");
   expect_refused(score("occupancy-kernels", b, b / "predictions" / "SE", "my method"),
@@ -240,10 +267,10 @@ TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
 
 TEST_F(External, AStudyThatCannotBeExportedYetSaysSo) {
   const CliResult r = tabletop(
-      {"export", config_of("height-maps").string(), "--out", (root_ / "b").string(), "-q"});
+      {"export", config_of("shape-completion").string(), "--out", (root_ / "b").string(), "-q"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "tabletop: error: " + config_of("height-maps").string() +
-                       ": height-maps cannot be exported (with this source) yet; see "
+  EXPECT_EQ(r.err, "tabletop: error: " + config_of("shape-completion").string() +
+                       ": shape-completion cannot be exported (with this source) yet; see "
                        "docs/external-methods.md\n");
   EXPECT_FALSE(fs::exists(root_ / "b"));
   const CliResult bad = tabletop({"export", config_of("example").string(), "--out",

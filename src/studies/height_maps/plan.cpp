@@ -7,13 +7,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "height_maps/exploration.hpp"
 #include "height_maps/fused_map.hpp"
 #include "height_maps/methods.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/regression_metrics.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/gp/blocks.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/typed_study.hpp"
 
 namespace tabletop::studies::height_maps {
@@ -50,7 +54,13 @@ class SyntheticPlan final : public harness::GridPlan {
                               "msll_all", "msll_observed", "log_ell", "log_sf", "log_noise"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
-        seed_(env.seed) {}
+        seed_(env.seed),
+        external_(env.external) {
+    if (external_)
+      for (const auto& name : predictors().names())
+        if (name == external_->name)
+          throw ConfigError("--method " + name + ": a method of height-maps has that name");
+  }
 
   std::optional<harness::MemoryEstimate> memory_estimate() const override {
     return synthetic_trial_memory(o_);
@@ -58,27 +68,26 @@ class SyntheticPlan final : public harness::GridPlan {
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, r, g] = grid().split<3>(i);
-    const int res = static_cast<int>(o_.resolutions[r]);
-    const FusedMap m = sense_and_fuse(o_, seed_, s, res, o_.fusion.recognition[g] == "with");
+    const TrialData d = data(i);
+    const FusedMap& m = d.m;
     const std::size_t n = m.truth.size();
-    const std::vector<std::size_t> observed = known_cells(m);
-    std::vector<std::size_t> all(n);
-    for (std::size_t c = 0; c < n; ++c) all[c] = c;
-    const Eigen::MatrixXd x_all = cell_centres(m, all), x_obs = cell_centres(m, observed);
-    const Eigen::VectorXd y_obs = heights(m, observed);
-    Rng rng_c = Rng::derive(seed_, "height-maps/confidence", s, static_cast<std::uint64_t>(res));
-    Rng rng_u = Rng::derive(seed_, "height-maps/uniform", s, static_cast<std::uint64_t>(res));
-    SubsetFit confidence(o_, m, draw_subset(o_, m, observed, true, rng_c));
-    SubsetFit uniform(o_, m, draw_subset(o_, m, observed, false, rng_u));
-    Problem problem{o_, m, observed, x_obs, y_obs, all, x_all, confidence, uniform};
+    const std::vector<std::size_t>& observed = d.observed;
+    const Eigen::VectorXd& y_obs = d.y_obs;
+    Subsets subsets(o_, d, seed_, s, static_cast<int>(o_.resolutions[r]));
+    SubsetFit& confidence = subsets.confidence;
+    Problem problem = subsets.problem(o_, d);
 
     const MeanVariance train = stats_of(y_obs);
     std::vector<std::uint8_t> obs_mask(n, 0);
     for (auto c : observed) obs_mask[c] = 1;
     TrialOutput out;
     std::vector<std::pair<std::string, std::vector<double>>> example;
-    for (const auto& method : o_.gp.methods) {
-      MethodOutcome mo = run_method(method, problem);
+    std::vector<std::string> methods = o_.gp.methods;
+    if (external_) methods.push_back(external_->name);
+    for (const auto& method : methods) {
+      MethodOutcome mo = external_ && method == external_->name
+                             ? outside_outcome(external_->predictions / unit(i), n)
+                             : run_method(method, problem);
       const std::vector<double>& mean = mo.prediction.mean;
       const bool ok = mo.prediction.status == "ok" && mean.size() == n;
       const bool has_var = ok && mo.noisy_variance.size() == n && train.variance > 0;
@@ -110,7 +119,7 @@ class SyntheticPlan final : public harness::GridPlan {
       out.row_status.push_back(row_status(mo.status));
       Row t = timing_row();
       t["method"] = method;
-      t["predict_s"] = mo.seconds;
+      t["predict_s"] = number_cell(mo.seconds);
       out.timing_rows.push_back(t.cells());
       if (ok) example.emplace_back(method, std::move(mo.prediction.mean));
     }
@@ -119,7 +128,118 @@ class SyntheticPlan final : public harness::GridPlan {
     return out;
   }
 
+  // ---- outside methods: a unit is a trial (every method sees the same fused map)
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::vector<harness::ExportUnit> units;
+    for (std::size_t i = 0; i < num_trials(); ++i) units.push_back({unit(i), unit_key(i)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t i) const override {
+    const TrialData d = data(i);
+    const FusedMap& m = d.m;
+    std::vector<double> w, v, x, y, known, height, variance;
+    for (std::size_t c = 0; c < m.mean.size(); ++c) {
+      const auto ci = static_cast<Eigen::Index>(c);
+      w.push_back(static_cast<double>(c % m.cols)), v.push_back(static_cast<double>(c / m.cols));
+      x.push_back(d.x_all(ci, 0)), y.push_back(d.x_all(ci, 1));
+      known.push_back(m.known[c]), height.push_back(m.mean[c]), variance.push_back(m.variance[c]);
+    }
+    char cell[32];
+    std::snprintf(cell, sizeof cell, "%.17g", m.cell_m);
+    return {{"grid.json", "{\"cols\": " + std::to_string(m.cols) + ", \"rows\": " +
+                              std::to_string(m.rows) + ", \"cell_m\": " + cell + "}\n"},
+            {"map.csv",
+             harness::csv_columns({"w", "v", "x_m", "y_m", "known", "height_m", "variance_m2"},
+                                  {w, v, x, y, known, height, variance})}};
+  }
+  harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
+    const auto names = predictors().names();
+    if (std::find(names.begin(), names.end(), method) == names.end())
+      throw ConfigError("--predictions-of " + method + ": not a method of height-maps");
+    const auto [s, r, g] = grid().split<3>(i);
+    const TrialData d = data(i);
+    Subsets subsets(o_, d, seed_, s, static_cast<int>(o_.resolutions[r]));
+    Problem problem = subsets.problem(o_, d);
+    const MethodOutcome mo = run_method(method, problem);
+    const std::size_t n = d.m.mean.size();
+    if (mo.prediction.mean.size() != n || finite_count(mo.prediction.mean) != n)
+      throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
+                      unit(i) + " (" + mo.status + "); an outside method must");
+    if (mo.noisy_variance.size() != n)
+      return {{"prediction.csv", harness::csv_columns({"height_m"}, {mo.prediction.mean})}};
+    return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"},
+                                                    {mo.prediction.mean, mo.noisy_variance})}};
+  }
+  std::vector<std::string> check_predictions(std::size_t i,
+                                             const std::filesystem::path& dir) const override {
+    const auto [s, r, g] = grid().split<3>(i);
+    const auto side = static_cast<std::size_t>(o_.resolutions[r]);
+    (void)read_prediction(dir, side * side);
+    return {"prediction.csv"};
+  }
+
  private:
+  // What every method of a trial sees: the fused map, its known cells and all cells' centres.
+  struct TrialData {
+    FusedMap m;
+    std::vector<std::size_t> observed, all;
+    Eigen::MatrixXd x_all, x_obs;
+    Eigen::VectorXd y_obs;
+  };
+  TrialData data(std::size_t i) const {
+    const auto [s, r, g] = grid().split<3>(i);
+    const int res = static_cast<int>(o_.resolutions[r]);
+    TrialData d{
+        sense_and_fuse(o_, seed_, s, res, o_.fusion.recognition[g] == "with"), {}, {}, {}, {}, {}};
+    d.observed = known_cells(d.m);
+    d.all.resize(d.m.truth.size());
+    for (std::size_t c = 0; c < d.all.size(); ++c) d.all[c] = c;
+    d.x_all = cell_centres(d.m, d.all);
+    d.x_obs = cell_centres(d.m, d.observed);
+    d.y_obs = heights(d.m, d.observed);
+    return d;
+  }
+  // The two training subsets of the subset GPs (their draws depend on the scene and resolution).
+  struct Subsets {
+    SubsetFit confidence, uniform;
+    Subsets(const Options& o, const TrialData& d, std::uint64_t seed, std::size_t s, int res)
+        : confidence(o, d.m, draw(o, d, seed, "height-maps/confidence", s, res, true)),
+          uniform(o, d.m, draw(o, d, seed, "height-maps/uniform", s, res, false)) {}
+    Problem problem(const Options& o, const TrialData& d) {
+      return Problem{o, d.m, d.observed, d.x_obs, d.y_obs, d.all, d.x_all, confidence, uniform};
+    }
+    static std::vector<std::size_t> draw(const Options& o, const TrialData& d, std::uint64_t seed,
+                                         const char* stream, std::size_t s, int res,
+                                         bool by_confidence) {
+      Rng rng = Rng::derive(seed, stream, s, static_cast<std::uint64_t>(res));
+      return draw_subset(o, d.m, d.observed, by_confidence, rng);
+    }
+  };
+  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t i) const {
+    const std::vector<Cell> key = grid().key(i);
+    return {{"scene", key[0]}, {"resolution", key[1]}, {"recognition", key[2]}};
+  }
+  std::string unit(std::size_t i) const { return harness::unit_id(unit_key(i)); }
+  // prediction.csv: height_m of every cell (map.csv's order), and optionally variance_m2, the
+  // predictive variance of a new measurement of the cell (MSLL is scored only with it).
+  static std::vector<std::vector<double>> read_prediction(const std::filesystem::path& dir,
+                                                          std::size_t n) {
+    return harness::read_prediction_table(dir / "prediction.csv",
+                                          {{"height_m"},
+                                           {"variance_m2", std::numeric_limits<double>::min(),
+                                            std::numeric_limits<double>::infinity(), true}},
+                                          n);
+  }
+  static MethodOutcome outside_outcome(const std::filesystem::path& dir, std::size_t n) {
+    std::vector<std::vector<double>> p = read_prediction(dir, n);
+    MethodOutcome mo;
+    mo.status = "ok";
+    mo.prediction.mean = std::move(p[0]);
+    mo.noisy_variance = std::move(p[1]);
+    mo.seconds = NAN;  // the outside method's time is its own
+    return mo;
+  }
+
   // Every cell of the example scene: truth, fused map, its variance, and each method's mean.
   static Table example_table(
       const FusedMap& m, const std::vector<std::pair<std::string, std::vector<double>>>& preds) {
@@ -141,6 +261,7 @@ class SyntheticPlan final : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;
 };
 
 // ---------------------------------------------------------------- recorded clouds
@@ -344,6 +465,10 @@ harness::MemoryEstimate synthetic_trial_memory(const Options& o) {
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
+  if (env.external && (o.source == Source::kRecorded || o.mode == Mode::kExploration))
+    p.fail(o.source == Source::kRecorded ? "source" : "mode",
+           "outside methods (tabletop export / score) read synthetic prediction runs only so "
+           "far");
   if (o.source == Source::kRecorded)
     return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
   if (o.mode == Mode::kExploration) return make_exploration_plan(o, env);

@@ -20,6 +20,23 @@ std::string unit_id(const std::vector<std::pair<std::string, Cell>>& key);
 std::string csv_columns(const std::vector<std::string>& names,
                         const std::vector<std::vector<double>>& columns);
 
+/// One column of a prediction file: its name, the range its values must lie in, and whether a
+/// file may leave it out (then only after every required column, and all optional ones
+/// together).
+struct PredictionColumn {
+  std::string name;
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool optional = false;
+};
+
+/// Reads `file`: a CSV whose header is the required columns, or all the columns, in order, with
+/// `rows` rows of finite numbers each within its column's range; DataError naming the file (and
+/// the line) otherwise. Returns one vector per column, empty for an optional column left out.
+std::vector<std::vector<double>> read_prediction_table(const std::filesystem::path& file,
+                                                       const std::vector<PredictionColumn>& columns,
+                                                       std::size_t rows);
+
 /// Reads `file`, a CSV whose header is exactly `column` and which has `rows` numeric rows, each
 /// finite and within [low, high]; DataError naming the file (and the line) otherwise.
 std::vector<double> read_prediction_column(const std::filesystem::path& file,
