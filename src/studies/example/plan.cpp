@@ -104,16 +104,12 @@ class ExamplePlan final : public harness::GridPlan {
       score(name, pred, harness::seconds_since(t0));
     }
     if (external_)  // the outside method's time is its own: not measured here
-      score(external_->name, read_prediction(external_->predictions / unit(i), in), NAN);
+      score(external_->name, read_prediction(external_->predictions / trial_unit(i), in), NAN);
     return out;
   }
 
   // ---- outside methods: a unit is a trial (every method sees the same seen cells)
-  std::vector<harness::ExportUnit> export_units() const override {
-    std::vector<harness::ExportUnit> units;
-    for (std::size_t i = 0; i < num_trials(); ++i) units.push_back({unit(i), unit_key(i)});
-    return units;
-  }
+  std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
   harness::UnitFiles export_files(std::size_t i) const override {
     const Inputs in = inputs(i);
     const std::vector<double> x(in.x.data(), in.x.data() + in.x.size()),
@@ -158,11 +154,6 @@ class ExamplePlan final : public harness::GridPlan {
     in.y = Eigen::Map<Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size()));
     return in;
   }
-  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t i) const {
-    const std::vector<Cell> key = grid().key(i);
-    return {{"scene", key[0]}, {"camera_height_m", key[1]}};
-  }
-  std::string unit(std::size_t i) const { return harness::unit_id(unit_key(i)); }
   // prediction.csv: the height of every query cell, in query.csv's order.
   static std::vector<double> read_prediction(const std::filesystem::path& dir, const Inputs& in) {
     return harness::read_prediction_column(dir / "prediction.csv", "height_m",

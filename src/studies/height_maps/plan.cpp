@@ -86,7 +86,7 @@ class SyntheticPlan final : public harness::GridPlan {
     if (external_) methods.push_back(external_->name);
     for (const auto& method : methods) {
       MethodOutcome mo = external_ && method == external_->name
-                             ? outside_outcome(external_->predictions / unit(i), n)
+                             ? outside_outcome(external_->predictions / trial_unit(i), n)
                              : run_method(method, problem);
       const std::vector<double>& mean = mo.prediction.mean;
       const bool ok = mo.prediction.status == "ok" && mean.size() == n;
@@ -129,11 +129,7 @@ class SyntheticPlan final : public harness::GridPlan {
   }
 
   // ---- outside methods: a unit is a trial (every method sees the same fused map)
-  std::vector<harness::ExportUnit> export_units() const override {
-    std::vector<harness::ExportUnit> units;
-    for (std::size_t i = 0; i < num_trials(); ++i) units.push_back({unit(i), unit_key(i)});
-    return units;
-  }
+  std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
   harness::UnitFiles export_files(std::size_t i) const override {
     const TrialData d = data(i);
     const FusedMap& m = d.m;
@@ -164,7 +160,7 @@ class SyntheticPlan final : public harness::GridPlan {
     const std::size_t n = d.m.mean.size();
     if (mo.prediction.mean.size() != n || finite_count(mo.prediction.mean) != n)
       throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
-                      unit(i) + " (" + mo.status + "); an outside method must");
+                      trial_unit(i) + " (" + mo.status + "); an outside method must");
     if (mo.noisy_variance.size() != n)
       return {{"prediction.csv", harness::csv_columns({"height_m"}, {mo.prediction.mean})}};
     return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"},
@@ -215,11 +211,6 @@ class SyntheticPlan final : public harness::GridPlan {
       return draw_subset(o, d.m, d.observed, by_confidence, rng);
     }
   };
-  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t i) const {
-    const std::vector<Cell> key = grid().key(i);
-    return {{"scene", key[0]}, {"resolution", key[1]}, {"recognition", key[2]}};
-  }
-  std::string unit(std::size_t i) const { return harness::unit_id(unit_key(i)); }
   // prediction.csv: height_m of every cell (map.csv's order), and optionally variance_m2, the
   // predictive variance of a new measurement of the cell (MSLL is scored only with it).
   static std::vector<std::vector<double>> read_prediction(const std::filesystem::path& dir,

@@ -9,6 +9,7 @@
 #include "tabletop/core/options.hpp"
 #include "tabletop/core/table.hpp"
 #include "tabletop/core/trial_grid.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/study.hpp"
 
 namespace tabletop::harness {
@@ -105,6 +106,23 @@ class GridPlan : public StudyPlan {
   /// A row of curves.csv or timings.csv set by name.
   Row curve_row() const { return Row(curve_columns_); }
   Row timing_row() const { return Row(timing_columns_); }
+  /// For a plan whose every method sees the same input per trial (outside methods): trial i's
+  /// key as an export unit's, and its id ("scene=3+camera_height_m=0.6").
+  std::vector<std::pair<std::string, Cell>> trial_unit_key(std::size_t i) const {
+    const std::vector<std::string> names = grid_.columns();
+    const std::vector<Cell> key = grid_.key(i);
+    std::vector<std::pair<std::string, Cell>> out;
+    for (std::size_t k = 0; k < names.size(); ++k) out.emplace_back(names[k], key[k]);
+    return out;
+  }
+  std::string trial_unit(std::size_t i) const { return unit_id(trial_unit_key(i)); }
+  /// Every trial as its own export unit.
+  std::vector<ExportUnit> trial_units() const {
+    std::vector<ExportUnit> units;
+    for (std::size_t i = 0; i < num_trials(); ++i)
+      units.push_back({trial_unit(i), trial_unit_key(i)});
+    return units;
+  }
 
  private:
   static std::vector<std::string> row_columns(const PlanColumns& c) {
