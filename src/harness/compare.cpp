@@ -61,7 +61,7 @@ HeadlineValues headline_values(const fs::path& dir, const HeadlineMetric& h) {
       const bool is_method = std::find(h.methods.begin(), h.methods.end(), c) != h.methods.end();
       std::string& into = is_method ? method : pair;
       const std::string cell = format_cell(t.rows()[r][t.column(c)]);
-      into += (into.empty() ? "" : " ") + (cell.empty() ? std::string("-") : cell);
+      into.append(into.empty() ? "" : " ").append(cell.empty() ? std::string("-") : cell);
     }
     if (!v.by_method.count(method)) v.method_order.push_back(method);
     v.by_method[method][pair] = *value;
@@ -135,8 +135,9 @@ void compare_summary(const Registry& registry, const fs::path& a, const fs::path
     if (std::find(h.methods.begin(), h.methods.end(), c) == h.methods.end())
       pair_columns.push_back(c);
   std::string method_label, pair_label;
-  for (const auto& c : h.methods) method_label += (method_label.empty() ? "" : " ") + c;
-  for (const auto& c : pair_columns) pair_label += (pair_label.empty() ? "" : ", ") + c;
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string.
+  for (const auto& c : h.methods) method_label.append(method_label.empty() ? "" : " ").append(c);
+  for (const auto& c : pair_columns) pair_label.append(pair_label.empty() ? "" : ", ").append(c);
   out << sa << ": " << h.metric << " (" << (h.higher_is_better ? "higher" : "lower")
       << " is better), mean over the ok trials of A = " << a.string() << " and B = " << b.string()
       << "; pairs: the same " << (pair_label.empty() ? "trial" : pair_label)
@@ -224,7 +225,7 @@ int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& opt
           line << " " << ta.columns()[c] << "=" << format_cell(x) << "|" << format_cell(y) << " *";
           ++values, ++diffs, row_differs = true;
         } else if (!std::holds_alternative<std::monostate>(x)) {
-          label += (label.empty() ? "" : " ") + format_cell(x);
+          label.append(label.empty() ? "" : " ").append(format_cell(x));
         }
       }
       if (row_differs || ta.size() <= 30) detail << "  [" << label << "]" << line.str() << "\n";

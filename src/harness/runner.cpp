@@ -153,7 +153,8 @@ TrialTables run_trials(const StudyPlan& plan, int jobs, bool quiet, const std::s
     if (outputs[i].status == "ok") continue;
     ++failures;
     if (log && !done[i])
-      log("trial " + std::to_string(i) + ": " + outputs[i].status + ": " + outputs[i].error);
+      log("trial " + std::to_string(plan.trial_number(i)) + ": " + outputs[i].status + ": " +
+          outputs[i].error);
   }
   progress.finish();
 

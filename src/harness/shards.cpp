@@ -45,6 +45,7 @@ class TrialSubset final : public StudyPlan {
   TrialOutput run_trial(std::size_t k) const override { return plan_.run_trial(idx_[k]); }
   bool thread_safe() const override { return plan_.thread_safe(); }
   std::optional<MemoryEstimate> memory_estimate() const override { return plan_.memory_estimate(); }
+  std::size_t trial_number(std::size_t k) const override { return idx_[k]; }
 
  private:
   const StudyPlan& plan_;

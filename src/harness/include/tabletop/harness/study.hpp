@@ -91,6 +91,8 @@ class StudyPlan {
   /// The peak memory of one trial, for plans whose cost is predictable (the run is refused
   /// before any trial when jobs x this exceeds the machine's memory); none by default.
   virtual std::optional<MemoryEstimate> memory_estimate() const { return std::nullopt; }
+  /// Trial i's number in its run, for log lines (a shard's plan holds only some of the run's).
+  virtual std::size_t trial_number(std::size_t i) const { return i; }
 
   // ---- outside methods (`tabletop export` and `tabletop score`; docs/external-methods.md)
   /// The inputs an outside method works from, one unit per distinct input; empty: this study
