@@ -1,9 +1,11 @@
-// The `tabletop` command: run experiment configs (whole or as shards), merge shards, list and
-// describe studies, re-derive reports, compare runs. Bad input prints one line and exits 2;
-// `compare` exits 1 when runs differ.
+// The `tabletop` command: run experiment configs (whole, as shards or as sweeps), merge shards,
+// submit to Slurm, summarise runs, export and score outside methods, list and describe studies,
+// re-derive reports, compare runs. Bad input prints one line and exits 2; `compare` exits 1 when
+// runs differ. One struct per subcommand: its options, and what it does once parsed.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/interrupt.hpp"
@@ -23,6 +25,266 @@ fs::path experiments_dir() {
   return resources().experiments;  // beside the installed binary, or in its checkout
 }
 
+const char* const kDataRootHelp =
+    "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)";
+
+struct Command {
+  virtual ~Command() = default;
+  virtual int run(const std::string& command_line) = 0;
+  CLI::App* cmd = nullptr;
+};
+
+// The options `run` and `slurm` share: what each trial of the run is.
+void add_run_options(CLI::App* c, harness::RunRequest& r, std::string& data_root) {
+  c->add_option("--set", r.overrides, "Override a config key: key=value (repeatable)");
+  c->add_option("--out", r.out_dir, "Results root (default: results)");
+  c->add_option("--name", r.name, "Run name (default: the config file's stem)");
+  c->add_option("--data-root", data_root, kDataRootHelp);
+  c->add_option("--sweep", r.sweeps,
+                "Sweep a key: key=v1,v2,... (repeatable: the cartesian product), each combination "
+                "its own run under <out>/<study>/<name>/ with index.csv");
+  c->add_flag("--force", r.force,
+              "Replace an existing run directory (and an interrupted run's trials)");
+  c->add_option("--trial-timeout", r.limits.timeout_s,
+                "Stop a trial after this many seconds (status timeout; trials then run in worker "
+                "processes)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--trial-memory", r.limits.memory_mb,
+                "Stop a trial whose allocations pass this many MiB beyond the loaded program "
+                "(status memory_limit; trials then run in worker processes)")
+      ->check(CLI::PositiveNumber);
+  c->add_flag("--no-memory-check", r.no_memory_check,
+              "Run even when the study's memory estimate exceeds this machine's memory");
+}
+
+struct RunCommand : Command {
+  harness::RunRequest req;
+  std::string config, data_root, shard;
+  CLI::Option* shard_option = nullptr;
+  explicit RunCommand(CLI::App& app) {
+    cmd = app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
+    cmd->add_option("config", config, "Experiment config (YAML)")->required();
+    add_run_options(cmd, req, data_root);
+    cmd->add_option("--jobs,-j", req.jobs, "Trials run in parallel (default: 1)");
+    cmd->add_flag("--resume", req.resume,
+                  "Continue an interrupted run of the same config: reuse its finished trials");
+    cmd->add_flag("--quiet,-q", req.quiet, "No progress or log lines on stderr");
+    shard_option = cmd->add_option("--shard", shard,
+                                   "Run only shard K of N (K/N; trial i is in shard i mod N + 1) "
+                                   "into <out>/<study>/<name>.shard-K-of-N/, for `tabletop merge`");
+  }
+  int run(const std::string& command_line) override {
+    req.config = config;
+    req.data_root = data_root;
+    req.command_line = command_line;
+    if (shard_option->count() > 0) req.shard = harness::parse_shard(shard);
+    const fs::path out = req.sweeps.empty() ? harness::run_config(studies::registry(), req)
+                                            : harness::run_sweep(studies::registry(), req);
+    std::cout << out.string() << "\n";
+    return 0;
+  }
+};
+
+struct MergeCommand : Command {
+  harness::MergeRequest req;
+  std::vector<std::string> shards;
+  std::string out, data_root;
+  explicit MergeCommand(CLI::App& app) {
+    cmd = app.add_subcommand("merge",
+                             "Merge the shard directories of one run into its run directory (the "
+                             "same results as an unsharded run)");
+    cmd->add_option("shards", shards, "Shard directories (<name>.shard-K-of-N)")->required();
+    cmd->add_option("--out", out,
+                    "Results root: the run goes to <out>/<study>/<name>/ (default: beside the "
+                    "shards)");
+    cmd->add_option("--name", req.name, "Run name (default: the shards' run name)");
+    cmd->add_flag("--force", req.force, "Replace an existing run directory");
+    cmd->add_option("--data-root", data_root, kDataRootHelp);
+    cmd->add_flag("--quiet,-q", req.quiet, "No log lines on stderr");
+  }
+  int run(const std::string& command_line) override {
+    req.shards.assign(shards.begin(), shards.end());
+    req.out_dir = out;
+    req.data_root = data_root;
+    req.command_line = command_line;
+    std::cout << harness::merge_shards(studies::registry(), req).string() << "\n";
+    return 0;
+  }
+};
+
+struct SlurmCommand : Command {
+  harness::SlurmRequest req;
+  std::string config, data_root;
+  explicit SlurmCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "slurm",
+        "Submit a run to Slurm: a job array of --shards shards and a merge job after them");
+    cmd->add_option("config", config, "Experiment config (YAML)")->required();
+    cmd->add_option("--shards", req.shards, "Number of shards (array tasks)")->required();
+    cmd->add_option("--partition", req.partition, "sbatch --partition (default: Slurm's)");
+    cmd->add_option("--time", req.time, "sbatch --time per shard, e.g. 2:00:00");
+    cmd->add_option("--cpus-per-task", req.cpus_per_task,
+                    "sbatch --cpus-per-task per shard (default 1)");
+    cmd->add_option("--mem", req.mem, "sbatch --mem per shard, e.g. 8G");
+    cmd->add_flag("--dry-run", req.dry_run, "Print the job scripts; submit nothing");
+    add_run_options(cmd, req.run, data_root);
+    req.run.jobs = 0;
+    cmd->add_option("--jobs,-j", req.run.jobs,
+                    "Trials in parallel per shard (default: --cpus-per-task)");
+  }
+  int run(const std::string& command_line) override {
+    req.run.config = config;
+    req.run.data_root = data_root;
+    req.run.command_line = command_line;
+    harness::submit_slurm(studies::registry(), req, std::cout);
+    return 0;
+  }
+};
+
+struct SummarizeCommand : Command {
+  harness::SummarizeRequest req;
+  std::vector<std::string> inputs;
+  std::string out = req.out_dir.string();
+  explicit SummarizeCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "summarize",
+        "One table and figure of the headline metric per method across runs and sweeps");
+    cmd->add_option("runs", inputs, "Run directories and sweep folders")->required();
+    cmd->add_option("--out", out, "Where to write (default: results/summary)");
+    cmd->add_flag("--force", req.force, "Replace an existing summary");
+    cmd->add_flag("--quiet,-q", req.quiet, "No log lines on stderr");
+  }
+  int run(const std::string&) override {
+    req.inputs.assign(inputs.begin(), inputs.end());
+    req.out_dir = out;
+    std::cout << (harness::summarize_runs(studies::registry(), req) / "summary.md").string()
+              << "\n";
+    return 0;
+  }
+};
+
+struct ExportCommand : Command {
+  harness::ExportRequest req;
+  std::string config, out, data_root;
+  explicit ExportCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "export",
+        "Write what an outside method may see of every trial (no ground truth): a bundle");
+    cmd->add_option("config", config, "Experiment config (YAML)")->required();
+    cmd->add_option("--out", out, "The bundle folder to write")->required();
+    cmd->add_option("--set", req.run.overrides, "Override a config key: key=value");
+    cmd->add_option("--predictions-of", req.predictions_of,
+                    "Also write this built-in method's predictions in the format score reads, "
+                    "under predictions/<method>/ (repeatable)");
+    cmd->add_option("--data-root", data_root, kDataRootHelp);
+    cmd->add_flag("--force", req.run.force, "Replace an existing bundle");
+    cmd->add_flag("--quiet,-q", req.run.quiet, "No log lines on stderr");
+  }
+  int run(const std::string& command_line) override {
+    req.run.config = config;
+    req.run.data_root = data_root;
+    req.run.command_line = command_line;
+    req.out = out;
+    std::cout << harness::export_bundle(studies::registry(), req).string() << "\n";
+    return 0;
+  }
+};
+
+struct ScoreCommand : Command {
+  harness::RunRequest req;
+  std::string config, data_root, method, predictions, bundle;
+  explicit ScoreCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "score", "Run a config with an outside method's predictions as one more method");
+    cmd->add_option("config", config, "Experiment config (YAML) the bundle is of")->required();
+    cmd->add_option("--bundle", bundle, "The bundle (tabletop export) predicted from")->required();
+    cmd->add_option("--predictions", predictions,
+                    "The method's predictions: one folder per unit of the bundle")
+        ->required();
+    cmd->add_option("--method", method, "The method's name in the tables")->required();
+    cmd->add_option("--set", req.overrides, "Override a config key (as for the export)");
+    cmd->add_option("--out", req.out_dir, "Results root (default: results)");
+    cmd->add_option("--name", req.name, "Run name (default: <config stem>-<method>)");
+    cmd->add_option("--jobs,-j", req.jobs, "Trials run in parallel (default: 1)");
+    cmd->add_option("--data-root", data_root, kDataRootHelp);
+    cmd->add_flag("--force", req.force, "Replace an existing run directory");
+    cmd->add_flag("--quiet,-q", req.quiet, "No progress or log lines on stderr");
+  }
+  int run(const std::string& command_line) override {
+    req.config = config;
+    req.data_root = data_root;
+    req.command_line = command_line;
+    req.external = harness::ExternalMethod{method, predictions};
+    req.bundle = bundle;
+    if (req.name.empty()) req.name = fs::path(config).stem().string() + "-" + method;
+    std::cout << harness::run_config(studies::registry(), req).string() << "\n";
+    return 0;
+  }
+};
+
+struct ListCommand : Command {
+  explicit ListCommand(CLI::App& app) {
+    cmd = app.add_subcommand("list", "List studies and their shipped configs");
+  }
+  int run(const std::string&) override {
+    harness::list_studies(studies::registry(), experiments_dir(), std::cout);
+    return 0;
+  }
+};
+
+struct DescribeCommand : Command {
+  std::string study;
+  bool markdown = false;
+  explicit DescribeCommand(CLI::App& app) {
+    cmd = app.add_subcommand("describe",
+                             "Every parameter of a study: key, type, default, range, doc");
+    cmd->add_option("study", study, "Study name")->required();
+    cmd->add_flag("--markdown", markdown, "As a Markdown table (docs/config/<study>.md)");
+  }
+  int run(const std::string&) override {
+    harness::describe_study(studies::registry(), study, std::cout, markdown);
+    return 0;
+  }
+};
+
+struct ReportCommand : Command {
+  std::string run_dir;
+  explicit ReportCommand(CLI::App& app) {
+    cmd = app.add_subcommand("report",
+                             "Re-derive tables, figures and report.md of a run from its trials");
+    cmd->add_option("run_dir", run_dir, "Run directory")->required();
+  }
+  int run(const std::string&) override {
+    harness::report_run(studies::registry(), run_dir);
+    std::cout << (fs::path(run_dir) / "report.md").string() << "\n";
+    return 0;
+  }
+};
+
+struct CompareCommand : Command {
+  std::string run_a, run_b;
+  harness::CompareOptions options;
+  bool summary = false;
+  explicit CompareCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
+    cmd->add_option("run_a", run_a, "First run directory")->required();
+    cmd->add_option("run_b", run_b, "Second run directory (the reference)")->required();
+    cmd->add_option("--rtol", options.rtol, "Relative tolerance (default 1e-9)");
+    cmd->add_option("--atol", options.atol, "Absolute tolerance (default 1e-12)");
+    cmd->add_flag("--summary", summary,
+                  "The study's headline metric per method side by side, B - A and a paired test "
+                  "over the shared trials (exit 0), instead of the exact diff");
+  }
+  int run(const std::string&) override {
+    if (summary) {
+      harness::compare_summary(studies::registry(), run_a, run_b, std::cout);
+      return 0;
+    }
+    return harness::compare_runs(run_a, run_b, options, std::cout) == 0 ? 0 : 1;
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -31,161 +293,17 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  harness::RunRequest run;
-  std::string config, data_root;
-  auto* run_cmd =
-      app.add_subcommand("run", "Run an experiment config into results/<study>/<name>/");
-  run_cmd->add_option("config", config, "Experiment config (YAML)")->required();
-  run_cmd->add_option("--set", run.overrides, "Override a config key: key=value (repeatable)");
-  run_cmd->add_option("--out", run.out_dir, "Results root (default: results)");
-  run_cmd->add_option("--name", run.name, "Run name (default: the config file's stem)");
-  run_cmd->add_option("--jobs,-j", run.jobs, "Trials run in parallel (default: 1)");
-  run_cmd->add_flag("--force", run.force,
-                    "Replace an existing run directory (and an interrupted run's trials)");
-  run_cmd->add_flag("--resume", run.resume,
-                    "Continue an interrupted run of the same config: reuse its finished trials");
-  run_cmd->add_option("--data-root", data_root,
-                      "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
-  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or log lines on stderr");
-  run_cmd
-      ->add_option("--trial-timeout", run.limits.timeout_s,
-                   "Stop a trial after this many seconds (status timeout; trials then run in "
-                   "worker processes)")
-      ->check(CLI::PositiveNumber);
-  run_cmd->add_flag("--no-memory-check", run.no_memory_check,
-                    "Run even when the study's memory estimate exceeds this machine's memory");
-  run_cmd
-      ->add_option("--trial-memory", run.limits.memory_mb,
-                   "Stop a trial whose allocations pass this many MiB beyond the loaded program "
-                   "(status memory_limit; trials then run in worker processes)")
-      ->check(CLI::PositiveNumber);
-
-  run_cmd->add_option("--sweep", run.sweeps,
-                      "Sweep a key: key=v1,v2,... (repeatable: the cartesian product), each "
-                      "combination its own run under <out>/<study>/<name>/ with index.csv");
-  std::string shard;
-  auto* shard_option =
-      run_cmd->add_option("--shard", shard,
-                          "Run only shard K of N (K/N; trial i is in shard i mod N + 1) into "
-                          "<out>/<study>/<name>.shard-K-of-N/, for `tabletop merge`");
-
-  harness::MergeRequest merge;
-  std::vector<std::string> shard_dirs;
-  std::string merge_out, merge_data_root;
-  auto* merge_cmd =
-      app.add_subcommand("merge",
-                         "Merge the shard directories of one run into its run directory (the same "
-                         "results as an unsharded run)");
-  merge_cmd->add_option("shards", shard_dirs, "Shard directories (<name>.shard-K-of-N)")
-      ->required();
-  merge_cmd->add_option("--out", merge_out, "Results root (default: the shards' results root)");
-  merge_cmd->add_option("--name", merge.name, "Run name (default: the shards' run name)");
-  merge_cmd->add_flag("--force", merge.force, "Replace an existing run directory");
-  merge_cmd->add_option("--data-root", merge_data_root,
-                        "Recorded-data root (default: $TABLETOP_DATA, else ../shared/data)");
-  merge_cmd->add_flag("--quiet,-q", merge.quiet, "No log lines on stderr");
-
-  harness::SlurmRequest slurm;
-  std::string slurm_config, slurm_data_root;
-  auto* slurm_cmd = app.add_subcommand(
-      "slurm", "Submit a run to Slurm: a job array of --shards shards and a merge job after them");
-  slurm_cmd->add_option("config", slurm_config, "Experiment config (YAML)")->required();
-  slurm_cmd->add_option("--shards", slurm.shards, "Number of shards (array tasks)")->required();
-  slurm_cmd->add_option("--partition", slurm.partition, "sbatch --partition (default: Slurm's)");
-  slurm_cmd->add_option("--time", slurm.time, "sbatch --time per shard, e.g. 2:00:00");
-  slurm_cmd->add_option("--cpus-per-task", slurm.cpus_per_task,
-                        "sbatch --cpus-per-task per shard (default 1)");
-  slurm_cmd->add_option("--mem", slurm.mem, "sbatch --mem per shard, e.g. 8G");
-  slurm_cmd->add_flag("--dry-run", slurm.dry_run, "Print the job scripts; submit nothing");
-  slurm_cmd->add_option("--set", slurm.run.overrides, "Override a config key: key=value");
-  slurm_cmd->add_option("--sweep", slurm.run.sweeps,
-                        "Sweep a key (as for run): every task runs its shard of every run");
-  slurm_cmd->add_option("--out", slurm.run.out_dir, "Results root (default: results)");
-  slurm_cmd->add_option("--name", slurm.run.name, "Run name (default: the config file's stem)");
-  slurm.run.jobs = 0;
-  slurm_cmd->add_option("--jobs,-j", slurm.run.jobs,
-                        "Trials in parallel per shard (default: --cpus-per-task)");
-  slurm_cmd->add_option("--data-root", slurm_data_root, "Recorded-data root (as for run)");
-  slurm_cmd->add_flag("--force", slurm.run.force,
-                      "Start over: replace the run directory and shards of an earlier submission");
-  slurm_cmd->add_option("--trial-timeout", slurm.run.limits.timeout_s, "As for run")
-      ->check(CLI::PositiveNumber);
-  slurm_cmd->add_option("--trial-memory", slurm.run.limits.memory_mb, "As for run")
-      ->check(CLI::PositiveNumber);
-  slurm_cmd->add_flag("--no-memory-check", slurm.run.no_memory_check, "As for run");
-
-  harness::SummarizeRequest summarize;
-  std::vector<std::string> summarize_inputs;
-  std::string summarize_out = summarize.out_dir.string();
-  auto* summarize_cmd = app.add_subcommand(
-      "summarize", "One table and figure of the headline metric per method across runs and sweeps");
-  summarize_cmd->add_option("runs", summarize_inputs, "Run directories and sweep folders")
-      ->required();
-  summarize_cmd->add_option("--out", summarize_out, "Where to write (default: results/summary)");
-  summarize_cmd->add_flag("--force", summarize.force, "Replace an existing summary");
-  summarize_cmd->add_flag("--quiet,-q", summarize.quiet, "No log lines on stderr");
-
-  harness::ExportRequest exporting;
-  std::string export_config, export_out, export_data_root;
-  auto* export_cmd = app.add_subcommand(
-      "export", "Write what an outside method may see of every trial (no ground truth): a bundle");
-  export_cmd->add_option("config", export_config, "Experiment config (YAML)")->required();
-  export_cmd->add_option("--out", export_out, "The bundle folder to write")->required();
-  export_cmd->add_option("--set", exporting.run.overrides, "Override a config key: key=value");
-  export_cmd->add_option("--predictions-of", exporting.predictions_of,
-                         "Also write this built-in method's predictions in the format score "
-                         "reads, under predictions/<method>/ (repeatable)");
-  export_cmd->add_option("--data-root", export_data_root, "Recorded-data root (as for run)");
-  export_cmd->add_flag("--force", exporting.run.force, "Replace an existing bundle");
-  export_cmd->add_flag("--quiet,-q", exporting.run.quiet, "No log lines on stderr");
-
-  harness::RunRequest scoring;
-  std::string score_config, score_data_root, score_method, score_predictions, score_bundle;
-  auto* score_cmd = app.add_subcommand(
-      "score", "Run a config with an outside method's predictions as one more method");
-  score_cmd->add_option("config", score_config, "Experiment config (YAML) the bundle is of")
-      ->required();
-  score_cmd->add_option("--bundle", score_bundle, "The bundle (tabletop export) predicted from")
-      ->required();
-  score_cmd
-      ->add_option("--predictions", score_predictions,
-                   "The method's predictions: one folder per unit of the bundle")
-      ->required();
-  score_cmd->add_option("--method", score_method, "The method's name in the tables")->required();
-  score_cmd->add_option("--set", scoring.overrides, "Override a config key (as for the export)");
-  score_cmd->add_option("--out", scoring.out_dir, "Results root (default: results)");
-  score_cmd->add_option("--name", scoring.name, "Run name (default: <config stem>-<method>)");
-  score_cmd->add_option("--jobs,-j", scoring.jobs, "Trials run in parallel (default: 1)");
-  score_cmd->add_option("--data-root", score_data_root, "Recorded-data root (as for run)");
-  score_cmd->add_flag("--force", scoring.force, "Replace an existing run directory");
-  score_cmd->add_flag("--quiet,-q", scoring.quiet, "No progress or log lines on stderr");
-
-  auto* list_cmd = app.add_subcommand("list", "List studies and their shipped configs");
-  std::string study;
-  auto* describe_cmd =
-      app.add_subcommand("describe", "Every parameter of a study: key, type, default, range, doc");
-  describe_cmd->add_option("study", study, "Study name")->required();
-  bool markdown = false;
-  describe_cmd->add_flag("--markdown", markdown, "As a Markdown table (docs/config/<study>.md)");
-
-  std::string run_dir;
-  auto* report_cmd = app.add_subcommand(
-      "report", "Re-derive tables, figures and report.md of a run from its trials");
-  report_cmd->add_option("run_dir", run_dir, "Run directory")->required();
-
-  std::string run_a, run_b;
-  harness::CompareOptions cmp;
-  auto* compare_cmd = app.add_subcommand(
-      "compare", "Metrics of two runs side by side; exit 1 when any differs beyond tolerance");
-  compare_cmd->add_option("run_a", run_a, "First run directory")->required();
-  compare_cmd->add_option("run_b", run_b, "Second run directory (the reference)")->required();
-  compare_cmd->add_option("--rtol", cmp.rtol, "Relative tolerance (default 1e-9)");
-  compare_cmd->add_option("--atol", cmp.atol, "Absolute tolerance (default 1e-12)");
-  bool summary = false;
-  compare_cmd->add_flag("--summary", summary,
-                        "The study's headline metric per method side by side, B - A and a paired "
-                        "test over the shared trials (exit 0), instead of the exact diff");
-
+  std::vector<std::unique_ptr<Command>> commands;
+  commands.push_back(std::make_unique<RunCommand>(app));
+  commands.push_back(std::make_unique<MergeCommand>(app));
+  commands.push_back(std::make_unique<SlurmCommand>(app));
+  commands.push_back(std::make_unique<SummarizeCommand>(app));
+  commands.push_back(std::make_unique<ExportCommand>(app));
+  commands.push_back(std::make_unique<ScoreCommand>(app));
+  commands.push_back(std::make_unique<ListCommand>(app));
+  commands.push_back(std::make_unique<DescribeCommand>(app));
+  commands.push_back(std::make_unique<ReportCommand>(app));
+  commands.push_back(std::make_unique<CompareCommand>(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -193,59 +311,8 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    if (run_cmd->parsed()) {
-      run.config = config;
-      run.data_root = data_root;
-      run.command_line = command_line;
-      if (shard_option->count() > 0) run.shard = harness::parse_shard(shard);
-      const fs::path out = run.sweeps.empty() ? harness::run_config(studies::registry(), run)
-                                              : harness::run_sweep(studies::registry(), run);
-      std::cout << out.string() << "\n";
-    } else if (slurm_cmd->parsed()) {
-      slurm.run.config = slurm_config;
-      slurm.run.data_root = slurm_data_root;
-      slurm.run.command_line = command_line;
-      harness::submit_slurm(studies::registry(), slurm, std::cout);
-    } else if (summarize_cmd->parsed()) {
-      summarize.inputs.assign(summarize_inputs.begin(), summarize_inputs.end());
-      summarize.out_dir = summarize_out;
-      const fs::path out = harness::summarize_runs(studies::registry(), summarize);
-      std::cout << (out / "summary.md").string() << "\n";
-    } else if (export_cmd->parsed()) {
-      exporting.run.config = export_config;
-      exporting.run.data_root = export_data_root;
-      exporting.run.command_line = command_line;
-      exporting.out = export_out;
-      std::cout << harness::export_bundle(studies::registry(), exporting).string() << "\n";
-    } else if (score_cmd->parsed()) {
-      scoring.config = score_config;
-      scoring.data_root = score_data_root;
-      scoring.command_line = command_line;
-      scoring.external = harness::ExternalMethod{score_method, score_predictions};
-      scoring.bundle = score_bundle;
-      if (scoring.name.empty())
-        scoring.name = fs::path(score_config).stem().string() + "-" + score_method;
-      std::cout << harness::run_config(studies::registry(), scoring).string() << "\n";
-    } else if (merge_cmd->parsed()) {
-      merge.shards.assign(shard_dirs.begin(), shard_dirs.end());
-      merge.out_dir = merge_out;
-      merge.data_root = merge_data_root;
-      merge.command_line = command_line;
-      std::cout << harness::merge_shards(studies::registry(), merge).string() << "\n";
-    } else if (list_cmd->parsed()) {
-      harness::list_studies(studies::registry(), experiments_dir(), std::cout);
-    } else if (describe_cmd->parsed()) {
-      harness::describe_study(studies::registry(), study, std::cout, markdown);
-    } else if (report_cmd->parsed()) {
-      harness::report_run(studies::registry(), run_dir);
-      std::cout << (fs::path(run_dir) / "report.md").string() << "\n";
-    } else if (compare_cmd->parsed()) {
-      if (summary) {
-        harness::compare_summary(studies::registry(), run_a, run_b, std::cout);
-        return 0;
-      }
-      return harness::compare_runs(run_a, run_b, cmp, std::cout) == 0 ? 0 : 1;
-    }
+    for (const auto& c : commands)
+      if (c->cmd->parsed()) return c->run(command_line);
   } catch (const Error& e) {
     std::cerr << "tabletop: error: " << e.what() << "\n";
     return 2;
