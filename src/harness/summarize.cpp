@@ -1,6 +1,7 @@
 // `tabletop summarize RUN_OR_SWEEP_DIR...`: each run's headline metric per method (mean and
 // 95% interval over its ok trials) in one table and one figure per study, so that methods can be
 // compared across datasets, settings and sweeps in one command.
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "headline.hpp"
@@ -85,6 +86,12 @@ fs::path summarize_runs(const Registry& registry, const SummarizeRequest& req) {
   if (entries.empty())
     throw DataError(
         "summarize: none of the sweeps' runs exists yet (first missing: " + missing.front() + ")");
+  // Two runs of the same name (from two results roots, say) are told apart by their folders:
+  // the run column is what the figures group by.
+  std::map<std::string, int> seen;
+  for (const Entry& e : entries) ++seen[e.sweep + "/" + e.run];
+  for (Entry& e : entries)
+    if (seen[e.sweep + "/" + e.run] > 1) e.run = e.dir.lexically_normal().string();
   std::vector<Row> rows;
   std::vector<std::string> keys;  // every swept key, in order of first appearance
   for (const Entry& e : entries) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "../cli_util.hpp"
@@ -206,6 +207,19 @@ TEST_F(Sweep, SummarizeTabulatesEachRunsHeadlineMetricPerMethod) {
   EXPECT_EQ(again.status, 2);
   EXPECT_EQ(tabletop({"summarize", plain.string(), "--out", out.string(), "--force", "-q"}).status,
             0);
+}
+
+TEST_F(Sweep, SummarizeTellsApartRunsOfTheSameName) {
+  for (const char* out : {"one", "two"})
+    ASSERT_EQ(tabletop({"run", kConfig, "--out", (root_ / out).string(), "-q"}).status, 0);
+  const fs::path a = root_ / "one" / "example" / "ci", b = root_ / "two" / "example" / "ci";
+  const CliResult r =
+      tabletop({"summarize", a.string(), b.string(), "--out", (root_ / "summary").string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const PlainCsv csv = read_plain_csv(root_ / "summary" / "summary.csv");
+  std::set<std::string> runs;
+  for (const auto& row : csv.rows) runs.insert(row[csv.column("run")]);
+  EXPECT_EQ(runs, (std::set<std::string>{a.string(), b.string()}));
 }
 
 TEST_F(Sweep, SummarizeRefusesWhatIsNotARunOrASweep) {
