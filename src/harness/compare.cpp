@@ -25,6 +25,13 @@ namespace tabletop::harness {
 
 namespace detail {
 
+std::string format_g4(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 // The study a run directory's manifest names; empty when it has none (e.g. a committed
 // reference, which holds only tables/).
 std::string study_of(const fs::path& dir) {
@@ -89,12 +96,7 @@ void check_tolerance(const char* flag, double v) {
                       ": must be a finite number >= 0");
 }
 
-std::string g4(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string g4(double v) { return detail::format_g4(v); }
 
 double mean_of(const std::map<std::string, double>& values) {
   double sum = 0;

@@ -1,5 +1,6 @@
 #include "tabletop/harness/external_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,18 @@
 namespace fs = std::filesystem;
 
 namespace tabletop::harness {
+
+void refuse_builtin_name(const std::optional<ExternalMethod>& method,
+                         const std::vector<std::string>& builtin, const std::string& what) {
+  if (method && std::find(builtin.begin(), builtin.end(), method->name) != builtin.end())
+    throw ConfigError("--method " + method->name + ": " + what + " has that name");
+}
+
+void require_method(const std::string& method, const std::vector<std::string>& names,
+                    const std::string& what) {
+  if (std::find(names.begin(), names.end(), method) == names.end())
+    throw ConfigError("--predictions-of " + method + ": not " + what);
+}
 
 std::string unit_id(const std::vector<std::pair<std::string, Cell>>& key) {
   std::string id;

@@ -11,6 +11,9 @@
 
 namespace tabletop::harness::detail {
 
+/// A number for a summary table: 4 significant digits, "" when not finite.
+std::string format_g4(double v);
+
 /// The study a run directory's manifest names; empty when it has none (e.g. a committed
 /// reference, which holds only tables/). DataError when the manifest is not JSON.
 std::string study_of(const std::filesystem::path& dir);

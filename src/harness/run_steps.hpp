@@ -20,6 +20,19 @@
 
 namespace tabletop::harness::detail {
 
+/// A config file resolved strictly (with `--set` overrides) and validated by its study.
+struct ResolvedConfig {
+  const Study* study = nullptr;
+  ParamSchema schema;
+  Params params;
+};
+/// ConfigError for a missing file, an unknown study, or any problem of the values.
+ResolvedConfig resolve_config(const Registry& registry, const std::filesystem::path& config,
+                              const std::vector<std::string>& overrides);
+/// The run (or sweep) name, `name` or else `default_name`; ConfigError unless it is a plain
+/// directory name.
+std::string run_name(const std::string& name, const std::string& default_name);
+
 /// A config resolved into its study's plan, before any trial runs.
 struct PreparedRun {
   const Study* study = nullptr;

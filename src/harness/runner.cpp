@@ -271,22 +271,36 @@ std::string shard_dir_name(const std::string& name, const ShardSpec& shard) {
   return name + ".shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
 }
 
+ResolvedConfig resolve_config(const Registry& registry, const fs::path& config,
+                              const std::vector<std::string>& overrides) {
+  if (!fs::exists(config)) throw ConfigError(config.string() + ": no such config file");
+  ResolvedConfig r;
+  r.study = &registry.find(read_config_study(config), config.string());
+  r.schema = config_schema(*r.study);
+  r.params = resolve_params(r.schema, config, overrides);
+  r.study->validate(r.params);
+  return r;
+}
+
+std::string run_name(const std::string& name, const std::string& default_name) {
+  const std::string n = name.empty() ? default_name : name;
+  if (n.find('/') != std::string::npos || n.empty() || n[0] == '.')
+    throw ConfigError("--name '" + n + "': must be a plain directory name");
+  return n;
+}
+
 PreparedRun prepare_run(const Registry& registry, const RunRequest& req, RunLog& log) {
   PreparedRun p;
   p.t0 = std::chrono::steady_clock::now();
   p.manifest.start_time = utc_now();
   p.manifest.command_line = req.command_line;
-  if (!fs::exists(req.config)) throw ConfigError(req.config.string() + ": no such config file");
-  const std::string study_name = read_config_study(req.config);
-  p.study = &registry.find(study_name, req.config.string());
-  p.schema = config_schema(*p.study);
-  p.params = resolve_params(p.schema, req.config, req.overrides);
-  p.study->validate(p.params);
+  ResolvedConfig config = resolve_config(registry, req.config, req.overrides);
+  p.study = config.study;
+  p.schema = std::move(config.schema);
+  p.params = std::move(config.params);
   if (req.jobs < 1) throw ConfigError("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
 
-  p.name = req.name.empty() ? req.config.stem().string() : req.name;
-  if (p.name.find('/') != std::string::npos || p.name.empty() || p.name[0] == '.')
-    throw ConfigError("--name '" + p.name + "': must be a plain directory name");
+  p.name = run_name(req.name, req.config.stem().string());
   p.dir_name = req.shard.any() ? shard_dir_name(p.name, req.shard) : p.name;
   p.root = req.root_dir.empty() ? req.out_dir / p.study->name() : req.root_dir;
   if (fs::exists(p.final_dir()) && !req.force)

@@ -68,18 +68,21 @@ class SubsetStore final : public TrialStore {
   const std::vector<std::size_t>& idx_;
 };
 
-// Every trial of a run, read from its shards.
+// Every trial of a run, read from its shards; each is handed over (moved) once, when the run
+// takes it, not copied.
 class MergedTrials final : public TrialStore {
  public:
   explicit MergedTrials(std::vector<TrialOutput> outputs) : outputs_(std::move(outputs)) {}
-  std::optional<TrialOutput> load(std::size_t i) const override { return outputs_.at(i); }
+  std::optional<TrialOutput> load(std::size_t i) const override {
+    return std::move(outputs_.at(i));
+  }
   void save(std::size_t, const TrialOutput&) const override {}
   std::string reused_line(std::size_t reused, std::size_t) const override {
     return std::to_string(reused) + " trials read from the shards, none run";
   }
 
  private:
-  std::vector<TrialOutput> outputs_;
+  mutable std::vector<TrialOutput> outputs_;
 };
 
 std::vector<std::size_t> shard_trials(std::size_t n, const ShardSpec& shard) {

@@ -169,14 +169,9 @@ Layout layout(const Registry& registry, SlurmRequest& req) {
     l.root = l.shown = plan.dir;
     for (const SweepRun& r : plan.runs) l.names.push_back(r.name);
   } else {
-    if (!fs::exists(run.config)) throw ConfigError(run.config.string() + ": no such config file");
-    const Study& study = registry.find(read_config_study(run.config), run.config.string());
-    study.validate(resolve_params(config_schema(study), run.config, run.overrides));
-    if (run.name.empty()) run.name = run.config.stem().string();
-    if (run.name.find('/') != std::string::npos || run.name[0] == '.')
-      throw ConfigError("--name '" + run.name + "': must be a plain directory name");
-    l.study = study.name();
-    l.root = run.out_dir / study.name();
+    l.study = detail::resolve_config(registry, run.config, run.overrides).study->name();
+    run.name = detail::run_name(run.name, run.config.stem().string());
+    l.root = run.out_dir / l.study;
     l.names = {run.name};
     l.shown = l.root / run.name;
   }

@@ -66,13 +66,6 @@ struct Row {
   Summary summary;
 };
 
-std::string g4(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
 }  // namespace
 
 fs::path summarize_runs(const Registry& registry, const SummarizeRequest& req) {
@@ -125,8 +118,8 @@ fs::path summarize_runs(const Registry& registry, const SummarizeRequest& req) {
     }
     const Summary& s = r.summary;
     a.insert(a.end(), {r.method, static_cast<std::int64_t>(s.n), s.mean, s.ci95_low, s.ci95_high});
-    b.insert(b.end(), {r.method, static_cast<std::int64_t>(s.n), g4(s.mean), g4(s.ci95_low),
-                       g4(s.ci95_high)});
+    b.insert(b.end(), {r.method, static_cast<std::int64_t>(s.n), detail::format_g4(s.mean),
+                       detail::format_g4(s.ci95_low), detail::format_g4(s.ci95_high)});
     csv.add_row(std::move(a));
     md.add_row(std::move(b));
   }

@@ -121,15 +121,13 @@ SweepPlan plan_sweep(const Registry& registry, const RunRequest& req) {
   SweepPlan plan;
   plan.axes = parse_sweeps(req.sweeps, req.overrides);
   plan.runs = expand_sweep(plan.axes);
-  if (!fs::exists(req.config)) throw ConfigError(req.config.string() + ": no such config file");
-  const Study& study = registry.find(read_config_study(req.config), req.config.string());
-  const ParamSchema schema = config_schema(study);
   // Every run's config must resolve before the first one starts.
+  const Study* study = nullptr;
   for (const SweepRun& r : plan.runs) {
     std::vector<std::string> overrides = req.overrides;
     overrides.insert(overrides.end(), r.overrides.begin(), r.overrides.end());
     try {
-      study.validate(resolve_params(schema, req.config, overrides));
+      study = resolve_config(registry, req.config, overrides).study;
     } catch (const ConfigError& e) {
       std::string what = e.what();
       for (const SweepAxis& a : plan.axes)  // name the sweep, not --set, for a swept key
@@ -137,11 +135,9 @@ SweepPlan plan_sweep(const Registry& registry, const RunRequest& req) {
       throw ConfigError(what + " (in sweep run " + r.name + ")");
     }
   }
-  plan.name = req.name.empty() ? req.config.stem().string() + "-sweep" : req.name;
-  if (plan.name.find('/') != std::string::npos || plan.name[0] == '.')
-    throw ConfigError("--name '" + plan.name + "': must be a plain directory name");
-  plan.study = study.name();
-  plan.dir = req.out_dir / study.name() / plan.name;
+  plan.name = run_name(req.name, req.config.stem().string() + "-sweep");
+  plan.study = study->name();
+  plan.dir = req.out_dir / plan.study / plan.name;
   return plan;
 }
 

@@ -73,11 +73,8 @@ class ExamplePlan final : public harness::GridPlan {
         o_(o),
         seed_(env.seed),
         external_(env.external) {
-    if (external_)
-      for (const auto& name : methods().names())
-        if (name == external_->name)
-          throw ConfigError("--method " + name +
-                            ": a built-in method of the example study has that name");
+    harness::refuse_builtin_name(external_, methods().names(),
+                                 "a built-in method of the example study");
   }
 
   harness::TrialOutput run_trial(std::size_t i) const override {
@@ -104,7 +101,8 @@ class ExamplePlan final : public harness::GridPlan {
       score(name, pred, harness::seconds_since(t0));
     }
     if (external_)  // the outside method's time is its own: not measured here
-      score(external_->name, read_prediction(external_->predictions / trial_unit(i), in), NAN);
+      score(external_->name,
+            read_prediction(external_->predictions / trial_unit(i), in.truth.size()), NAN);
     return out;
   }
 
@@ -119,16 +117,14 @@ class ExamplePlan final : public harness::GridPlan {
             {"query.csv", harness::csv_columns({"x_m"}, {q})}};
   }
   harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
-    const auto names = methods().names();
-    if (std::find(names.begin(), names.end(), method) == names.end())
-      throw ConfigError("--predictions-of " + method + ": not a method of the example study");
+    harness::require_method(method, methods().names(), "a method of the example study");
     const Inputs in = inputs(i);
     return {{"prediction.csv",
              harness::csv_columns({"height_m"}, {methods().at(method)(in.x, in.y, in.query)})}};
   }
-  std::vector<std::string> check_predictions(std::size_t i,
+  std::vector<std::string> check_predictions(std::size_t /* every trial queries every cell */,
                                              const std::filesystem::path& dir) const override {
-    (void)read_prediction(dir, inputs(i));
+    (void)read_prediction(dir, static_cast<std::size_t>(o_.profile.cells));
     return {"prediction.csv"};
   }
 
@@ -155,9 +151,8 @@ class ExamplePlan final : public harness::GridPlan {
     return in;
   }
   // prediction.csv: the height of every query cell, in query.csv's order.
-  static std::vector<double> read_prediction(const std::filesystem::path& dir, const Inputs& in) {
-    return harness::read_prediction_column(dir / "prediction.csv", "height_m",
-                                           static_cast<std::size_t>(in.query.size()));
+  static std::vector<double> read_prediction(const std::filesystem::path& dir, std::size_t cells) {
+    return harness::read_prediction_column(dir / "prediction.csv", "height_m", cells);
   }
 
   Options o_;

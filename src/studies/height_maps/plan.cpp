@@ -56,10 +56,7 @@ class SyntheticPlan final : public harness::GridPlan {
         o_(o),
         seed_(env.seed),
         external_(env.external) {
-    if (external_)
-      for (const auto& name : predictors().names())
-        if (name == external_->name)
-          throw ConfigError("--method " + name + ": a method of height-maps has that name");
+    harness::refuse_builtin_name(external_, predictors().names(), "a method of height-maps");
   }
 
   std::optional<harness::MemoryEstimate> memory_estimate() const override {
@@ -149,9 +146,7 @@ class SyntheticPlan final : public harness::GridPlan {
                                   {w, v, x, y, known, height, variance})}};
   }
   harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
-    const auto names = predictors().names();
-    if (std::find(names.begin(), names.end(), method) == names.end())
-      throw ConfigError("--predictions-of " + method + ": not a method of height-maps");
+    harness::require_method(method, predictors().names(), "a method of height-maps");
     const auto [s, r, g] = grid().split<3>(i);
     const TrialData d = data(i);
     Subsets subsets(o_, d, seed_, s, static_cast<int>(o_.resolutions[r]));

@@ -51,12 +51,8 @@ using grid_scenes::TrainingSet;
 // (`tabletop score`), compared with them like one more kernel.
 std::vector<std::string> kernel_values(const Options& o, const harness::RunEnv& env) {
   std::vector<std::string> k = o.gp.kernels;
-  if (env.external) {
-    for (const std::string& name : gp::kernel_names())
-      if (name == env.external->name)
-        throw ConfigError("--method " + name + ": a kernel of occupancy-kernels has that name");
-    k.push_back(env.external->name);
-  }
+  harness::refuse_builtin_name(env.external, gp::kernel_names(), "a kernel of occupancy-kernels");
+  if (env.external) k.push_back(env.external->name);
   return k;
 }
 
@@ -275,8 +271,7 @@ class SyntheticPlan final : public KernelPlan {
             {"training.csv", harness::csv_columns({"w", "v", "label"}, {tw, tv, label})}};
   }
   harness::UnitFiles method_predictions(std::size_t u, const std::string& method) const override {
-    if (std::find(o_.gp.kernels.begin(), o_.gp.kernels.end(), method) == o_.gp.kernels.end())
-      throw ConfigError("--predictions-of " + method + ": not one of the config's gp.kernels");
+    harness::require_method(method, o_.gp.kernels, "one of the config's gp.kernels");
     const auto [s, f] = unit_of(u);
     const Inputs in = inputs(s, f);
     const GpOutcome gp = fit_and_predict(method, in.train.x, in.train.y, all_cells(in.coords));
@@ -285,9 +280,8 @@ class SyntheticPlan final : public KernelPlan {
              harness::csv_columns({"p_occupied"},
                                   {std::vector<double>(p.data(), p.data() + p.size())})}};
   }
-  std::vector<std::string> check_predictions(std::size_t u,
+  std::vector<std::string> check_predictions(std::size_t /* every unit has the grid's cells */,
                                              const std::filesystem::path& dir) const override {
-    (void)u;  // every unit has the grid's cells
     (void)read_prediction(dir, static_cast<std::size_t>(o_.scene.cols * o_.scene.rows));
     return {"p_occupied.csv"};
   }

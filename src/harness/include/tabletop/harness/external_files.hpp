@@ -9,8 +9,17 @@
 #include <vector>
 
 #include "tabletop/core/table.hpp"
+#include "tabletop/harness/study.hpp"
 
 namespace tabletop::harness {
+
+/// ConfigError "--method NAME: <what> has that name" when the outside method (if any) is named
+/// like one of the study's own, `builtin`.
+void refuse_builtin_name(const std::optional<ExternalMethod>& method,
+                         const std::vector<std::string>& builtin, const std::string& what);
+/// ConfigError "--predictions-of METHOD: not <what>" unless `method` is one of `names`.
+void require_method(const std::string& method, const std::vector<std::string>& names,
+                    const std::string& what);
 
 /// A unit's folder name from its key: "scene=3+camera_height_m=0.6".
 std::string unit_id(const std::vector<std::pair<std::string, Cell>>& key);
