@@ -37,7 +37,7 @@ tabletop_tests(grasp tabletop::grasp)
 tabletop_tests(learn tabletop::learn)
 tabletop_tests(harness tabletop::harness)
 tabletop_tests(studies tabletop::studies)
-tabletop_tests(app tabletop::core)
+tabletop_tests(app tabletop::core tabletop::io)
 # These drive the `tabletop` command itself.
 foreach(_t app_tests harness_tests studies_tests)
   if(TARGET ${_t})

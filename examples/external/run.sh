@@ -28,13 +28,15 @@ while read -r study method script; do
   [ "$rows" -gt 0 ] || fail "$study: no row of $method in $trials"
   bad="$(grep ",$method," "$trials" | grep -vc ",ok," || true)"
   [ "$bad" -eq 0 ] || fail "$study: $bad row(s) of $method are not ok in $trials"
-  "$tabletop" compare "$run" "$run" --summary | grep -qE "[| ]$method[ |]" ||
-    fail "$study: $method is not in the headline comparison"
+  summary="$("$tabletop" compare "$run" "$run" --summary)"  # whole: grep -q would cut the pipe
+  grep -qE "[| ]$method[ |]" <<<"$summary" || fail "$study: $method is not in the headline comparison"
   grep -q "$method" "$run/report.md" || fail "$study: $method is not in the report"
   echo "$study: $method scored on $rows rows; $(grep -c '' "$trials") rows in all"
 done <<'METHODS'
 example pchip example.py
 occupancy-kernels knn occupancy-kernels.py
 height-maps griddata height-maps.py
+shape-completion hull shape-completion.py
+icp-recognition numpy_icp icp-recognition.py
 METHODS
 echo "PASS: every outside method exported, predicted and scored"

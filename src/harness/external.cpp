@@ -70,6 +70,8 @@ fs::path export_bundle(const Registry& registry, const ExportRequest& req) {
     throw IoError(req.out.string() + ": exists; choose another --out or pass --force");
   RunDirectory dir(req.out, req.run.force);
   log.line("exporting " + std::to_string(units.size()) + " units of " + p.study->name());
+  const UnitFiles shared = p.plan->shared_files();
+  for (const auto& [path, content] : shared) dir.write("shared/" + path, content);
   Json list = Json::array();
   for (std::size_t u = 0; u < units.size(); ++u) {
     check_interrupt();
@@ -93,6 +95,7 @@ fs::path export_bundle(const Registry& registry, const ExportRequest& req) {
   b["created"] = utc_now();
   b["docs"] = "docs/external-methods.md#" + p.study->name();
   b["predictions_of"] = req.predictions_of;
+  if (!shared.empty()) b["shared"] = files_json(shared);
   b["units"] = list;
   dir.write("bundle.json", b.dump(2) + "\n");
   dir.write("config.resolved.yaml", p.resolved_yaml);

@@ -57,7 +57,8 @@ std::string csv_columns(const std::vector<std::string>& names,
 
 std::vector<std::vector<double>> read_prediction_table(const fs::path& file,
                                                        const std::vector<PredictionColumn>& columns,
-                                                       std::size_t rows) {
+                                                       std::size_t rows,
+                                                       const std::string& one_per) {
   if (!fs::is_regular_file(file)) throw DataError(file.string() + ": missing");
   std::string required, all;
   std::size_t n_required = 0;
@@ -106,7 +107,7 @@ std::vector<std::vector<double>> read_prediction_table(const fs::path& file,
   }
   if (count != rows)
     throw DataError(file.string() + ": " + std::to_string(count) + " rows, expected " +
-                    std::to_string(rows) + " (one per query row)");
+                    std::to_string(rows) + " (one per " + one_per + ")");
   return values;
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -86,6 +87,61 @@ struct PlyHeader {
   long long vertices = 0;
   int lines = 0;  // header lines, end_header included
 };
+
+// What a body walk keeps for read_ply (none for read_mesh's check): the vertices' x, y, z and
+// nx, ny, nz by property position, and the faces' corner lists fanned into triangles.
+struct PlyCollect {
+  PlyContent content;
+  std::vector<double> values;      // one record's scalar values, by property position
+  std::vector<long long> corners;  // one face record's vertex indices
+};
+
+// The positions of x, y, z (and nx, ny, nz: all three or none) among an element's properties;
+// -1 where absent.
+struct PlyVertexLayout {
+  int axis[3] = {-1, -1, -1};
+  int normal[3] = {-1, -1, -1};
+  bool has_normals() const { return normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0; }
+};
+
+PlyVertexLayout vertex_layout(const PlyElement& e) {
+  PlyVertexLayout l;
+  const char* axes[3] = {"x", "y", "z"};
+  const char* normals[3] = {"nx", "ny", "nz"};
+  for (std::size_t p = 0; p < e.properties.size(); ++p)
+    for (int k = 0; k < 3; ++k) {
+      if (e.properties[p].list) continue;
+      if (e.properties[p].name == axes[k]) l.axis[k] = static_cast<int>(p);
+      if (e.properties[p].name == normals[k]) l.normal[k] = static_cast<int>(p);
+    }
+  return l;
+}
+
+// Whether property p of e is the face list read_ply takes the corners from.
+bool is_face_list(const PlyElement& e, std::size_t p) {
+  const PlyProperty& prop = e.properties[p];
+  return e.name == "face" && prop.list &&
+         (prop.name == "vertex_indices" || prop.name == "vertex_index");
+}
+
+// Keeps one record of e (read_ply): a vertex's coordinates and normal, a face's triangles.
+void keep_record(PlyCollect& c, const PlyElement& e, const PlyVertexLayout& l) {
+  if (e.name == "vertex") {
+    Eigen::Vector3d v, n;
+    for (int k = 0; k < 3; ++k) v[k] = c.values[static_cast<std::size_t>(l.axis[k])];
+    c.content.vertices.push_back(v);
+    if (l.has_normals()) {
+      for (int k = 0; k < 3; ++k) n[k] = c.values[static_cast<std::size_t>(l.normal[k])];
+      c.content.normals.push_back(n);
+    }
+  } else if (e.name == "face") {
+    for (std::size_t k = 2; k < c.corners.size(); ++k)
+      c.content.faces.emplace_back(static_cast<int>(c.corners[0]),
+                                   static_cast<int>(c.corners[k - 1]),
+                                   static_cast<int>(c.corners[k]));
+  }
+  c.corners.clear();
+}
 
 // Reads the header from `in`, leaving it at the body's first byte.
 PlyHeader read_ply_header(const std::filesystem::path& path, std::istream& in) {
@@ -249,14 +305,18 @@ void check_ply_index(const std::filesystem::path& path, const PlyHeader& h, cons
                             std::to_string(h.vertices - 1));
 }
 
-// ASCII: every element's records one line each, with exactly the values its properties need.
-void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h, std::istream& in) {
+// ASCII: every element's records one line each, with exactly the values its properties need,
+// each a number (strtod's syntax). With `keep`, the vertices and faces are kept.
+void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h, std::istream& in,
+                          PlyCollect* keep = nullptr) {
   std::string line;
   int number = h.lines;
   const auto fail_line = [&](const std::string& why) {
     ply_body_fail(path, "line " + std::to_string(number) + ": " + why);
   };
   for (const PlyElement& e : h.elements) {
+    const PlyVertexLayout layout = vertex_layout(e);
+    if (keep) keep->values.assign(e.properties.size(), 0);
     for (long long r = 0; r < e.count; ++r) {
       do {
         if (!std::getline(in, line))
@@ -265,29 +325,42 @@ void check_ply_ascii_body(const std::filesystem::path& path, const PlyHeader& h,
         ++number;
       } while (line.find_first_not_of(" \t\r") == std::string::npos);
       std::istringstream words(line);
-      for (const PlyProperty& prop : e.properties) {
-        double v = 0;
-        if (!(words >> v)) fail_line("too few values for " + e.name);
-        if (!prop.list) continue;
+      const auto next = [&] {
+        std::string w;
+        if (!(words >> w)) fail_line("too few values for " + e.name);
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0') fail_line("'" + w + "' is not a number");
+        return v;
+      };
+      for (std::size_t p = 0; p < e.properties.size(); ++p) {
+        const PlyProperty& prop = e.properties[p];
+        const double v = next();
+        if (!prop.list) {
+          if (keep) keep->values[p] = v;
+          continue;
+        }
         if (!(v >= 0 && v == std::floor(v))) fail_line("a list count of " + std::to_string(v));
         if (v > static_cast<double>(kMaxFaceCorners))
           fail_line(too_many_corners(static_cast<long long>(v)));
         if (e.name == "face" && v < 3) fail_line(too_few_corners(static_cast<long long>(v)));
         for (long long k = 0; k < static_cast<long long>(v); ++k) {
-          double idx = 0;
-          if (!(words >> idx)) fail_line("too few values for " + e.name);
+          const double idx = next();
           check_ply_index(path, h, e, r, idx);
+          if (keep && is_face_list(e, p)) keep->corners.push_back(static_cast<long long>(idx));
         }
       }
       std::string extra;
       if (words >> extra) fail_line("more values than " + e.name + " has");
+      if (keep) keep_record(*keep, e, layout);
     }
   }
 }
 
-// Binary: the bytes every record needs, lists parsed.
-void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h,
-                           std::istream& in) {
+// Binary: the bytes every record needs, lists parsed. With `keep`, the vertices and faces are
+// kept.
+void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h, std::istream& in,
+                           PlyCollect* keep = nullptr) {
   const bool big = h.format == "binary_big_endian";
   const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto* b = reinterpret_cast<const unsigned char*>(body.data());
@@ -302,10 +375,14 @@ void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h
     return v;
   };
   for (const PlyElement& e : h.elements) {
+    const PlyVertexLayout layout = vertex_layout(e);
+    if (keep) keep->values.assign(e.properties.size(), 0);
     for (long long r = 0; r < e.count; ++r) {
-      for (const PlyProperty& prop : e.properties) {
+      for (std::size_t p = 0; p < e.properties.size(); ++p) {
+        const PlyProperty& prop = e.properties[p];
         if (!prop.list) {
-          take(prop.type, e, r);
+          const double v = take(prop.type, e, r);
+          if (keep) keep->values[p] = v;
           continue;
         }
         const double n = take(prop.count_type, e, r);
@@ -317,9 +394,13 @@ void check_ply_binary_body(const std::filesystem::path& path, const PlyHeader& h
         if (e.name == "face" && n < 3)
           ply_body_fail(path, e.name + " record " + std::to_string(r) + ": " +
                                   too_few_corners(static_cast<long long>(n)));
-        for (long long k = 0; k < static_cast<long long>(n); ++k)
-          check_ply_index(path, h, e, r, take(prop.type, e, r));
+        for (long long k = 0; k < static_cast<long long>(n); ++k) {
+          const double idx = take(prop.type, e, r);
+          check_ply_index(path, h, e, r, idx);
+          if (keep && is_face_list(e, p)) keep->corners.push_back(static_cast<long long>(idx));
+        }
       }
+      if (keep) keep_record(*keep, e, layout);
     }
   }
 }
@@ -344,15 +425,16 @@ void check_ply_elements(const std::filesystem::path& path, const PlyHeader& h) {
   }
 }
 
-void check_ply(const std::filesystem::path& path) {
+// Checks a PLY file's header and body; with `keep`, keeps its vertices and faces.
+void check_ply(const std::filesystem::path& path, PlyCollect* keep = nullptr) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open mesh file");
   const PlyHeader h = read_ply_header(path, in);
   check_ply_elements(path, h);
   if (h.format == "ascii")
-    check_ply_ascii_body(path, h, in);
+    check_ply_ascii_body(path, h, in, keep);
   else
-    check_ply_binary_body(path, h, in);
+    check_ply_binary_body(path, h, in, keep);
 }
 
 }  // namespace
@@ -419,6 +501,58 @@ std::string ply_bytes(const TriangleMesh& mesh) {
   for (const Eigen::Vector3d& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) put(static_cast<float>(v[k]));
   for (const Eigen::Vector3i& f : mesh.faces) {
+    put(std::uint8_t{3});
+    for (int k = 0; k < 3; ++k) put(static_cast<std::int32_t>(f[k]));
+  }
+  return out;
+}
+
+PlyContent read_ply(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw DataError(path.string() + ": no such PLY file");
+  note_input(path);
+  PlyCollect keep;
+  check_ply(path, &keep);
+  PlyContent& c = keep.content;
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) {
+    if (!c.vertices[v].allFinite())
+      throw DataError(path.string() + ": vertex " + std::to_string(v) +
+                      " has a non-finite coordinate");
+    if (!c.normals.empty() && !c.normals[v].allFinite())
+      throw DataError(path.string() + ": vertex " + std::to_string(v) + " has a non-finite normal");
+  }
+  return std::move(c);
+}
+
+std::string exact_ply_bytes(const PlyContent& c) {
+  if (!c.normals.empty() && c.normals.size() != c.vertices.size())
+    throw std::invalid_argument("exact_ply_bytes: " + std::to_string(c.normals.size()) +
+                                " normals for " + std::to_string(c.vertices.size()) + " vertices");
+  for (const Eigen::Vector3i& f : c.faces)
+    for (int k = 0; k < 3; ++k)
+      if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= c.vertices.size())
+        throw std::invalid_argument("exact_ply_bytes: a face index outside the vertices");
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by tabletop\n";
+  out += "element vertex " + std::to_string(c.vertices.size()) + "\n";
+  out += "property double x\nproperty double y\nproperty double z\n";
+  if (!c.normals.empty()) out += "property double nx\nproperty double ny\nproperty double nz\n";
+  if (!c.faces.empty()) {
+    out += "element face " + std::to_string(c.faces.size()) + "\n";
+    out += "property list uchar int vertex_indices\n";
+  }
+  out += "end_header\n";
+  const auto put = [&](const auto& value) {
+    char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);  // x86-64 and aarch64 are little-endian
+    out.append(bytes, sizeof value);
+  };
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) {
+    for (int k = 0; k < 3; ++k) put(c.vertices[v][k]);
+    if (!c.normals.empty())
+      for (int k = 0; k < 3; ++k) put(c.normals[v][k]);
+  }
+  for (const Eigen::Vector3i& f : c.faces) {
     put(std::uint8_t{3});
     for (int k = 0; k < 3; ++k) put(static_cast<std::int32_t>(f[k]));
   }

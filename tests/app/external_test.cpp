@@ -3,11 +3,15 @@
 // nothing else; and every refusal of score is one line naming the file, exit 2, nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "../cli_util.hpp"
+#include "../data_root.hpp"
+#include "tabletop/io/mesh_io.hpp"
 
 namespace tabletop::testing {
 namespace {
@@ -141,6 +145,291 @@ TEST_F(External, HeightMapsBuiltInPredictionsScoredAsAnOutsideMethodGiveItsRowsE
   }
 }
 
+// Per view (object, orientation) of a shape-completion trials.csv: the cells of `columns` in the
+// row of `search` and `method`.
+std::map<std::string, std::vector<std::string>> shape_rows(
+    const fs::path& trials, const std::string& search, const std::string& method,
+    const std::vector<std::string>& columns) {
+  const PlainCsv csv = read_plain_csv(trials);
+  std::map<std::string, std::vector<std::string>> out;
+  for (const auto& cells : csv.rows) {
+    if (cells[csv.column("search")] != search || cells[csv.column("method")] != method) continue;
+    std::vector<std::string> values;
+    for (const auto& c : columns) values.push_back(cells[csv.column(c)]);
+    out[cells[csv.column("object")] + "|" + cells[csv.column("orientation_deg")]] = values;
+  }
+  return out;
+}
+
+TEST_F(External, ShapeCompletionBuiltInMeshesScoredAsAnOutsideMethodGiveTheirRowsExactly) {
+  const fs::path b = bundle("shape-completion", "delaunay", {"--predictions-of", "shift/poisson5"});
+  // Every score of a mesh: its deviation from the true surface, faces, vertices, centroid.
+  const std::vector<std::string> scores{"mesh_status",     "faces",     "vertices",
+                                        "dev_min_m",       "dev_q1_m",  "dev_median_m",
+                                        "dev_q3_m",        "dev_max_m", "dev_mean_m",
+                                        "dev_median_norm", "outliers",  "centroid_error_pct",
+                                        "bbox_diagonal_m"};
+  struct Case {
+    std::string predictions, search, method, outside;
+  };
+  for (const Case& c : {Case{"delaunay", "none", "delaunay", "delaunay_outside"},
+                        Case{"shift/poisson5", "shift", "poisson5", "poisson_outside"}}) {
+    const CliResult r = score("shape-completion", b, b / "predictions" / c.predictions, c.outside);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path trials =
+        root_ / "results" / "shape-completion" / ("ci-" + c.outside) / "trials.csv";
+    const auto builtin = shape_rows(trials, c.search, c.method, scores);
+    const auto outside = shape_rows(trials, "none", c.outside, scores);
+    EXPECT_EQ(builtin.size(), 6u);  // 3 objects x 2 orientations
+    EXPECT_EQ(outside, builtin) << c.predictions;
+    // The outside method saw the whole view: its points are the cloud's.
+    EXPECT_EQ(shape_rows(trials, "none", c.outside, {"points"}),
+              shape_rows(trials, "none", "cloud", {"points"}));
+  }
+}
+
+TEST_F(External, RecordedViewsExportAndScoreLikeSyntheticOnes) {
+  const fs::path data = test_data_root();
+  if (!fs::exists(data / "ycb_video"))
+    GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
+  const fs::path config =
+      fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "shape-completion" / "recorded.yaml";
+  const std::vector<std::string> small{"--set", "symmetry.searches=[shift]", "--set",
+                                       "mesh.poisson_depths=[5]"};
+  std::vector<std::string> args{
+      "export",           config.string(), "--out", (root_ / "b").string(),
+      "--predictions-of", "delaunay",      "-q"};
+  args.insert(args.end(), small.begin(), small.end());
+  CliResult r = tabletop(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  args = {"score",
+          config.string(),
+          "--bundle",
+          (root_ / "b").string(),
+          "--predictions",
+          (root_ / "b" / "predictions" / "delaunay").string(),
+          "--method",
+          "outside",
+          "--out",
+          (root_ / "results").string(),
+          "-q"};
+  args.insert(args.end(), small.begin(), small.end());
+  r = tabletop(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const PlainCsv csv =
+      read_plain_csv(root_ / "results" / "shape-completion" / "recorded-outside" / "trials.csv");
+  std::map<std::string, std::vector<std::string>> builtin, outside;
+  for (const auto& cells : csv.rows) {
+    std::vector<std::string> values;
+    for (const char* c :
+         {"mesh_status", "faces", "dev_median_m", "dev_max_m", "centroid_error_pct"})
+      values.push_back(cells[csv.column(c)]);
+    const std::string key = cells[csv.column("object")] + "|" + cells[csv.column("frame")];
+    if (cells[csv.column("method")] == "delaunay") builtin[key] = values;
+    if (cells[csv.column("method")] == "outside") outside[key] = values;
+  }
+  EXPECT_EQ(builtin.size(), 7u);  // the two frames' labelled objects
+  EXPECT_EQ(outside, builtin);
+}
+
+TEST_F(External, ShapeCompletionExportsTheSeenViewWithNormalsAndNoSurface) {
+  const fs::path b = bundle("shape-completion", "delaunay");
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  ASSERT_EQ(m.at("units").size(), 6u);
+  for (const auto& unit : m.at("units")) {
+    const fs::path dir = b / "units" / unit.at("id").get<std::string>();
+    std::vector<std::string> files;
+    for (const auto& f : unit.at("files")) files.push_back(f.at("path"));
+    EXPECT_EQ(files,
+              (std::vector<std::string>{"camera.json", "depth.npy", "mask.npy", "view.ply"}));
+    // A point cloud (no faces), every normal a unit vector facing the camera centre.
+    const io::PlyContent view = io::read_ply(dir / "view.ply");
+    const nlohmann::json camera = nlohmann::json::parse(slurp(dir / "camera.json"));
+    const Eigen::Vector3d eye(camera.at("eye_m")[0], camera.at("eye_m")[1], camera.at("eye_m")[2]);
+    EXPECT_TRUE(view.faces.empty());
+    ASSERT_EQ(view.normals.size(), view.vertices.size());
+    ASSERT_GT(view.vertices.size(), 100u);
+    for (std::size_t k = 0; k < view.vertices.size(); ++k) {
+      EXPECT_NEAR(view.normals[k].norm(), 1.0, 1e-9) << k;
+      EXPECT_GE(view.normals[k].dot(eye - view.vertices[k]), 0.0) << k;
+    }
+    // The depth image and the mask every method is given; each point of the view is one of
+    // the mask's pixels at its depth (the seen points, not the object's surface).
+    const int w = camera.at("width"), h = camera.at("height");
+    const std::string depth = slurp(dir / "depth.npy"), mask = slurp(dir / "mask.npy");
+    const std::string shape = "'shape': (" + std::to_string(h) + ", " + std::to_string(w) + ")";
+    ASSERT_EQ(depth.substr(0, 6), "\x93NUMPY");
+    ASSERT_NE(depth.find("'descr': '<f4'"), std::string::npos);
+    ASSERT_NE(depth.find(shape), std::string::npos) << depth.substr(0, 128);
+    ASSERT_NE(mask.find("'descr': '|u1'"), std::string::npos);
+    const auto body = [](const std::string& npy) {  // after the header its length gives
+      return 10 + static_cast<std::size_t>(static_cast<unsigned char>(npy[8])) +
+             256 * static_cast<std::size_t>(static_cast<unsigned char>(npy[9]));
+    };
+    ASSERT_EQ(depth.size(), body(depth) + 4 * static_cast<std::size_t>(w * h));
+    ASSERT_EQ(mask.size(), body(mask) + static_cast<std::size_t>(w * h));
+    Eigen::Matrix4d pose;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) pose(r, c) = camera.at("camera_from_table")[r][c];
+    for (std::size_t k = 0; k < view.vertices.size(); ++k) {
+      const Eigen::Vector3d p = (pose * view.vertices[k].homogeneous()).head<3>();
+      const long u = std::lround(camera.at("fx").get<double>() * p.x() / p.z() +
+                                 camera.at("cx").get<double>());
+      const long v = std::lround(camera.at("fy").get<double>() * p.y() / p.z() +
+                                 camera.at("cy").get<double>());
+      ASSERT_TRUE(u >= 0 && u < w && v >= 0 && v < h) << k;
+      const std::size_t pixel = static_cast<std::size_t>(v * w + u);
+      EXPECT_EQ(mask[body(mask) + pixel], 1) << k;
+      float z = 0;
+      std::memcpy(&z, depth.data() + body(depth) + 4 * pixel, 4);
+      EXPECT_NEAR(z, p.z(), 1e-5) << k;
+    }
+  }
+}
+
+TEST_F(External, ScoreRefusesAMeshThatDoesNotLoadOrHasNoTriangles) {
+  const fs::path b = bundle("shape-completion", "delaunay");
+  const std::string unit = "object=can+orientation_deg=90";
+  auto copy = [&](const std::string& name) {
+    const fs::path p = root_ / name;
+    fs::copy(b / "predictions" / "delaunay", p, fs::copy_options::recursive);
+    return p;
+  };
+  const fs::path garbage = copy("garbage");
+  write_text(garbage / unit / "mesh.ply", "not a mesh\n");
+  expect_refused(score("shape-completion", b, garbage),
+                 (garbage / unit / "mesh.ply").string() +
+                     ":1: invalid PLY header: the first line is not 'ply'");
+  const fs::path cloud = copy("cloud");
+  fs::copy_file(b / "units" / unit / "view.ply", cloud / unit / "mesh.ply",
+                fs::copy_options::overwrite_existing);
+  const std::size_t n = io::read_ply(cloud / unit / "mesh.ply").vertices.size();
+  expect_refused(score("shape-completion", b, cloud), (cloud / unit / "mesh.ply").string() +
+                                                          ": no triangles (" + std::to_string(n) +
+                                                          " vertices); a mesh is expected");
+  const fs::path nan = copy("nan");
+  write_text(nan / unit / "mesh.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+             "property double z\nelement face 1\nproperty list uchar int vertex_indices\n"
+             "end_header\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n");
+  expect_refused(score("shape-completion", b, nan),
+                 (nan / unit / "mesh.ply").string() + ": vertex 1 has a non-finite coordinate");
+  const fs::path out_of_range = copy("index");
+  write_text(out_of_range / unit / "mesh.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+             "property double z\nelement face 1\nproperty list uchar int vertex_indices\n"
+             "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  expect_refused(score("shape-completion", b, out_of_range),
+                 (out_of_range / unit / "mesh.ply").string() +
+                     ": invalid PLY body: face 0 has vertex index 3, outside 0..2");
+  const fs::path missing = copy("missing");
+  fs::remove(missing / unit / "mesh.ply");
+  expect_refused(score("shape-completion", b, missing),
+                 (missing / unit / "mesh.ply").string() + ": no such PLY file");
+  expect_refused(score("shape-completion", b, b / "predictions" / "delaunay", "delaunay"),
+                 "--method delaunay: a method of shape-completion has that name");
+}
+
+TEST_F(External, IcpBuiltInRegistrationsScoredAsAnOutsideMethodGiveTheirRowsExactly) {
+  const fs::path b = bundle("icp-recognition", "original");
+  const CliResult r = score("icp-recognition", b, b / "predictions" / "original", "icp_outside");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run = root_ / "results" / "icp-recognition" / "ci-icp_outside";
+  // The condition rows: every model from every initial pose (the sweep is not exported).
+  const PlainCsv csv = read_plain_csv(run / "trials.csv");
+  const std::vector<std::string> scores{"status",      "init_yaw_deg", "true_model", "mse_m2",
+                                        "rot_err_deg", "trans_err_m",  "add_m",      "adds_m",
+                                        "diameter_m",  "pose_ok"};
+  std::map<std::string, std::vector<std::string>> builtin, outside;
+  for (const auto& cells : csv.rows) {
+    if (cells[csv.column("init_kind")] != "condition") continue;
+    std::string key;
+    for (const char* k : {"object", "orientation_deg", "init", "model"})
+      key += cells[csv.column(k)] + "|";
+    std::vector<std::string> values;
+    for (const auto& c : scores) values.push_back(cells[csv.column(c)]);
+    if (cells[csv.column("target")] == "original") builtin[key] = values;
+    if (cells[csv.column("target")] == "icp_outside") outside[key] = values;
+  }
+  EXPECT_EQ(builtin.size(), 8u * 3u * 4u);  // views x initial poses x models
+  EXPECT_EQ(outside, builtin);
+  // The recognition by lowest fitness is the study's own: the same rates as the built-in target.
+  const PlainCsv rates = read_plain_csv(run / "tables" / "recognition.csv");
+  std::map<std::string, std::vector<std::string>> by_target;
+  for (const auto& cells : rates.rows)
+    by_target[cells[rates.column("target")]].push_back(cells[rates.column("init")] + " " +
+                                                       cells[rates.column("correct")]);
+  ASSERT_EQ(by_target.count("icp_outside"), 1u);
+  EXPECT_EQ(by_target["icp_outside"], by_target["original"]);
+}
+
+TEST_F(External, IcpExportsTheViewTheStartsAndTheModelDatabase) {
+  const fs::path b = bundle("icp-recognition", "original");
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  std::vector<std::string> shared;
+  for (const auto& f : m.at("shared")) shared.push_back(f.at("path"));
+  EXPECT_EQ(shared, (std::vector<std::string>{"models/box_tea.ply", "models/can.ply",
+                                              "models/can_lying.ply", "models/mug.ply"}));
+  for (const auto& f : shared) {
+    const io::PlyContent model = io::read_ply(b / "shared" / f);
+    EXPECT_EQ(model.vertices.size(), 1000u) << f;  // model.points
+    EXPECT_TRUE(model.faces.empty()) << f;
+  }
+  ASSERT_EQ(m.at("units").size(), 8u);
+  for (const auto& unit : m.at("units")) {
+    const fs::path dir = b / "units" / unit.at("id").get<std::string>();
+    std::vector<std::string> files;
+    for (const auto& f : unit.at("files")) files.push_back(f.at("path"));
+    EXPECT_EQ(files, (std::vector<std::string>{"camera.json", "depth.npy", "mask.npy", "starts.csv",
+                                               "view.ply"}));
+    // Every model from every condition (3 x 4), each start a rigid pose; no truth column.
+    const PlainCsv starts = read_plain_csv(dir / "starts.csv");
+    EXPECT_EQ(starts.header,
+              (std::vector<std::string>{"model", "init", "m00", "m01", "m02", "m03", "m10", "m11",
+                                        "m12", "m13", "m20", "m21", "m22", "m23"}));
+    ASSERT_EQ(starts.rows.size(), 12u);
+    std::map<std::string, int> per_model;
+    for (const auto& row : starts.rows) {
+      ++per_model[row[0]];
+      Eigen::Matrix3d rot;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c)
+          rot(a, c) = std::stod(row[static_cast<std::size_t>(2 + 4 * a + c)]);
+      EXPECT_LT((rot.transpose() * rot - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    }
+    EXPECT_EQ(per_model, (std::map<std::string, int>{
+                             {"box_tea", 3}, {"can", 3}, {"can_lying", 3}, {"mug", 3}}));
+  }
+}
+
+TEST_F(External, ScoreRefusesPosesOfTheWrongCountOrNotRigid) {
+  const fs::path b = bundle("icp-recognition", "original");
+  const std::string unit = "object=mug+orientation_deg=90";
+  auto copy = [&](const std::string& name) {
+    const fs::path p = root_ / name;
+    fs::copy(b / "predictions" / "original", p, fs::copy_options::recursive);
+    return p;
+  };
+  const fs::path short_file = copy("short");
+  std::string text = slurp(short_file / unit / "poses.csv");
+  text.erase(text.rfind('\n', text.size() - 2) + 1);
+  write_text(short_file / unit / "poses.csv", text);
+  expect_refused(score("icp-recognition", b, short_file),
+                 (short_file / unit / "poses.csv").string() +
+                     ": 11 rows, expected 12 (one per row of starts.csv)");
+  const fs::path scaled = copy("scaled");
+  text = slurp(scaled / unit / "poses.csv");
+  const std::size_t line2 = text.find('\n') + 1;
+  write_text(scaled / unit / "poses.csv", text.substr(0, line2) +
+                                              "0.001,2,0,0,0,0,1,0,0,0,0,1,0\n" +
+                                              text.substr(text.find('\n', line2) + 1));
+  expect_refused(score("icp-recognition", b, scaled),
+                 (scaled / unit / "poses.csv").string() +
+                     ": line 2: m00..m22 is not a rotation (|R^T R - I| = 3, det 2)");
+  expect_refused(score("icp-recognition", b, b / "predictions" / "original", "weighted"),
+                 "--method weighted: a target of icp-recognition has that name");
+}
+
 // The header line of a CSV.
 std::string header_of(const fs::path& csv) {
   const std::string text = slurp(csv);
@@ -267,10 +556,10 @@ TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
 
 TEST_F(External, AStudyThatCannotBeExportedYetSaysSo) {
   const CliResult r = tabletop(
-      {"export", config_of("shape-completion").string(), "--out", (root_ / "b").string(), "-q"});
+      {"export", config_of("segment-entropy").string(), "--out", (root_ / "b").string(), "-q"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "tabletop: error: " + config_of("shape-completion").string() +
-                       ": shape-completion cannot be exported (with this source) yet; see "
+  EXPECT_EQ(r.err, "tabletop: error: " + config_of("segment-entropy").string() +
+                       ": segment-entropy cannot be exported (with this source) yet; see "
                        "docs/external-methods.md\n");
   EXPECT_FALSE(fs::exists(root_ / "b"));
   const CliResult bad = tabletop({"export", config_of("example").string(), "--out",

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
+#include "tabletop/io/npy.hpp"
 
 namespace tabletop::io {
 namespace {
@@ -123,6 +125,117 @@ TEST(MeshIoTest, MalformedPlyBodiesAreErrorsNotCrashes) {
   EXPECT_EQ(error_of(cut),
             cut.string() + ": invalid PLY body: the file ends in face record 0 of 1 (truncated)");
   fs::remove_all(dir);
+}
+
+// read_ply keeps what the file holds, to the bit: exact_ply_bytes' doubles come back unchanged,
+// normals included, and no vertex is joined or dropped (read_mesh joins identical ones).
+TEST(ReadPly, ExactBytesRoundTripBitForBit) {
+  PlyContent c;
+  c.vertices = {{0.1, 1.0 / 3, -2e-9},
+                {std::nextafter(1.0, 2.0), 5, 7},
+                {0.1, 1.0 / 3, -2e-9},
+                {-1e300, 4.9e-324, 0}};
+  c.normals = {{0, 0, 1}, {1 / std::sqrt(2.0), -1 / std::sqrt(2.0), 0}, {0, 1, 0}, {1, 0, 0}};
+  c.faces = {{0, 1, 2}, {3, 2, 1}};
+  const fs::path dir = fs::path(::testing::TempDir()) / "tabletop_read_ply";
+  fs::create_directories(dir);
+  std::ofstream(dir / "exact.ply", std::ios::binary) << exact_ply_bytes(c);
+  const PlyContent r = read_ply(dir / "exact.ply");
+  ASSERT_EQ(r.vertices.size(), 4u);
+  for (std::size_t v = 0; v < 4; ++v)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(std::memcmp(&r.vertices[v][k], &c.vertices[v][k], 8), 0) << v << " " << k;
+      EXPECT_EQ(std::memcmp(&r.normals[v][k], &c.normals[v][k], 8), 0) << v << " " << k;
+    }
+  EXPECT_EQ(r.faces, c.faces);
+  // A point cloud: no face element, no faces.
+  PlyContent cloud{c.vertices, {}, {}};
+  const std::string bytes = exact_ply_bytes(cloud);
+  EXPECT_EQ(bytes.find("element face"), std::string::npos);
+  EXPECT_EQ(bytes.find("nx"), std::string::npos);
+  std::ofstream(dir / "cloud.ply", std::ios::binary) << bytes;
+  const PlyContent rc = read_ply(dir / "cloud.ply");
+  EXPECT_EQ(rc.vertices, c.vertices);
+  EXPECT_TRUE(rc.normals.empty());
+  EXPECT_TRUE(rc.faces.empty());
+  EXPECT_THROW(exact_ply_bytes(PlyContent{c.vertices, {{0, 0, 1}}, {}}), std::invalid_argument);
+  EXPECT_THROW(exact_ply_bytes(PlyContent{c.vertices, {}, {{0, 1, 4}}}), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+// Other writers' files: ASCII with polygons (fanned into triangles) and extra properties and
+// elements, big-endian float; and the refusals beyond read_mesh's PLY check.
+TEST(ReadPly, ReadsOtherWritersFilesAndRefusesNonFiniteValues) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "tabletop_read_ply_other";
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  };
+  const PlyContent quad =
+      read_ply(write("quad.ply",
+                     "ply\nformat ascii 1.0\ncomment another writer\nelement vertex 4\n"
+                     "property float z\nproperty float y\nproperty uchar red\nproperty float x\n"
+                     "element face 1\nproperty uchar flags\nproperty list uchar int vertex_index\n"
+                     "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n"
+                     "3 2 255 1\n0 0 0 1e-1\n0 1 0 0\n0 1 0 1\n7 4 0 1 2 3\n0 1\n"));
+  ASSERT_EQ(quad.vertices.size(), 4u);
+  EXPECT_EQ(quad.vertices[0], Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(quad.vertices[1], Eigen::Vector3d(0.1, 0, 0));  // ASCII: the value as written
+  EXPECT_EQ(quad.faces, (std::vector<Eigen::Vector3i>{{0, 1, 2}, {0, 2, 3}}));
+  std::string big =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  for (float f : {1.5f, -2.0f, 0.25f}) {
+    unsigned char b[4];
+    std::memcpy(b, &f, 4);
+    for (int k = 3; k >= 0; --k) big.push_back(static_cast<char>(b[k]));
+  }
+  EXPECT_EQ(read_ply(write("big.ply", big)).vertices[0], Eigen::Vector3d(1.5, -2, 0.25));
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+      "property double z\nproperty double nx\nproperty double ny\nproperty double nz\n"
+      "end_header\n";
+  auto error = [&](const fs::path& p) {
+    try {
+      read_ply(p);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const fs::path inf = write("inf.ply", head + "0 0 0 0 0 1\n0 inf 0 0 0 1\n");
+  EXPECT_EQ(error(inf), inf.string() + ": vertex 1 has a non-finite coordinate");
+  const fs::path nan_normal = write("nan_normal.ply", head + "0 0 0 0 0 1\n0 0 0 nan 0 1\n");
+  EXPECT_EQ(error(nan_normal), nan_normal.string() + ": vertex 1 has a non-finite normal");
+  const fs::path word = write("word.ply", head + "0 0 0 0 0 1\n0 1.2.3 0 0 0 1\n");
+  EXPECT_EQ(error(word), word.string() + ": invalid PLY body: line 12: '1.2.3' is not a number");
+  EXPECT_EQ(error(dir / "absent.ply"), (dir / "absent.ply").string() + ": no such PLY file");
+  fs::remove_all(dir);
+}
+
+TEST(Npy, HeaderIsNumpysVersionOneAlignedTo64Bytes) {
+  const std::string f = npy_bytes(std::vector<float>{1.5f, -2.f, 0.f, 3.25f, 7.f, 8.f}, 2, 3);
+  ASSERT_GE(f.size(), 10u);
+  EXPECT_EQ(f.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t header =
+      static_cast<unsigned char>(f[8]) + 256u * static_cast<unsigned char>(f[9]);
+  EXPECT_EQ((10 + header) % 64, 0u);
+  EXPECT_EQ(f[10 + header - 1], '\n');
+  const std::string dict = f.substr(10, header);
+  EXPECT_EQ(dict.substr(0, dict.find('}') + 1),
+            "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }");
+  ASSERT_EQ(f.size(), 10 + header + 6 * 4);
+  float v[6];
+  std::memcpy(v, f.data() + 10 + header, sizeof v);
+  EXPECT_EQ(v[0], 1.5f);
+  EXPECT_EQ(v[3], 3.25f);
+  EXPECT_EQ(v[5], 8.f);
+  const std::string m = npy_bytes(std::vector<std::uint8_t>{0, 1, 1, 0}, 1, 4);
+  EXPECT_NE(m.find("'descr': '|u1'"), std::string::npos);
+  EXPECT_NE(m.find("'shape': (1, 4)"), std::string::npos);
+  EXPECT_EQ(m.substr(m.size() - 4), std::string("\x00\x01\x01\x00", 4));
+  EXPECT_THROW(npy_bytes(std::vector<float>{1.f}, 2, 3), std::invalid_argument);
 }
 
 // Faces of more than 1024 corners are refused before assimp's O(n^2) triangulation (a

@@ -8,14 +8,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "icp_recognition/methods.hpp"
+#include "objects/object_views.hpp"
 #include "objects/real_views.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
+#include "tabletop/io/mesh_io.hpp"
 #include "tabletop/shape/mesh_deviation.hpp"
 #include "tabletop/synth/object_view.hpp"
 
@@ -60,7 +66,18 @@ struct PreparedView {
   Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();  // true model -> table
   std::vector<Eigen::Isometry3d> base;                      // per model
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();         // vertical axis of the turns
+  // The view as it was seen (what `tabletop export` gives an outside method).
+  std::vector<Eigen::Vector3d> cloud;
+  shape::ViewGeometry geom;
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();
 };
+
+// An outside method's poses file's columns: its fitness and the 3 x 4 pose [R | t].
+const std::vector<std::string>& pose_columns() {
+  static const std::vector<std::string> c{"fitness", "m00", "m01", "m02", "m03", "m10", "m11",
+                                          "m12",     "m13", "m20", "m21", "m22", "m23"};
+  return c;
+}
 
 // One initial pose of one model.
 struct Start {
@@ -80,7 +97,10 @@ class IcpPlan : public harness::GridPlan {
                               "trans_err_m", "add_m", "adds_m", "diameter_m", "pose_ok"},
                   .timings = {"stage", "seconds", "registrations", "queries"}}),
         o_(o),
-        seed_(env.seed) {}
+        seed_(env.seed),
+        external_(env.external) {
+    harness::refuse_builtin_name(external_, target_names(), "a target of icp-recognition");
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     TrialOutput out;
@@ -114,7 +134,73 @@ class IcpPlan : public harness::GridPlan {
       }
       clock.lap("icp_" + name, {static_cast<std::int64_t>(starts.size()), queries});
     }
+    if (external_) {  // one more target: its poses and fitness from files, every condition
+      const std::vector<Start> outside = outside_starts(pv);
+      const auto poses = read_poses(external_->predictions / trial_unit(i), outside.size());
+      for (std::size_t k = 0; k < outside.size(); ++k)
+        out.rows.push_back(outside_row(outside[k], poses[k], pv, index).cells());
+      clock.lap(external_->name, {std::int64_t{0}, std::int64_t{0}});
+    }
     return out;
+  }
+
+  // ---- outside methods: a unit is a view; the model database is shared by every unit
+  std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
+  harness::UnitFiles shared_files() const override {
+    harness::UnitFiles files;
+    for (const Model& m : models_) files["models/" + m.name + ".ply"] = model_ply(m);
+    return files;
+  }
+  harness::UnitFiles export_files(std::size_t i) const override {
+    const PreparedView pv = prepared(i);
+    if (pv.status != "ok") return {{"status.json", "{\"status\": \"" + pv.status + "\"}\n"}};
+    harness::UnitFiles files =
+        objects::view_files(pv.cloud, pv.geom, pv.eye, o_.completion.normal_k);
+    std::string csv = "model,init";
+    for (std::size_t c = 1; c < pose_columns().size(); ++c)
+      csv.append(",").append(pose_columns()[c]);
+    csv += '\n';
+    for (const Start& s : outside_starts(pv)) {
+      csv.append(models_[s.model].name).append(",").append(s.init);
+      append_pose(csv, initial_pose(s, pv));
+    }
+    files["starts.csv"] = csv;
+    return files;
+  }
+  /// A built-in target's registrations from every condition's start, as poses.csv.
+  harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
+    harness::require_method(method, o_.targets, "a target of icp-recognition");
+    const PreparedView pv = prepared(i);
+    if (pv.status != "ok")
+      throw DataError("--predictions-of " + method + ": " + trial_unit(i) + " has no view (" +
+                      pv.status + ")");
+    const shape::Completion& c = pv.completion;
+    const std::vector<std::size_t> original =
+        subset(c.original.size(), "icp-recognition/subset-original", i);
+    const std::vector<std::size_t> completed =
+        subset(c.points.size(), "icp-recognition/subset-completed", i);
+    const Target target = targets().at(method)({c, original, completed});
+    std::string csv = pose_columns().front();
+    for (std::size_t k = 1; k < pose_columns().size(); ++k)
+      csv.append(",").append(pose_columns()[k]);
+    csv += '\n';
+    std::map<std::size_t, registration::ModelIndex> index;
+    for (const Start& s : outside_starts(pv)) {
+      auto it = index.find(s.model);
+      if (it == index.end())
+        it = index.emplace(s.model, registration::ModelIndex(models_[s.model].points)).first;
+      const registration::IcpResult res =
+          registration::icp(it->second, target.points, target.weights, initial_pose(s, pv), o_.icp);
+      csv += exact(res.mse);
+      append_pose(csv, res.pose);
+    }
+    return {{"poses.csv", csv}};
+  }
+  std::vector<std::string> check_predictions(std::size_t i,
+                                             const std::filesystem::path& dir) const override {
+    const std::size_t conditions = o_.init_yaw_deg.size() * models_.size();
+    (void)read_poses(dir, conditions);
+    return {"poses.csv"};
   }
 
  protected:
@@ -132,6 +218,114 @@ class IcpPlan : public harness::GridPlan {
   std::vector<Model> models_;
 
  private:
+  // Trial i's view without timing it (export).
+  PreparedView prepared(std::size_t i) const {
+    TrialOutput scratch;
+    StageClock clock(scratch);
+    return prepare(i, clock);
+  }
+
+  static std::string exact(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+  }
+  // ",m00,...,m23" of a pose's top three rows (exact), then the line's end.
+  static void append_pose(std::string& csv, const Eigen::Isometry3d& pose) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) csv.append(",").append(exact(pose.matrix()(r, c)));
+    csv += '\n';
+  }
+
+  // A model of the database as a PLY point cloud in its object frame (doubles).
+  static std::string model_ply(const Model& m) {
+    io::PlyContent c;
+    c.vertices = m.points;
+    return io::exact_ply_bytes(c);
+  }
+
+  // What an outside method registers: every model from every condition's initial pose (the
+  // sweep's starts are the true model's only: they would give the answer away).
+  std::vector<Start> outside_starts(const PreparedView&) const {
+    std::vector<Start> starts;
+    for (double cond : o_.init_yaw_deg)
+      for (std::size_t k = 0; k < models_.size(); ++k)
+        starts.push_back({k, condition_label(cond), "condition", cond, 0, 0});
+    return starts;
+  }
+
+  // A start's initial pose of its model (model -> table).
+  Eigen::Isometry3d initial_pose(const Start& s, const PreparedView& pv) const {
+    return turn_about(
+               pv.centre, s.yaw_deg * kPi / 180,
+               s.shift_m * Eigen::Vector2d(std::cos(s.direction_rad), std::sin(s.direction_rad))) *
+           pv.base[s.model];
+  }
+
+  // An outside method's poses.csv of a unit: one row per starts.csv row, its fitness and a
+  // rigid pose (DataError naming the file and line otherwise).
+  static std::vector<std::pair<double, Eigen::Isometry3d>> read_poses(
+      const std::filesystem::path& dir, std::size_t rows) {
+    std::vector<harness::PredictionColumn> columns;
+    for (const auto& name : pose_columns()) columns.push_back({name});
+    const std::filesystem::path file = dir / "poses.csv";
+    const auto values = harness::read_prediction_table(file, columns, rows, "row of starts.csv");
+    std::vector<std::pair<double, Eigen::Isometry3d>> out;
+    for (std::size_t r = 0; r < rows; ++r) {
+      Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 4; ++b) m(a, b) = values[static_cast<std::size_t>(1 + 4 * a + b)][r];
+      const Eigen::Matrix3d rot = m.topLeftCorner<3, 3>();
+      const double off =
+          (rot.transpose() * rot - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+      if (off > 1e-6 || rot.determinant() < 0)
+        throw DataError(file.string() + ": line " + std::to_string(r + 2) +
+                        ": m00..m22 is not a rotation (|R^T R - I| = " + exact(off) + ", det " +
+                        exact(rot.determinant()) + ")");
+      Eigen::Isometry3d pose;
+      pose.matrix() = m;
+      out.emplace_back(values[0][r], pose);
+    }
+    return out;
+  }
+
+  // One row of the outside method: its fitness as the recognition score (mse_m2), its pose's
+  // errors for the true model; no ICP counters.
+  Row outside_row(const Start& s, const std::pair<double, Eigen::Isometry3d>& pose,
+                  const PreparedView& pv,
+                  const std::map<std::size_t, registration::ModelIndex>& index) const {
+    return scored_row(external_->name, s, pv, pose.first, pose.second,
+                      s.model == pv.true_model ? &index.at(pv.true_model) : nullptr);
+  }
+
+  // A registration's row: its start, final error and, for the true model (`true_index`, null
+  // for another), the final pose's errors.
+  Row scored_row(const std::string& target_name, const Start& s, const PreparedView& pv, double mse,
+                 const Eigen::Isometry3d& pose, const registration::ModelIndex* true_index) const {
+    const Model& m = models_[s.model];
+    Row r = row();
+    r["target"] = target_name;
+    r["init"] = s.init;
+    r["model"] = m.name;
+    r["init_kind"] = s.kind;
+    r["init_yaw_deg"] = number_cell(s.yaw_deg);
+    r["init_shift_m"] = number_cell(s.shift_m);
+    r["true_model"] = static_cast<std::int64_t>(s.model == pv.true_model);
+    r["mse_m2"] = number_cell(mse);
+    r["diameter_m"] = number_cell(m.diagonal_m);
+    if (true_index) {
+      const registration::PoseError e = registration::pose_error(*true_index, pose, pv.truth);
+      r["rot_err_deg"] = number_cell(e.rotation_rad * 180 / kPi);
+      r["trans_err_m"] = number_cell(e.translation_m);
+      r["add_m"] = number_cell(e.add_m);
+      r["adds_m"] = number_cell(e.adds_m);
+      r["pose_ok"] = static_cast<std::int64_t>(e.adds_m < o_.success_adds * m.diagonal_m);
+    }
+    return r;
+  }
+
+  std::optional<harness::ExternalMethod> external_;
+
   // A seeded uniform subset of n indices of at most icp.data_points (sorted), or all.
   std::vector<std::size_t> subset(std::size_t n, const char* stream, std::size_t i) const {
     std::vector<std::size_t> idx(n);
@@ -171,37 +365,15 @@ class IcpPlan : public harness::GridPlan {
 
   Row register_one(const std::string& target_name, const Target& target, const Start& s,
                    const PreparedView& pv, const registration::ModelIndex& index) const {
-    const Model& m = models_[s.model];
-    const Eigen::Isometry3d initial =
-        turn_about(
-            pv.centre, s.yaw_deg * kPi / 180,
-            s.shift_m * Eigen::Vector2d(std::cos(s.direction_rad), std::sin(s.direction_rad))) *
-        pv.base[s.model];
+    const Eigen::Isometry3d initial = initial_pose(s, pv);
     const registration::IcpResult res =
         registration::icp(index, target.points, target.weights, initial, o_.icp);
-    const bool is_true = s.model == pv.true_model;
-    Row r = row();
-    r["target"] = target_name;
-    r["init"] = s.init;
-    r["model"] = m.name;
-    r["init_kind"] = s.kind;
-    r["init_yaw_deg"] = number_cell(s.yaw_deg);
-    r["init_shift_m"] = number_cell(s.shift_m);
-    r["true_model"] = static_cast<std::int64_t>(is_true);
+    Row r = scored_row(target_name, s, pv, res.mse, res.pose,
+                       s.model == pv.true_model ? &index : nullptr);
     r["points"] = static_cast<std::int64_t>(target.points.size());
-    r["mse_m2"] = number_cell(res.mse);
     r["iterations"] = static_cast<std::int64_t>(res.iterations);
     r["converged"] = static_cast<std::int64_t>(res.converged);
     r["queries"] = static_cast<std::int64_t>(res.queries);
-    r["diameter_m"] = number_cell(m.diagonal_m);
-    if (is_true) {
-      const registration::PoseError e = registration::pose_error(index, res.pose, pv.truth);
-      r["rot_err_deg"] = number_cell(e.rotation_rad * 180 / kPi);
-      r["trans_err_m"] = number_cell(e.translation_m);
-      r["add_m"] = number_cell(e.add_m);
-      r["adds_m"] = number_cell(e.adds_m);
-      r["pose_ok"] = static_cast<std::int64_t>(e.adds_m < o_.success_adds * m.diagonal_m);
-    }
     return r;
   }
 
@@ -260,8 +432,10 @@ class SyntheticPlan final : public IcpPlan {
     Rng view_rng = Rng::derive(seed_, "icp-recognition/view", i);
     const synth::ObjectView view = synth::render_object_view(truth, o_.view, view_rng);
     clock.lap("render", {std::int64_t{0}, std::int64_t{0}});
-    pv.completion = complete(view.cloud, objects::view_geometry(view),
-                             view.camera.table_from_camera.translation());
+    pv.cloud = view.cloud;
+    pv.geom = objects::view_geometry(view);
+    pv.eye = view.camera.table_from_camera.translation();
+    pv.completion = complete(pv.cloud, pv.geom, pv.eye);
     clock.lap("completion", {std::int64_t{0}, std::int64_t{0}});
     if (pv.completion.status != "ok") {
       pv.status = pv.completion.status;
@@ -301,7 +475,10 @@ class RecordedPlan final : public IcpPlan {
       pv.error = rv.error;
       return pv;
     }
-    pv.completion = complete(rv.cloud, rv.geom, rv.table_from_camera.translation());
+    pv.cloud = rv.cloud;
+    pv.geom = rv.geom;
+    pv.eye = rv.table_from_camera.translation();
+    pv.completion = complete(pv.cloud, pv.geom, pv.eye);
     clock.lap("completion", {std::int64_t{0}, std::int64_t{0}});
     if (pv.completion.status != "ok") {
       pv.status = pv.completion.status;
@@ -321,7 +498,8 @@ class RecordedPlan final : public IcpPlan {
 
 std::string condition_label(double yaw_deg) {
   if (yaw_deg == 0) return "gt";
-  return (yaw_deg > 0 ? "+" : "") + number_label(yaw_deg);
+  std::string label = yaw_deg > 0 ? "+" : "";
+  return label.append(number_label(yaw_deg));
 }
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "recorded/recorded_scenes.hpp"
 #include "tabletop/core/console_capture.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/io/mesh_io.hpp"
+#include "tabletop/io/npy.hpp"
 #include "tabletop/io/ycb_video.hpp"
 #include "tabletop/shape/surface.hpp"
 #include "tabletop/synth/household_meshes.hpp"
@@ -121,6 +123,33 @@ std::vector<Object> load(const std::vector<std::string>& entries, const harness:
     out.push_back(std::move(o));
   }
   return out;
+}
+
+harness::UnitFiles view_files(const std::vector<Eigen::Vector3d>& cloud,
+                              const shape::ViewGeometry& g, const Eigen::Vector3d& eye,
+                              int normal_k) {
+  io::PlyContent points;
+  points.vertices = cloud;
+  points.normals = shape::estimate_normals(cloud, normal_k, eye);
+  nlohmann::ordered_json pose = nlohmann::ordered_json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(g.camera_from_table.matrix()(r, c));
+    pose.push_back(row);
+  }
+  const nlohmann::ordered_json camera{{"width", g.width},
+                                      {"height", g.height},
+                                      {"fx", g.fx},
+                                      {"fy", g.fy},
+                                      {"cx", g.cx},
+                                      {"cy", g.cy},
+                                      {"camera_from_table", pose},
+                                      {"eye_m", {eye.x(), eye.y(), eye.z()}}};
+  const auto h = static_cast<std::size_t>(g.height), w = static_cast<std::size_t>(g.width);
+  return {{"view.ply", io::exact_ply_bytes(points)},
+          {"camera.json", camera.dump(2) + "\n"},
+          {"depth.npy", io::npy_bytes(g.depth_m, h, w)},
+          {"mask.npy", io::npy_bytes(g.mask, h, w)}};
 }
 
 shape::ViewGeometry view_geometry(const synth::ObjectView& view) {

@@ -42,6 +42,15 @@ void add_objects_key(OptionSchema<O>& s, Path... path) {
 std::vector<Object> load(const std::vector<std::string>& entries, const harness::RunEnv& env,
                          const Params& p);
 
+/// A view as an outside method sees it (`tabletop export`, docs/external-methods.md): view.ply
+/// (`cloud`, the seen points in the table frame, as doubles, with the normals the study
+/// estimates: a plane fit over `normal_k` neighbours facing `eye`, NaN where none fits),
+/// camera.json (image size, pinhole intrinsics, camera_from_table, eye_m), depth.npy (float32
+/// depth along the optical axis, NaN without a return) and mask.npy (uint8, 1 on the object).
+harness::UnitFiles view_files(const std::vector<Eigen::Vector3d>& cloud,
+                              const shape::ViewGeometry& geom, const Eigen::Vector3d& eye,
+                              int normal_k);
+
 /// view.*: the partial stereo view of one object, filling the ObjectViewParams at `path`.
 template <class O, class... Path>
 void add_view_keys(OptionSchema<O>& s, Path... path) {

@@ -7,11 +7,15 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
+#include "objects/object_views.hpp"
 #include "objects/real_views.hpp"
 #include "shape_completion/methods.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 #include "tabletop/io/mesh_io.hpp"
@@ -130,7 +134,13 @@ class ShapePlan : public harness::GridPlan {
                  false),
         o_(o),
         seed_(env.seed),
-        meshers_(meshers(o)) {}
+        meshers_(meshers(o)),
+        external_(env.external) {
+    std::vector<std::string> names;
+    for (const Mesher& m : meshers_) names.push_back(m.name);
+    names.push_back("cloud");
+    harness::refuse_builtin_name(external_, names, "a method of shape-completion");
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     TrialOutput out;
@@ -170,17 +180,21 @@ class ShapePlan : public harness::GridPlan {
       keep("none", m.name, mesh);
       if (example) example_meshes[m.name] = mesh_json(mesh);
     }
+    if (external_) {  // the outside method: search "none", like the seen points' meshes
+      const TriangleMesh mesh = outside_mesh(external_->predictions / trial_unit(i));
+      clock.lap(external_->name);
+      Row r = score("none", external_->name, &mesh, nullptr, truth, view.cloud.size(), 0);
+      r["outliers_removed"] = Cell{};  // what it removed is its own affair
+      out.rows.push_back(r.cells());
+      clock.lap("deviation");
+    }
 
     const int min_depth = o_.mesh.poisson_depths.empty()
                               ? 0
                               : static_cast<int>(*std::min_element(o_.mesh.poisson_depths.begin(),
                                                                    o_.mesh.poisson_depths.end()));
     for (const auto& search : o_.searches) {
-      shape::CompletionParams cp = o_.completion;
-      cp.symmetry.shift_only = search == "shift" || search == "shift_footprint";
-      cp.symmetry.within_footprint =
-          cp.symmetry.within_footprint || search_within_footprint(search);
-      const shape::Completion c = shape::complete_by_symmetry(view.cloud, view.geom, view.eye, cp);
+      const shape::Completion c = complete(view, search);
       clock.lap("symmetry_" + search);
       const bool shown = example && search == o_.searches.back();
       if (shown && c.status == "ok") example_points << points_csv(c);
@@ -212,6 +226,57 @@ class ShapePlan : public harness::GridPlan {
     return out;
   }
 
+  // ---- outside methods: a unit is a view (every method meshes the same partial view)
+  std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
+  harness::UnitFiles export_files(std::size_t i) const override {
+    const ViewInput view = prepared(i);
+    if (view.status != "ok")
+      return {{"status.json", Json{{"status", view.status}, {"error", view.error}}.dump() + "\n"}};
+    return objects::view_files(view.cloud, view.geom, view.eye, o_.completion.normal_k);
+  }
+  /// `delaunay`, or SEARCH/METHOD for a mesh of a completed cloud (shift/poisson5).
+  harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
+    std::vector<std::string> names;
+    for (const Mesher& m : meshers_)
+      if (!m.completed) names.push_back(m.name);
+    for (const auto& search : o_.searches)
+      for (const Mesher& m : meshers_)
+        if (m.completed) names.push_back(search + "/" + m.name);
+    harness::require_method(method, names, "a mesh of shape-completion");
+    const ViewInput view = prepared(i);
+    if (view.status != "ok")
+      throw DataError("--predictions-of " + method + ": " + trial_unit(i) + " has no view (" +
+                      view.status + ": " + view.error + ")");
+    const std::vector<std::size_t> kept =
+        shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
+    std::vector<Eigen::Vector3d> original;
+    for (auto k : kept) original.push_back(view.cloud[k]);
+    Rng mesh_rng = Rng::derive(seed_, "shape-completion/delaunay", i);
+    const std::size_t slash = method.find('/');
+    const std::string name = slash == std::string::npos ? method : method.substr(slash + 1);
+    const Mesher& m = *std::find_if(meshers_.begin(), meshers_.end(),
+                                    [&](const Mesher& x) { return x.name == name; });
+    shape::Completion c;
+    if (m.completed) {
+      c = complete(view, method.substr(0, slash));
+      if (c.status != "ok")
+        throw DataError("--predictions-of " + method + ": the symmetry search of " + trial_unit(i) +
+                        " returned " + c.status + " (no mesh)");
+    }
+    TriangleMesh mesh = m.mesh({original, m.completed ? &c : nullptr, mesh_rng});
+    if (mesh.faces.empty())
+      throw DataError("--predictions-of " + method + ": an empty mesh of " + trial_unit(i));
+    io::PlyContent content;
+    content.vertices = std::move(mesh.vertices);
+    content.faces = std::move(mesh.faces);
+    return {{"mesh.ply", io::exact_ply_bytes(content)}};
+  }
+  std::vector<std::string> check_predictions(std::size_t i,
+                                             const std::filesystem::path& dir) const override {
+    (void)outside_mesh(dir);
+    return {"mesh.ply"};
+  }
+
  protected:
   virtual ViewInput prepare(std::size_t i, harness::StageClock& clock) const = 0;
   bool is_example(std::size_t i) const { return i == example_; }
@@ -221,6 +286,35 @@ class ShapePlan : public harness::GridPlan {
   std::size_t example_ = 0;
 
  private:
+  // Trial i's view without timing it (export).
+  ViewInput prepared(std::size_t i) const {
+    TrialOutput scratch;
+    harness::StageClock clock(scratch);
+    return prepare(i, clock);
+  }
+
+  // The symmetry completion of a view by `search` (the run's and the exports' one code).
+  shape::Completion complete(const ViewInput& view, const std::string& search) const {
+    shape::CompletionParams cp = o_.completion;
+    cp.symmetry.shift_only = search == "shift" || search == "shift_footprint";
+    cp.symmetry.within_footprint = cp.symmetry.within_footprint || search_within_footprint(search);
+    return shape::complete_by_symmetry(view.cloud, view.geom, view.eye, cp);
+  }
+
+  // An outside method's mesh of a unit: dir/mesh.ply, read exactly (DataError naming the file
+  // when it does not load or has no triangle).
+  static TriangleMesh outside_mesh(const std::filesystem::path& dir) {
+    const std::filesystem::path file = dir / "mesh.ply";
+    io::PlyContent c = io::read_ply(file);
+    if (c.faces.empty())
+      throw DataError(file.string() + ": no triangles (" + std::to_string(c.vertices.size()) +
+                      " vertices); a mesh is expected");
+    TriangleMesh m;
+    m.vertices = std::move(c.vertices);
+    m.faces = std::move(c.faces);
+    return m;
+  }
+
   // The partial cloud's own centroid: what a grasp planner without completion would use.
   Row cloud_row(const std::vector<Eigen::Vector3d>& cloud, const Truth& truth) const {
     Row r = row();
@@ -297,6 +391,7 @@ class ShapePlan : public harness::GridPlan {
   }
 
   std::vector<Mesher> meshers_;
+  std::optional<harness::ExternalMethod> external_;
 };
 
 // The thesis's protocol: every object in every orientation, seen by the synthetic stereo

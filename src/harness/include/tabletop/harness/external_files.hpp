@@ -41,10 +41,12 @@ struct PredictionColumn {
 
 /// Reads `file`: a CSV whose header is the required columns, or all the columns, in order, with
 /// `rows` rows of finite numbers each within its column's range; DataError naming the file (and
-/// the line) otherwise. Returns one vector per column, empty for an optional column left out.
+/// the line) otherwise ("N rows, expected M (one per <one_per>)"). Returns one vector per
+/// column, empty for an optional column left out.
 std::vector<std::vector<double>> read_prediction_table(const std::filesystem::path& file,
                                                        const std::vector<PredictionColumn>& columns,
-                                                       std::size_t rows);
+                                                       std::size_t rows,
+                                                       const std::string& one_per = "query row");
 
 /// Reads `file`, a CSV whose header is exactly `column` and which has `rows` numeric rows, each
 /// finite and within [low, high]; DataError naming the file (and the line) otherwise.

@@ -100,6 +100,9 @@ class StudyPlan {
   virtual std::vector<ExportUnit> export_units() const { return {}; }
   /// What a method may see of unit u, as files: never the ground truth.
   virtual UnitFiles export_files(std::size_t) const { return {}; }
+  /// What every unit shares (a model database), as files under the bundle's shared/; none by
+  /// default.
+  virtual UnitFiles shared_files() const { return {}; }
   /// A built-in method's predictions of unit u in the format `score` reads (`export
   /// --predictions-of`); ConfigError when the study has no such method.
   virtual UnitFiles method_predictions(std::size_t, const std::string&) const { return {}; }
