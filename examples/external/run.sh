@@ -38,5 +38,7 @@ occupancy-kernels knn occupancy-kernels.py
 height-maps griddata height-maps.py
 shape-completion hull shape-completion.py
 icp-recognition numpy_icp icp-recognition.py
+shape-context mask_logistic shape-context.py
+segment-entropy colour_dbscan segment-entropy.py
 METHODS
 echo "PASS: every outside method exported, predicted and scored"

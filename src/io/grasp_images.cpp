@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -207,6 +209,35 @@ std::vector<LabelledImage> load_cornell_dir(const fs::path& dir) {
     if (rgb.filename().string().rfind("pcd", 0) == 0) out.push_back(load_cornell(rgb));
   if (out.empty()) fail(dir, "no Cornell images (pcdNNNNr.png) found");
   return out;
+}
+
+namespace {
+
+std::string encoded(const cv::Mat& m) {
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", m, bytes)) throw std::runtime_error("png_bytes: OpenCV cannot encode");
+  return std::string(bytes.begin(), bytes.end());
+}
+
+}  // namespace
+
+std::string png_bytes(const RgbImage& image) {
+  check_image(image, "png_bytes");
+  cv::Mat bgr(image.height, image.width, CV_8UC3);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::size_t k = image.index(x, y);
+      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(image.rgb[k + 2], image.rgb[k + 1], image.rgb[k]);
+    }
+  return encoded(bgr);
+}
+
+std::string png_bytes(const Mask& mask) {
+  check_mask(mask, mask.width, mask.height, "png_bytes");
+  cv::Mat grey(mask.height, mask.width, CV_8UC1);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) grey.at<unsigned char>(y, x) = mask.at(x, y) ? 255 : 0;
+  return encoded(grey);
 }
 
 }  // namespace tabletop::io

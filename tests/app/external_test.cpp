@@ -3,14 +3,17 @@
 // nothing else; and every refusal of score is one line naming the file, exit 2, nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
+#include "tabletop/io/grasp_images.hpp"
 #include "tabletop/io/mesh_io.hpp"
 
 namespace tabletop::testing {
@@ -47,10 +50,14 @@ class External : public ::testing::Test {
     return root_ / ("bundle-" + study);
   }
   CliResult score(const std::string& study, const fs::path& bundle, const fs::path& predictions,
-                  const std::string& method = "outside") {
-    return tabletop({"score", config_of(study).string(), "--bundle", bundle.string(),
-                     "--predictions", predictions.string(), "--method", method, "--out",
-                     (root_ / "results").string(), "-q"});
+                  const std::string& method = "outside",
+                  const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{
+        "score",         config_of(study).string(),    "--bundle", bundle.string(),
+        "--predictions", predictions.string(),         "--method", method,
+        "--out",         (root_ / "results").string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return tabletop(args);
   }
   void expect_refused(const CliResult& r, const std::string& message) {
     EXPECT_EQ(r.status, 2) << r.err;
@@ -90,6 +97,12 @@ void expect_same_rows(const fs::path& trials, const std::string& method_column,
     ++compared;
   }
   EXPECT_GT(compared, 0);
+}
+
+// The header line of a CSV.
+std::string header_of(const fs::path& csv) {
+  const std::string text = slurp(csv);
+  return text.substr(0, text.find('\n'));
 }
 
 TEST_F(External, ExampleBuiltInPredictionsScoredAsAnOutsideMethodGiveItsRowsExactly) {
@@ -430,10 +443,124 @@ TEST_F(External, ScoreRefusesPosesOfTheWrongCountOrNotRigid) {
                  "--method weighted: a target of icp-recognition has that name");
 }
 
-// The header line of a CSV.
-std::string header_of(const fs::path& csv) {
-  const std::string text = slurp(csv);
-  return text.substr(0, text.find('\n'));
+TEST_F(External, ShapeContextBuiltInModelScoredAsAnOutsideMethodGivesItsRowsExactly) {
+  const fs::path b = bundle("shape-context", "SCSVM");
+  const CliResult r = score("shape-context", b, b / "predictions" / "SCSVM", "sc_outside");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run = root_ / "results" / "shape-context" / "ci-sc_outside";
+  // Classification on the test patches, and the repeatability and robustness of the best
+  // points, which come from the exported maps of every repeatability image under every mask.
+  expect_same_rows(run / "trials.csv", "model", {"training_set"},
+                   {"status", "test_patches", "test_positives", "auc", "best_accuracy",
+                    "best_threshold", "majority_accuracy", "best_balanced_accuracy", "repeat_h",
+                    "repeat_h_trained", "repeat_h_untrained", "repeat_points", "repeat_h_per_point",
+                    "robust_1", "robust_2", "robust_3"},
+                   "SCSVM", "sc_outside");
+  EXPECT_NE(slurp(run / "tables" / "auc.csv").find("sc_outside"), std::string::npos);
+}
+
+TEST_F(External, ShapeContextExportsImagesMasksAndTrainingLabelsButNoTestLabels) {
+  const std::vector<std::string> small{"--set", "training_sets=[pencils]",
+                                       "--set", "images.test_per_class=2",
+                                       "--set", "repeat.images_per_class=1"};
+  const fs::path b = bundle("shape-context", "OrigLog", small);
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  ASSERT_EQ(m.at("units").size(), 1u);
+  const fs::path dir = b / "units" / "training_set=pencils";
+  std::set<std::string> files;
+  for (const auto& f : m.at("units")[0].at("files")) files.insert(f.at("path"));
+  for (const auto& f : files) {
+    // Training images carry their grasp regions (and train/labels.csv the patch labels); test
+    // images only the image and the object's mask.
+    const bool grasp = f.find("grasp") != std::string::npos;
+    if (f.rfind("train/", 0) == 0)
+      EXPECT_TRUE(!grasp || f.substr(f.size() - 10) == "_grasp.png") << f;
+    else
+      EXPECT_FALSE(grasp) << f;
+  }
+  EXPECT_TRUE(files.count("grid.json") && files.count("train/labels.csv") &&
+              files.count("test/patches.csv"));
+  EXPECT_EQ(slurp(dir / "grid.json"), "{\"patch_px\": 10}\n");
+  // Every patch of every test image is listed (64 x 48 of 10 px in 640 x 480), with no label.
+  const PlainCsv test = read_plain_csv(dir / "test" / "patches.csv");
+  EXPECT_EQ(test.header, (std::vector<std::string>{"image", "w", "v"}));
+  std::map<std::string, int> per_image;
+  for (const auto& row : test.rows) ++per_image[row[0]];
+  EXPECT_EQ(per_image.size(), 2u);  // pencils: one class, 2 test images
+  for (const auto& [image, n] : per_image) {
+    EXPECT_EQ(n, 64 * 48) << image;
+    const RgbImage rgb = io::read_rgb_image(dir / "test" / (image + ".png"));
+    const Mask mask = io::read_mask_image(dir / "test" / (image + "_mask.png"));
+    EXPECT_EQ(rgb.width, 640);
+    EXPECT_EQ(mask.height, 480);
+    EXPECT_GT(std::count(mask.data.begin(), mask.data.end(), 1), 100) << image;
+  }
+  // The repeatability images are shared by every unit (8 classes x 1, each under 4 masks).
+  const PlainCsv repeat = read_plain_csv(b / "shared" / "repeat" / "patches.csv");
+  EXPECT_EQ(repeat.header, (std::vector<std::string>{"image", "mask", "w", "v"}));
+  EXPECT_EQ(repeat.rows.size(), 8u * 4u * 64u * 48u);
+  for (const auto& f : m.at("shared"))
+    EXPECT_EQ(f.at("path").get<std::string>().find("grasp"), std::string::npos);
+
+  // Refusals: a probability above 1, a missing repeatability file.
+  const fs::path p = root_ / "above";
+  fs::copy(b / "predictions" / "OrigLog", p, fs::copy_options::recursive);
+  std::string text = slurp(p / "training_set=pencils" / "test.csv");
+  write_text(p / "training_set=pencils" / "test.csv",
+             "p_grasp\n1.25\n" + text.substr(text.find('\n', text.find('\n') + 1) + 1));
+  expect_refused(score("shape-context", b, p, "outside", small),
+                 (p / "training_set=pencils" / "test.csv").string() +
+                     ": line 2: p_grasp 1.25 is outside [0, 1]");
+  const fs::path no_repeat = root_ / "no_repeat";
+  fs::copy(b / "predictions" / "OrigLog", no_repeat, fs::copy_options::recursive);
+  fs::remove(no_repeat / "training_set=pencils" / "repeat.csv");
+  expect_refused(score("shape-context", b, no_repeat, "outside", small),
+                 (no_repeat / "training_set=pencils" / "repeat.csv").string() + ": missing");
+  expect_refused(score("shape-context", b, p, "SCSVM", small),
+                 "--method SCSVM: a model of shape-context has that name");
+}
+
+TEST_F(External, SegmentEntropyBuiltInRepairsScoredAsAnOutsideMethodGiveTheirRowsExactly) {
+  const fs::path b = bundle("segment-entropy", "clicks", {"--predictions-of", "none"});
+  for (const std::string method : {"clicks", "none"}) {
+    const CliResult r =
+        score("segment-entropy", b, b / "predictions" / method, method + "_outside");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_same_rows(
+        root_ / "results" / "segment-entropy" / ("ci-" + method + "_outside") / "trials.csv",
+        "method", {"source", "scene"},
+        {"status", "object_points", "hypotheses_before", "incorrect_before", "labelled_right",
+         "hypotheses", "correct_hypotheses", "incorrect_hypotheses"},
+        method, method + "_outside");
+    // Paired against every built-in repair.
+    const std::string paired =
+        slurp(root_ / "results" / "segment-entropy" / ("ci-" + method + "_outside") / "tables" /
+              "repair_paired.csv");
+    EXPECT_NE(paired.find("synthetic," + method + "_outside,dialog,8,"), std::string::npos)
+        << paired;
+  }
+  // What a segmentation may start from: the points, their colours, which are above the table and
+  // the built-in clusters; no object label.
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  ASSERT_EQ(m.at("units").size(), 8u);
+  for (const auto& unit : m.at("units")) {
+    const fs::path dir = b / "units" / unit.at("id").get<std::string>();
+    EXPECT_EQ(header_of(dir / "points.csv"), "u,v,x_m,y_m,z_m,r,g,b,above,cluster");
+    EXPECT_NE(slurp(dir / "scene.json").find("\"width\": 160"), std::string::npos);
+  }
+  const std::string unit = m.at("units")[2].at("id");
+  fs::remove_all(root_ / "results");  // the runs above; a refusal must write nothing
+  const fs::path half = root_ / "half";
+  fs::copy(b / "predictions" / "none", half, fs::copy_options::recursive);
+  std::string text = slurp(half / unit / "segments.csv");
+  const std::size_t line2 = text.find('\n') + 1;
+  write_text(half / unit / "segments.csv",
+             text.substr(0, line2) + "0.5\n" + text.substr(text.find('\n', line2) + 1));
+  expect_refused(
+      score("segment-entropy", b, half),
+      (half / unit / "segments.csv").string() + ": line 2: segment 0.500000 is not an integer");
+  expect_refused(score("segment-entropy", b, b / "predictions" / "none", "dialog"),
+                 "--method dialog: a repair method of segment-entropy has that name");
 }
 
 TEST_F(External, TheExportedFilesHoldWhatAMethodMaySeeAndNoGroundTruth) {
@@ -556,10 +683,10 @@ TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
 
 TEST_F(External, AStudyThatCannotBeExportedYetSaysSo) {
   const CliResult r = tabletop(
-      {"export", config_of("segment-entropy").string(), "--out", (root_ / "b").string(), "-q"});
+      {"export", config_of("haptic-exploration").string(), "--out", (root_ / "b").string(), "-q"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "tabletop: error: " + config_of("segment-entropy").string() +
-                       ": segment-entropy cannot be exported (with this source) yet; see "
+  EXPECT_EQ(r.err, "tabletop: error: " + config_of("haptic-exploration").string() +
+                       ": haptic-exploration cannot be exported (with this source) yet; see "
                        "docs/external-methods.md\n");
   EXPECT_FALSE(fs::exists(root_ / "b"));
   const CliResult bad = tabletop({"export", config_of("example").string(), "--out",

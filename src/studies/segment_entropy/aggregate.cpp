@@ -200,14 +200,18 @@ void detect(const Table& curves, const Evaluation& e, const Options& o, Detectio
 Table repair_paired(const Table& trials, const Options& o) {
   Table out(std::vector<std::string>{"source", "method", "baseline", "n_pairs", "mean_difference",
                                      "method_better", "wilcoxon_p", "p_holm"});
-  const std::vector<std::pair<std::string, std::string>> pairs = {
+  std::vector<std::pair<std::string, std::string>> pairs = {
       {"dialog", "none"}, {"dialog", "clicks"}, {"clicks", "none"}};
+  const auto& ms = o.repair.methods;
+  for (const std::string& m : distinct_values(trials, "method"))  // outside methods (score)
+    if (std::find(ms.begin(), ms.end(), m) == ms.end())
+      for (const std::string& base : ms) pairs.emplace_back(m, base);
   for (const std::string& source : distinct_values(trials, "source")) {
     std::vector<std::vector<Cell>> rows;
     std::vector<double> ps;
     for (const auto& [m, base] : pairs) {
-      const auto& ms = o.repair.methods;
-      if (std::find(ms.begin(), ms.end(), m) == ms.end() ||
+      const std::vector<std::string> present = distinct_values(trials, "method");
+      if (std::find(present.begin(), present.end(), m) == present.end() ||
           std::find(ms.begin(), ms.end(), base) == ms.end())
         continue;
       std::vector<double> a, b, d;

@@ -17,6 +17,7 @@
 #include "segment_entropy/scenes.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 #include "tabletop/io/ycb_video.hpp"
@@ -145,7 +146,10 @@ class SegmentEntropyPlan final : public harness::GridPlan {
              .curves = curve_columns_list(),
              .timings = {"method", "repair_s"}}),
         o_(o),
-        seed_(env.seed) {
+        seed_(env.seed),
+        external_(env.external) {
+    harness::refuse_builtin_name(external_, repairs().names(),
+                                 "a repair method of segment-entropy");
     for (std::size_t t = 0; t < grid().size(); ++t) {
       const auto key = grid().key(t);
       first_name_.emplace(std::get<std::string>(key[0]), std::get<std::string>(key[1]));
@@ -174,6 +178,95 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     std::optional<synth::ColouredScene> cs;
     if (source == "synthetic") cs = synthetic_scene(o_, seed_, "scene", synthetic_index(name));
     const SceneData s = load(source, name, cs);
+    return trial_of(i, source, name, s, cs);
+  }
+
+  // ---- outside methods: a unit is a scene; the outside method segments it (like a repair)
+  std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
+  harness::UnitFiles export_files(std::size_t i) const override {
+    const SceneData s = scene_of(i);
+    const std::vector<std::vector<int>> clusters = clusters_of(s, o_);
+    std::vector<double> cluster(s.points.size(), -1), above(s.points.size(), 0);
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      for (int k : clusters[c]) cluster[static_cast<std::size_t>(k)] = static_cast<double>(c);
+    for (int k : s.above) above[static_cast<std::size_t>(k)] = 1;
+    std::vector<std::vector<double>> cols(10);
+    for (std::size_t k = 0; k < s.points.size(); ++k) {
+      const double at[10] = {static_cast<double>(s.pixel[k] % s.width),
+                             static_cast<double>(s.pixel[k] / s.width),
+                             s.points[k].x(),
+                             s.points[k].y(),
+                             s.points[k].z(),
+                             static_cast<double>(s.colours[k].r),
+                             static_cast<double>(s.colours[k].g),
+                             static_cast<double>(s.colours[k].b),
+                             above[k],
+                             cluster[k]};
+      for (int c = 0; c < 10; ++c) cols[static_cast<std::size_t>(c)].push_back(at[c]);
+    }
+    char camera[160];
+    std::snprintf(camera, sizeof camera,
+                  "{\"width\": %d, \"height\": %d, \"camera_m\": [%.17g, %.17g, %.17g]}\n", s.width,
+                  s.height, s.camera.x(), s.camera.y(), s.camera.z());
+    return {{"scene.json", camera},
+            {"points.csv",
+             harness::csv_columns(
+                 {"u", "v", "x_m", "y_m", "z_m", "r", "g", "b", "above", "cluster"}, cols)}};
+  }
+  harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
+    harness::require_method(method, o_.repair.methods, "a repair method of segment-entropy");
+    const SceneData s = scene_of(i);
+    const RepairInput in{s, clusters_of(s, o_), detector_, o_,
+                         Rng::derive(seed_, "segment-entropy/person", i).next_u64()};
+    const RepairOutput r = repairs().at(method)(in);
+    std::vector<double> label(s.points.size(), -1);
+    for (std::size_t h = 0; h < r.hypotheses.size(); ++h)
+      for (int k : r.hypotheses[h]) {
+        if (label[static_cast<std::size_t>(k)] >= 0)
+          throw DataError("--predictions-of " + method + ": point " + std::to_string(k) + " of " +
+                          trial_unit(i) + " is in two segments");
+        label[static_cast<std::size_t>(k)] = static_cast<double>(h);
+      }
+    return {{"segments.csv", harness::csv_columns({"segment"}, {label})}};
+  }
+  std::vector<std::string> check_predictions(std::size_t i,
+                                             const std::filesystem::path& dir) const override {
+    (void)outside_segments(dir, scene_of(i).points.size());
+    return {"segments.csv"};
+  }
+
+ private:
+  // Trial i's scene.
+  SceneData scene_of(std::size_t i) const {
+    const auto key = grid().key(i);
+    const std::string source = std::get<std::string>(key[0]);
+    const std::string name = std::get<std::string>(key[1]);
+    std::optional<synth::ColouredScene> cs;
+    if (source == "synthetic") cs = synthetic_scene(o_, seed_, "scene", synthetic_index(name));
+    return load(source, name, cs);
+  }
+
+  // An outside method's segments of a scene: per point its segment (an integer >= 0) or -1.
+  static std::vector<std::vector<int>> outside_segments(const std::filesystem::path& dir,
+                                                        std::size_t points) {
+    const std::filesystem::path file = dir / "segments.csv";
+    const std::vector<double> label =
+        harness::read_prediction_column(file, "segment", points, -1, static_cast<double>(points));
+    std::map<long, std::vector<int>> by;
+    for (std::size_t k = 0; k < label.size(); ++k) {
+      if (label[k] != std::floor(label[k]))
+        throw DataError(file.string() + ": line " + std::to_string(k + 2) + ": segment " +
+                        std::to_string(label[k]) + " is not an integer");
+      if (label[k] >= 0) by[static_cast<long>(label[k])].push_back(static_cast<int>(k));
+    }
+    std::vector<std::vector<int>> out;
+    for (auto& [id, pts] : by) out.push_back(std::move(pts));
+    return out;
+  }
+
+  harness::TrialOutput trial_of(std::size_t i, const std::string& source, const std::string& name,
+                                const SceneData& s,
+                                const std::optional<synth::ColouredScene>& cs) const {
     harness::TrialOutput out;
     std::vector<Segment> segments = constructed_segments(s, o_);
     const std::vector<std::vector<int>> clusters = clusters_of(s, o_);
@@ -184,10 +277,16 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     add_segment_rows(s, segments, out);
     if (cs) add_alone_rows(*cs, name, out);
     add_repair_rows(s, source, name, i, clusters, out);
+    if (external_) {  // one more repair: the outside method's segmentation, from its file
+      const std::vector<std::vector<int>> hyps =
+          outside_segments(external_->predictions / trial_unit(i), s.points.size());
+      Row row = repair_row(s, external_->name, clusters, hyps);
+      out.rows.push_back(row.cells());
+      add_labels_artifact(s, source, name, external_->name, hyps, out);
+    }
     return out;
   }
 
- private:
   static std::vector<std::filesystem::path> mosd_list(const Options& o, const Params& p,
                                                       const harness::RunEnv& env) {
     if (std::find(o.sources.begin(), o.sources.end(), "mosd") == o.sources.end()) return {};
@@ -255,28 +354,37 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     }
   }
 
+  // A segmentation's row: the share of object points labelled right and the hypotheses by the
+  // purity rule, beside the bottom-up clusters it started from.
+  Row repair_row(const SceneData& s, const std::string& method,
+                 const std::vector<std::vector<int>>& clusters,
+                 const std::vector<std::vector<int>>& hypotheses) const {
+    int object_points = 0;
+    for (int i : s.above) object_points += s.object[i] >= 0;
+    Row row = this->row();
+    row["method"] = method;
+    row["object_points"] = static_cast<std::int64_t>(object_points);
+    row["hypotheses_before"] = static_cast<std::int64_t>(clusters.size());
+    row["incorrect_before"] = static_cast<std::int64_t>(
+        count_kind(s, clusters, segment::HypothesisKind::kIncorrect, o_.purity));
+    row["labelled_right"] = number_cell(labelled_right(s, hypotheses));
+    row["hypotheses"] = static_cast<std::int64_t>(hypotheses.size());
+    row["correct_hypotheses"] = static_cast<std::int64_t>(
+        count_kind(s, hypotheses, segment::HypothesisKind::kCorrect, o_.purity));
+    row["incorrect_hypotheses"] = static_cast<std::int64_t>(
+        count_kind(s, hypotheses, segment::HypothesisKind::kIncorrect, o_.purity));
+    return row;
+  }
+
   void add_repair_rows(const SceneData& s, const std::string& source, const std::string& name,
                        std::size_t trial, const std::vector<std::vector<int>>& clusters,
                        harness::TrialOutput& out) const {
-    int object_points = 0;
-    for (int i : s.above) object_points += s.object[i] >= 0;
     for (const std::string& method : o_.repair.methods) {
       const auto t0 = harness::Clock::now();
       const RepairInput in{s, clusters, detector_, o_,
                            Rng::derive(seed_, "segment-entropy/person", trial).next_u64()};
       const RepairOutput r = repairs().at(method)(in);
-      Row row = this->row();
-      row["method"] = method;
-      row["object_points"] = static_cast<std::int64_t>(object_points);
-      row["hypotheses_before"] = static_cast<std::int64_t>(clusters.size());
-      row["incorrect_before"] = static_cast<std::int64_t>(
-          count_kind(s, clusters, segment::HypothesisKind::kIncorrect, o_.purity));
-      row["labelled_right"] = number_cell(labelled_right(s, r.hypotheses));
-      row["hypotheses"] = static_cast<std::int64_t>(r.hypotheses.size());
-      row["correct_hypotheses"] = static_cast<std::int64_t>(
-          count_kind(s, r.hypotheses, segment::HypothesisKind::kCorrect, o_.purity));
-      row["incorrect_hypotheses"] = static_cast<std::int64_t>(
-          count_kind(s, r.hypotheses, segment::HypothesisKind::kIncorrect, o_.purity));
+      Row row = repair_row(s, method, clusters, r.hypotheses);
       row["questions"] = static_cast<std::int64_t>(r.questions);
       row["splits"] = static_cast<std::int64_t>(r.splits);
       row["satisfied"] = static_cast<std::int64_t>(r.satisfied);
@@ -324,6 +432,7 @@ class SegmentEntropyPlan final : public harness::GridPlan {
   std::filesystem::path ycb_dir_;
   std::map<std::string, std::string> first_name_;  // each recorded source's first scene
   segment::TrainedDetector detector_;
+  std::optional<harness::ExternalMethod> external_;
 };
 
 std::vector<std::vector<Cell>> scene_keys(const Options& o, const Params& p,

@@ -34,6 +34,12 @@ RgbImage read_rgb_image(const std::filesystem::path& path);
 /// A grey or colour image as a mask: 1 where any channel is non-zero. DataError as above.
 Mask read_mask_image(const std::filesystem::path& path);
 
+/// An image as PNG bytes (8-bit RGB), which read_rgb_image, OpenCV and imageio read back
+/// exactly. Throws std::invalid_argument for an image failing check_image.
+std::string png_bytes(const RgbImage& image);
+/// A mask as an 8-bit grey PNG: 255 where set, 0 elsewhere (read_mask_image reads it back).
+std::string png_bytes(const Mask& mask);
+
 /// Jacquard's `*_grasps.txt`: one grasp per line, `x;y;theta_deg;opening;jaw_size` in pixels
 /// (theta clockwise as displayed, i.e. counter-clockwise in image coordinates with y down; this
 /// puts both jaw ends of 80% of the 3,061 grasps of the shipped sample off the object's mask,
