@@ -415,6 +415,35 @@ TEST_F(External, IcpExportsTheViewTheStartsAndTheModelDatabase) {
   }
 }
 
+// A view with too few points has no input (status.json): no prediction is written or expected
+// for it, and its trial fails as it does without an outside method.
+TEST_F(External, UnitsWithoutAViewExpectNoPrediction) {
+  const std::vector<std::string> far{"--set", "view.distance_m=3", "--set", "view.cloud_stride=8"};
+  const fs::path b = bundle("icp-recognition", "original", far);
+  const nlohmann::json m = nlohmann::json::parse(slurp(b / "bundle.json"));
+  int without = 0;
+  for (const auto& unit : m.at("units")) {
+    const std::string id = unit.at("id");
+    const bool none = fs::exists(b / "units" / id / "status.json");
+    without += none;
+    EXPECT_EQ(fs::exists(b / "predictions" / "original" / id), !none) << id;
+    if (none)
+      EXPECT_EQ(slurp(b / "units" / id / "status.json"), "{\"status\": \"too_few_points\"}\n");
+  }
+  EXPECT_EQ(without, 3);  // of 8 views at 3 m with every 8th pixel
+  const CliResult r = score("icp-recognition", b, b / "predictions" / "original", "outside", far);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const PlainCsv csv =
+      read_plain_csv(root_ / "results" / "icp-recognition" / "ci-outside" / "trials.csv");
+  int failed = 0, outside = 0;
+  for (const auto& cells : csv.rows) {
+    failed += cells[csv.column("status")] == "too_few_points";
+    outside += cells[csv.column("target")] == "outside";
+  }
+  EXPECT_EQ(failed, 3);
+  EXPECT_EQ(outside, 5 * 3 * 4);  // the other views x initial poses x models
+}
+
 TEST_F(External, ScoreRefusesPosesOfTheWrongCountOrNotRigid) {
   const fs::path b = bundle("icp-recognition", "original");
   const std::string unit = "object=mug+orientation_deg=90";

@@ -171,9 +171,7 @@ class IcpPlan : public harness::GridPlan {
   harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
     harness::require_method(method, o_.targets, "a target of icp-recognition");
     const PreparedView pv = prepared(i);
-    if (pv.status != "ok")
-      throw DataError("--predictions-of " + method + ": " + trial_unit(i) + " has no view (" +
-                      pv.status + ")");
+    if (pv.status != "ok") return {};  // no view, no poses (the unit has status.json)
     const shape::Completion& c = pv.completion;
     const std::vector<std::size_t> original =
         subset(c.original.size(), "icp-recognition/subset-original", i);
@@ -198,6 +196,8 @@ class IcpPlan : public harness::GridPlan {
   }
   std::vector<std::string> check_predictions(std::size_t i,
                                              const std::filesystem::path& dir) const override {
+    // A view that cannot be scored (status.json) expects no poses.
+    if (!std::filesystem::exists(dir / "poses.csv") && prepared(i).status != "ok") return {};
     const std::size_t conditions = o_.init_yaw_deg.size() * models_.size();
     (void)read_poses(dir, conditions);
     return {"poses.csv"};

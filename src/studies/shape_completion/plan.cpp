@@ -244,9 +244,7 @@ class ShapePlan : public harness::GridPlan {
         if (m.completed) names.push_back(search + "/" + m.name);
     harness::require_method(method, names, "a mesh of shape-completion");
     const ViewInput view = prepared(i);
-    if (view.status != "ok")
-      throw DataError("--predictions-of " + method + ": " + trial_unit(i) + " has no view (" +
-                      view.status + ": " + view.error + ")");
+    if (view.status != "ok") return {};  // no view, no mesh (the unit has status.json)
     const std::vector<std::size_t> kept =
         shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
     std::vector<Eigen::Vector3d> original;
@@ -273,6 +271,8 @@ class ShapePlan : public harness::GridPlan {
   }
   std::vector<std::string> check_predictions(std::size_t i,
                                              const std::filesystem::path& dir) const override {
+    // A view that cannot be scored (status.json) expects no mesh.
+    if (!std::filesystem::exists(dir / "mesh.ply") && prepared(i).status != "ok") return {};
     (void)outside_mesh(dir);
     return {"mesh.ply"};
   }
