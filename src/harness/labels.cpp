@@ -62,4 +62,9 @@ std::string label(const Labels& labels, const std::string& name) {
   return it == labels.end() ? generic_label(name) : it->second;
 }
 
+std::string heading(const Labels& labels, const std::string& name) {
+  const auto it = labels.find("table:" + name);
+  return it == labels.end() ? label(labels, name) : it->second;
+}
+
 }  // namespace tabletop::harness

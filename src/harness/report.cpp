@@ -160,7 +160,7 @@ std::string headline_text(const Aggregation& agg) {
   Table shown(head->table.columns());
   for (std::size_t r = 0; r < std::min(kRows, head->table.size()); ++r)
     shown.add_row(head->table.rows()[r]);
-  std::string text = label(agg.labels, head->name) + " (" + head->name + "): " + head->caption +
+  std::string text = heading(agg.labels, head->name) + " (" + head->name + "): " + head->caption +
                      "\n" + labelled(shown, agg.labels).to_markdown();
   if (head->table.size() > kRows)
     text += "(" + std::to_string(head->table.size() - kRows) + " more rows in tables/" +
@@ -195,7 +195,7 @@ std::string write_report(const Study& study, const Params& params, const TrialTa
     write(folder + t.name + ".csv", t.table.to_csv());
     // The Markdown copy is for a person: labelled like the report (the CSV keeps the names).
     write(folder + t.name + ".md", labelled(t.table, agg.labels).to_markdown());
-    md << "## " << label(agg.labels, t.name) << "\n\n"
+    md << "## " << heading(agg.labels, t.name) << "\n\n"
        << t.caption << " (`" << folder << t.name << ".csv`)\n\n";
     if (t.table.size() <= 60)
       md << labelled(t.table, agg.labels).to_markdown() << "\n";
@@ -224,7 +224,7 @@ std::string write_report(const Study& study, const Params& params, const TrialTa
       log.line("figures: " + figure_problem);
     } else {
       for (const auto& f : agg.figures)
-        md << "### " << label(agg.labels, f.name) << "\n\n"
+        md << "### " << heading(agg.labels, f.name) << "\n\n"
            << f.caption << "\n\n![" << f.name << "](figures/" << f.name << ".png)\n\n";
     }
   }

@@ -199,6 +199,12 @@ TEST(Labels, GenericReadingOfMachineNames) {
   EXPECT_EQ(generic_label("mugs_cups"), "mugs cups");
   EXPECT_EQ(label({{"mugs_cups", "mugs and cups"}}, "mugs_cups"), "mugs and cups");
   EXPECT_EQ(label({}, "auc"), "AUC");
+  // A table named like a value: its heading from "table:<name>", the value keeps its label.
+  const Labels both{{"table:auc", "AUC per training set and model"}, {"auc", "AUC"}};
+  EXPECT_EQ(heading(both, "auc"), "AUC per training set and model");
+  EXPECT_EQ(label(both, "auc"), "AUC");
+  EXPECT_EQ(heading({{"auc", "AUC"}}, "auc"), "AUC");
+  EXPECT_EQ(heading({}, "smse_all"), "SMSE all");
 }
 
 // What a person reads is labelled from the study's label table; the CSVs keep machine names.

@@ -98,8 +98,10 @@ std::vector<Object> load(const std::vector<std::string>& entries, const harness:
                         " needs the data root (ycb_video/models/); none found: pass --data-root or "
                         "set TABLETOP_DATA");
       const fs::path file = env.data_root / "ycb_video/models" / model / "points.xyz";
+      std::error_code ec;  // the path named as resolve_path names data paths: canonical
       if (model.empty() || model.find('/') != std::string::npos || !fs::exists(file))
-        p.fail("objects", "'" + entry + "': no YCB-Video model " + file.string());
+        p.fail("objects",
+               "'" + entry + "': no YCB-Video model " + fs::weakly_canonical(file, ec).string());
       o = {model, "ycb_video", ycb_video_mesh(file)};
     } else if (is_mesh_path(entry)) {
       // The rule of every path in a config: a relative one is under the data root.

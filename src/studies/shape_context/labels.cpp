@@ -4,7 +4,10 @@ namespace tabletop::studies::shape_context {
 
 const harness::Labels& labels() {
   static const harness::Labels table = {
-      {"auc", "AUC per training set and model"},
+      {"table:auc", "AUC per training set and model"},
+      {"auc", "AUC"},
+      {"best_balanced_accuracy", "best balanced accuracy"},
+      {"majority_accuracy", "majority share"},
       {"balanced_accuracy", "Balanced accuracy per training set and model"},
       {"best_accuracy", "Best accuracy per training set and model"},
       {"repeatability", "Repeatability of the predicted points"},

@@ -18,4 +18,9 @@ std::string generic_label(const std::string& name);
 /// `labels`' entry for `name`, else generic_label(name).
 std::string label(const Labels& labels, const std::string& name);
 
+/// A table's or figure's heading: `labels`' entry for "table:<name>" when there is one (a table
+/// named like a column or a key value, "auc", takes its long title from there and leaves "auc"
+/// its short label), else label(labels, name).
+std::string heading(const Labels& labels, const std::string& name);
+
 }  // namespace tabletop::harness
