@@ -65,7 +65,8 @@ def main():
         v = common.read_ply(os.path.join(unit, "view.ply"))
         points = np.column_stack([v["x"], v["y"], v["z"]])
         if len(points) > MAX_POINTS:
-            keep = np.random.default_rng(1).choice(len(points), MAX_POINTS, replace=False)
+            keep = np.random.default_rng(1).choice(  # deliberate-seed: the same subset each run
+                len(points), MAX_POINTS, replace=False)
             points = points[np.sort(keep)]
         with open(os.path.join(unit, "starts.csv"), encoding="utf-8") as f:
             starts = list(csv.DictReader(f))
