@@ -59,6 +59,12 @@ class External : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return tabletop(args);
   }
+  // A copy of a predictions folder, root_/name, to damage for a refusal.
+  fs::path copy_of(const fs::path& predictions, const std::string& name) {
+    const fs::path p = root_ / name;
+    fs::copy(predictions, p, fs::copy_options::recursive);
+    return p;
+  }
   void expect_refused(const CliResult& r, const std::string& message) {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err, "tabletop: error: " + message + "\n");
@@ -304,9 +310,7 @@ TEST_F(External, ScoreRefusesAMeshThatDoesNotLoadOrHasNoTriangles) {
   const fs::path b = bundle("shape-completion", "delaunay");
   const std::string unit = "object=can+orientation_deg=90";
   auto copy = [&](const std::string& name) {
-    const fs::path p = root_ / name;
-    fs::copy(b / "predictions" / "delaunay", p, fs::copy_options::recursive);
-    return p;
+    return copy_of(b / "predictions" / "delaunay", name);
   };
   const fs::path garbage = copy("garbage");
   write_text(garbage / unit / "mesh.ply", "not a mesh\n");
@@ -427,8 +431,9 @@ TEST_F(External, UnitsWithoutAViewExpectNoPrediction) {
     const bool none = fs::exists(b / "units" / id / "status.json");
     without += none;
     EXPECT_EQ(fs::exists(b / "predictions" / "original" / id), !none) << id;
-    if (none)
+    if (none) {
       EXPECT_EQ(slurp(b / "units" / id / "status.json"), "{\"status\": \"too_few_points\"}\n");
+    }
   }
   EXPECT_EQ(without, 3);  // of 8 views at 3 m with every 8th pixel
   const CliResult r = score("icp-recognition", b, b / "predictions" / "original", "outside", far);
@@ -448,9 +453,7 @@ TEST_F(External, ScoreRefusesPosesOfTheWrongCountOrNotRigid) {
   const fs::path b = bundle("icp-recognition", "original");
   const std::string unit = "object=mug+orientation_deg=90";
   auto copy = [&](const std::string& name) {
-    const fs::path p = root_ / name;
-    fs::copy(b / "predictions" / "original", p, fs::copy_options::recursive);
-    return p;
+    return copy_of(b / "predictions" / "original", name);
   };
   const fs::path short_file = copy("short");
   std::string text = slurp(short_file / unit / "poses.csv");
@@ -532,16 +535,14 @@ TEST_F(External, ShapeContextExportsImagesMasksAndTrainingLabelsButNoTestLabels)
     EXPECT_EQ(f.at("path").get<std::string>().find("grasp"), std::string::npos);
 
   // Refusals: a probability above 1, a missing repeatability file.
-  const fs::path p = root_ / "above";
-  fs::copy(b / "predictions" / "OrigLog", p, fs::copy_options::recursive);
+  const fs::path p = copy_of(b / "predictions" / "OrigLog", "above");
   std::string text = slurp(p / "training_set=pencils" / "test.csv");
   write_text(p / "training_set=pencils" / "test.csv",
              "p_grasp\n1.25\n" + text.substr(text.find('\n', text.find('\n') + 1) + 1));
   expect_refused(score("shape-context", b, p, "outside", small),
                  (p / "training_set=pencils" / "test.csv").string() +
                      ": line 2: p_grasp 1.25 is outside [0, 1]");
-  const fs::path no_repeat = root_ / "no_repeat";
-  fs::copy(b / "predictions" / "OrigLog", no_repeat, fs::copy_options::recursive);
+  const fs::path no_repeat = copy_of(b / "predictions" / "OrigLog", "no_repeat");
   fs::remove(no_repeat / "training_set=pencils" / "repeat.csv");
   expect_refused(score("shape-context", b, no_repeat, "outside", small),
                  (no_repeat / "training_set=pencils" / "repeat.csv").string() + ": missing");
@@ -579,8 +580,7 @@ TEST_F(External, SegmentEntropyBuiltInRepairsScoredAsAnOutsideMethodGiveTheirRow
   }
   const std::string unit = m.at("units")[2].at("id");
   fs::remove_all(root_ / "results");  // the runs above; a refusal must write nothing
-  const fs::path half = root_ / "half";
-  fs::copy(b / "predictions" / "none", half, fs::copy_options::recursive);
+  const fs::path half = copy_of(b / "predictions" / "none", "half");
   std::string text = slurp(half / unit / "segments.csv");
   const std::size_t line2 = text.find('\n') + 1;
   write_text(half / unit / "segments.csv",
@@ -650,11 +650,7 @@ TEST_F(External, ScoreRefusesMissingMisSizedNonFiniteAndExtraPredictions) {
   const fs::path b = bundle("example", "gp");
   const fs::path good = b / "predictions" / "gp";
   const std::string unit = "scene=1+camera_height_m=0.6";
-  auto copy = [&](const std::string& name) {
-    const fs::path p = root_ / name;
-    fs::copy(good, p, fs::copy_options::recursive);
-    return p;
-  };
+  auto copy = [&](const std::string& name) { return copy_of(good, name); };
   const fs::path missing = copy("missing");
   fs::remove_all(missing / unit);
   expect_refused(score("example", b, missing),
@@ -692,8 +688,7 @@ TEST_F(External, ScoreRefusesMissingMisSizedNonFiniteAndExtraPredictions) {
 
 TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
   const fs::path b = bundle("occupancy-kernels", "SE");
-  const fs::path p = root_ / "above";
-  fs::copy(b / "predictions" / "SE", p, fs::copy_options::recursive);
+  const fs::path p = copy_of(b / "predictions" / "SE", "above");
   const std::string unit = "scene=2+n_free=200";
   std::string text = slurp(p / unit / "p_occupied.csv");
   write_text(p / unit / "p_occupied.csv",

@@ -113,10 +113,6 @@ class IcpPlan : public harness::GridPlan {
     }
     if (o_.write_clouds) write_cloud(i, pv, out);
     const shape::Completion& c = pv.completion;
-    const std::vector<std::size_t> original =
-        subset(c.original.size(), "icp-recognition/subset-original", i);
-    const std::vector<std::size_t> completed =
-        subset(c.points.size(), "icp-recognition/subset-completed", i);
     // The model indices (built per trial: nothing mutable is shared between threads).
     std::map<std::size_t, registration::ModelIndex> index;
     for (std::size_t k = 0; k < models_.size(); ++k)
@@ -125,7 +121,7 @@ class IcpPlan : public harness::GridPlan {
     clock.lap("models", {std::int64_t{0}, std::int64_t{0}});
     const std::vector<Start> starts = initial_poses(i, pv, index);
     for (const auto& name : o_.targets) {
-      const Target target = targets().at(name)({c, original, completed});
+      const Target target = target_of(name, c, i);
       std::int64_t queries = 0;
       for (const Start& s : starts) {
         Row r = register_one(name, target, s, pv, index.at(s.model));
@@ -173,11 +169,7 @@ class IcpPlan : public harness::GridPlan {
     const PreparedView pv = prepared(i);
     if (pv.status != "ok") return {};  // no view, no poses (the unit has status.json)
     const shape::Completion& c = pv.completion;
-    const std::vector<std::size_t> original =
-        subset(c.original.size(), "icp-recognition/subset-original", i);
-    const std::vector<std::size_t> completed =
-        subset(c.points.size(), "icp-recognition/subset-completed", i);
-    const Target target = targets().at(method)({c, original, completed});
+    const Target target = target_of(method, c, i);
     std::string csv = pose_columns().front();
     for (std::size_t k = 1; k < pose_columns().size(); ++k)
       csv.append(",").append(pose_columns()[k]);
@@ -325,6 +317,16 @@ class IcpPlan : public harness::GridPlan {
   }
 
   std::optional<harness::ExternalMethod> external_;
+
+  // A target of trial i's completion, from the seeded subsets of its points (the same subsets
+  // for every target of the trial).
+  Target target_of(const std::string& name, const shape::Completion& c, std::size_t i) const {
+    const std::vector<std::size_t> original =
+        subset(c.original.size(), "icp-recognition/subset-original", i);
+    const std::vector<std::size_t> completed =
+        subset(c.points.size(), "icp-recognition/subset-completed", i);
+    return targets().at(name)({c, original, completed});
+  }
 
   // A seeded uniform subset of n indices of at most icp.data_points (sorted), or all.
   std::vector<std::size_t> subset(std::size_t n, const char* stream, std::size_t i) const {

@@ -171,14 +171,8 @@ class SegmentEntropyPlan final : public harness::GridPlan {
   }
 
   harness::TrialOutput run_trial(std::size_t i) const override {
-    const auto key = grid().key(i);
-    const std::string source = std::get<std::string>(key[0]);
-    const std::string name = std::get<std::string>(key[1]);
-    // A synthetic scene's geometry is drawn once: the robot's view and its objects alone.
-    std::optional<synth::ColouredScene> cs;
-    if (source == "synthetic") cs = synthetic_scene(o_, seed_, "scene", synthetic_index(name));
-    const SceneData s = load(source, name, cs);
-    return trial_of(i, source, name, s, cs);
+    const SceneInput in = input_of(i);
+    return trial_of(i, in.source, in.name, in.scene, in.geometry);
   }
 
   // ---- outside methods: a unit is a scene; the outside method segments it (like a repair)
@@ -236,15 +230,22 @@ class SegmentEntropyPlan final : public harness::GridPlan {
   }
 
  private:
-  // Trial i's scene.
-  SceneData scene_of(std::size_t i) const {
+  // Trial i's scene: its source and name, a synthetic scene's geometry (drawn once: the robot's
+  // view and its objects alone) and the scene as the robot sees it.
+  struct SceneInput {
+    std::string source, name;
+    std::optional<synth::ColouredScene> geometry;
+    SceneData scene;
+  };
+  SceneInput input_of(std::size_t i) const {
     const auto key = grid().key(i);
-    const std::string source = std::get<std::string>(key[0]);
-    const std::string name = std::get<std::string>(key[1]);
-    std::optional<synth::ColouredScene> cs;
-    if (source == "synthetic") cs = synthetic_scene(o_, seed_, "scene", synthetic_index(name));
-    return load(source, name, cs);
+    SceneInput in{std::get<std::string>(key[0]), std::get<std::string>(key[1]), {}, {}};
+    if (in.source == "synthetic")
+      in.geometry = synthetic_scene(o_, seed_, "scene", synthetic_index(in.name));
+    in.scene = load(in.source, in.name, in.geometry);
+    return in;
   }
+  SceneData scene_of(std::size_t i) const { return input_of(i).scene; }
 
   // An outside method's segments of a scene: per point its segment (an integer >= 0) or -1.
   static std::vector<std::vector<int>> outside_segments(const std::filesystem::path& dir,

@@ -163,10 +163,7 @@ class ShapePlan : public harness::GridPlan {
 
     out.rows.push_back(cloud_row(view.cloud, truth).cells());
     // The seen points after the outlier removal every method starts from.
-    const std::vector<std::size_t> kept =
-        shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
-    std::vector<Eigen::Vector3d> original;
-    for (auto k : kept) original.push_back(view.cloud[k]);
+    const std::vector<Eigen::Vector3d> original = seen_points(view);
     clock.lap("outliers");
     Rng mesh_rng = Rng::derive(seed_, "shape-completion/delaunay", i);
     for (const Mesher& m : meshers_) {
@@ -245,10 +242,7 @@ class ShapePlan : public harness::GridPlan {
     harness::require_method(method, names, "a mesh of shape-completion");
     const ViewInput view = prepared(i);
     if (view.status != "ok") return {};  // no view, no mesh (the unit has status.json)
-    const std::vector<std::size_t> kept =
-        shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std);
-    std::vector<Eigen::Vector3d> original;
-    for (auto k : kept) original.push_back(view.cloud[k]);
+    const std::vector<Eigen::Vector3d> original = seen_points(view);
     Rng mesh_rng = Rng::derive(seed_, "shape-completion/delaunay", i);
     const std::size_t slash = method.find('/');
     const std::string name = slash == std::string::npos ? method : method.substr(slash + 1);
@@ -291,6 +285,15 @@ class ShapePlan : public harness::GridPlan {
     TrialOutput scratch;
     harness::StageClock clock(scratch);
     return prepare(i, clock);
+  }
+
+  // The seen points after the outlier removal every method starts from.
+  std::vector<Eigen::Vector3d> seen_points(const ViewInput& view) const {
+    std::vector<Eigen::Vector3d> original;
+    for (auto k :
+         shape::remove_outliers(view.cloud, o_.completion.outlier_k, o_.completion.outlier_std))
+      original.push_back(view.cloud[k]);
+    return original;
   }
 
   // The symmetry completion of a view by `search` (the run's and the exports' one code).
