@@ -192,15 +192,27 @@ struct ExportCommand : Command {
 
 struct ScoreCommand : Command {
   harness::RunRequest req;
-  std::string config, data_root, method, predictions, bundle;
+  std::string config, data_root, method, predictions, bundle, agent;
+  double agent_timeout_s = 60;
   explicit ScoreCommand(CLI::App& app) {
     cmd = app.add_subcommand(
-        "score", "Run a config with an outside method's predictions as one more method");
+        "score",
+        "Run a config with an outside method (its predictions, or an agent) as one more method");
     cmd->add_option("config", config, "Experiment config (YAML) the bundle is of")->required();
-    cmd->add_option("--bundle", bundle, "The bundle (tabletop export) predicted from")->required();
-    cmd->add_option("--predictions", predictions,
-                    "The method's predictions: one folder per unit of the bundle")
-        ->required();
+    auto* b = cmd->add_option("--bundle", bundle, "The bundle (tabletop export) predicted from");
+    auto* p = cmd->add_option("--predictions", predictions,
+                              "The method's predictions: one folder per unit of the bundle");
+    auto* a = cmd->add_option("--agent", agent,
+                              "Instead of predictions, for a study whose methods act (haptic-"
+                              "exploration): the command of an agent each trial starts and asks "
+                              "(JSON lines on its stdin and stdout)");
+    b->needs(p);
+    p->needs(b);
+    a->excludes(b);
+    a->excludes(p);
+    cmd->add_option("--agent-timeout", agent_timeout_s,
+                    "Seconds the agent may take for each answer (default: 60)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--method", method, "The method's name in the tables")->required();
     cmd->add_option("--set", req.overrides, "Override a config key (as for the export)");
     cmd->add_option("--out", req.out_dir, "Results root (default: results)");
@@ -211,13 +223,40 @@ struct ScoreCommand : Command {
     cmd->add_flag("--quiet,-q", req.quiet, "No progress or log lines on stderr");
   }
   int run(const std::string& command_line) override {
+    if (agent.empty() && predictions.empty())
+      throw ConfigError(
+          "score: pass --bundle and --predictions (predictions from files) or "
+          "--agent (a study whose methods act)");
     req.config = config;
     req.data_root = data_root;
     req.command_line = command_line;
-    req.external = harness::ExternalMethod{method, predictions};
+    req.external = harness::ExternalMethod{method, predictions, agent, agent_timeout_s};
     req.bundle = bundle;
     if (req.name.empty()) req.name = fs::path(config).stem().string() + "-" + method;
     std::cout << harness::run_config(studies::registry(), req).string() << "\n";
+    return 0;
+  }
+};
+
+struct AgentCommand : Command {
+  harness::RunRequest req;
+  std::string config, data_root, strategy;
+  explicit AgentCommand(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "agent",
+        "Answer an interactive study's agent requests (stdin, stdout) with a built-in method: "
+        "the reference agent for `score --agent`");
+    cmd->add_option("config", config, "Experiment config (YAML) of the run that asks")->required();
+    cmd->add_option("--method", strategy, "The built-in method that answers")->required();
+    cmd->add_option("--set", req.overrides, "Override a config key (as for the run)");
+    cmd->add_option("--data-root", data_root, kDataRootHelp);
+  }
+  int run(const std::string& command_line) override {
+    req.config = config;
+    req.data_root = data_root;
+    req.command_line = command_line;
+    req.quiet = true;
+    harness::serve_agent(studies::registry(), req, strategy);
     return 0;
   }
 };
@@ -300,6 +339,7 @@ int main(int argc, char** argv) {
   commands.push_back(std::make_unique<SummarizeCommand>(app));
   commands.push_back(std::make_unique<ExportCommand>(app));
   commands.push_back(std::make_unique<ScoreCommand>(app));
+  commands.push_back(std::make_unique<AgentCommand>(app));
   commands.push_back(std::make_unique<ListCommand>(app));
   commands.push_back(std::make_unique<DescribeCommand>(app));
   commands.push_back(std::make_unique<ReportCommand>(app));

@@ -1,18 +1,20 @@
 // Outside methods: `tabletop export` writes what a method may see of every trial (a bundle), and
 // `tabletop score` checks an outside method's predictions against it and runs the study with
-// that method beside its own (the plan reads the predictions in its trials).
+// that method beside its own (the plan reads the predictions in its trials); an interactive
+// study's outside method is an agent its trials ask instead (agent_process.hpp).
 #include <algorithm>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "manifest_file.hpp"
 #include "run_steps.hpp"
-
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
 #include "tabletop/core/interrupt.hpp"
 #include "tabletop/core/provenance.hpp"
 #include "tabletop/core/run_dir.hpp"
+#include "tabletop/harness/agent_process.hpp"
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
@@ -63,6 +65,10 @@ fs::path export_bundle(const Registry& registry, const ExportRequest& req) {
                                // at a time)
   detail::PreparedRun p = detail::prepare_run(registry, run, log);
   const std::vector<ExportUnit> units = p.plan->export_units();
+  if (units.empty() && p.plan->interactive())
+    throw ConfigError(req.run.config.string() + ": " + p.study->name() +
+                      "'s methods act on what they found: nothing to export; score an agent "
+                      "with `tabletop score CONFIG --agent CMD` (docs/external-methods.md)");
   if (units.empty())
     throw ConfigError(req.run.config.string() + ": " + p.study->name() +
                       " cannot be exported (with this source) yet; see docs/external-methods.md");
@@ -104,6 +110,22 @@ fs::path export_bundle(const Registry& registry, const ExportRequest& req) {
   return req.out;
 }
 
+void serve_agent(const Registry& registry, const RunRequest& request, const std::string& method) {
+  detail::RunLog log(true);
+  RunRequest run = request;
+  run.force = true;            // nothing is written
+  run.no_memory_check = true;  // nor are trials run
+  detail::PreparedRun p = detail::prepare_run(registry, run, log);
+  if (!p.plan->interactive())
+    throw ConfigError(request.config.string() + ": " + p.study->name() +
+                      "'s methods do not act: there is no agent to serve");
+  p.plan->serve_agent(method, std::cin, std::cout);
+}
+
+void StudyPlan::serve_agent(const std::string&, std::istream&, std::ostream&) const {
+  throw ConfigError("this study's methods do not act: there is no agent to serve");
+}
+
 namespace detail {
 
 void check_external(PreparedRun& p, const RunRequest& req) {
@@ -113,6 +135,19 @@ void check_external(PreparedRun& p, const RunRequest& req) {
                                "0123456789._-") != std::string::npos)
     throw ConfigError("--method '" + m.name +
                       "': must be a plain name (letters, digits, '.', '-', '_')");
+  if (!m.agent.empty()) {
+    if (!p.plan->interactive())
+      throw ConfigError("--agent: " + p.study->name() +
+                        "'s methods do not act; export a bundle and score predictions with "
+                        "--bundle and --predictions (docs/external-methods.md)");
+    check_agent_speaks_protocol(m.agent, m.agent_timeout_s, p.study->name());
+    p.manifest.notes.emplace_back("external_method", m.name + ", agent " + m.agent);
+    return;
+  }
+  if (p.plan->interactive())
+    throw ConfigError("--predictions: " + p.study->name() +
+                      "'s methods act on what they found, so they cannot be scored from files; "
+                      "score an agent with --agent CMD (docs/external-methods.md)");
   const fs::path file = req.bundle / "bundle.json";
   if (!fs::is_regular_file(file))
     throw DataError(req.bundle.string() +

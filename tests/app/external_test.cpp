@@ -13,6 +13,7 @@
 
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
+#include "tabletop/core/table.hpp"
 #include "tabletop/io/grasp_images.hpp"
 #include "tabletop/io/mesh_io.hpp"
 
@@ -58,6 +59,32 @@ class External : public ::testing::Test {
         "--out",         (root_ / "results").string(), "-q"};
     args.insert(args.end(), extra.begin(), extra.end());
     return tabletop(args);
+  }
+  // Exports `config` (with `extra` settings) with `predictions_of`'s predictions to root_/b and
+  // scores them as the outside method `method` (results under root_/results); the status of
+  // each step is checked.
+  void export_and_score(const fs::path& config, const std::string& predictions_of,
+                        const std::string& method, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{
+        "export",           config.string(), "--out", (root_ / "b").string(),
+        "--predictions-of", predictions_of,  "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    CliResult r = tabletop(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    args = {"score",
+            config.string(),
+            "--bundle",
+            (root_ / "b").string(),
+            "--predictions",
+            (root_ / "b" / "predictions" / predictions_of).string(),
+            "--method",
+            method,
+            "--out",
+            (root_ / "results").string(),
+            "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    r = tabletop(args);
+    ASSERT_EQ(r.status, 0) << r.err;
   }
   // A copy of a predictions folder, root_/name, to damage for a refusal.
   fs::path copy_of(const fs::path& predictions, const std::string& name) {
@@ -213,28 +240,8 @@ TEST_F(External, RecordedViewsExportAndScoreLikeSyntheticOnes) {
     GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
   const fs::path config =
       fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "shape-completion" / "recorded.yaml";
-  const std::vector<std::string> small{"--set", "symmetry.searches=[shift]", "--set",
-                                       "mesh.poisson_depths=[5]"};
-  std::vector<std::string> args{
-      "export",           config.string(), "--out", (root_ / "b").string(),
-      "--predictions-of", "delaunay",      "-q"};
-  args.insert(args.end(), small.begin(), small.end());
-  CliResult r = tabletop(args);
-  ASSERT_EQ(r.status, 0) << r.err;
-  args = {"score",
-          config.string(),
-          "--bundle",
-          (root_ / "b").string(),
-          "--predictions",
-          (root_ / "b" / "predictions" / "delaunay").string(),
-          "--method",
-          "outside",
-          "--out",
-          (root_ / "results").string(),
-          "-q"};
-  args.insert(args.end(), small.begin(), small.end());
-  r = tabletop(args);
-  ASSERT_EQ(r.status, 0) << r.err;
+  export_and_score(config, "delaunay", "outside",
+                   {"--set", "symmetry.searches=[shift]", "--set", "mesh.poisson_depths=[5]"});
   const PlainCsv csv =
       read_plain_csv(root_ / "results" / "shape-completion" / "recorded-outside" / "trials.csv");
   std::map<std::string, std::vector<std::string>> builtin, outside;
@@ -249,6 +256,109 @@ TEST_F(External, RecordedViewsExportAndScoreLikeSyntheticOnes) {
   }
   EXPECT_EQ(builtin.size(), 7u);  // the two frames' labelled objects
   EXPECT_EQ(outside, builtin);
+}
+
+// The cells of one CSV column, parsed as numbers.
+std::vector<double> numbers_of(const PlainCsv& csv, const std::string& column) {
+  std::vector<double> v;
+  for (const auto& row : csv.rows)
+    v.push_back(std::strtod(row[csv.column(column)].c_str(), nullptr));
+  return v;
+}
+
+// A recorded cloud has no truth behind its occluders: it is scored on hold-outs of its observed
+// cells (k folds, and each virtual camera's shadows). A unit is a (scene, hold-out); the held
+// cells are as unknown to the method as cells never seen.
+TEST_F(External, RecordedOccupancyHoldOutsExportHiddenCellsAndScoreExactly) {
+  const fs::path data = test_data_root();
+  if (!fs::exists(data / "mosd"))
+    GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
+  const fs::path config =
+      fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "occupancy-kernels" / "mosd.yaml";
+  export_and_score(
+      config, "SE", "SE_outside",
+      {"--set", "recorded.max_scenes=2", "--set", "gp.kernels=[SE,Mat3]", "--set",
+       "gp.free_samples=[100]", "--set", "recorded.cell_size_m=0.02", "--set", "recorded.folds=3"});
+  const fs::path run = root_ / "results" / "occupancy-kernels" / "mosd-SE_outside";
+  expect_same_rows(run / "trials.csv", "kernel", {"scene", "n_free"},
+                   {"status", "n_observed", "n_occluded", "auc_heldout", "baseline_auc_heldout",
+                    "mean_p_occluded", "n_shadow", "n_occupied_shadow", "auc_shadow"},
+                   "SE", "SE_outside");
+  EXPECT_NE(slurp(run / "tables" / "paired_kernels.csv").find("SE_outside"), std::string::npos);
+  // Every observed cell is hidden by exactly one fold; a hidden cell carries no evidence; the
+  // training cells are observed in their unit.
+  const nlohmann::json b = nlohmann::json::parse(slurp(root_ / "b" / "bundle.json"));
+  std::map<std::string, std::vector<int>> seen_by_folds;  // per scene: folds observing a cell
+  int folds = 0, shadows = 0;
+  for (const auto& unit : b.at("units")) {
+    const std::string split = unit.at("key").at("split");
+    const fs::path dir = root_ / "b" / "units" / unit.at("id").get<std::string>();
+    const PlainCsv cells = read_plain_csv(dir / "cells.csv");
+    const std::vector<double> observed = numbers_of(cells, "observed"),
+                              p = numbers_of(cells, "p_sensor");
+    for (std::size_t c = 0; c < observed.size(); ++c)
+      if (observed[c] == 0) {
+        EXPECT_EQ(p[c], 0.5) << unit.at("id") << " cell " << c;
+      }
+    const PlainCsv train = read_plain_csv(dir / "training.csv");
+    const nlohmann::json grid = nlohmann::json::parse(slurp(dir / "grid.json"));
+    const auto w = numbers_of(train, "w"), v = numbers_of(train, "v");
+    for (std::size_t r = 0; r < w.size(); ++r)
+      EXPECT_EQ(observed[static_cast<std::size_t>(v[r]) * grid.at("cols").get<std::size_t>() +
+                         static_cast<std::size_t>(w[r])],
+                1)
+          << unit.at("id") << " training row " << r;
+    if (split.rfind("fold", 0) != 0) {
+      ++shadows;
+      continue;
+    }
+    ++folds;
+    std::vector<int>& seen = seen_by_folds[unit.at("key").at("scene")];
+    seen.resize(observed.size());
+    for (std::size_t c = 0; c < observed.size(); ++c) seen[c] += observed[c] == 1;
+  }
+  EXPECT_EQ(folds, 2 * 3);
+  EXPECT_GT(shadows, 0);
+  for (const auto& [scene, seen] : seen_by_folds) {
+    std::set<int> counts(seen.begin(), seen.end());
+    EXPECT_EQ(counts, (std::set<int>{0, 2})) << scene;  // never seen, or seen by 2 of 3 folds
+  }
+}
+
+TEST_F(External, RecordedHeightMapHoldOutsExportHiddenCellsAndScoreExactly) {
+  const fs::path data = test_data_root();
+  if (!fs::exists(data / "mosd"))
+    GTEST_SKIP() << "recorded data absent (" << data << "); set TABLETOP_DATA";
+  const fs::path config =
+      fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "height-maps" / "recorded.yaml";
+  export_and_score(config, "sod_confidence", "sod_outside",
+                   {"--set", "recorded.max_scenes=2", "--set", "recorded.cell_size_m=0.02", "--set",
+                    "gp.methods=[sod_confidence,nearest]"});
+  const fs::path run = root_ / "results" / "height-maps" / "recorded-sod_outside";
+  // MSLL too: the exported file carries the predictive variance.
+  expect_same_rows(run / "trials.csv", "method", {"scene"},
+                   {"status", "n_observed", "coverage_heldout", "smse_heldout", "msll_heldout",
+                    "n_shadow", "coverage_shadow", "smse_shadow", "msll_shadow"},
+                   "sod_confidence", "sod_outside");
+  const nlohmann::json b = nlohmann::json::parse(slurp(root_ / "b" / "bundle.json"));
+  std::map<std::string, std::vector<int>> known_by_folds;
+  for (const auto& unit : b.at("units")) {
+    const PlainCsv map =
+        read_plain_csv(root_ / "b" / "units" / unit.at("id").get<std::string>() / "map.csv");
+    const std::vector<double> known = numbers_of(map, "known");
+    for (std::size_t c = 0; c < known.size(); ++c) {
+      if (known[c] != 0) continue;
+      EXPECT_EQ(map.rows[c][map.column("height_m")], "nan");
+      EXPECT_EQ(map.rows[c][map.column("variance_m2")], "nan");
+    }
+    if (unit.at("key").at("split").get<std::string>().rfind("fold", 0) != 0) continue;
+    std::vector<int>& seen = known_by_folds[unit.at("key").at("scene")];
+    seen.resize(known.size());
+    for (std::size_t c = 0; c < known.size(); ++c) seen[c] += known[c] == 1;
+  }
+  ASSERT_EQ(known_by_folds.size(), 2u);
+  for (const auto& [scene, seen] : known_by_folds)  // recorded.yaml: 3 folds
+    EXPECT_EQ(std::set<int>(seen.begin(), seen.end()), (std::set<int>{0, 2})) << scene;
 }
 
 TEST_F(External, ShapeCompletionExportsTheSeenViewWithNormalsAndNoSurface) {
@@ -705,12 +815,140 @@ TEST_F(External, ScoreRefusesProbabilitiesOutsideZeroOneAndBadMethodNames) {
       (root_ / "nowhere").string() + ": not a bundle (no bundle.json; tabletop export writes one)");
 }
 
-TEST_F(External, AStudyThatCannotBeExportedYetSaysSo) {
+// haptic-exploration's methods act on what they found: an outside method is an agent, asked
+// for each plan by each trial (harness/agent_process.hpp, haptic_exploration/agent.hpp).
+class HapticAgent : public External {
+ protected:
+  CliResult score_agent(const std::string& agent, const std::string& method,
+                        const std::string& study = "haptic-exploration") {
+    return tabletop({"score", config_of(study).string(), "--agent", agent, "--method", method,
+                     "--agent-timeout", "20", "--out", (root_ / "results").string(), "-q"});
+  }
+  // `tabletop agent`: the built-in strategy behind the protocol.
+  static std::string builtin_agent(const std::string& strategy) {
+    return shell_quote(TABLETOP_BINARY) + " agent " +
+           shell_quote(config_of("haptic-exploration").string()) + " --method " + strategy;
+  }
+  // An agent in sh: the right hello, then `answer` to every plan.
+  static std::string sh_agent(const std::string& answer) {
+    return "while read -r l; do case \"$l\" in *'\"type\":\"hello\"'*) echo "
+           "'{\"protocol\":\"tabletop-agent-1\",\"ready\":true}';; *'\"type\":\"plan\"'*) "
+           "echo '" +
+           answer + "';; esac; done";
+  }
+};
+
+TEST_F(HapticAgent, BuiltInStrategiesAsAgentsGiveTheirRowsExactly) {
+  for (const std::string strategy : {"stc", "prm_u3"}) {
+    const CliResult r = score_agent(builtin_agent(strategy), strategy + "_agent");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path run = root_ / "results" / "haptic-exploration" / ("ci-" + strategy + "_agent");
+    expect_same_rows(
+        run / "trials.csv", "strategy", {"scene", "model", "kernel"},
+        {"status", "steps", "stop", "path_length", "replans", "contacts", "false_alarms", "plans",
+         "auc_all_final", "auc_unknown_final", "variance_final", "auc_area_all", "auc_area_unknown",
+         "gp_points", "newton_per_update"},
+        strategy, strategy + "_agent");
+    // One more strategy in the study's tables and paired tests.
+    EXPECT_NE(slurp(run / "tables" / "auc_area.csv").find(strategy + "_agent"), std::string::npos);
+    EXPECT_NE(slurp(run / "tables" / "paired.csv").find(strategy + "_agent"), std::string::npos);
+    EXPECT_NE(slurp(run / "manifest.json").find("agent "), std::string::npos);
+  }
+}
+
+TEST_F(HapticAgent, AnAgentThatDoesNotSpeakTheProtocolIsRefusedBeforeAnyTrial) {
+  expect_refused(score_agent("true", "a"),
+                 "--agent 'true': stopped before answering the hello (it exited, or closed its "
+                 "input or output)");
+  expect_refused(score_agent("echo nonsense", "a"),
+                 "--agent 'echo nonsense': its answer to the hello is not JSON: 'nonsense'");
+  expect_refused(score_agent("cat", "a"),
+                 "--agent 'cat': its answer to the hello is not {\"protocol\": "
+                 "\"tabletop-agent-1\", \"ready\": true}: "
+                 "'{\"protocol\":\"tabletop-agent-1\",\"study\":\"haptic-exploration\",\"type\":"
+                 "\"hello\"}'");
+  expect_refused(tabletop({"score", config_of("haptic-exploration").string(), "--method", "a",
+                           "--out", (root_ / "results").string(), "-q"}),
+                 "score: pass --bundle and --predictions (predictions from files) or --agent (a "
+                 "study whose methods act)");
+  expect_refused(score_agent(builtin_agent("stc"), "stc"),
+                 "--method stc: a strategy of haptic-exploration has that name");
+  expect_refused(score_agent("cat", "a", "occupancy-kernels"),
+                 "--agent: occupancy-kernels's methods do not act; export a bundle and score "
+                 "predictions with --bundle and --predictions (docs/external-methods.md)");
+  const CliResult files = tabletop({"score", config_of("haptic-exploration").string(), "--bundle",
+                                    root_.string(), "--predictions", root_.string(), "--method",
+                                    "a", "--out", (root_ / "results").string(), "-q"});
+  expect_refused(files,
+                 "--predictions: haptic-exploration's methods act on what they found, so they "
+                 "cannot be scored from files; score an agent with --agent CMD "
+                 "(docs/external-methods.md)");
+}
+
+TEST_F(HapticAgent, APlanThatLeavesTheGridJumpsOrIsNotJsonFailsItsTrialWithTheReason) {
+  // The trials of a run, read by tabletop's own CSV reader (the errors hold quotes and commas).
+  const auto trials = [&](const std::string& run) {
+    const fs::path f = root_ / "results" / "haptic-exploration" / run / "trials.csv";
+    return Table::from_csv(slurp(f), f.string());
+  };
+  struct Case {
+    std::string answer, error;  // the error of every trial of the agent
+  };
+  for (const Case& c :
+       {Case{"{\"path\":[100000]}",
+             "agent: plan 0 (step 0): path[0] = 100000 is not a cell of "
+             "the 30 x 30 grid (0 to 899)"},
+        Case{"{\"path\":[0, 1]}", "is not a 4-neighbour of"},
+        Case{"{\"paths\":[]}", "agent: plan 0 (step 0): its answer has no \"path\" list"},
+        Case{"{\"path\":[],\"stop\":\"Done!\"}",
+             "agent: plan 0 (step 0): \"stop\" = \"Done!\" is not a plain word (a-z, 0-9, _)"},
+        Case{"oops", "agent: plan 0 (step 0): its answer is not JSON: 'oops'"}}) {
+    fs::remove_all(root_ / "results");
+    const CliResult r = score_agent(sh_agent(c.answer), "bad");
+    ASSERT_EQ(r.status, 0) << r.err;  // the run is written: its trials record the failure
+    const Table t = trials("ci-bad");
+    int failed = 0;
+    for (std::size_t row = 0; row < t.size(); ++row) {
+      if (t.text(row, "strategy") != "bad") {
+        EXPECT_EQ(t.text(row, "status"), "ok");
+        continue;
+      }
+      EXPECT_EQ(t.text(row, "status"), "error");
+      EXPECT_NE(t.text(row, "error").find(c.error), std::string::npos) << t.text(row, "error");
+      ++failed;
+    }
+    EXPECT_EQ(failed, 4) << c.answer;  // 2 scenes x (og, gp/SE)
+  }
+  // An empty plan with a plain word ends the episode with that word as its stop.
+  fs::remove_all(root_ / "results");
+  ASSERT_EQ(score_agent(sh_agent("{\"path\":[],\"stop\":\"done\"}"), "idle").status, 0);
+  const Table t = trials("ci-idle");
+  int idle = 0;
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    if (t.text(row, "strategy") != "idle") continue;
+    EXPECT_EQ(t.text(row, "stop"), "done");
+    EXPECT_EQ(t.text(row, "steps"), "0");
+    ++idle;
+  }
+  EXPECT_EQ(idle, 4);
+}
+
+TEST_F(External, AStudyThatCannotBeExportedSaysSo) {
   const CliResult r = tabletop(
       {"export", config_of("haptic-exploration").string(), "--out", (root_ / "b").string(), "-q"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "tabletop: error: " + config_of("haptic-exploration").string() +
-                       ": haptic-exploration cannot be exported (with this source) yet; see "
+                       ": haptic-exploration's methods act on what they found: nothing to "
+                       "export; score an agent with `tabletop score CONFIG --agent CMD` "
+                       "(docs/external-methods.md)\n");
+  EXPECT_FALSE(fs::exists(root_ / "b"));
+  const fs::path exploration =
+      fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "height-maps" / "quick-exploration.yaml";
+  const CliResult e =
+      tabletop({"export", exploration.string(), "--out", (root_ / "b").string(), "-q"});
+  EXPECT_EQ(e.status, 2);
+  EXPECT_EQ(e.err, "tabletop: error: " + exploration.string() +
+                       ": height-maps cannot be exported (with this source) yet; see "
                        "docs/external-methods.md\n");
   EXPECT_FALSE(fs::exists(root_ / "b"));
   const CliResult bad = tabletop({"export", config_of("example").string(), "--out",

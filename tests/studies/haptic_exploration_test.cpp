@@ -64,7 +64,7 @@ TEST(HapticEpisode, ScoresEveryTenStepsAndSpendsTheBudget) {
   const grid_scenes::GridScene gs =
       grid_scenes::synthetic_scene(o.scene, o.camera, 3, "occupancy-kernels/scene", 0);
   for (const char* name : {"stc", "prm_u3"}) {
-    const EpisodeSetup setup{o, gs, strategies().at(name), false, "", 3, 0, 0, false};
+    const EpisodeSetup setup{o, gs, &strategies().at(name), false, "", 3, 0, false};
     const Episode ep = explore_scene(setup);
     ASSERT_EQ(ep.checkpoints.size(), 4u) << name;  // steps 0, 10, 20, 30
     EXPECT_EQ(ep.checkpoints[3].step, 30);

@@ -46,6 +46,12 @@ Table paired_table(const Table& curves, const std::vector<std::int64_t>& steps) 
   Table out(std::vector<std::string>{"panel", "step", "metric", "baseline", "n_pairs",
                                      "mean_difference", "u3_wins", "wilcoxon_p", "p_holm"});
   const auto models = group_by(curves, {"model", "kernel"});
+  std::vector<std::string> bases{"stc", "prm_u1", "prm_u2"};
+  for (const auto& g : group_by(curves, {"strategy"})) {  // and an outside agent
+    const std::string name = format_cell(g.key[0]);
+    const auto& builtin = strategy_names();
+    if (std::find(builtin.begin(), builtin.end(), name) == builtin.end()) bases.push_back(name);
+  }
   for (const auto& mk : models)
     for (auto step : steps)
       for (const char* metric : {"auc_unknown", "auc_all"}) {
@@ -57,13 +63,13 @@ Table paired_table(const Table& curves, const std::vector<std::int64_t>& steps) 
                                  {"strategy", strategy},
                                  {"step", std::to_string(step)}}};
         };
-        for (const char* base : {"stc", "prm_u1", "prm_u2"}) {
+        for (const std::string& base : bases) {
           std::vector<double> a, b, d;
-          paired_values(curves, "scene", at("prm_u3"), metric, at(base), metric, a, b);
+          paired_values(curves, "scene", at("prm_u3"), metric, at(base.c_str()), metric, a, b);
           if (a.empty()) continue;
           for (std::size_t k = 0; k < a.size(); ++k) d.push_back(a[k] - b[k]);
           const PairedTest w = wilcoxon_signed_rank(a, b);
-          rows.push_back({panel(mk.key[0], mk.key[1]), step, std::string(metric), std::string(base),
+          rows.push_back({panel(mk.key[0], mk.key[1]), step, std::string(metric), base,
                           static_cast<std::int64_t>(a.size()), number_cell(summarize(d).mean),
                           static_cast<std::int64_t>(w.wins_a), number_cell(w.p_value)});
           ps.push_back(w.p_value);
@@ -173,9 +179,10 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
        "(1 - p) over cells (mean, std, 95% interval across scenes)",
        over_steps(tt.curves, {"auc_unknown", "auc_all", "variance_sum"}, o.eval.report_steps)});
   agg.tables.push_back({"paired",
-                        "PRM-U3 against STC, PRM-U1 and PRM-U2 on the same scenes at the report "
-                        "steps: mean AUC difference (U3 minus the other), scenes where U3 is "
-                        "higher, exact Wilcoxon signed-rank p, Holm-adjusted over the three",
+                        "PRM-U3 against STC, PRM-U1 and PRM-U2 (and an outside agent) on the "
+                        "same scenes at the report steps: mean AUC difference (U3 minus the "
+                        "other), scenes where U3 is higher, exact Wilcoxon signed-rank p, "
+                        "Holm-adjusted over the comparisons of a panel",
                         paired_table(tt.curves, o.eval.report_steps)});
   agg.tables.push_back(
       {"auc_area",

@@ -1,10 +1,13 @@
 #include "haptic_exploration/episode.hpp"
 
+#include "haptic_exploration/agent.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tabletop/core/stats.hpp"
 #include "tabletop/explore/haptic_sensor.hpp"
@@ -145,29 +148,40 @@ nlohmann::json prm_json(const explore::RoadmapPlan& p) {
           {"utility", utility}, {"route", p.route}, {"path", p.path}};
 }
 
-// The strategy's next plan from `arm`: the cells to measure in order (empty: nothing left).
-std::vector<std::size_t> next_plan(const EpisodeSetup& s, MapModel& model, std::size_t arm,
-                                   Rng& rng, Episode& ep, nlohmann::json* record) {
+// The strategy's next plan from `arm`: the cells to measure in order (empty: nothing left, and
+// why), from the built-in strategy or by asking the outside agent.
+AgentPlan next_plan(const EpisodeSetup& s, MapModel& model, std::size_t arm, Rng& rng, Episode& ep,
+                    const Checkpoint& now, harness::AgentProcess* agent, nlohmann::json* record) {
   const auto t0 = Clock::now();
   const explore::CoverageGrid g = model.coverage();
-  std::vector<std::size_t> path;
-  if (s.strategy.coverage) {
-    const explore::StcPlan plan = explore::plan_stc(g, arm);
-    path = plan.path;
-    if (record) *record = stc_json(plan);
+  AgentPlan plan;
+  if (agent) {
+    const PlanState state{
+        now.plans, ep.steps, arm, &g, &model.probability(ep), &model.planning_variance(ep)};
+    plan = ask_plan(*agent, state);
+  } else if (s.strategy->coverage) {
+    const explore::StcPlan stc = explore::plan_stc(g, arm);
+    plan.path = stc.path;
+    plan.stop = "unreachable";
+    if (record) *record = stc_json(stc);
   } else {
     const std::vector<double>& variance = model.planning_variance(ep);
     explore::RoadmapParams rp = s.options.roadmap;
-    rp.utility = s.strategy.utility;
-    const explore::RoadmapPlan plan = explore::plan_roadmap(g, variance, arm, rp, rng);
-    path = plan.path;
-    if (record) *record = prm_json(plan);
+    rp.utility = s.strategy->utility;
+    const explore::RoadmapPlan prm = explore::plan_roadmap(g, variance, arm, rp, rng);
+    plan.path = prm.path;
+    plan.stop = "no_reachable_goal";
+    if (record) *record = prm_json(prm);
   }
   ep.plan_s += since(t0);
-  return path;
+  return plan;
 }
 
 }  // namespace
+
+std::uint64_t planner_seed(std::uint64_t seed, std::size_t scene) {
+  return Rng::derive(seed, "haptic-exploration/roadmaps", scene).next_u64();
+}
 
 std::size_t start_cell(const maps::OccupancyGrid& camera, const Eigen::Vector2d& anchor) {
   // The observed free cell nearest the anchor (ties: the lower index); none: the cell nearest it.
@@ -198,8 +212,12 @@ Episode explore_scene(const EpisodeSetup& s) {
     if (!camera.observed(c)) labels_unknown.push_back(truth[c]);
   Rng sensor_rng = Rng::derive(s.seed, "haptic-exploration/sensor", s.scene_index);
   const explore::HapticSensor sensor(o.haptic, sensor_rng);
-  Rng touch_rng = Rng::derive(s.seed, "haptic-exploration/touch", s.trial);
-  Rng plan_rng = Rng::derive(s.seed, "haptic-exploration/roadmap", s.trial);
+  // The touches' noise and the roadmaps are drawn from the scene's streams, the same for every
+  // strategy and scene model: they are compared under common random numbers, an outside agent
+  // too (it gets the roadmaps' seed for its own draws).
+  Rng touch_rng = Rng::derive(s.seed, "haptic-exploration/touches", s.scene_index);
+  const std::uint64_t plan_seed = planner_seed(s.seed, s.scene_index);
+  Rng plan_rng(plan_seed);
   const int frame_every =
       o.eval.frames > 0
           ? o.eval.every * std::max(1, (o.budget / o.eval.frames + o.eval.every - 1) / o.eval.every)
@@ -223,15 +241,23 @@ Episode explore_scene(const EpisodeSetup& s) {
   };
   score(0);
   std::size_t arm = start_cell(camera, s.scene.arm_anchor);
+  std::optional<harness::AgentProcess> agent;
+  if (s.agent) {
+    agent.emplace(s.agent->agent, s.agent->agent_timeout_s);
+    agent->tell(episode_message({s.trial, s.gp_model ? "gp" : "og", s.kernel, camera.cols,
+                                 camera.rows, o.budget, arm, plan_seed}));
+  }
   while (ep.steps < o.budget) {
     nlohmann::json first;
-    plan = next_plan(s, model, arm, plan_rng, ep, s.example && now.plans == 0 ? &first : nullptr);
+    AgentPlan next = next_plan(s, model, arm, plan_rng, ep, now, agent ? &*agent : nullptr,
+                               s.example && now.plans == 0 ? &first : nullptr);
+    plan = std::move(next.path);
     if (!first.is_null()) ep.first_plan_json = first.dump();
     ++now.plans;
     if (plan.empty()) {
       const explore::CoverageGrid g = model.coverage();
       const bool left = std::find(g.unknown.begin(), g.unknown.end(), 1) != g.unknown.end();
-      ep.stop = !left ? "covered" : s.strategy.coverage ? "unreachable" : "no_reachable_goal";
+      ep.stop = left ? next.stop : "covered";
       break;
     }
     for (std::size_t k = 0; k < plan.size() && ep.steps < o.budget; ++k) {
@@ -259,6 +285,7 @@ Episode explore_scene(const EpisodeSetup& s) {
   for (int step = (ep.steps / o.eval.every + 1) * o.eval.every; step <= o.budget;
        step += o.eval.every)
     score(step);
+  if (agent) agent->tell(nlohmann::json{{"type", "end"}, {"steps", ep.steps}}.dump());
   return ep;
 }
 

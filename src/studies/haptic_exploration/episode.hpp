@@ -11,6 +11,7 @@
 #include "haptic_exploration/options.hpp"
 #include "tabletop/explore/coverage.hpp"
 #include "tabletop/explore/roadmap.hpp"
+#include "tabletop/harness/study.hpp"
 
 namespace tabletop::studies::haptic_exploration {
 
@@ -48,15 +49,21 @@ struct Episode {
 struct EpisodeSetup {
   const Options& options;
   const grid_scenes::GridScene& scene;
-  const Strategy& strategy;
+  const Strategy* strategy;  // a built-in strategy, or nullptr: the outside agent plans
   bool gp_model = false;
   std::string kernel;      // GP model's kernel
   std::uint64_t seed = 1;  // the run's master seed
-  std::size_t scene_index = 0, trial = 0;
-  bool example = false;  // record frames and the first plan
+  std::size_t scene_index = 0;
+  bool example = false;                            // record frames and the first plan
+  const harness::ExternalMethod* agent = nullptr;  // the outside agent (`score --agent`)
+  std::string trial;                               // the agent's name of the trial
 };
 
 Episode explore_scene(const EpisodeSetup& setup);
+
+/// The seed of a scene's roadmap draws (and of an outside agent's): every strategy and scene
+/// model of the scene gets the same.
+std::uint64_t planner_seed(std::uint64_t seed, std::size_t scene);
 
 /// The arm's cell at the start: the observed free cell nearest `anchor` (the scene's arm anchor,
 /// beside the camera; cell (w, v) at (w, v)), or the cell nearest it when none is free.

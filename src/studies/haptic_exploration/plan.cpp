@@ -5,8 +5,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "haptic_exploration/agent.hpp"
 #include "haptic_exploration/episode.hpp"
 #include "haptic_exploration/methods.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 
@@ -59,6 +61,15 @@ Json frames_json(const EpisodeSetup& s, const Episode& ep) {
           {"frames", frames}};
 }
 
+// The strategy column's values: the config's strategies, then an outside agent (`tabletop score
+// --agent`), compared with them like one more strategy.
+std::vector<std::string> strategy_values(const Options& o, const harness::RunEnv& env) {
+  std::vector<std::string> v = o.strategies;
+  harness::refuse_builtin_name(env.external, strategy_names(), "a strategy of haptic-exploration");
+  if (env.external) v.push_back(env.external->name);
+  return v;
+}
+
 // The scene dimension: study 1's scene indices, or the recorded files' names.
 TrialGrid scene_grid(const Options& o, const std::vector<grid_scenes::RecordedGridScene>& rec) {
   if (o.source == Source::kSynthetic)
@@ -73,7 +84,7 @@ class ExplorationPlan final : public harness::GridPlan {
   ExplorationPlan(const Options& o, const harness::RunEnv& env,
                   std::vector<grid_scenes::RecordedGridScene> recorded)
       : GridPlan(scene_grid(o, recorded)
-                     .add("strategy", o.strategies)
+                     .add("strategy", strategy_values(o, env))
                      .add_compound({"model", "kernel"}, model_keys(o)),
                  {.results = {"method",
                               "n_cells",
@@ -103,27 +114,37 @@ class ExplorationPlan final : public harness::GridPlan {
                   .timings = {"stage", "seconds"}}),
         o_(o),
         seed_(env.seed),
+        external_(env.external),
         recorded_(std::move(recorded)) {}
+
+  bool interactive() const override { return true; }
+  void serve_agent(const std::string& method, std::istream& in, std::ostream& out) const override {
+    harness::require_method(method, strategy_names(), "a strategy of haptic-exploration");
+    serve_builtin(o_.roadmap, strategies().at(method), in, out);
+  }
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto [scene, strategy, model] = grid().split<3>(i);
     const auto key = grid().key(i);
-    const std::string& strategy_name = o_.strategies[strategy];
+    const bool outside = strategy == o_.strategies.size();  // the agent scored from its answers
+    const std::string& strategy_name = outside ? external_->name : o_.strategies[strategy];
     const std::string model_name = std::get<std::string>(key[2]);
     const std::string kernel = std::get<std::string>(key[3]);
     const grid_scenes::GridScene gs =
         recorded_.empty() ? grid_scenes::synthetic_scene(o_.scene, o_.camera, seed_,
                                                          "occupancy-kernels/scene", scene)
                           : recorded_[scene].scene;
-    const EpisodeSetup setup{o_,
-                             gs,
-                             strategies().at(strategy_name),
-                             model_name == "gp",
-                             kernel,
-                             seed_,
-                             scene,
-                             i,
-                             static_cast<int>(scene) == o_.eval.example_scene};
+    const EpisodeSetup setup{
+        o_,
+        gs,
+        outside ? nullptr : &strategies().at(strategy_name),
+        model_name == "gp",
+        kernel,
+        seed_,
+        scene,
+        !outside && static_cast<int>(scene) == o_.eval.example_scene,
+        outside ? &*external_ : nullptr,
+        harness::unit_id({{"scene", key[0]}, {"model", model_name}, {"kernel", kernel}})};
     const auto t0 = harness::Clock::now();
     const Episode ep = explore_scene(setup);
     const double total_s = harness::seconds_since(t0);
@@ -201,6 +222,7 @@ class ExplorationPlan final : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;       // `score --agent`: one more strategy
   std::vector<grid_scenes::RecordedGridScene> recorded_;  // empty: synthetic scenes
 };
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 
 #include "height_maps/exploration.hpp"
 #include "height_maps/fused_map.hpp"
@@ -38,6 +39,47 @@ MeanVariance stats_of(const Eigen::VectorXd& y) {
 std::size_t finite_count(const std::vector<double>& v) {
   return static_cast<std::size_t>(
       std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
+}
+
+// What a method may see of a fused map (a unit's files): the grid, and every cell's centre,
+// whether it is known, and its fused height and variance (nan where unknown).
+harness::UnitFiles map_files(const FusedMap& m) {
+  std::vector<std::size_t> all(m.known.size());
+  for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
+  const Eigen::MatrixXd x_all = cell_centres(m, all);
+  std::vector<double> w, v, x, y, known, height, variance;
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    const auto ci = static_cast<Eigen::Index>(c);
+    w.push_back(static_cast<double>(c % m.cols)), v.push_back(static_cast<double>(c / m.cols));
+    x.push_back(x_all(ci, 0)), y.push_back(x_all(ci, 1));
+    known.push_back(m.known[c]);
+    height.push_back(m.known[c] ? m.mean[c] : NAN);
+    variance.push_back(m.known[c] ? m.variance[c] : NAN);
+  }
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.17g", m.cell_m);
+  return {
+      {"grid.json", "{\"cols\": " + std::to_string(m.cols) +
+                        ", \"rows\": " + std::to_string(m.rows) + ", \"cell_m\": " + cell + "}\n"},
+      {"map.csv", harness::csv_columns({"w", "v", "x_m", "y_m", "known", "height_m", "variance_m2"},
+                                       {w, v, x, y, known, height, variance})}};
+}
+
+// prediction.csv: height_m of every cell (map.csv's order), and optionally variance_m2, the
+// predictive variance of a new measurement of the cell (MSLL is scored only with it).
+std::vector<std::vector<double>> read_prediction(const std::filesystem::path& dir, std::size_t n) {
+  return harness::read_prediction_table(dir / "prediction.csv",
+                                        {{"height_m"},
+                                         {"variance_m2", std::numeric_limits<double>::min(),
+                                          std::numeric_limits<double>::infinity(), true}},
+                                        n);
+}
+
+// A built-in method's prediction.csv: its mean (and predictive variance, when it has one).
+harness::UnitFiles prediction_files(const std::vector<double>& mean,
+                                    const std::vector<double>& variance) {
+  if (variance.empty()) return {{"prediction.csv", harness::csv_columns({"height_m"}, {mean})}};
+  return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"}, {mean, variance})}};
 }
 
 // ---------------------------------------------------------------- synthetic table tops
@@ -127,24 +169,7 @@ class SyntheticPlan final : public harness::GridPlan {
 
   // ---- outside methods: a unit is a trial (every method sees the same fused map)
   std::vector<harness::ExportUnit> export_units() const override { return trial_units(); }
-  harness::UnitFiles export_files(std::size_t i) const override {
-    const TrialData d = data(i);
-    const FusedMap& m = d.m;
-    std::vector<double> w, v, x, y, known, height, variance;
-    for (std::size_t c = 0; c < m.mean.size(); ++c) {
-      const auto ci = static_cast<Eigen::Index>(c);
-      w.push_back(static_cast<double>(c % m.cols)), v.push_back(static_cast<double>(c / m.cols));
-      x.push_back(d.x_all(ci, 0)), y.push_back(d.x_all(ci, 1));
-      known.push_back(m.known[c]), height.push_back(m.mean[c]), variance.push_back(m.variance[c]);
-    }
-    char cell[32];
-    std::snprintf(cell, sizeof cell, "%.17g", m.cell_m);
-    return {{"grid.json", "{\"cols\": " + std::to_string(m.cols) + ", \"rows\": " +
-                              std::to_string(m.rows) + ", \"cell_m\": " + cell + "}\n"},
-            {"map.csv",
-             harness::csv_columns({"w", "v", "x_m", "y_m", "known", "height_m", "variance_m2"},
-                                  {w, v, x, y, known, height, variance})}};
-  }
+  harness::UnitFiles export_files(std::size_t i) const override { return map_files(data(i).m); }
   harness::UnitFiles method_predictions(std::size_t i, const std::string& method) const override {
     harness::require_method(method, predictors().names(), "a method of height-maps");
     const auto [s, r, g] = grid().split<3>(i);
@@ -156,10 +181,9 @@ class SyntheticPlan final : public harness::GridPlan {
     if (mo.prediction.mean.size() != n || finite_count(mo.prediction.mean) != n)
       throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
                       trial_unit(i) + " (" + mo.status + "); an outside method must");
-    if (mo.noisy_variance.size() != n)
-      return {{"prediction.csv", harness::csv_columns({"height_m"}, {mo.prediction.mean})}};
-    return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"},
-                                                    {mo.prediction.mean, mo.noisy_variance})}};
+    return prediction_files(mo.prediction.mean, mo.noisy_variance.size() == n
+                                                    ? mo.noisy_variance
+                                                    : std::vector<double>{});
   }
   std::vector<std::string> check_predictions(std::size_t i,
                                              const std::filesystem::path& dir) const override {
@@ -206,16 +230,6 @@ class SyntheticPlan final : public harness::GridPlan {
       return draw_subset(o, d.m, d.observed, by_confidence, rng);
     }
   };
-  // prediction.csv: height_m of every cell (map.csv's order), and optionally variance_m2, the
-  // predictive variance of a new measurement of the cell (MSLL is scored only with it).
-  static std::vector<std::vector<double>> read_prediction(const std::filesystem::path& dir,
-                                                          std::size_t n) {
-    return harness::read_prediction_table(dir / "prediction.csv",
-                                          {{"height_m"},
-                                           {"variance_m2", std::numeric_limits<double>::min(),
-                                            std::numeric_limits<double>::infinity(), true}},
-                                          n);
-  }
   static MethodOutcome outside_outcome(const std::filesystem::path& dir, std::size_t n) {
     std::vector<std::vector<double>> p = read_prediction(dir, n);
     MethodOutcome mo;
@@ -270,6 +284,23 @@ struct Pool {
   std::string status = "ok";
 };
 
+// One hold-out of a recorded map: the observed cells it hides and those it trains on, its name
+// ("fold2", "shadow1"), and the number its subset draws are seeded by (with the scene).
+struct HoldOut {
+  std::string name;
+  bool fold = true;
+  std::uint64_t split = 0;
+  std::vector<std::size_t> train, held;
+};
+
+// The map as a hold-out's methods see it: its held cells unknown, the training cells' centres
+// and heights, and the held cells' centres.
+struct HeldView {
+  FusedMap map;
+  Eigen::MatrixXd x_train, x_held;
+  Eigen::VectorXd y_train;
+};
+
 class RecordedPlan final : public harness::GridPlan {
  public:
   RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
@@ -281,7 +312,11 @@ class RecordedPlan final : public harness::GridPlan {
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed),
-        scenes_(std::move(scenes)) {}
+        external_(env.external),
+        scenes_(std::move(scenes)) {
+    harness::refuse_builtin_name(external_, predictors().names(), "a method of height-maps");
+    if (external_) std::call_once(indexed_, [this] { index_units(); });  // `score`
+  }
 
   // The largest map's cells; its held-out cells (a fold or a shadow) are at most all of them.
   // The maps were fused while the plan was made, so the trials cast no votes.
@@ -294,42 +329,25 @@ class RecordedPlan final : public harness::GridPlan {
 
   TrialOutput run_trial(std::size_t i) const override {
     const FusedMap& m = scenes_[i].map;
-    const std::vector<std::size_t> observed = known_cells(m);
     const int folds = o_.recorded.folds;
-    Rng fold_rng = Rng::derive(seed_, "height-maps/folds", i);
-    const std::vector<int> fold_of = recorded::fold_assignment(observed.size(), folds, fold_rng);
-    Split kfold(o_.gp.methods.size());
-    for (int fold = 0; fold < folds; ++fold) {
-      std::vector<std::size_t> train, held;
-      for (std::size_t j = 0; j < observed.size(); ++j)
-        (fold_of[j] == fold ? held : train).push_back(observed[j]);
-      predict_held(m, train, held,
-                   {"height-maps/recorded-confidence", "height-maps/recorded-uniform"}, i,
-                   static_cast<std::uint64_t>(fold), kfold);
-    }
-    // The occlusion-shaped hold-out: each virtual camera's shadows behind the real objects.
-    std::vector<double> top(m.known.size(), NAN);
-    for (std::size_t c : observed) top[c] = m.mean[c];
-    const auto hidden =
-        recorded::shadow_holdouts(top, m.cols, m.rows, m.cell_m, m.sensor_m, o_.recorded.shadow);
-    Split shadow(o_.gp.methods.size());
+    std::vector<std::string> methods = o_.gp.methods;
+    if (external_) methods.push_back(external_->name);  // scored from its files
+    Split kfold(methods.size()), shadow(methods.size());
     std::size_t n_shadow = 0;
-    for (std::size_t view = 0; view < hidden.size(); ++view) {
-      std::vector<std::size_t> train, held;
-      for (std::size_t c : observed) (hidden[view][c] ? held : train).push_back(c);
-      if (held.empty() || train.empty()) continue;
-      n_shadow += held.size();
-      predict_held(m, train, held, {"height-maps/shadow-confidence", "height-maps/shadow-uniform"},
-                   i, view, shadow);
+    const std::vector<HoldOut> splits = hold_outs(i);
+    const std::size_t n_observed = known_cells(m).size();
+    for (std::size_t j = 0; j < splits.size(); ++j) {
+      if (!splits[j].fold) n_shadow += splits[j].held.size();
+      predict_held(i, j, splits[j], splits[j].fold ? kfold : shadow);
     }
     TrialOutput out;
-    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k) {
+    for (std::size_t k = 0; k < methods.size(); ++k) {
       const Pool& pool = kfold.pools[k];
       const Pool& sp = shadow.pools[k];
       Row row = this->row();
-      row["method"] = o_.gp.methods[k];
+      row["method"] = methods[k];
       row["n_cells"] = static_cast<std::int64_t>(m.known.size());
-      row["n_observed"] = static_cast<std::int64_t>(observed.size());
+      row["n_observed"] = static_cast<std::int64_t>(n_observed);
       row["folds"] = static_cast<std::int64_t>(folds);
       set_scores(row, pool, kfold, "heldout");
       row["n_shadow"] = static_cast<std::int64_t>(n_shadow);
@@ -337,11 +355,70 @@ class RecordedPlan final : public harness::GridPlan {
       out.rows.push_back(row.cells());
       out.row_status.push_back(row_status(pool.status != "ok" ? pool.status : sp.status));
       Row t = timing_row();
-      t["method"] = o_.gp.methods[k];
-      t["predict_s"] = pool.seconds / folds;
+      t["method"] = methods[k];
+      t["predict_s"] = number_cell(pool.seconds / folds);
       out.timing_rows.push_back(t.cells());
     }
     return out;
+  }
+
+  // ---- outside methods: a unit is a (scene, hold-out): the fused map with the hold-out's
+  // cells unknown; every method sees the same
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::call_once(indexed_, [this] { index_units(); });
+    std::vector<harness::ExportUnit> units;
+    for (std::size_t u = 0; u < units_.size(); ++u) units.push_back({unit(u), unit_key(u)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t u) const override {
+    const auto [i, j] = units_[u];
+    return map_files(held_view(i, hold_outs(i)[j]).map);
+  }
+  // The method's height of every cell. The hold-out's cells are predicted exactly as a trial
+  // predicts them (one query of the held cells: the same doubles); the others, which are not
+  // scored, by a second query of the same problem, and where the method leaves one of them
+  // unpredicted (outside an interpolator's hull) by the training cells' mean height.
+  harness::UnitFiles method_predictions(std::size_t u, const std::string& method) const override {
+    harness::require_method(method, predictors().names(), "a method of height-maps");
+    const auto [i, j] = units_[u];
+    const HoldOut ho = hold_outs(i)[j];
+    const HeldView hv = held_view(i, ho);
+    std::vector<std::uint8_t> held(hv.map.known.size(), 0);
+    for (std::size_t c : ho.held) held[c] = 1;
+    std::vector<std::size_t> rest;
+    for (std::size_t c = 0; c < held.size(); ++c)
+      if (!held[c]) rest.push_back(c);
+    const Eigen::MatrixXd x_rest = cell_centres(hv.map, rest);
+    SubsetFit confidence = subset(i, ho, hv, 0), uniform = subset(i, ho, hv, 1);
+    Problem on_held{o_,      hv.map,    ho.train,   hv.x_train, hv.y_train,
+                    ho.held, hv.x_held, confidence, uniform};
+    Problem on_rest{o_,   hv.map, ho.train,   hv.x_train, hv.y_train,
+                    rest, x_rest, confidence, uniform};
+    const MethodOutcome a = run_method(method, on_held), b = run_method(method, on_rest);
+    if (a.prediction.mean.size() != ho.held.size() ||
+        finite_count(a.prediction.mean) != ho.held.size())
+      throw DataError("--predictions-of " + method +
+                      ": it does not predict every held-out cell of " + unit(u) + " (" + a.status +
+                      "); an outside method must");
+    const double fill = stats_of(hv.y_train).mean;
+    const bool has_var =
+        a.noisy_variance.size() == ho.held.size() && b.noisy_variance.size() == rest.size();
+    std::vector<double> mean(held.size(), fill), variance(has_var ? held.size() : 0);
+    const auto put = [&](const MethodOutcome& mo, const std::vector<std::size_t>& cells) {
+      for (std::size_t q = 0; q < cells.size(); ++q) {
+        const bool ok = q < mo.prediction.mean.size() && std::isfinite(mo.prediction.mean[q]);
+        if (ok) mean[cells[q]] = mo.prediction.mean[q];
+        if (has_var) variance[cells[q]] = ok ? mo.noisy_variance[q] : stats_of(hv.y_train).variance;
+      }
+    };
+    put(a, ho.held);
+    put(b, rest);
+    return prediction_files(mean, variance);
+  }
+  std::vector<std::string> check_predictions(std::size_t u,
+                                             const std::filesystem::path& dir) const override {
+    (void)read_prediction(dir, scenes_[units_[u].first].map.known.size());
+    return {"prediction.csv"};
   }
 
  private:
@@ -353,40 +430,95 @@ class RecordedPlan final : public harness::GridPlan {
     std::vector<double> means, variances;  // the training cells' of each split
   };
 
-  // Trains every method on the `train` cells of `m` and predicts the `held` ones (unknown for
-  // training), seeded by the two streams with (scene, split).
-  void predict_held(const FusedMap& m, const std::vector<std::size_t>& train,
-                    const std::vector<std::size_t>& held, const std::array<const char*, 2>& streams,
-                    std::size_t i, std::uint64_t split, Split& out) const {
-    FusedMap view = m;  // the held-out cells become unknown for training
-    for (auto c : held) view.known[c] = 0;
-    const Eigen::MatrixXd x_train = cell_centres(view, train), x_held = cell_centres(view, held);
-    const Eigen::VectorXd y_train = heights(m, train);
-    const MeanVariance mv = stats_of(y_train);
+  // The map's hold-outs: the folds of a seeded shuffle of its known cells, then each virtual
+  // camera's shadows behind the real objects (when they hide some cells and not all).
+  std::vector<HoldOut> hold_outs(std::size_t i) const {
+    const FusedMap& m = scenes_[i].map;
+    const std::vector<std::size_t> observed = known_cells(m);
+    std::vector<HoldOut> splits;
+    Rng fold_rng = Rng::derive(seed_, "height-maps/folds", i);
+    const std::vector<int> fold_of =
+        recorded::fold_assignment(observed.size(), o_.recorded.folds, fold_rng);
+    for (int fold = 0; fold < o_.recorded.folds; ++fold) {
+      HoldOut ho{"fold" + std::to_string(fold), true, static_cast<std::uint64_t>(fold), {}, {}};
+      for (std::size_t j = 0; j < observed.size(); ++j)
+        (fold_of[j] == fold ? ho.held : ho.train).push_back(observed[j]);
+      splits.push_back(std::move(ho));
+    }
+    std::vector<double> top(m.known.size(), NAN);
+    for (std::size_t c : observed) top[c] = m.mean[c];
+    const auto hidden =
+        recorded::shadow_holdouts(top, m.cols, m.rows, m.cell_m, m.sensor_m, o_.recorded.shadow);
+    for (std::size_t view = 0; view < hidden.size(); ++view) {
+      HoldOut ho{"shadow" + std::to_string(view), false, view, {}, {}};
+      for (std::size_t c : observed) (hidden[view][c] ? ho.held : ho.train).push_back(c);
+      if (!ho.held.empty() && !ho.train.empty()) splits.push_back(std::move(ho));
+    }
+    return splits;
+  }
+
+  HeldView held_view(std::size_t i, const HoldOut& ho) const {
+    const FusedMap& m = scenes_[i].map;
+    HeldView hv{m, {}, {}, heights(m, ho.train)};
+    for (auto c : ho.held) hv.map.known[c] = 0;  // unknown for training
+    hv.x_train = cell_centres(hv.map, ho.train);
+    hv.x_held = cell_centres(hv.map, ho.held);
+    return hv;
+  }
+
+  // The hold-out's training subset by confidence (which 0) or uniformly (1), seeded by its
+  // stream with (scene, split).
+  SubsetFit subset(std::size_t i, const HoldOut& ho, const HeldView& hv, int which) const {
+    static constexpr std::array<std::array<const char*, 2>, 2> kStreams{
+        {{"height-maps/recorded-confidence", "height-maps/recorded-uniform"},
+         {"height-maps/shadow-confidence", "height-maps/shadow-uniform"}}};
+    Rng rng = Rng::derive(seed_, kStreams[ho.fold ? 0 : 1][which], i, ho.split);
+    return SubsetFit(o_, hv.map, draw_subset(o_, hv.map, ho.train, which == 0, rng));
+  }
+
+  // Trains every method on the hold-out's training cells and predicts its held ones (unknown
+  // for training); the outside method's predictions are read from its unit's file.
+  void predict_held(std::size_t i, std::size_t j, const HoldOut& ho, Split& out) const {
+    const FusedMap& m = scenes_[i].map;
+    const HeldView hv = held_view(i, ho);
+    const MeanVariance mv = stats_of(hv.y_train);
     out.means.push_back(mv.mean);
     out.variances.push_back(mv.variance);
-    Rng rng_c = Rng::derive(seed_, streams[0], i, split);
-    Rng rng_u = Rng::derive(seed_, streams[1], i, split);
-    SubsetFit confidence(o_, view, draw_subset(o_, view, train, true, rng_c));
-    SubsetFit uniform(o_, view, draw_subset(o_, view, train, false, rng_u));
-    Problem problem{o_, view, train, x_train, y_train, held, x_held, confidence, uniform};
+    SubsetFit confidence = subset(i, ho, hv, 0), uniform = subset(i, ho, hv, 1);
+    Problem problem{o_,      hv.map,    ho.train,   hv.x_train, hv.y_train,
+                    ho.held, hv.x_held, confidence, uniform};
     for (std::size_t k = 0; k < out.pools.size(); ++k) {
       Pool& pool = out.pools[k];
       if (pool.status != "ok") continue;  // a method that failed on a split is not scored
-      const MethodOutcome mo = run_method(o_.gp.methods[k], problem);
+      const MethodOutcome mo =
+          k < o_.gp.methods.size() ? run_method(o_.gp.methods[k], problem) : outside_held(i, j, ho);
       pool.seconds += mo.seconds;
       if (mo.prediction.status != "ok") {
         pool.status = mo.status;
         continue;
       }
-      for (std::size_t q = 0; q < held.size(); ++q) {
-        pool.truth.push_back(m.mean[held[q]]);
+      for (std::size_t q = 0; q < ho.held.size(); ++q) {
+        pool.truth.push_back(m.mean[ho.held[q]]);
         pool.mean.push_back(mo.prediction.mean[q]);
         pool.var.push_back(mo.noisy_variance.empty() ? NAN : mo.noisy_variance[q]);
       }
       pool.predicted += finite_count(mo.prediction.mean);
-      pool.queried += held.size();
+      pool.queried += ho.held.size();
     }
+  }
+
+  // The outside method's heights (and variances) of a hold-out's held cells, from its file.
+  MethodOutcome outside_held(std::size_t i, std::size_t j, const HoldOut& ho) const {
+    const std::vector<std::vector<double>> p =
+        read_prediction(external_->predictions / unit(unit_of(i, j)), scenes_[i].map.known.size());
+    MethodOutcome mo;
+    mo.status = "ok";
+    for (std::size_t c : ho.held) {
+      mo.prediction.mean.push_back(p[0][c]);
+      if (!p[1].empty()) mo.noisy_variance.push_back(p[1][c]);
+    }
+    mo.seconds = NAN;  // the outside method's time is its own
+    return mo;
   }
 
   static void set_scores(Row& row, const Pool& pool, const Split& split, const std::string& tag) {
@@ -405,9 +537,31 @@ class RecordedPlan final : public harness::GridPlan {
           number_cell(msll(pool.truth, pool.mean, pool.var, train_mean, train_var));
   }
 
+  // ---- the units: every (scene, hold-out), scene-major
+  void index_units() const {
+    for (std::size_t i = 0; i < scenes_.size(); ++i) {
+      first_unit_.push_back(units_.size());
+      std::vector<std::string> names;
+      for (const HoldOut& ho : hold_outs(i)) names.push_back(ho.name);
+      for (std::size_t j = 0; j < names.size(); ++j) units_.emplace_back(i, j);
+      split_names_.push_back(std::move(names));
+    }
+  }
+  std::size_t unit_of(std::size_t i, std::size_t j) const { return first_unit_[i] + j; }
+  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t u) const {
+    const auto [i, j] = units_[u];
+    return {{"scene", scenes_[i].name}, {"split", split_names_[i][j]}};
+  }
+  std::string unit(std::size_t u) const { return harness::unit_id(unit_key(u)); }
+
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;
   std::vector<RecordedScene> scenes_;
+  mutable std::once_flag indexed_;
+  mutable std::vector<std::pair<std::size_t, std::size_t>> units_;  // (scene, hold-out)
+  mutable std::vector<std::size_t> first_unit_;
+  mutable std::vector<std::vector<std::string>> split_names_;
 };
 
 std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
@@ -451,10 +605,11 @@ harness::MemoryEstimate synthetic_trial_memory(const Options& o) {
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
-  if (env.external && (o.source == Source::kRecorded || o.mode == Mode::kExploration))
-    p.fail(o.source == Source::kRecorded ? "source" : "mode",
-           "outside methods (tabletop export / score) read synthetic prediction runs only so "
-           "far");
+  if (env.external && o.source == Source::kSynthetic && o.mode == Mode::kExploration)
+    p.fail("mode",
+           "outside methods (tabletop export / score) cannot be scored in exploration mode "
+           "(its method chooses the next view from the previous ones; see "
+           "docs/external-methods.md)");
   if (o.source == Source::kRecorded)
     return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
   if (o.mode == Mode::kExploration) return make_exploration_plan(o, env);

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <mutex>
 
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
@@ -94,19 +96,26 @@ class KernelPlan : public harness::GridPlan {
   }
   virtual double query_cells() const = 0;
 
+  // The kernel's classifier fitted to (x, y); the fit's report, time and hyperparameters in out.
+  gp::GpClassifier fitted(const std::string& kernel, const Eigen::MatrixXd& x,
+                          const Eigen::VectorXd& y, GpOutcome& out) const {
+    gp::GpClassifier gpc(gp::make_kernel(kernel, 2, o_.gp.init),
+                         gp::parse_likelihood(o_.gp.likelihood));
+    const auto t = Clock::now();
+    out.report = gpc.fit(x, y, o_.gp.fit);
+    out.fit_s = seconds_since(t);
+    out.theta = gpc.kernel().params();
+    out.names = gpc.kernel().param_names();
+    return gpc;
+  }
+
   GpOutcome fit_and_predict(const std::string& kernel, const Eigen::MatrixXd& x,
                             const Eigen::VectorXd& y, const Eigen::MatrixXd& x_star) const {
     GpOutcome out;
-    gp::GpClassifier gpc(gp::make_kernel(kernel, 2, o_.gp.init),
-                         gp::parse_likelihood(o_.gp.likelihood));
-    auto t = Clock::now();
-    out.report = gpc.fit(x, y, o_.gp.fit);
-    out.fit_s = seconds_since(t);
-    t = Clock::now();
+    const gp::GpClassifier gpc = fitted(kernel, x, y, out);
+    const auto t = Clock::now();
     out.prediction = gpc.predict(x_star);
     out.predict_s = seconds_since(t);
-    out.theta = gpc.kernel().params();
-    out.names = gpc.kernel().param_names();
     return out;
   }
 
@@ -387,6 +396,31 @@ struct RecordedCells {
   std::size_t unknown = 0, occupied = 0;
 };
 
+// One hold-out of a recorded scene at one free-sample count: the observed cells it hides
+// (indices into RecordedCells::observed, in order) and the training draw from the other observed
+// cells. A fold ("fold2") also predicts the scene's occluded cells (mean_p_occluded); a virtual
+// camera's shadows ("shadow1") predict only what they hide.
+struct HoldOut {
+  std::string name;
+  bool fold = true;
+  std::vector<std::size_t> held;
+  TrainingSet train;
+};
+
+// A scene's cells and its hold-outs: the folds of a seeded shuffle of the observed cells (shared
+// by every kernel), then each virtual camera whose shadows hide any observed cell.
+struct SceneHoldOuts {
+  RecordedCells cells;
+  std::vector<HoldOut> splits;
+};
+
+// A trial's (or a unit's) p(occ) of one hold-out's query cells: its held cells, then (a fold's)
+// the occluded ones.
+struct HeldPrediction {
+  std::vector<double> p;
+  GpOutcome fit;  // a built-in kernel's
+};
+
 class RecordedPlan final : public KernelPlan {
  public:
   RecordedPlan(const Options& o, const harness::RunEnv& env, std::vector<RecordedScene> scenes)
@@ -399,6 +433,7 @@ class RecordedPlan final : public KernelPlan {
         example_free_(example_free_samples(o)) {
     for (std::size_t s = 0; s < scenes_.size(); ++s)
       if (scenes_[s].name == o.eval.example_cloud) example_ = s;
+    if (external_) std::call_once(indexed_, [this] { index_units(); });  // `score`
   }
 
   double query_cells() const override {  // the largest scene's grid
@@ -411,40 +446,31 @@ class RecordedPlan final : public KernelPlan {
   TrialOutput run_trial(std::size_t i) const override {
     const auto [s, f, k] = grid().split<3>(i);
     const std::int64_t n_free = o_.gp.free_samples[f];
+    const bool outside = k == o_.gp.kernels.size();  // the method scored from files
+    const std::string kernel = outside ? external_->name : o_.gp.kernels[k];
     const maps::CloudGrid& g = scenes_[s].grid;
-    const RecordedCells cells = classify(g);
-    auto coord = [&](std::size_t c) {
-      return Eigen::Vector2d(static_cast<double>(c % g.cols), static_cast<double>(c / g.cols));
-    };
+    const SceneHoldOuts h = hold_outs(s, n_free);
+    const RecordedCells& cells = h.cells;
     const int folds = o_.recorded.folds;
-    // Fold assignment is a seeded shuffle of the observed cells, shared by every method.
-    Rng fold_rng = Rng::derive(seed_, "occupancy-kernels/folds", s);
-    const std::vector<int> fold_of =
-        recorded::fold_assignment(cells.observed.size(), folds, fold_rng);
     const std::size_t n_occluded = cells.occluded.size();
-    Eigen::MatrixXd occ_x(static_cast<Eigen::Index>(n_occluded), 2);
-    for (std::size_t j = 0; j < n_occluded; ++j)
-      occ_x.row(static_cast<Eigen::Index>(j)) = coord(cells.occluded[j]).transpose();
-    std::vector<double> scores, baseline;
-    std::vector<int> labels;
+    std::vector<double> scores, baseline, shadow_scores;
+    std::vector<int> labels, shadow_labels;
     double p_occluded_sum = 0, fit_s = 0, predict_s = 0;
     GpOutcome last;
-    for (int fold = 0; fold < folds; ++fold) {
-      Rng sample_rng = Rng::derive(seed_, "occupancy-kernels/recorded-sample",
-                                   s * 1000 + static_cast<std::uint64_t>(fold),
-                                   static_cast<std::uint64_t>(n_free));
-      std::vector<std::size_t> held;
-      last = predict_held(
-          k, n_free, cells, coord, [&](std::size_t j) { return fold_of[j] == fold; }, occ_x,
-          sample_rng, held);
-      fit_s += last.fit_s, predict_s += last.predict_s;
-      for (std::size_t j = 0; j < held.size(); ++j) {
-        scores.push_back(last.prediction.probability(static_cast<Eigen::Index>(j)));
-        baseline.push_back(0.5);  // a held-out cell has no evidence in the camera-only grid
-        labels.push_back(cells.prob[held[j]] > 0.5 ? 1 : 0);
+    for (std::size_t split = 0; split < h.splits.size(); ++split) {
+      const HoldOut& ho = h.splits[split];
+      const HeldPrediction pred =
+          outside ? read_held(UnitRef{s, f, split}, h) : predict_held(s, k, h, ho);
+      for (std::size_t j = 0; j < ho.held.size(); ++j) {
+        const int label = cells.prob[ho.held[j]] > 0.5 ? 1 : 0;
+        (ho.fold ? scores : shadow_scores).push_back(pred.p[j]);
+        (ho.fold ? labels : shadow_labels).push_back(label);
+        if (ho.fold) baseline.push_back(0.5);  // no evidence in the camera-only grid
       }
-      for (std::size_t j = 0; j < n_occluded; ++j)
-        p_occluded_sum += last.prediction.probability(static_cast<Eigen::Index>(held.size() + j));
+      if (!ho.fold) continue;
+      for (std::size_t j = 0; j < n_occluded; ++j) p_occluded_sum += pred.p[ho.held.size() + j];
+      fit_s += pred.fit.fit_s, predict_s += pred.fit.predict_s;
+      last = pred.fit;
     }
     TrialOutput out;
     Row r = row();
@@ -457,27 +483,206 @@ class RecordedPlan final : public KernelPlan {
     r["auc_heldout"] = number_cell(auc(scores, labels));
     r["baseline_auc_heldout"] = number_cell(auc(baseline, labels));
     if (n_occluded) r["mean_p_occluded"] = number_cell(p_occluded_sum / (folds * n_occluded));
-    const Shadowed sh = shadow_holdout(s, k, n_free, cells, coord);
-    r["n_shadow"] = static_cast<std::int64_t>(sh.labels.size());
+    const std::vector<double> shadow_baseline(shadow_labels.size(), 0.5);
+    r["n_shadow"] = static_cast<std::int64_t>(shadow_labels.size());
     r["n_occupied_shadow"] =
-        static_cast<std::int64_t>(std::count(sh.labels.begin(), sh.labels.end(), 1));
-    r["auc_shadow"] = number_cell(auc(sh.scores, sh.labels));
-    r["baseline_auc_shadow"] =
-        number_cell(auc(std::vector<double>(sh.labels.size(), 0.5), sh.labels));
-    set_fit(r, last);  // the last fold's fit
+        static_cast<std::int64_t>(std::count(shadow_labels.begin(), shadow_labels.end(), 1));
+    r["auc_shadow"] = number_cell(auc(shadow_scores, shadow_labels));
+    r["baseline_auc_shadow"] = number_cell(auc(shadow_baseline, shadow_labels));
+    if (!outside) set_fit(r, last);  // the last fold's fit
     out.rows.push_back(r.cells());
     add_timing(out, fit_s / folds, predict_s / folds);
-    add_curve(out, o_.gp.kernels[k], "heldout", scores, labels);
+    add_curve(out, kernel, "heldout", scores, labels);
     if (k == 0) add_curve(out, "camera", "heldout", baseline, labels);
-    add_curve(out, o_.gp.kernels[k], "shadow", sh.scores, sh.labels);
-    if (k == 0)
-      add_curve(out, "camera", "shadow", std::vector<double>(sh.labels.size(), 0.5), sh.labels);
-    if (s == example_ && o_.gp.kernels[k] == example_kernel_ && n_free == example_free_)
+    add_curve(out, kernel, "shadow", shadow_scores, shadow_labels);
+    if (k == 0) add_curve(out, "camera", "shadow", shadow_baseline, shadow_labels);
+    if (!outside && s == example_ && kernel == example_kernel_ && n_free == example_free_)
       out.artifacts["example/recorded_map.csv"] = map_table(s, k, n_free, cells).to_csv();
     return out;
   }
 
+  // ---- outside methods: a unit is a (scene, n_free, hold-out): the scene's grid with that
+  // hold-out's cells unobserved, and its training draw; every kernel sees the same
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::call_once(indexed_, [this] { index_units(); });
+    std::vector<harness::ExportUnit> units;
+    for (const UnitRef& u : units_) units.push_back({unit(u), unit_key(u)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t u) const override {
+    const UnitRef& ref = units_[u];
+    const maps::CloudGrid& g = scenes_[ref.scene].grid;
+    const SceneHoldOuts h = hold_outs(ref.scene, o_.gp.free_samples[ref.free]);
+    const HoldOut& ho = h.splits[ref.split];
+    const std::size_t n = g.evidence.size();
+    std::vector<double> w(n), v(n), observed(n, 0.0), p_sensor(n, 0.5), tw, tv, label;
+    for (std::size_t c = 0; c < n; ++c)
+      w[c] = static_cast<double>(c % g.cols), v[c] = static_cast<double>(c / g.cols);
+    for (std::size_t j = 0; j < h.cells.observed.size(); ++j)
+      observed[h.cells.observed[j]] = 1, p_sensor[h.cells.observed[j]] = h.cells.prob[j];
+    for (std::size_t j : ho.held)  // hidden: as unknown to the method as a cell never seen
+      observed[h.cells.observed[j]] = 0, p_sensor[h.cells.observed[j]] = 0.5;
+    for (Eigen::Index r = 0; r < ho.train.x.rows(); ++r)
+      tw.push_back(ho.train.x(r, 0)), tv.push_back(ho.train.x(r, 1)),
+          label.push_back(ho.train.y(r));
+    char cell[32];
+    std::snprintf(cell, sizeof cell, "%.17g", g.cell_size_m);
+    return {{"grid.json", "{\"cols\": " + std::to_string(g.cols) + ", \"rows\": " +
+                              std::to_string(g.rows) + ", \"cell_size_m\": " + cell + "}\n"},
+            {"cells.csv",
+             harness::csv_columns({"w", "v", "observed", "p_sensor"}, {w, v, observed, p_sensor})},
+            {"training.csv", harness::csv_columns({"w", "v", "label"}, {tw, tv, label})}};
+  }
+  // The kernel's p(occ) of every cell, trained on the unit's draw. The hold-out's query cells
+  // are predicted exactly as a trial does (one query of the held and occluded cells, so the
+  // same doubles); the other cells, which are not scored, by a second query of the same fit.
+  harness::UnitFiles method_predictions(std::size_t u, const std::string& method) const override {
+    harness::require_method(method, o_.gp.kernels, "one of the config's gp.kernels");
+    const UnitRef& ref = units_[u];
+    const maps::CloudGrid& g = scenes_[ref.scene].grid;
+    const SceneHoldOuts h = hold_outs(ref.scene, o_.gp.free_samples[ref.free]);
+    const HoldOut& ho = h.splits[ref.split];
+    GpOutcome fit;
+    const gp::GpClassifier gpc = fitted(method, ho.train.x, ho.train.y, fit);
+    const std::vector<std::size_t> query = query_cells_of(h, ho);
+    std::vector<std::uint8_t> queried(g.evidence.size(), 0);
+    for (std::size_t c : query) queried[c] = 1;
+    std::vector<std::size_t> rest;
+    for (std::size_t c = 0; c < queried.size(); ++c)
+      if (!queried[c]) rest.push_back(c);
+    std::vector<double> p(g.evidence.size());
+    const auto predict = [&](const std::vector<std::size_t>& cells) {
+      const Eigen::VectorXd q = gpc.predict(coords_of(g, cells)).probability;
+      for (std::size_t j = 0; j < cells.size(); ++j) p[cells[j]] = q(static_cast<Eigen::Index>(j));
+    };
+    predict(query);
+    predict(rest);
+    return {{"p_occupied.csv", harness::csv_columns({"p_occupied"}, {p})}};
+  }
+  std::vector<std::string> check_predictions(std::size_t u,
+                                             const std::filesystem::path& dir) const override {
+    (void)read_prediction(dir, scenes_[units_[u].scene].grid.evidence.size());
+    return {"p_occupied.csv"};
+  }
+
  private:
+  SceneHoldOuts hold_outs(std::size_t s, std::int64_t n_free) const {
+    const maps::CloudGrid& g = scenes_[s].grid;
+    SceneHoldOuts h{classify(g), {}};
+    const RecordedCells& cells = h.cells;
+    const auto draw = static_cast<std::uint64_t>(n_free);
+    Rng fold_rng = Rng::derive(seed_, "occupancy-kernels/folds", s);
+    const std::vector<int> fold_of =
+        recorded::fold_assignment(cells.observed.size(), o_.recorded.folds, fold_rng);
+    for (int fold = 0; fold < o_.recorded.folds; ++fold) {
+      Rng rng = Rng::derive(seed_, "occupancy-kernels/recorded-sample",
+                            s * 1000 + static_cast<std::uint64_t>(fold), draw);
+      h.splits.push_back(hold_out("fold" + std::to_string(fold), true, g, cells, n_free, rng,
+                                  [&](std::size_t j) { return fold_of[j] == fold; }));
+    }
+    // The occlusion-shaped hold-outs: for each virtual camera, the observed cells in its
+    // shadows behind the real objects (pooled over the views).
+    std::vector<double> top(g.evidence.size(), NAN);
+    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+      const std::size_t c = cells.observed[j];
+      top[c] = g.evidence[c] == maps::CellEvidence::kOccupied ? g.top_height_m[c] : 0.0;
+    }
+    const auto hidden = recorded::shadow_holdouts(top, g.cols, g.rows, g.cell_size_m, g.sensor_m,
+                                                  o_.recorded.shadow);
+    for (std::size_t view = 0; view < hidden.size(); ++view) {
+      const auto in_shadow = [&](std::size_t j) { return hidden[view][cells.observed[j]] != 0; };
+      bool any = false;
+      for (std::size_t j = 0; j < cells.observed.size() && !any; ++j) any = in_shadow(j);
+      if (!any) continue;
+      Rng rng = Rng::derive(seed_, "occupancy-kernels/shadow-sample", s * 1000 + view, draw);
+      h.splits.push_back(
+          hold_out("shadow" + std::to_string(view), false, g, cells, n_free, rng, in_shadow));
+    }
+    return h;
+  }
+
+  // The observed cells j with held_out(j) are hidden; n_free samples (and the occupied ones)
+  // are drawn from the others.
+  template <class HeldOut>
+  HoldOut hold_out(std::string name, bool fold, const maps::CloudGrid& g,
+                   const RecordedCells& cells, std::int64_t n_free, Rng& rng,
+                   HeldOut held_out) const {
+    HoldOut ho{std::move(name), fold, {}, {}};
+    std::vector<Eigen::Vector2d> cand_coords;
+    std::vector<double> cand_prob;
+    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
+      if (held_out(j))
+        ho.held.push_back(j);
+      else
+        cand_coords.push_back(coord(g, cells.observed[j])), cand_prob.push_back(cells.prob[j]);
+    }
+    ho.train = draw_training(cand_coords, cand_prob, n_free, rng);
+    return ho;
+  }
+
+  static Eigen::Vector2d coord(const maps::CloudGrid& g, std::size_t c) {
+    return {static_cast<double>(c % g.cols), static_cast<double>(c / g.cols)};
+  }
+  static Eigen::MatrixXd coords_of(const maps::CloudGrid& g,
+                                   const std::vector<std::size_t>& cells) {
+    Eigen::MatrixXd x(static_cast<Eigen::Index>(cells.size()), 2);
+    for (std::size_t j = 0; j < cells.size(); ++j)
+      x.row(static_cast<Eigen::Index>(j)) = coord(g, cells[j]).transpose();
+    return x;
+  }
+  // The grid cells a hold-out's fit predicts, in order: its held cells, then (a fold's) the
+  // occluded ones.
+  static std::vector<std::size_t> query_cells_of(const SceneHoldOuts& h, const HoldOut& ho) {
+    std::vector<std::size_t> q;
+    for (std::size_t j : ho.held) q.push_back(h.cells.observed[j]);
+    if (ho.fold) q.insert(q.end(), h.cells.occluded.begin(), h.cells.occluded.end());
+    return q;
+  }
+  HeldPrediction predict_held(std::size_t s, std::size_t k, const SceneHoldOuts& h,
+                              const HoldOut& ho) const {
+    HeldPrediction out;
+    out.fit = fit_and_predict(o_.gp.kernels[k], ho.train.x, ho.train.y,
+                              coords_of(scenes_[s].grid, query_cells_of(h, ho)));
+    const Eigen::VectorXd& p = out.fit.prediction.probability;
+    out.p.assign(p.data(), p.data() + p.size());
+    return out;
+  }
+
+  // ---- the units of outside methods: every (scene, n_free, hold-out), scene-major
+  struct UnitRef {
+    std::size_t scene, free, split;
+  };
+  // The hold-outs' names per scene (the same at every n_free) and the units in order.
+  void index_units() const {
+    for (std::size_t s = 0; s < scenes_.size(); ++s) {
+      std::vector<std::string> names;
+      for (const HoldOut& ho : hold_outs(s, o_.gp.free_samples.front()).splits)
+        names.push_back(ho.name);
+      for (std::size_t f = 0; f < o_.gp.free_samples.size(); ++f)
+        for (std::size_t j = 0; j < names.size(); ++j) units_.push_back({s, f, j});
+      split_names_.push_back(std::move(names));
+    }
+  }
+  std::vector<std::pair<std::string, Cell>> unit_key(const UnitRef& u) const {
+    return {{"scene", scenes_[u.scene].name},
+            {"n_free", o_.gp.free_samples[u.free]},
+            {"split", split_names_[u.scene][u.split]}};
+  }
+  std::string unit(const UnitRef& u) const { return harness::unit_id(unit_key(u)); }
+  // p_occupied.csv: p(occupied) of every cell of the scene's grid (c = v * cols + w).
+  static std::vector<double> read_prediction(const std::filesystem::path& dir, std::size_t n) {
+    return harness::read_prediction_column(dir / "p_occupied.csv", "p_occupied", n, 0.0, 1.0);
+  }
+  // The outside method's p(occ) of a hold-out's query cells, from its unit's file.
+  HeldPrediction read_held(const UnitRef& u, const SceneHoldOuts& h) const {
+    const std::vector<double> all =
+        read_prediction(external_->predictions / unit(u), scenes_[u.scene].grid.evidence.size());
+    HeldPrediction out;
+    for (std::size_t c : query_cells_of(h, h.splits[u.split])) out.p.push_back(all[c]);
+    out.fit.fit_s = out.fit.predict_s = NAN;  // the outside method's time is its own
+    return out;
+  }
+
   // The map figure's cells: what the sensor gave each cell, its observed p(occ), and the
   // kernel's p(occ) of every cell trained on n_free samples of all observed cells.
   Table map_table(std::size_t s, std::size_t k, std::int64_t n_free,
@@ -514,66 +719,6 @@ class RecordedPlan final : public KernelPlan {
     return t;
   }
 
-  // One hold-out: the observed cells j with held_out(j) are predicted (then the `extra` query
-  // rows) by the kernel trained on n_free samples drawn from the other observed cells; `held`
-  // gets their indices into cells.observed, in order.
-  template <class Coord, class HeldOut>
-  GpOutcome predict_held(std::size_t k, std::int64_t n_free, const RecordedCells& cells,
-                         Coord coord, HeldOut held_out, const Eigen::MatrixXd& extra, Rng& rng,
-                         std::vector<std::size_t>& held) const {
-    std::vector<Eigen::Vector2d> cand_coords;
-    std::vector<double> cand_prob;
-    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
-      if (held_out(j))
-        held.push_back(j);
-      else
-        cand_coords.push_back(coord(cells.observed[j])), cand_prob.push_back(cells.prob[j]);
-    }
-    const TrainingSet train = draw_training(cand_coords, cand_prob, n_free, rng);
-    Eigen::MatrixXd query(static_cast<Eigen::Index>(held.size()) + extra.rows(), 2);
-    for (std::size_t j = 0; j < held.size(); ++j)
-      query.row(static_cast<Eigen::Index>(j)) = coord(cells.observed[held[j]]).transpose();
-    if (extra.rows()) query.bottomRows(extra.rows()) = extra;
-    return fit_and_predict(o_.gp.kernels[k], train.x, train.y, query);
-  }
-
-  struct Shadowed {
-    std::vector<double> scores;
-    std::vector<int> labels;
-  };
-
-  // The occlusion-shaped hold-out: for each virtual camera, the observed cells in its shadows
-  // behind the real objects are predicted from the other observed cells, pooled over the views.
-  template <class Coord>
-  Shadowed shadow_holdout(std::size_t s, std::size_t k, std::int64_t n_free,
-                          const RecordedCells& cells, Coord coord) const {
-    const maps::CloudGrid& g = scenes_[s].grid;
-    std::vector<double> top(g.evidence.size(), NAN);
-    for (std::size_t j = 0; j < cells.observed.size(); ++j) {
-      const std::size_t c = cells.observed[j];
-      top[c] = g.evidence[c] == maps::CellEvidence::kOccupied ? g.top_height_m[c] : 0.0;
-    }
-    const auto hidden = recorded::shadow_holdouts(top, g.cols, g.rows, g.cell_size_m, g.sensor_m,
-                                                  o_.recorded.shadow);
-    Shadowed out;
-    for (std::size_t view = 0; view < hidden.size(); ++view) {
-      const auto in_shadow = [&](std::size_t j) { return hidden[view][cells.observed[j]] != 0; };
-      bool any = false;
-      for (std::size_t j = 0; j < cells.observed.size() && !any; ++j) any = in_shadow(j);
-      if (!any) continue;
-      Rng rng = Rng::derive(seed_, "occupancy-kernels/shadow-sample", s * 1000 + view,
-                            static_cast<std::uint64_t>(n_free));
-      std::vector<std::size_t> held;
-      const GpOutcome fit =
-          predict_held(k, n_free, cells, coord, in_shadow, Eigen::MatrixXd(0, 2), rng, held);
-      for (std::size_t j = 0; j < held.size(); ++j) {
-        out.scores.push_back(fit.prediction.probability(static_cast<Eigen::Index>(j)));
-        out.labels.push_back(cells.prob[held[j]] > 0.5 ? 1 : 0);
-      }
-    }
-    return out;
-  }
-
   RecordedCells classify(const maps::CloudGrid& g) const {
     // Evidence of the points in the cell, combined as independent measurements.
     const std::vector<double> l =
@@ -598,6 +743,9 @@ class RecordedPlan final : public KernelPlan {
   std::string example_kernel_;
   std::int64_t example_free_;
   std::size_t example_ = 0;
+  mutable std::once_flag indexed_;
+  mutable std::vector<UnitRef> units_;
+  mutable std::vector<std::vector<std::string>> split_names_;
 };
 
 std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
@@ -625,10 +773,6 @@ const std::vector<std::string>& hyperparameter_columns() {
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
   if (o.source == Source::kSynthetic) return std::make_unique<SyntheticPlan>(o, env);
-  if (env.external)
-    p.fail("source",
-           "outside methods (tabletop export / score) read synthetic scenes only so "
-           "far; recorded clouds are not exported yet");
   std::vector<RecordedScene> scenes = load_recorded(o, p, env);
   if (!o.eval.example_cloud.empty()) {
     std::string names;

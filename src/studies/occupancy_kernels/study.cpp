@@ -17,8 +17,13 @@ std::unique_ptr<harness::Study> make_study() {
        .plan = &make_plan,
        .aggregate = &aggregate,
        .headline =
-           [](const Options&) {
-             return harness::HeadlineMetric{"auc_unobserved", {"kernel", "n_free"}, true};
+           [](const Options& o) {
+             // Recorded clouds have no truth behind their occluders: the shadow hold-outs'
+             // AUC, as the recorded tables lead with.
+             return harness::HeadlineMetric{
+                 o.source == Source::kRecorded ? "auc_shadow" : "auc_unobserved",
+                 {"kernel", "n_free"},
+                 true};
            },
        .labels = &labels});
 }

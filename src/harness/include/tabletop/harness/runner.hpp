@@ -155,6 +155,11 @@ struct ExportRequest {
 /// staging and committed whole. ConfigError when the study cannot be exported. Returns `out`.
 std::filesystem::path export_bundle(const Registry& registry, const ExportRequest& request);
 
+/// `tabletop agent`: serves the protocol of an interactive study (`score --agent`) on standard
+/// input and output with one of its built-in methods: a reference agent, and a check that the
+/// protocol carries everything the built-in method uses.
+void serve_agent(const Registry& registry, const RunRequest& request, const std::string& method);
+
 /// Finished trials kept across an interrupted run (the harness keeps one per run, see --resume).
 class TrialStore {
  public:

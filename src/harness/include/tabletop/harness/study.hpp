@@ -5,6 +5,7 @@
 // parameters to a typed options struct.
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,7 +22,11 @@ namespace tabletop::harness {
 /// prediction files, one subfolder per export unit (checked before any trial runs).
 struct ExternalMethod {
   std::string name;
-  std::filesystem::path predictions;
+  std::filesystem::path predictions;  // scored from files (`score --predictions`)
+  // or an interactive study's agent (`score --agent`): a command each trial starts and asks
+  // (harness/agent_process.hpp), each answer within agent_timeout_s
+  std::string agent;
+  double agent_timeout_s = 60;
 };
 
 /// What a study may know about the run it is part of.
@@ -112,6 +117,13 @@ class StudyPlan {
                                                      const std::filesystem::path&) const {
     return {};
   }
+  /// Whether the study's methods act on what their last action found (haptic exploration): an
+  /// outside method then is an agent (`score --agent CMD`), asked by each trial, not files.
+  virtual bool interactive() const { return false; }
+  /// `tabletop agent`: answers the study's agent requests (one JSON line each on `in`) with the
+  /// built-in method `method`, as an outside agent would, until `in` ends. ConfigError when the
+  /// study is not interactive or has no such method.
+  virtual void serve_agent(const std::string& method, std::istream& in, std::ostream& out) const;
 };
 
 /// The per-trial tables a run wrote, as read back by `tabletop report`.
