@@ -171,15 +171,13 @@ void check_external(PreparedRun& p, const RunRequest& req) {
     if (b["units"][u].value("id", "") != units[u].id)
       throw DataError(file.string() + ": unit " + std::to_string(u) + " is not " + units[u].id);
     const fs::path dir = m.predictions / units[u].id;
-    if (!fs::is_directory(dir)) {
-      bool expects_none = false;  // a unit without input (status.json) may have no folder
-      try {
-        expects_none = p.plan->check_predictions(u, dir).empty();
-      } catch (const DataError&) {
-      }
-      if (expects_none) continue;
+    // A unit without input (it exported only status.json: no view, an exploration that had
+    // stopped) expects no prediction; its folder may be absent.
+    const Json& files = b["units"][u].contains("files") ? b["units"][u]["files"] : Json::array();
+    if (files.size() == 1 && files[0].is_object() && files[0].value("path", "") == "status.json")
+      continue;
+    if (!fs::is_directory(dir))
       throw DataError(dir.string() + ": missing (the predictions of unit " + units[u].id + ")");
-    }
     for (const std::string& f : p.plan->check_predictions(u, dir))
       read.insert((fs::path(units[u].id) / f).string());
   }

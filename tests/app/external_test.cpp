@@ -266,6 +266,38 @@ std::vector<double> numbers_of(const PlainCsv& csv, const std::string& column) {
   return v;
 }
 
+// Exploration mode: a unit is a trial's checkpoint, the fused map as the exploration (whose path
+// depends on the confidence-subset GP only) left it at that step.
+TEST_F(External, HeightMapsExplorationCheckpointsExportAndScoreExactly) {
+  const std::vector<std::string> exploration{
+      "--set", "mode=exploration",      "--set", "gp.methods=[sod_confidence,nearest,trivial]",
+      "--set", "exploration.budget=40", "--set", "exploration.every=20"};
+  export_and_score(config_of("height-maps"), "sod_confidence", "sod_outside", exploration);
+  const fs::path run = root_ / "results" / "height-maps" / "ci-sod_outside";
+  expect_same_rows(run / "trials.csv", "method", {"scene", "resolution", "recognition"},
+                   {"status", "n_known_final", "steps", "stop", "plans", "smse_all_camera",
+                    "smse_all_final", "msll_all_camera", "msll_all_final", "smse_unseen_camera",
+                    "smse_unseen_final", "msll_unseen_final"},
+                   "sod_confidence", "sod_outside");
+  // Three checkpoints per trial; the map at step 0 is the prediction mode's map; cells only
+  // become known as the finger measures them.
+  const fs::path prediction = bundle("height-maps", "sod_confidence");
+  const nlohmann::json b = nlohmann::json::parse(slurp(root_ / "b" / "bundle.json"));
+  ASSERT_EQ(b.at("units").size(), 2u * 2u * 3u);  // scenes x recognition x steps 0, 20, 40
+  std::map<std::string, double> known_before;
+  for (const auto& unit : b.at("units")) {
+    const std::string id = unit.at("id");
+    const fs::path map = root_ / "b" / "units" / id / "map.csv";
+    const std::string trial = id.substr(0, id.rfind("+step="));
+    const std::string step = id.substr(id.rfind('=') + 1);
+    if (step == "0") EXPECT_EQ(slurp(map), slurp(prediction / "units" / trial / "map.csv")) << id;
+    double known = 0;
+    for (double k : numbers_of(read_plain_csv(map), "known")) known += k;
+    if (step != "0") EXPECT_GE(known, known_before[trial]) << id;
+    known_before[trial] = known;
+  }
+}
+
 // A recorded cloud has no truth behind its occluders: it is scored on hold-outs of its observed
 // cells (k folds, and each virtual camera's shadows). A unit is a (scene, hold-out); the held
 // cells are as unknown to the method as cells never seen.
@@ -941,15 +973,6 @@ TEST_F(External, AStudyThatCannotBeExportedSaysSo) {
                        ": haptic-exploration's methods act on what they found: nothing to "
                        "export; score an agent with `tabletop score CONFIG --agent CMD` "
                        "(docs/external-methods.md)\n");
-  EXPECT_FALSE(fs::exists(root_ / "b"));
-  const fs::path exploration =
-      fs::path(TABLETOP_SOURCE_DIR) / "experiments" / "height-maps" / "quick-exploration.yaml";
-  const CliResult e =
-      tabletop({"export", exploration.string(), "--out", (root_ / "b").string(), "-q"});
-  EXPECT_EQ(e.status, 2);
-  EXPECT_EQ(e.err, "tabletop: error: " + exploration.string() +
-                       ": height-maps cannot be exported (with this source) yet; see "
-                       "docs/external-methods.md\n");
   EXPECT_FALSE(fs::exists(root_ / "b"));
   const CliResult bad = tabletop({"export", config_of("example").string(), "--out",
                                   (root_ / "b").string(), "--predictions-of", "spline", "-q"});

@@ -2,15 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <mutex>
 
+#include "height_maps/external.hpp"
 #include "height_maps/fused_map.hpp"
 #include "height_maps/methods.hpp"
 #include "height_maps/plan.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/regression_metrics.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/explore/coverage.hpp"
 #include "tabletop/explore/roadmap.hpp"
 #include "tabletop/explore/variance_field.hpp"
+#include "tabletop/harness/external_files.hpp"
 #include "tabletop/harness/stage_clock.hpp"
 #include "tabletop/harness/typed_study.hpp"
 #include "tabletop/synth/stereo_camera.hpp"
@@ -37,7 +42,8 @@ struct Round {
   Eigen::VectorXd confidence_variance;  // sod_confidence's latent variance, when it ran
 };
 
-// What stays fixed over a trial: the truth, the cells the camera left unknown, every cell.
+// What stays fixed over a trial: the truth, the cells the camera left unknown, every cell; the
+// methods each round predicts with, and (`tabletop score`) the outside method's folder of a step.
 struct Frame {
   const Options& o;
   std::uint64_t seed;
@@ -47,6 +53,9 @@ struct Frame {
   std::vector<std::uint8_t> unseen;  // unknown after the camera (and recognition)
   std::vector<std::size_t> all;
   Eigen::MatrixXd x_all;
+  std::vector<std::string> methods;  // built-in
+  std::function<std::filesystem::path(int step)> outside;
+  bool keep_maps = false;  // keep the map of every checkpoint (`tabletop export`)
 };
 
 Score score(const Frame& f, const FusedMap& m, const std::vector<std::size_t>& observed,
@@ -71,30 +80,59 @@ Score score(const Frame& f, const FusedMap& m, const std::vector<std::size_t>& o
   return s;
 }
 
-Round predict_round(const Frame& f, const FusedMap& m, int step) {
-  const Options& o = f.o;
-  const std::vector<std::size_t> observed = known_cells(m);
-  const Eigen::MatrixXd x_obs = cell_centres(m, observed);
-  Eigen::VectorXd y_obs(static_cast<Eigen::Index>(observed.size()));
-  for (std::size_t k = 0; k < observed.size(); ++k)
-    y_obs(static_cast<Eigen::Index>(k)) = m.mean[observed[k]];
+// What every method of a round at `step` predicts from: the known cells, their centres and
+// fused heights, and the two training subsets (drawn per scene, resolution and step).
+struct RoundInputs {
+  std::vector<std::size_t> observed;
+  Eigen::MatrixXd x_obs;
+  Eigen::VectorXd y_obs;
+  std::unique_ptr<SubsetFit> confidence, uniform;
+};
+
+RoundInputs round_inputs(const Frame& f, const FusedMap& m, int step) {
+  RoundInputs in;
+  in.observed = known_cells(m);
+  in.x_obs = cell_centres(m, in.observed);
+  in.y_obs.resize(static_cast<Eigen::Index>(in.observed.size()));
+  for (std::size_t k = 0; k < in.observed.size(); ++k)
+    in.y_obs(static_cast<Eigen::Index>(k)) = m.mean[in.observed[k]];
   const std::uint64_t at =
       (static_cast<std::uint64_t>(f.resolution) << 32) | static_cast<std::uint64_t>(step);
   Rng rng_c = Rng::derive(f.seed, "height-maps/explore-confidence", f.scene, at);
   Rng rng_u = Rng::derive(f.seed, "height-maps/explore-uniform", f.scene, at);
+  in.confidence =
+      std::make_unique<SubsetFit>(f.o, m, draw_subset(f.o, m, in.observed, true, rng_c));
+  in.uniform = std::make_unique<SubsetFit>(f.o, m, draw_subset(f.o, m, in.observed, false, rng_u));
+  return in;
+}
+
+Round predict_round(const Frame& f, const FusedMap& m, int step) {
+  RoundInputs in = round_inputs(f, m, step);
+  Problem problem{f.o,   m,       in.observed,    in.x_obs,   in.y_obs,
+                  f.all, f.x_all, *in.confidence, *in.uniform};
   Round r;
-  r.confidence = std::make_unique<SubsetFit>(o, m, draw_subset(o, m, observed, true, rng_c));
-  r.uniform = std::make_unique<SubsetFit>(o, m, draw_subset(o, m, observed, false, rng_u));
-  Problem problem{o, m, observed, x_obs, y_obs, f.all, f.x_all, *r.confidence, *r.uniform};
-  for (const auto& method : o.gp.methods) {
+  for (const auto& method : f.methods) {
     const MethodOutcome mo = run_method(method, problem);
-    r.scores.push_back(score(f, m, observed, mo));
+    r.scores.push_back(score(f, m, in.observed, mo));
     if (method == "sod_confidence" && mo.prediction.status == "ok")
       r.confidence_variance = Eigen::Map<const Eigen::VectorXd>(
           mo.prediction.variance.data(), static_cast<Eigen::Index>(mo.prediction.variance.size()));
   }
-  r.confidence->gp();  // fitted now, on this map, if no method asked for it
+  if (f.outside)
+    r.scores.push_back(score(f, m, in.observed, outside_outcome(f.outside(step), m.known.size())));
+  in.confidence->gp();  // fitted now, on this map, if no method asked for it
+  r.confidence = std::move(in.confidence);
+  r.uniform = std::move(in.uniform);
   return r;
+}
+
+// A built-in method's prediction of every cell of checkpoint map `m` at `step`, as the round
+// makes it (the same subset draws).
+MethodOutcome method_at(const Frame& f, const FusedMap& m, int step, const std::string& method) {
+  RoundInputs in = round_inputs(f, m, step);
+  Problem problem{f.o,   m,       in.observed,    in.x_obs,   in.y_obs,
+                  f.all, f.x_all, *in.confidence, *in.uniform};
+  return run_method(method, problem);
 }
 
 // The arm starts at the table's cell nearest the stereo head (beside the table).
@@ -129,6 +167,7 @@ struct Outcome {
   std::string stop = "budget";
   std::size_t seen = 0;
   double plan_s = 0, field_s = 0;
+  std::vector<FusedMap> maps;  // the map at each checkpoint (Frame::keep_maps)
 };
 
 Outcome explore_heights(Frame& f, FusedMap m) {
@@ -150,6 +189,7 @@ Outcome explore_heights(Frame& f, FusedMap m) {
   Checkpoint now;
   for (;;) {
     Round round = predict_round(f, m, now.step);
+    if (f.keep_maps) out.maps.push_back(m);
     now.known = known_cells(m).size();
     now.scores = round.scores;
     out.checkpoints.push_back(now);
@@ -205,7 +245,10 @@ class ExplorationPlan final : public harness::GridPlan {
                              "coverage", "n_known", "path_length", "plans"},
                   .timings = {"stage", "seconds"}}),
         o_(o),
-        seed_(env.seed) {}
+        seed_(env.seed),
+        external_(env.external) {
+    harness::refuse_builtin_name(external_, predictors().names(), "a method of height-maps");
+  }
 
   // As a prediction trial's (every method re-predicts every cell).
   std::optional<harness::MemoryEstimate> memory_estimate() const override {
@@ -214,26 +257,21 @@ class ExplorationPlan final : public harness::GridPlan {
 
   TrialOutput run_trial(std::size_t i) const override {
     const auto t0 = Clock::now();
-    const auto [s, r, g] = grid().split<3>(i);
-    const int res = static_cast<int>(o_.resolutions[r]);
-    FusedMap m = sense_and_fuse(o_, seed_, s, res, o_.fusion.recognition[g] == "with");
-    Frame f{o_, seed_, s, res, m.truth, {}, {}, {}};
-    for (std::size_t c = 0; c < m.known.size(); ++c)
-      f.unseen.push_back(!m.known[c]), f.all.push_back(c);
-    f.x_all = cell_centres(m, f.all);
-    const Outcome ex = explore_heights(f, std::move(m));
+    std::vector<std::string> names = o_.gp.methods;
+    if (external_) names.push_back(external_->name);  // scored from its files
+    const auto [f, ex] = explore(i, o_.gp.methods, false, external_.has_value());
     TrialOutput out;
-    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k) {
-      out.rows.push_back(result_row(f, ex, k).cells());
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      out.rows.push_back(result_row(f, ex, k, names[k]).cells());
       out.row_status.push_back(row_status(method_outcome(ex, k)));
     }
-    std::vector<double> predict_s(o_.gp.methods.size(), 0.0);
+    std::vector<double> predict_s(names.size(), 0.0);
     for (const auto& cp : ex.checkpoints)
       for (std::size_t k = 0; k < cp.scores.size(); ++k) {
         const Score& sc = cp.scores[k];
         predict_s[k] += sc.seconds;
         Row c = curve_row();
-        c["method"] = o_.gp.methods[k];
+        c["method"] = names[k];
         c["step"] = static_cast<std::int64_t>(cp.step);
         c["smse_all"] = number_cell(sc.smse_all);
         c["msll_all"] = number_cell(sc.msll_all);
@@ -246,7 +284,7 @@ class ExplorationPlan final : public harness::GridPlan {
         out.curves.push_back(c.cells());
       }
     std::vector<std::pair<std::string, double>> stages;
-    for (std::size_t k = 0; k < predict_s.size(); ++k)
+    for (std::size_t k = 0; k < o_.gp.methods.size(); ++k)  // an outside method's time is its own
       stages.emplace_back("predict " + o_.gp.methods[k], predict_s[k]);
     stages.emplace_back("variance field", ex.field_s);
     stages.emplace_back("plan", ex.plan_s);
@@ -260,7 +298,104 @@ class ExplorationPlan final : public harness::GridPlan {
     return out;
   }
 
+  // ---- outside methods: a unit is a trial's checkpoint (step=0, every, ...): the fused map as
+  // the exploration left it there; every method predicts from the same. The exploration's path
+  // depends on the confidence-subset GP only, so it is the same whatever else is predicted.
+  std::vector<harness::ExportUnit> export_units() const override {
+    std::vector<harness::ExportUnit> units;
+    for (std::size_t u = 0; u < num_trials() * checkpoints(); ++u)
+      units.push_back({harness::unit_id(unit_key(u)), unit_key(u)});
+    return units;
+  }
+  harness::UnitFiles export_files(std::size_t u) const override {
+    const Explored& e = explored(u / checkpoints());
+    const std::size_t k = u % checkpoints();
+    if (k >= e.ex.maps.size())
+      return {{"status.json",
+               "{\"status\": \"the exploration stopped before this step (" + e.ex.stop + ")\"}\n"}};
+    return map_files(e.ex.maps[k]);
+  }
+  harness::UnitFiles method_predictions(std::size_t u, const std::string& method) const override {
+    harness::require_method(method, predictors().names(), "a method of height-maps");
+    const Explored& e = explored(u / checkpoints());
+    const std::size_t k = u % checkpoints();
+    if (k >= e.ex.maps.size()) return {};  // the exploration stopped before this step
+    const MethodOutcome mo = method_at(e.f, e.ex.maps[k], step_of(k), method);
+    const std::size_t n = e.f.truth.size();
+    std::size_t finite = 0;
+    for (double v : mo.prediction.mean) finite += std::isfinite(v);
+    if (mo.prediction.mean.size() != n || finite != n)
+      throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
+                      harness::unit_id(unit_key(u)) + " (" + mo.status +
+                      "); an outside method must");
+    return prediction_files(mo.prediction.mean, mo.noisy_variance.size() == n
+                                                    ? mo.noisy_variance
+                                                    : std::vector<double>{});
+  }
+  std::vector<std::string> check_predictions(std::size_t u,
+                                             const std::filesystem::path& dir) const override {
+    const auto [s, r, g] = grid().split<3>(u / checkpoints());
+    const auto side = static_cast<std::size_t>(o_.resolutions[r]);
+    (void)read_prediction(dir, side * side);
+    return {"prediction.csv"};
+  }
+
  private:
+  // A trial's frame and exploration: every method of `methods` predicting at each checkpoint,
+  // and the outside method's files when `outside`.
+  std::pair<Frame, Outcome> explore(std::size_t i, std::vector<std::string> methods, bool keep_maps,
+                                    bool outside) const {
+    const auto [s, r, g] = grid().split<3>(i);
+    const int res = static_cast<int>(o_.resolutions[r]);
+    FusedMap m = sense_and_fuse(o_, seed_, s, res, o_.fusion.recognition[g] == "with");
+    Frame f{o_, seed_, s, res, m.truth, {}, {}, {}, std::move(methods), {}, keep_maps};
+    for (std::size_t c = 0; c < m.known.size(); ++c)
+      f.unseen.push_back(!m.known[c]), f.all.push_back(c);
+    f.x_all = cell_centres(m, f.all);
+    if (outside)
+      f.outside = [this, i](int step) {
+        return external_->predictions /
+               harness::unit_id(unit_key(i * checkpoints() + step_index(step)));
+      };
+    Outcome ex = explore_heights(f, std::move(m));
+    return {std::move(f), std::move(ex)};
+  }
+
+  // The checkpoints of a trial: steps 0, every, ..., the first multiple of `every` at or past
+  // the budget (fewer when the exploration stops early).
+  std::size_t checkpoints() const {
+    const int every = o_.exploration.every;
+    return static_cast<std::size_t>((o_.exploration.budget + every - 1) / every) + 1;
+  }
+  int step_of(std::size_t k) const { return static_cast<int>(k) * o_.exploration.every; }
+  std::size_t step_index(int step) const {
+    return static_cast<std::size_t>(step / o_.exploration.every);
+  }
+  std::vector<std::pair<std::string, Cell>> unit_key(std::size_t u) const {
+    auto key = trial_unit_key(u / checkpoints());
+    key.emplace_back("step", static_cast<std::int64_t>(step_of(u % checkpoints())));
+    return key;
+  }
+
+  // `tabletop export` walks the units in order: each trial's path is explored once, predicting
+  // only what the planner needs (the confidence-subset GP's variance), and its maps kept.
+  struct Explored {
+    std::size_t trial = SIZE_MAX;
+    Frame f;
+    Outcome ex;
+  };
+  const Explored& explored(std::size_t i) const {
+    const std::lock_guard<std::mutex> lock(cache_mutex_);
+    if (!cache_ || cache_->trial != i) {
+      std::vector<std::string> planner;
+      for (const auto& m : o_.gp.methods)
+        if (m == "sod_confidence") planner.push_back(m);
+      auto [f, ex] = explore(i, planner, true, false);
+      cache_ = std::make_unique<Explored>(Explored{i, std::move(f), std::move(ex)});
+    }
+    return *cache_;
+  }
+
   // Method k's outcome over the exploration: its first checkpoint that was not ok, else ok.
   static std::string method_outcome(const Outcome& ex, std::size_t k) {
     for (const auto& cp : ex.checkpoints)
@@ -268,11 +403,11 @@ class ExplorationPlan final : public harness::GridPlan {
     return "ok";
   }
 
-  Row result_row(const Frame& f, const Outcome& ex, std::size_t k) const {
+  Row result_row(const Frame& f, const Outcome& ex, std::size_t k, const std::string& name) const {
     const Checkpoint& first = ex.checkpoints.front();
     const Checkpoint& last = ex.checkpoints.back();
     Row row = this->row();
-    row["method"] = o_.gp.methods[k];
+    row["method"] = name;
     row["n_cells"] = static_cast<std::int64_t>(f.truth.size());
     row["n_seen"] = static_cast<std::int64_t>(ex.seen);
     row["n_known_final"] = static_cast<std::int64_t>(last.known);
@@ -293,6 +428,9 @@ class ExplorationPlan final : public harness::GridPlan {
 
   Options o_;
   std::uint64_t seed_;
+  std::optional<harness::ExternalMethod> external_;
+  mutable std::mutex cache_mutex_;
+  mutable std::unique_ptr<Explored> cache_;
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "height_maps/exploration.hpp"
+#include "height_maps/external.hpp"
 #include "height_maps/fused_map.hpp"
 #include "height_maps/methods.hpp"
 #include "tabletop/core/error.hpp"
@@ -39,47 +40,6 @@ MeanVariance stats_of(const Eigen::VectorXd& y) {
 std::size_t finite_count(const std::vector<double>& v) {
   return static_cast<std::size_t>(
       std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
-}
-
-// What a method may see of a fused map (a unit's files): the grid, and every cell's centre,
-// whether it is known, and its fused height and variance (nan where unknown).
-harness::UnitFiles map_files(const FusedMap& m) {
-  std::vector<std::size_t> all(m.known.size());
-  for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
-  const Eigen::MatrixXd x_all = cell_centres(m, all);
-  std::vector<double> w, v, x, y, known, height, variance;
-  for (std::size_t c = 0; c < all.size(); ++c) {
-    const auto ci = static_cast<Eigen::Index>(c);
-    w.push_back(static_cast<double>(c % m.cols)), v.push_back(static_cast<double>(c / m.cols));
-    x.push_back(x_all(ci, 0)), y.push_back(x_all(ci, 1));
-    known.push_back(m.known[c]);
-    height.push_back(m.known[c] ? m.mean[c] : NAN);
-    variance.push_back(m.known[c] ? m.variance[c] : NAN);
-  }
-  char cell[32];
-  std::snprintf(cell, sizeof cell, "%.17g", m.cell_m);
-  return {
-      {"grid.json", "{\"cols\": " + std::to_string(m.cols) +
-                        ", \"rows\": " + std::to_string(m.rows) + ", \"cell_m\": " + cell + "}\n"},
-      {"map.csv", harness::csv_columns({"w", "v", "x_m", "y_m", "known", "height_m", "variance_m2"},
-                                       {w, v, x, y, known, height, variance})}};
-}
-
-// prediction.csv: height_m of every cell (map.csv's order), and optionally variance_m2, the
-// predictive variance of a new measurement of the cell (MSLL is scored only with it).
-std::vector<std::vector<double>> read_prediction(const std::filesystem::path& dir, std::size_t n) {
-  return harness::read_prediction_table(dir / "prediction.csv",
-                                        {{"height_m"},
-                                         {"variance_m2", std::numeric_limits<double>::min(),
-                                          std::numeric_limits<double>::infinity(), true}},
-                                        n);
-}
-
-// A built-in method's prediction.csv: its mean (and predictive variance, when it has one).
-harness::UnitFiles prediction_files(const std::vector<double>& mean,
-                                    const std::vector<double>& variance) {
-  if (variance.empty()) return {{"prediction.csv", harness::csv_columns({"height_m"}, {mean})}};
-  return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"}, {mean, variance})}};
 }
 
 // ---------------------------------------------------------------- synthetic table tops
@@ -230,15 +190,6 @@ class SyntheticPlan final : public harness::GridPlan {
       return draw_subset(o, d.m, d.observed, by_confidence, rng);
     }
   };
-  static MethodOutcome outside_outcome(const std::filesystem::path& dir, std::size_t n) {
-    std::vector<std::vector<double>> p = read_prediction(dir, n);
-    MethodOutcome mo;
-    mo.status = "ok";
-    mo.prediction.mean = std::move(p[0]);
-    mo.noisy_variance = std::move(p[1]);
-    mo.seconds = NAN;  // the outside method's time is its own
-    return mo;
-  }
 
   // Every cell of the example scene: truth, fused map, its variance, and each method's mean.
   static Table example_table(
@@ -605,11 +556,6 @@ harness::MemoryEstimate synthetic_trial_memory(const Options& o) {
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,
                                               const harness::RunEnv& env) {
-  if (env.external && o.source == Source::kSynthetic && o.mode == Mode::kExploration)
-    p.fail("mode",
-           "outside methods (tabletop export / score) cannot be scored in exploration mode "
-           "(its method chooses the next view from the previous ones; see "
-           "docs/external-methods.md)");
   if (o.source == Source::kRecorded)
     return std::make_unique<RecordedPlan>(o, env, load_recorded(o, p, env));
   if (o.mode == Mode::kExploration) return make_exploration_plan(o, env);
