@@ -17,8 +17,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 cd "$root"
 
 data="${TABLETOP_DATA:-../shared/data}"  # tabletop's default data root, from the checkout
-# study  config  method-name  script  [--set key=value ...]: ci.yaml, and two recorded configs
-# at a small scale (skipped without the recorded data)
+# study  config  method-name  script  [--set key=value ...]: ci.yaml (height-maps also in
+# exploration mode), and two recorded configs at a small scale (skipped without the recorded
+# data)
 while read -r study name method script sets; do
   config="experiments/$study/$name.yaml"
   if [ "$name" != ci ] && [ ! -d "$data/mosd" ]; then
@@ -26,7 +27,7 @@ while read -r study name method script sets; do
     continue
   fi
   read -ra set_args <<<"$sets"
-  work="$scratch/$study-$name"
+  work="$scratch/$study-$name-$method"
   if [ "$study" = haptic-exploration ]; then  # its methods act: an agent, asked by each trial
     "$tabletop" score "$config" --agent "/usr/bin/python3 $here/$script" --method "$method" \
       --out "$scratch/results" -q --jobs 2 "${set_args[@]}"
@@ -50,6 +51,7 @@ done <<'METHODS'
 example ci pchip example.py
 occupancy-kernels ci knn occupancy-kernels.py
 height-maps ci griddata height-maps.py
+height-maps ci griddata_exploration height-maps.py --set mode=exploration --set gp.methods=[sod_confidence,nearest,trivial] --set exploration.budget=40 --set exploration.every=20
 shape-completion ci hull shape-completion.py
 icp-recognition ci numpy_icp icp-recognition.py
 shape-context ci mask_logistic shape-context.py
