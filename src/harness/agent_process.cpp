@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -76,13 +77,32 @@ void AgentProcess::fail(const std::string& what) const {
 
 void AgentProcess::tell(const std::string& line) {
   const std::string data = line + "\n";
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(timeout_s_));
   std::size_t sent = 0;
   while (sent < data.size()) {
-    const ssize_t n = send(fd_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
+    check_interrupt();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0)
+      fail("has not read its input for " + seconds_text() + " s (--agent-timeout)");
+    pollfd p{fd_, POLLOUT, 0};
+    const int r = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 200)));
+    if (r < 0 && errno != EINTR)
+      fail("cannot wait for its input: " + std::string(std::strerror(errno)));
+    if (r <= 0) continue;
+    const ssize_t n =
+        send(fd_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
     if (n < 0) fail("stopped reading its input (" + std::string(std::strerror(errno)) + ")");
     sent += static_cast<std::size_t>(n);
   }
+}
+
+std::string AgentProcess::seconds_text() const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", timeout_s_);
+  return buf;
 }
 
 std::string AgentProcess::ask(const std::string& line, const std::string& what) {
@@ -106,7 +126,7 @@ std::string AgentProcess::ask(const std::string& line, const std::string& what) 
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (left.count() <= 0)
-      fail("no answer to " + what + " within " + std::to_string(timeout_s_) +
+      fail("no answer to " + what + " within " + seconds_text() +
            " s (--agent-timeout; an agent must flush each answer line)");
     pollfd p{fd_, POLLIN, 0};
     const int r = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 200)));

@@ -951,6 +951,27 @@ TEST_F(HapticAgent, APlanThatLeavesTheGridJumpsOrIsNotJsonFailsItsTrialWithTheRe
     }
     EXPECT_EQ(failed, 4) << c.answer;  // 2 scenes x (og, gp/SE)
   }
+  // An agent that does not answer in time fails its trials.
+  fs::remove_all(root_ / "results");
+  const std::string silent =
+      "while read -r l; do case \"$l\" in *'\"type\":\"hello\"'*) echo "
+      "'{\"protocol\":\"tabletop-agent-1\",\"ready\":true}';; *'\"type\":\"plan\"'*) "
+      "sleep 3;; esac; done";
+  ASSERT_EQ(tabletop({"score", config_of("haptic-exploration").string(), "--agent", silent,
+                      "--method", "slow", "--agent-timeout", "0.5", "--out",
+                      (root_ / "results").string(), "-q", "--set", "scenes=1"})
+                .status,
+            0);
+  const Table slow = trials("ci-slow");
+  int timed_out = 0;
+  for (std::size_t row = 0; row < slow.size(); ++row) {
+    if (slow.text(row, "strategy") != "slow") continue;
+    EXPECT_EQ(slow.text(row, "error"),
+              "agent: no answer to plan 0 (step 0) within 0.5 s (--agent-timeout; an agent must "
+              "flush each answer line)");
+    ++timed_out;
+  }
+  EXPECT_EQ(timed_out, 2);  // 1 scene x (og, gp/SE)
   // An empty plan with a plain word ends the episode with that word as its stop.
   fs::remove_all(root_ / "results");
   ASSERT_EQ(score_agent(sh_agent("{\"path\":[],\"stop\":\"done\"}"), "idle").status, 0);

@@ -1,7 +1,5 @@
 #include "haptic_exploration/episode.hpp"
 
-#include "haptic_exploration/agent.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "haptic_exploration/agent.hpp"
+#include "tabletop/core/error.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/explore/haptic_sensor.hpp"
 #include "tabletop/explore/incremental_gpc.hpp"
@@ -285,7 +285,12 @@ Episode explore_scene(const EpisodeSetup& s) {
   for (int step = (ep.steps / o.eval.every + 1) * o.eval.every; step <= o.budget;
        step += o.eval.every)
     score(step);
-  if (agent) agent->tell(nlohmann::json{{"type", "end"}, {"steps", ep.steps}}.dump());
+  if (agent) {
+    try {  // a courtesy: an agent that has stopped reading by now has done no wrong
+      agent->tell(nlohmann::json{{"type", "end"}, {"steps", ep.steps}}.dump());
+    } catch (const DataError&) {
+    }
+  }
   return ep;
 }
 

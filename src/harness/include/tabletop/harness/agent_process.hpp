@@ -21,7 +21,7 @@ class AgentProcess {
   AgentProcess& operator=(const AgentProcess&) = delete;
 
   /// Sends one line (without its newline). DataError "agent: ..." when the agent has stopped
-  /// reading.
+  /// reading, or has not read for the timeout.
   void tell(const std::string& line);
   /// Sends one line and returns the agent's next line (without its newline). DataError "agent:
   /// ..." naming `what` (e.g. "plan 3") when it exits, closes its output or does not answer
@@ -31,6 +31,7 @@ class AgentProcess {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  std::string seconds_text() const;  // the timeout, as written
   std::string command_;
   double timeout_s_;
   int fd_ = -1;
