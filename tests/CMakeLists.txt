@@ -72,9 +72,10 @@ add_test(NAME Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults
 set_tests_properties(Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults PROPERTIES
                      LABELS app TIMEOUT 1200 SKIP_RETURN_CODE 77)
 
-# The outside methods of examples/external/ (Python: SciPy PCHIP, scikit-learn k-NN) end to end
-# at ci.yaml scale: tabletop export, the method, tabletop score.
+# The outside methods of examples/external/ (Python: one per study, and two on recorded clouds)
+# end to end at ci.yaml scale: tabletop export, the method, tabletop score (an agent for
+# haptic-exploration). 7 min wall beside other runs on 2 cores (3 min CPU).
 add_test(NAME Examples.OutsideMethodsExportPredictAndScore
          COMMAND bash ${CMAKE_SOURCE_DIR}/examples/external/run.sh ${CMAKE_BINARY_DIR}/tabletop
                  ${CMAKE_BINARY_DIR}/examples_external)
-set_tests_properties(Examples.OutsideMethodsExportPredictAndScore PROPERTIES LABELS app TIMEOUT 600)
+set_tests_properties(Examples.OutsideMethodsExportPredictAndScore PROPERTIES LABELS app TIMEOUT 1200)
