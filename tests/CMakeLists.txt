@@ -74,7 +74,7 @@ set_tests_properties(Slurm.ShardedRunsOnARealClusterMergeToTheUnshardedResults P
 
 # The outside methods of examples/external/ (Python: one per study, and two on recorded clouds)
 # end to end at ci.yaml scale: tabletop export, the method, tabletop score (an agent for
-# haptic-exploration). 7 min wall beside other runs on 2 cores (3 min CPU).
+# haptic-exploration). 169 s alone on 2 cores; 7 min beside other runs.
 add_test(NAME Examples.OutsideMethodsExportPredictAndScore
          COMMAND bash ${CMAKE_SOURCE_DIR}/examples/external/run.sh ${CMAKE_BINARY_DIR}/tabletop
                  ${CMAKE_BINARY_DIR}/examples_external)
