@@ -53,9 +53,7 @@ AgentPlan ask_plan(harness::AgentProcess& agent, const PlanState& st) {
   const std::string what =
       "plan " + std::to_string(st.plan) + " (step " + std::to_string(st.step) + ")";
   const std::string answer = agent.ask(request.dump(), what);
-  const auto bad = [&](const std::string& why) {
-    throw DataError("agent: " + what + ": " + why);
-  };
+  const auto bad = [&](const std::string& why) { throw DataError("agent: " + what + ": " + why); };
   Json a;
   try {
     a = Json::parse(answer);
@@ -96,7 +94,7 @@ AgentPlan ask_plan(harness::AgentProcess& agent, const PlanState& st) {
 
 void serve_builtin(const explore::RoadmapParams& roadmap, const Strategy& strategy,
                    std::istream& in, std::ostream& out) {
-  Rng rng(0);
+  Rng rng(0);  // deliberate-seed: a placeholder, replaced by each episode message's seed
   int cols = 0, rows = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
