@@ -290,10 +290,14 @@ TEST_F(External, HeightMapsExplorationCheckpointsExportAndScoreExactly) {
     const fs::path map = root_ / "b" / "units" / id / "map.csv";
     const std::string trial = id.substr(0, id.rfind("+step="));
     const std::string step = id.substr(id.rfind('=') + 1);
-    if (step == "0") EXPECT_EQ(slurp(map), slurp(prediction / "units" / trial / "map.csv")) << id;
+    if (step == "0") {
+      EXPECT_EQ(slurp(map), slurp(prediction / "units" / trial / "map.csv")) << id;
+    }
     double known = 0;
     for (double k : numbers_of(read_plain_csv(map), "known")) known += k;
-    if (step != "0") EXPECT_GE(known, known_before[trial]) << id;
+    if (step != "0") {
+      EXPECT_GE(known, known_before[trial]) << id;
+    }
     known_before[trial] = known;
   }
 }
@@ -861,12 +865,12 @@ class HapticAgent : public External {
     return shell_quote(TABLETOP_BINARY) + " agent " +
            shell_quote(config_of("haptic-exploration").string()) + " --method " + strategy;
   }
-  // An agent in sh: the right hello, then `answer` to every plan.
-  static std::string sh_agent(const std::string& answer) {
+  // An agent in sh: the right hello, then `answer` to every plan (or, with `reply`, that shell
+  // command instead of printing it).
+  static std::string sh_agent(const std::string& answer, const std::string& reply = "") {
     return "while read -r l; do case \"$l\" in *'\"type\":\"hello\"'*) echo "
-           "'{\"protocol\":\"tabletop-agent-1\",\"ready\":true}';; *'\"type\":\"plan\"'*) "
-           "echo '" +
-           answer + "';; esac; done";
+           "'{\"protocol\":\"tabletop-agent-1\",\"ready\":true}';; *'\"type\":\"plan\"'*) " +
+           (reply.empty() ? "echo '" + answer + "'" : reply) + ";; esac; done";
   }
 };
 
@@ -953,10 +957,7 @@ TEST_F(HapticAgent, APlanThatLeavesTheGridJumpsOrIsNotJsonFailsItsTrialWithTheRe
   }
   // An agent that does not answer in time fails its trials.
   fs::remove_all(root_ / "results");
-  const std::string silent =
-      "while read -r l; do case \"$l\" in *'\"type\":\"hello\"'*) echo "
-      "'{\"protocol\":\"tabletop-agent-1\",\"ready\":true}';; *'\"type\":\"plan\"'*) "
-      "sleep 3;; esac; done";
+  const std::string silent = sh_agent("", "sleep 3");
   ASSERT_EQ(tabletop({"score", config_of("haptic-exploration").string(), "--agent", silent,
                       "--method", "slow", "--agent-timeout", "0.5", "--out",
                       (root_ / "results").string(), "-q", "--set", "scenes=1"})

@@ -320,17 +320,8 @@ class ExplorationPlan final : public harness::GridPlan {
     const Explored& e = explored(u / checkpoints());
     const std::size_t k = u % checkpoints();
     if (k >= e.ex.maps.size()) return {};  // the exploration stopped before this step
-    const MethodOutcome mo = method_at(e.f, e.ex.maps[k], step_of(k), method);
-    const std::size_t n = e.f.truth.size();
-    std::size_t finite = 0;
-    for (double v : mo.prediction.mean) finite += std::isfinite(v);
-    if (mo.prediction.mean.size() != n || finite != n)
-      throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
-                      harness::unit_id(unit_key(u)) + " (" + mo.status +
-                      "); an outside method must");
-    return prediction_files(mo.prediction.mean, mo.noisy_variance.size() == n
-                                                    ? mo.noisy_variance
-                                                    : std::vector<double>{});
+    return every_cell_prediction_files(method_at(e.f, e.ex.maps[k], step_of(k), method),
+                                       e.f.truth.size(), method, harness::unit_id(unit_key(u)));
   }
   std::vector<std::string> check_predictions(std::size_t u,
                                              const std::filesystem::path& dir) const override {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tabletop/core/error.hpp"
 #include "tabletop/harness/external_files.hpp"
 
 namespace tabletop::studies::height_maps {
@@ -42,6 +43,18 @@ harness::UnitFiles prediction_files(const std::vector<double>& mean,
                                     const std::vector<double>& variance) {
   if (variance.empty()) return {{"prediction.csv", harness::csv_columns({"height_m"}, {mean})}};
   return {{"prediction.csv", harness::csv_columns({"height_m", "variance_m2"}, {mean, variance})}};
+}
+
+harness::UnitFiles every_cell_prediction_files(const MethodOutcome& mo, std::size_t n,
+                                               const std::string& method, const std::string& unit) {
+  std::size_t finite = 0;
+  for (double v : mo.prediction.mean) finite += std::isfinite(v);
+  if (mo.prediction.mean.size() != n || finite != n)
+    throw DataError("--predictions-of " + method + ": it does not predict every cell of " + unit +
+                    " (" + mo.status + "); an outside method must");
+  return prediction_files(mo.prediction.mean, mo.noisy_variance.size() == n
+                                                  ? mo.noisy_variance
+                                                  : std::vector<double>{});
 }
 
 MethodOutcome outside_outcome(const std::filesystem::path& dir, std::size_t n) {

@@ -3,6 +3,7 @@
 // docs/external-methods.md#height-maps): what a method may see of a fused map, and its
 // prediction of every cell, shared by the synthetic, recorded and exploration plans.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "height_maps/fused_map.hpp"
@@ -22,6 +23,11 @@ std::vector<std::vector<double>> read_prediction(const std::filesystem::path& di
 /// A built-in method's prediction.csv: its mean, and its predictive variance when not empty.
 harness::UnitFiles prediction_files(const std::vector<double>& mean,
                                     const std::vector<double>& variance);
+
+/// A built-in method's prediction.csv of every one of `n` cells of `unit`, as `export
+/// --predictions-of` writes it; DataError unless it predicts every cell (an outside method must).
+harness::UnitFiles every_cell_prediction_files(const MethodOutcome& mo, std::size_t n,
+                                               const std::string& method, const std::string& unit);
 
 /// The outside method's prediction in `dir` as a method's outcome (its time is its own: NaN).
 MethodOutcome outside_outcome(const std::filesystem::path& dir, std::size_t n);

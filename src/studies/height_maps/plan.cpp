@@ -136,14 +136,8 @@ class SyntheticPlan final : public harness::GridPlan {
     const TrialData d = data(i);
     Subsets subsets(o_, d, seed_, s, static_cast<int>(o_.resolutions[r]));
     Problem problem = subsets.problem(o_, d);
-    const MethodOutcome mo = run_method(method, problem);
-    const std::size_t n = d.m.mean.size();
-    if (mo.prediction.mean.size() != n || finite_count(mo.prediction.mean) != n)
-      throw DataError("--predictions-of " + method + ": it does not predict every cell of " +
-                      trial_unit(i) + " (" + mo.status + "); an outside method must");
-    return prediction_files(mo.prediction.mean, mo.noisy_variance.size() == n
-                                                    ? mo.noisy_variance
-                                                    : std::vector<double>{});
+    return every_cell_prediction_files(run_method(method, problem), d.m.mean.size(), method,
+                                       trial_unit(i));
   }
   std::vector<std::string> check_predictions(std::size_t i,
                                              const std::filesystem::path& dir) const override {
