@@ -114,6 +114,9 @@ tabletop_module(io DEPS tabletop::core PRIVATE_DEPS ${PCL_LIBRARIES} assimp::ass
 target_include_directories(tabletop_io PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 find_library(SVM_LIBRARY NAMES svm REQUIRED)
 tabletop_module(learn DEPS tabletop::core PRIVATE_DEPS ${SVM_LIBRARY})
+# The SVM's fast prediction computes libsvm's kernel values bit for bit: no fused multiply-add
+# where libsvm (built for baseline x86-64) has none, even when the build adds -march flags.
+target_compile_options(tabletop_learn PRIVATE -ffp-contract=off)
 tabletop_module(segment DEPS tabletop::core tabletop::learn PRIVATE_DEPS ${PCL_LIBRARIES} ${OpenCV_LIBS} Boost::boost)
 target_include_directories(tabletop_segment PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 tabletop_module(shape DEPS tabletop::core PRIVATE_DEPS CGAL::CGAL ${PCL_LIBRARIES})

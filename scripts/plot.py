@@ -80,7 +80,8 @@ Kinds (keys required unless marked optional):
     [cols x rows values, null = not scored], "top": [[x, y], ...]}}; optional
     "truth": [[x, y], ...]}}}``), ``title``.  One row per image, one column per
     model: the image, the probabilities as a translucent colour map, the best
-    points as crosses, the labelled grasp points ("truth") as green dots.
+    points as crosses, the labelled grasp points ("truth") as orange dots. One axes per
+    image, its panels composited into one picture.
 ``curves``: ``table``, ``x``, ``y``, ``series``, ``title``, ``xlabel``,
     ``ylabel``; optional ``low`` and ``high`` (columns of a band drawn around
     each line), ``facet`` (one panel per value, side by side, shared axes),
@@ -944,10 +945,60 @@ def read_ppm(path):
     return np.frombuffer(pixels, dtype=np.uint8).reshape(height, width, 3)
 
 
+def grasp_map_row(picture, entry, models, path, name):
+    """One image's row of panels as a single RGB array (one panel per model, side by side,
+    GAP white pixels apart): the photograph cropped to the scored patches and 3 patches more,
+    each model's patch probabilities blended over it as the viridis colour at alpha 0.55 (what
+    a translucent image over the photograph draws). Also the crop's origin, its size, and the
+    pixel scale of a patch."""
+    import numpy as np
+    try:
+        cols, rows, patch = entry["cols"], entry["rows"], entry["patch_px"]
+    except (KeyError, TypeError):
+        raise SpecError(path, f"image '{name}': missing image, cols, rows or "
+                        "patch_px") from None
+    scale = picture.shape[1] * 1.0 / (cols * patch)
+    scored = np.zeros((rows, cols), dtype=bool)
+    for m in entry["models"].values():
+        scored |= np.array([v is not None for v in m["p"]]).reshape(rows, cols)
+    if scored.any():
+        r_idx, c_idx = np.nonzero(scored)
+        r0, r1 = max(0, r_idx.min() - 3), min(rows, r_idx.max() + 4)
+        c0, c1 = max(0, c_idx.min() - 3), min(cols, c_idx.max() + 4)
+    else:
+        r0, r1, c0, c1 = 0, rows, 0, cols
+    px = patch * scale
+    y0, y1 = int(r0 * px), min(picture.shape[0], int(r1 * px))
+    x0, x1 = int(c0 * px), min(picture.shape[1], int(c1 * px))
+    crop = picture[y0:y1, x0:x1].astype(float) / 255.0
+    # The patch under each pixel of the crop.
+    pr = np.minimum((np.arange(y0, y1) / px).astype(int), rows - 1)
+    pc = np.minimum((np.arange(x0, x1) / px).astype(int), cols - 1)
+    h, w = crop.shape[:2]
+    out = np.ones((h, len(models) * (w + GRASP_MAP_GAP) - GRASP_MAP_GAP, 3))
+    viridis = matplotlib.colormaps["viridis"]
+    for j, model in enumerate(models):
+        panel = crop.copy()
+        m = entry["models"].get(model)
+        if m is not None:
+            grid = np.array([np.nan if v is None else v for v in m["p"]],
+                            dtype=float).reshape(rows, cols)[np.ix_(pr, pc)]
+            known = np.isfinite(grid)
+            colour = viridis(np.clip(np.where(known, grid, 0.0), 0.0, 1.0))[..., :3]
+            panel[known] = 0.55 * colour[known] + 0.45 * panel[known]
+        left = j * (w + GRASP_MAP_GAP)
+        out[:, left:left + w] = panel
+    return (out * 255 + 0.5).astype(np.uint8), (x0, y0), (w, h), scale
+
+
+GRASP_MAP_GAP = 6  # white pixels between two models' panels
+
+
 def draw_grasp_maps(run, spec):
     """Rows: images; columns: models. Each panel: the image, the model's
-    patch probabilities as a translucent colour map, its best points."""
-    import numpy as np
+    patch probabilities as a translucent colour map, its best points. One
+    axes per row, its panels composited into one image: drawing cost grows
+    with the images, not with images x models."""
     path = os.path.join(run.run_dir, spec["maps"])
     try:
         with open(path, encoding="utf-8") as stream:
@@ -960,66 +1011,58 @@ def draw_grasp_maps(run, spec):
         raise SpecError(path, "no images")
     names = list(images)
     models = list(images[names[0]].get("models", {}))
-    overlay, legend_ax = None, None
     fig = Figure(figsize=(2.6 * max(1, len(models)), 2.1 * len(names)),
                  layout="constrained")
+    axes = []
     for i, name in enumerate(names):
         entry = images[name]
         try:
             picture = read_ppm(os.path.join(run.run_dir, entry["image"]))
-            cols, rows, patch = entry["cols"], entry["rows"], entry["patch_px"]
         except (KeyError, TypeError):
             raise SpecError(path, f"image '{name}': missing image, cols, rows or "
                             "patch_px") from None
-        scale = picture.shape[1] * 1.0 / (cols * patch)
-        # Crop every panel of the row to the scored patches (the object) and 3 patches more.
-        scored = np.zeros((rows, cols), dtype=bool)
-        for m in entry["models"].values():
-            scored |= np.array([v is not None for v in m["p"]]).reshape(rows, cols)
-        if scored.any():
-            r_idx, c_idx = np.nonzero(scored)
-            r0, r1 = max(0, r_idx.min() - 3), min(rows, r_idx.max() + 4)
-            c0, c1 = max(0, c_idx.min() - 3), min(cols, c_idx.max() + 4)
-        else:
-            r0, r1, c0, c1 = 0, rows, 0, cols
-        px = patch * scale
-        y0, y1 = int(r0 * px), min(picture.shape[0], int(r1 * px))
-        x0, x1 = int(c0 * px), min(picture.shape[1], int(c1 * px))
-        crop = picture[y0:y1, x0:x1]
+        row, (x0, y0), (w, h), scale = grasp_map_row(picture, entry, models, path, name)
+        ax = fig.add_subplot(len(names), 1, i + 1)
+        axes.append(ax)
+        ax.imshow(row, interpolation="nearest")
         for j, model in enumerate(models):
-            ax = fig.add_subplot(len(names), len(models), i * len(models) + j + 1)
-            ax.imshow(crop, extent=(x0, x0 + crop.shape[1], y0 + crop.shape[0], y0))
             m = entry["models"].get(model)
-            if m is not None:
-                grid = np.array([np.nan if v is None else v for v in m["p"]],
-                                dtype=float).reshape(rows, cols)[r0:r1, c0:c1]
-                overlay = ax.imshow(np.ma.masked_invalid(grid), cmap="viridis", vmin=0,
-                                    vmax=1, alpha=0.55, interpolation="nearest",
-                                    extent=(c0 * px, c1 * px, r1 * px, r0 * px))
-                truth = entry.get("truth", [])
-                if truth:
-                    ax.scatter([t[0] * scale for t in truth], [t[1] * scale for t in truth],
-                               marker="o", s=12, color="#ff7f0e", edgecolors="black",
-                               linewidths=0.4, label="labelled grasp point")
-                top = m.get("top", [])
-                if top:
-                    ax.scatter([t[0] * scale for t in top], [t[1] * scale for t in top],
-                               marker="x", s=22, color="white", linewidths=1.4,
-                               label="model's best points")
-            ax.set_xlim(x0, x0 + crop.shape[1])
-            ax.set_ylim(y0 + crop.shape[0], y0)
+            if m is None:
+                continue
+            left = j * (w + GRASP_MAP_GAP) - x0
+            truth = entry.get("truth", [])
+            if truth:
+                ax.scatter([t[0] * scale + left for t in truth],
+                           [t[1] * scale - y0 for t in truth],
+                           marker="o", s=12, color="#ff7f0e", edgecolors="black",
+                           linewidths=0.4, label=None if j else "labelled grasp point")
+            top = m.get("top", [])
+            if top:
+                ax.scatter([t[0] * scale + left for t in top], [t[1] * scale - y0 for t in top],
+                           marker="x", s=22, color="white", linewidths=1.4,
+                           label=None if j else "model's best points")
+        ax.set_frame_on(False)
+        for j in range(len(models)):  # a frame around each panel
+            ax.add_patch(matplotlib.patches.Rectangle(
+                (j * (w + GRASP_MAP_GAP) - 0.5, -0.5), w, h, fill=False, linewidth=0.8,
+                edgecolor="black"))
+        ax.set_xlim(-0.5, row.shape[1] - 0.5)
+        ax.set_ylim(row.shape[0] - 0.5, -0.5)
+        ax.set_yticks([])
+        if i == 0:
+            ax.xaxis.tick_top()
+            ax.set_xticks([j * (w + GRASP_MAP_GAP) + w / 2 for j in range(len(models))],
+                          models, fontsize="small")
+            ax.tick_params(axis="x", length=0)
+        else:
             ax.set_xticks([])
-            ax.set_yticks([])
-            if i == 0:
-                ax.set_title(model, fontsize="small")
-            if j == 0:
-                ax.set_ylabel(entry.get("class", name), fontsize="small")
-            if i == 0 and j == 0:
-                legend_ax = ax
-    if overlay is not None:
-        fig.colorbar(overlay, ax=fig.axes, shrink=0.5, label="P(grasp point) per patch")
-    if legend_ax is not None and legend_ax.get_legend_handles_labels()[0]:
-        legend_ax.legend(loc="upper left", fontsize="x-small", facecolor="0.85", framealpha=0.9)
+        ax.set_ylabel(entry.get("class", name), fontsize="small")
+        if i == 0 and ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="upper left", fontsize="x-small", facecolor="0.85", framealpha=0.9)
+    if any(m is not None for e in images.values() for m in e.get("models", {}).values()):
+        mappable = matplotlib.cm.ScalarMappable(matplotlib.colors.Normalize(0, 1), "viridis")
+        fig.colorbar(mappable, ax=axes, shrink=0.5, alpha=0.55,
+                     label="P(grasp point) per patch")
     fig.suptitle(spec["title"])
     return fig
 

@@ -3,8 +3,10 @@
 #include <libsvm/svm.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -141,10 +143,101 @@ struct SvmModel::Impl {
   double sign = 1;    // +1 when libsvm's first label is 1
   int one_index = 0;  // position of label 1 in libsvm's probability output
   bool probability = false;
+  // The fast path of prediction. libsvm evaluates k(x, sv) one support vector at a time over
+  // its sparse nodes; here the support vectors are dense, packed in panels of kPanel (panel p
+  // holds feature k of its support vectors at p * kPanel * d + k * kPanel + b, the last panel
+  // padded with zeros), and the kernel row of x is computed a panel at a time with libsvm's
+  // arithmetic: the squared differences (x_k - sv_k)^2 summed in feature order, then
+  // exp(-gamma * sum). That row is then handed to `twin`, a shallow copy of the model with
+  // libsvm's precomputed kernel whose support vector j is the serial number j + 1, so that
+  // libsvm's own code forms the decision value (coefficients, rho) and Platt's probability from
+  // it: the same doubles as svm_predict_*.
+  static constexpr Eigen::Index kPanel = 32;
+  std::vector<double> packed;
+  Eigen::Index svs = 0, features = 0;
+  double gamma = 0;
+  std::vector<svm_node> serial;  // support vector j: {0, j + 1}, {-1, 0}
+  std::vector<svm_node*> serial_sv;
+  svm_model twin{};
+  void prepare_fast_path(Eigen::Index features);
+  std::vector<svm_node> kernel_query(const Eigen::VectorXd& x) const;
   ~Impl() {
     if (model) svm_free_and_destroy_model(&model);
   }
 };
+
+// The fast path's matrices and twin model of a trained model.
+void SvmModel::Impl::prepare_fast_path(Eigen::Index features) {
+  Impl& m = *this;
+  const int l = m.model->l;
+  m.gamma = m.model->param.gamma;
+  m.svs = l, m.features = features;
+  const Eigen::Index panels = (l + kPanel - 1) / kPanel;
+  m.packed.assign(static_cast<std::size_t>(panels * kPanel * features), 0.0);
+  for (int j = 0; j < l; ++j)
+    for (const svm_node* n = m.model->SV[j]; n->index != -1; ++n)  // every index 1..d is there
+      m.packed[static_cast<std::size_t>((j / kPanel) * kPanel * features + (n->index - 1) * kPanel +
+                                        j % kPanel)] = n->value;
+  m.serial.resize(2 * static_cast<std::size_t>(l));
+  m.serial_sv.resize(static_cast<std::size_t>(l));
+  for (int j = 0; j < l; ++j) {
+    m.serial[2 * static_cast<std::size_t>(j)] = {0, static_cast<double>(j + 1)};
+    m.serial[2 * static_cast<std::size_t>(j) + 1] = {-1, 0.0};
+    m.serial_sv[static_cast<std::size_t>(j)] = &m.serial[2 * static_cast<std::size_t>(j)];
+  }
+  m.twin = *m.model;
+  m.twin.param.kernel_type = PRECOMPUTED;
+  m.twin.SV = m.serial_sv.data();
+}
+
+namespace {
+
+// The squared distances from x to the kPanel support vectors of one packed panel, each summed
+// in feature order as libsvm's Kernel::k_function sums it (the same operations in the same
+// order, no fused multiply-add: this library is compiled with -ffp-contract=off), so that the
+// vector width does not change a bit. Four lanes per vector, eight vectors of running sums:
+// enough independent additions per feature to hide their latency. Cloned for AVX2 where the
+// CPU has it (the default clone does the same in pairs of SSE2 registers).
+using Lanes = double __attribute__((vector_size(32)));
+__attribute__((target_clones("avx2", "default"))) void panel_distances(const double* panel,
+                                                                       const double* x,
+                                                                       Eigen::Index d,
+                                                                       double* out) {
+  constexpr int kVectors = 8;
+  Lanes sum[kVectors] = {};
+  for (Eigen::Index k = 0; k < d; ++k) {
+    const double* s = panel + k * kVectors * 4;
+    for (int b = 0; b < kVectors; ++b) {
+      Lanes v;
+      std::memcpy(&v, s + 4 * b, sizeof v);
+      const Lanes t = x[k] - v;
+      sum[b] += t * t;
+    }
+  }
+  std::memcpy(out, sum, sizeof sum);
+}
+
+}  // namespace
+
+// libsvm's query of the twin model for x: node j + 1 holds k(x, sv_j) as libsvm's
+// Kernel::k_function computes the RBF kernel, bit for bit.
+std::vector<svm_node> SvmModel::Impl::kernel_query(const Eigen::VectorXd& x) const {
+  if (x.size() != features)
+    throw std::invalid_argument("SvmModel: " + std::to_string(x.size()) +
+                                " features; the model was trained on " + std::to_string(features));
+  static_assert(kPanel == 32, "panel_distances works on panels of 8 x 4 lanes");
+  std::vector<svm_node> q(static_cast<std::size_t>(svs) + 2);
+  q.front() = {0, 0.0};
+  q.back() = {-1, 0.0};
+  double sum[kPanel];
+  for (Eigen::Index j0 = 0; j0 < svs; j0 += kPanel) {
+    panel_distances(packed.data() + j0 * features, x.data(), features, sum);
+    for (Eigen::Index b = 0; b < std::min(kPanel, svs - j0); ++b)
+      q[static_cast<std::size_t>(j0 + b) + 1] = {static_cast<int>(j0 + b) + 1,
+                                                 std::exp(-gamma * sum[b])};
+  }
+  return q;
+}
 
 SvmModel::SvmModel() = default;
 SvmModel::~SvmModel() = default;
@@ -153,14 +246,37 @@ SvmModel& SvmModel::operator=(SvmModel&&) noexcept = default;
 
 double SvmModel::decision(const Eigen::VectorXd& x) const {
   if (!impl_) throw std::logic_error("SvmModel::decision on an untrained model");
+  const auto q = impl_->kernel_query(x);
+  double dec = 0;
+  svm_predict_values(&impl_->twin, q.data(), &dec);
+  return impl_->sign * dec;
+}
+
+double SvmModel::probability(const Eigen::VectorXd& x) const {
+  if (!impl_) throw std::logic_error("SvmModel::probability on an untrained model");
+  if (!impl_->probability) return NAN;
+  const auto q = impl_->kernel_query(x);
+  double p[2] = {0, 0};
+  svm_predict_probability(&impl_->twin, q.data(), p);
+  return p[impl_->one_index];
+}
+
+Eigen::VectorXd SvmModel::probabilities(const Eigen::MatrixXd& x) const {
+  Eigen::VectorXd p(x.rows());
+  for (Eigen::Index i = 0; i < x.rows(); ++i) p(i) = probability(x.row(i).transpose());
+  return p;
+}
+
+double SvmModel::libsvm_decision(const Eigen::VectorXd& x) const {
+  if (!impl_) throw std::logic_error("SvmModel::libsvm_decision on an untrained model");
   const auto v = nodes(x);
   double dec = 0;
   svm_predict_values(impl_->model, v.data(), &dec);
   return impl_->sign * dec;
 }
 
-double SvmModel::probability(const Eigen::VectorXd& x) const {
-  if (!impl_) throw std::logic_error("SvmModel::probability on an untrained model");
+double SvmModel::libsvm_probability(const Eigen::VectorXd& x) const {
+  if (!impl_) throw std::logic_error("SvmModel::libsvm_probability on an untrained model");
   if (!impl_->probability) return NAN;
   const auto v = nodes(x);
   double p[2] = {0, 0};
@@ -190,6 +306,7 @@ SvmModel train_svm(const Eigen::MatrixXd& x, const std::vector<int>& labels,
   impl->sign = order[0] == 1 ? 1.0 : -1.0;
   impl->one_index = order[0] == 1 ? 0 : 1;
   impl->probability = params.probability;
+  impl->prepare_fast_path(x.cols());
   SvmModel m;
   m.impl_ = std::move(impl);
   return m;

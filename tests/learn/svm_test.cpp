@@ -100,6 +100,55 @@ TEST(Svm, GridSearchWithThePrecomputedKernelEqualsLibsvmsOwnRbf) {
   EXPECT_EQ(own.gamma, pre.gamma);
 }
 
+// The fast prediction (the kernel row over every support vector at once, handed to libsvm's
+// precomputed-kernel twin of the model) gives libsvm's own doubles: decision values and Platt
+// probabilities are bit for bit those of svm_predict_values and svm_predict_probability on the
+// model itself. 37 features and a few hundred support vectors, so that the panels of 32 support
+// vectors end in a padded one; test points near the data and far from it (kernel values that
+// underflow).
+TEST(Svm, FastPredictionIsLibsvmsOwnBitForBit) {
+  constexpr int d = 37;
+  Rng rng(21);
+  auto draw = [&](int n, double spread, Eigen::MatrixXd* x, std::vector<int>* y) {
+    x->resize(n, d);
+    y->clear();
+    for (int i = 0; i < n; ++i) {
+      const int l = i % 3 == 0;
+      for (int k = 0; k < d; ++k) (*x)(i, k) = rng.normal(l ? 0.4 : 0.0, spread);
+      y->push_back(l);
+    }
+  };
+  Eigen::MatrixXd x, xt, far;
+  std::vector<int> y, yt, unused;
+  draw(300, 1.0, &x, &y);
+  draw(200, 1.0, &xt, &yt);
+  draw(20, 30.0, &far, &unused);
+  for (const bool probability : {true, false}) {
+    const SvmModel m =
+        train_svm(x, y, {.c = 4, .gamma = 0.02, .probability = probability, .seed = 5});
+    ASSERT_GT(m.support_vectors(), 130);
+    ASSERT_NE(m.support_vectors() % 32, 0);
+    std::set<double> distinct;
+    for (const Eigen::MatrixXd* set : {&xt, &far}) {
+      const Eigen::VectorXd batch = m.probabilities(*set);
+      for (Eigen::Index i = 0; i < set->rows(); ++i) {
+        const Eigen::VectorXd v = set->row(i).transpose();
+        EXPECT_EQ(m.decision(v), m.libsvm_decision(v)) << i;
+        distinct.insert(m.decision(v));
+        if (!probability) {
+          EXPECT_TRUE(std::isnan(m.probability(v)));
+          continue;
+        }
+        EXPECT_EQ(m.probability(v), m.libsvm_probability(v)) << i;
+        EXPECT_EQ(batch(i), m.probability(v)) << i;
+      }
+    }
+    EXPECT_GT(distinct.size(), 200u);  // real, varied decision values
+  }
+  const SvmModel m = train_svm(x, y, {.c = 4, .gamma = 0.02, .seed = 5});
+  EXPECT_THROW(m.probability(Eigen::VectorXd::Zero(d - 1)), std::invalid_argument);
+}
+
 TEST(Svm, RejectsBadInput) {
   Eigen::MatrixXd x(3, 1);
   x << 0, 1, 2;

@@ -34,6 +34,13 @@ class SvmModel {
   double decision(const Eigen::VectorXd& x) const;
   /// Platt probability of class 1 (requires SvmParams::probability); NaN otherwise.
   double probability(const Eigen::VectorXd& x) const;
+  /// probability() of every row of x.
+  Eigen::VectorXd probabilities(const Eigen::MatrixXd& x) const;
+  /// decision() and probability() through libsvm's own per-support-vector kernel evaluation
+  /// (svm_predict_values / svm_predict_probability on the model itself): the reference the fast
+  /// path above is tested against, bit for bit. Several times slower.
+  double libsvm_decision(const Eigen::VectorXd& x) const;
+  double libsvm_probability(const Eigen::VectorXd& x) const;
   /// Slope A of Platt's sigmoid p = 1 / (1 + exp(A * decision + B)) on libsvm's own decision
   /// value (probA); negative when the probability rises with the decision value, as it should.
   /// libsvm fits it on an unstratified internal 5-fold cross-validation, which can give A > 0
