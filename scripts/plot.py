@@ -1024,7 +1024,7 @@ def draw_grasp_maps(run, spec):
         row, (x0, y0), (w, h), scale = grasp_map_row(picture, entry, models, path, name)
         ax = fig.add_subplot(len(names), 1, i + 1)
         axes.append(ax)
-        ax.imshow(row, interpolation="nearest")
+        ax.imshow(row, interpolation="none")  # vector files embed the pixels as they are
         for j, model in enumerate(models):
             m = entry["models"].get(model)
             if m is None:
