@@ -149,7 +149,9 @@ TEST(SegmentEntropyAggregate, RecordedSegmentsAreScoredByTheSyntheticClassifier)
     if (d.text(r, "evaluation") != "mosd (trained on synthetic)") continue;
     EXPECT_EQ(d.number(r, "n_correct"), 9);
     EXPECT_EQ(d.number(r, "n_incorrect"), 4);
-    if (d.text(r, "feature_set") == "hue") EXPECT_GT(*d.number(r, "auc_decision_mean"), 0.99);
+    if (d.text(r, "feature_set") == "hue") {
+      EXPECT_GT(*d.number(r, "auc_decision_mean"), 0.99);
+    }
   }
   EXPECT_NE(agg.notes_markdown.find("No detection: mosd has 9 correct and 4 incorrect"),
             std::string::npos);
