@@ -76,6 +76,11 @@ void AgentProcess::fail(const std::string& what) const {
 }
 
 void AgentProcess::tell(const std::string& line) {
+  if (!send_line(line))
+    fail("stopped reading its input (" + std::string(std::strerror(errno)) + ")");
+}
+
+bool AgentProcess::send_line(const std::string& line) {
   const std::string data = line + "\n";
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s_));
@@ -94,9 +99,10 @@ void AgentProcess::tell(const std::string& line) {
     const ssize_t n =
         send(fd_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
-    if (n < 0) fail("stopped reading its input (" + std::string(std::strerror(errno)) + ")");
+    if (n < 0) return false;  // errno says why
     sent += static_cast<std::size_t>(n);
   }
+  return true;
 }
 
 std::string AgentProcess::seconds_text() const {
@@ -108,11 +114,11 @@ std::string AgentProcess::seconds_text() const {
 std::string AgentProcess::ask(const std::string& line, const std::string& what) {
   const std::string stopped =
       "stopped before answering " + what + " (it exited, or closed its input or output)";
-  try {
-    tell(line);
-  } catch (const DataError&) {
-    fail(stopped);  // whether the write or the read notices first is a race: one message
-  }
+  // An agent that stopped reading may still have written its answer before it exited (e.g.
+  // `echo nonsense`, which does not read at all): it is read below either way, and when there is
+  // none, the end of its output says `stopped`. So which of the write and the exit comes first
+  // changes nothing.
+  send_line(line);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s_));
   for (;;) {

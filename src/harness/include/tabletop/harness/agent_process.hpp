@@ -31,6 +31,9 @@ class AgentProcess {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  // Sends one line; false when the agent has stopped reading (errno says why); DataError when it
+  // has not read for the timeout.
+  bool send_line(const std::string& line);
   std::string seconds_text() const;  // the timeout, as written
   std::string command_;
   double timeout_s_;
