@@ -123,8 +123,10 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
+from matplotlib.cm import ScalarMappable  # noqa: E402
+from matplotlib.colors import Normalize  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
 from matplotlib.ticker import FuncFormatter, MaxNLocator  # noqa: E402
 
 DPI = 150
@@ -945,22 +947,16 @@ def read_ppm(path):
     return np.frombuffer(pixels, dtype=np.uint8).reshape(height, width, 3)
 
 
-def grasp_map_row(picture, entry, models, path, name):
+def grasp_map_row(picture, grids, models, rows, cols, patch):
     """One image's row of panels as a single RGB array (one panel per model, side by side,
-    GAP white pixels apart): the photograph cropped to the scored patches and 3 patches more,
-    each model's patch probabilities blended over it as the viridis colour at alpha 0.55 (what
-    a translucent image over the photograph draws). Also the crop's origin, its size, and the
-    pixel scale of a patch."""
-    import numpy as np
-    try:
-        cols, rows, patch = entry["cols"], entry["rows"], entry["patch_px"]
-    except (KeyError, TypeError):
-        raise SpecError(path, f"image '{name}': missing image, cols, rows or "
-                        "patch_px") from None
+    GRASP_MAP_GAP white pixels apart): the photograph cropped to the scored patches and 3
+    patches more, each model's patch probabilities (grids: model -> rows x cols, NaN = not
+    scored) blended over it as the viridis colour at alpha 0.55 (what a translucent image over
+    the photograph draws). Also the crop's origin, its size, and the pixel scale of a patch."""
     scale = picture.shape[1] * 1.0 / (cols * patch)
     scored = np.zeros((rows, cols), dtype=bool)
-    for m in entry["models"].values():
-        scored |= np.array([v is not None for v in m["p"]]).reshape(rows, cols)
+    for grid in grids.values():
+        scored |= np.isfinite(grid)
     if scored.any():
         r_idx, c_idx = np.nonzero(scored)
         r0, r1 = max(0, r_idx.min() - 3), min(rows, r_idx.max() + 4)
@@ -979,10 +975,8 @@ def grasp_map_row(picture, entry, models, path, name):
     viridis = matplotlib.colormaps["viridis"]
     for j, model in enumerate(models):
         panel = crop.copy()
-        m = entry["models"].get(model)
-        if m is not None:
-            grid = np.array([np.nan if v is None else v for v in m["p"]],
-                            dtype=float).reshape(rows, cols)[np.ix_(pr, pc)]
+        if model in grids:
+            grid = grids[model][np.ix_(pr, pc)]
             known = np.isfinite(grid)
             colour = viridis(np.clip(np.where(known, grid, 0.0), 0.0, 1.0))[..., :3]
             panel[known] = 0.55 * colour[known] + 0.45 * panel[known]
@@ -1013,15 +1007,21 @@ def draw_grasp_maps(run, spec):
     models = list(images[names[0]].get("models", {}))
     fig = Figure(figsize=(2.6 * max(1, len(models)), 2.1 * len(names)),
                  layout="constrained")
-    axes = []
+    axes, overlaid = [], False
     for i, name in enumerate(names):
         entry = images[name]
         try:
             picture = read_ppm(os.path.join(run.run_dir, entry["image"]))
+            cols, rows, patch = entry["cols"], entry["rows"], entry["patch_px"]
         except (KeyError, TypeError):
             raise SpecError(path, f"image '{name}': missing image, cols, rows or "
                             "patch_px") from None
-        row, (x0, y0), (w, h), scale = grasp_map_row(picture, entry, models, path, name)
+        grids = {model: np.array([np.nan if v is None else v for v in m["p"]],
+                                 dtype=float).reshape(rows, cols)
+                 for model, m in entry["models"].items()}
+        overlaid |= any(model in grids for model in models)
+        row, (x0, y0), (w, h), scale = grasp_map_row(picture, grids, models, rows, cols,
+                                                         patch)
         ax = fig.add_subplot(len(names), 1, i + 1)
         axes.append(ax)
         ax.imshow(row, interpolation="none")  # vector files embed the pixels as they are
@@ -1043,7 +1043,7 @@ def draw_grasp_maps(run, spec):
                            label=None if j else "model's best points")
         ax.set_frame_on(False)
         for j in range(len(models)):  # a frame around each panel
-            ax.add_patch(matplotlib.patches.Rectangle(
+            ax.add_patch(Rectangle(
                 (j * (w + GRASP_MAP_GAP) - 0.5, -0.5), w, h, fill=False, linewidth=0.8,
                 edgecolor="black"))
         ax.set_xlim(-0.5, row.shape[1] - 0.5)
@@ -1059,9 +1059,8 @@ def draw_grasp_maps(run, spec):
         ax.set_ylabel(entry.get("class", name), fontsize="small")
         if i == 0 and ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper left", fontsize="x-small", facecolor="0.85", framealpha=0.9)
-    if any(m is not None for e in images.values() for m in e.get("models", {}).values()):
-        mappable = matplotlib.cm.ScalarMappable(matplotlib.colors.Normalize(0, 1), "viridis")
-        fig.colorbar(mappable, ax=axes, shrink=0.5, alpha=0.55,
+    if overlaid:
+        fig.colorbar(ScalarMappable(Normalize(0, 1), "viridis"), ax=axes, shrink=0.5, alpha=0.55,
                      label="P(grasp point) per patch")
     fig.suptitle(spec["title"])
     return fig

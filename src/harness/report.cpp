@@ -47,15 +47,16 @@ fs::path plot_script() {
 std::string make_figures(const fs::path& dir, RunLog& log) {
   // One plotting process, on one thread: NumPy's OpenBLAS would otherwise start a thread per
   // core that spins beside the drawing (a third of the figures' CPU time, for no speed).
-  const std::string py = "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 " + shell_quote(python_path());
-  const std::string probe = py + " -c 'import matplotlib' >/dev/null 2>&1";
+  const std::string python =
+      "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 " + shell_quote(python_path());
+  const std::string probe = python + " -c 'import matplotlib' >/dev/null 2>&1";
   if (std::system(probe.c_str()) != 0)
     return "matplotlib is not available to " + python_path() +
            " (install python3-matplotlib); tables were written, figures were not";
   if (!fs::exists(plot_script()))
     return plot_script().string() + " not found; figures were not made";
   const fs::path err = dir / ".plot-stderr";
-  const std::string cmd = py + " " + shell_quote(plot_script().string()) + " " +
+  const std::string cmd = python + " " + shell_quote(plot_script().string()) + " " +
                           shell_quote(dir.string()) + " 2>" + shell_quote(err.string());
   const int rc = std::system(cmd.c_str());
   std::string message;

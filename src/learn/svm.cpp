@@ -16,6 +16,10 @@ namespace {
 
 void quiet(const char*) {}
 
+// The prediction's packed support vectors: panels of kPanelVectors vectors of kLanes doubles.
+constexpr int kLanes = 4, kPanelVectors = 8;
+constexpr Eigen::Index kPanel = kLanes * kPanelVectors;
+
 // A libsvm problem over the rows of x: dense nodes (index 1..d, then -1), kept alive with it.
 struct Problem {
   std::vector<std::vector<svm_node>> rows;
@@ -152,14 +156,13 @@ struct SvmModel::Impl {
   // libsvm's precomputed kernel whose support vector j is the serial number j + 1, so that
   // libsvm's own code forms the decision value (coefficients, rho) and Platt's probability from
   // it: the same doubles as svm_predict_*.
-  static constexpr Eigen::Index kPanel = 32;
   std::vector<double> packed;
   Eigen::Index svs = 0, features = 0;
   double gamma = 0;
   std::vector<svm_node> serial;  // support vector j: {0, j + 1}, {-1, 0}
   std::vector<svm_node*> serial_sv;
   svm_model twin{};
-  void prepare_fast_path(Eigen::Index features);
+  void prepare_fast_path(Eigen::Index d);
   std::vector<svm_node> kernel_query(const Eigen::VectorXd& x) const;
   ~Impl() {
     if (model) svm_free_and_destroy_model(&model);
@@ -167,27 +170,26 @@ struct SvmModel::Impl {
 };
 
 // The fast path's matrices and twin model of a trained model.
-void SvmModel::Impl::prepare_fast_path(Eigen::Index features) {
-  Impl& m = *this;
-  const int l = m.model->l;
-  m.gamma = m.model->param.gamma;
-  m.svs = l, m.features = features;
+void SvmModel::Impl::prepare_fast_path(Eigen::Index d) {
+  const int l = model->l;
+  gamma = model->param.gamma;
+  svs = l, features = d;
   const Eigen::Index panels = (l + kPanel - 1) / kPanel;
-  m.packed.assign(static_cast<std::size_t>(panels * kPanel * features), 0.0);
+  packed.assign(static_cast<std::size_t>(panels * kPanel * d), 0.0);
   for (int j = 0; j < l; ++j)
-    for (const svm_node* n = m.model->SV[j]; n->index != -1; ++n)  // every index 1..d is there
-      m.packed[static_cast<std::size_t>((j / kPanel) * kPanel * features + (n->index - 1) * kPanel +
-                                        j % kPanel)] = n->value;
-  m.serial.resize(2 * static_cast<std::size_t>(l));
-  m.serial_sv.resize(static_cast<std::size_t>(l));
+    for (const svm_node* n = model->SV[j]; n->index != -1; ++n)  // every index 1..d is there
+      packed[static_cast<std::size_t>((j / kPanel) * kPanel * d + (n->index - 1) * kPanel +
+                                      j % kPanel)] = n->value;
+  serial.resize(2 * static_cast<std::size_t>(l));
+  serial_sv.resize(static_cast<std::size_t>(l));
   for (int j = 0; j < l; ++j) {
-    m.serial[2 * static_cast<std::size_t>(j)] = {0, static_cast<double>(j + 1)};
-    m.serial[2 * static_cast<std::size_t>(j) + 1] = {-1, 0.0};
-    m.serial_sv[static_cast<std::size_t>(j)] = &m.serial[2 * static_cast<std::size_t>(j)];
+    serial[2 * static_cast<std::size_t>(j)] = {0, static_cast<double>(j + 1)};
+    serial[2 * static_cast<std::size_t>(j) + 1] = {-1, 0.0};
+    serial_sv[static_cast<std::size_t>(j)] = &serial[2 * static_cast<std::size_t>(j)];
   }
-  m.twin = *m.model;
-  m.twin.param.kernel_type = PRECOMPUTED;
-  m.twin.SV = m.serial_sv.data();
+  twin = *model;
+  twin.param.kernel_type = PRECOMPUTED;
+  twin.SV = serial_sv.data();
 }
 
 namespace {
@@ -195,21 +197,20 @@ namespace {
 // The squared distances from x to the kPanel support vectors of one packed panel, each summed
 // in feature order as libsvm's Kernel::k_function sums it (the same operations in the same
 // order, no fused multiply-add: this library is compiled with -ffp-contract=off), so that the
-// vector width does not change a bit. Four lanes per vector, eight vectors of running sums:
-// enough independent additions per feature to hide their latency. Cloned for AVX2 where the
-// CPU has it (the default clone does the same in pairs of SSE2 registers).
-using Lanes = double __attribute__((vector_size(32)));
+// vector width does not change a bit. kLanes doubles per vector, kPanelVectors vectors of
+// running sums: enough independent additions per feature to hide their latency. Cloned for
+// AVX2 where the CPU has it (the default clone does the same in pairs of SSE2 registers).
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
 __attribute__((target_clones("avx2", "default"))) void panel_distances(const double* panel,
                                                                        const double* x,
                                                                        Eigen::Index d,
                                                                        double* out) {
-  constexpr int kVectors = 8;
-  Lanes sum[kVectors] = {};
+  Lanes sum[kPanelVectors] = {};
   for (Eigen::Index k = 0; k < d; ++k) {
-    const double* s = panel + k * kVectors * 4;
-    for (int b = 0; b < kVectors; ++b) {
+    const double* s = panel + k * kPanel;
+    for (int b = 0; b < kPanelVectors; ++b) {
       Lanes v;
-      std::memcpy(&v, s + 4 * b, sizeof v);
+      std::memcpy(&v, s + kLanes * b, sizeof v);
       const Lanes t = x[k] - v;
       sum[b] += t * t;
     }
@@ -225,7 +226,6 @@ std::vector<svm_node> SvmModel::Impl::kernel_query(const Eigen::VectorXd& x) con
   if (x.size() != features)
     throw std::invalid_argument("SvmModel: " + std::to_string(x.size()) +
                                 " features; the model was trained on " + std::to_string(features));
-  static_assert(kPanel == 32, "panel_distances works on panels of 8 x 4 lanes");
   std::vector<svm_node> q(static_cast<std::size_t>(svs) + 2);
   q.front() = {0, 0.0};
   q.back() = {-1, 0.0};
