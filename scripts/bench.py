@@ -18,6 +18,8 @@ results agree).  A comparison whose peer is not installed is reported as
 skipped with the reason.  Exit status 2 on bad arguments or a failed run.
 """
 import argparse
+import ctypes
+import ctypes.util
 import datetime
 import json
 import os
@@ -307,11 +309,60 @@ def summarise(comparison, rows):
             "load_min": min(loads), "load_max": max(loads)}
 
 
+def cpu_description():
+    """The processor as /proc/cpuinfo names it, with its family and model
+    (virtual machines often hide the model name) and its vector extensions:
+    the same program's time differs between machines by these."""
+    fields = {}
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as stream:
+            for line in stream:
+                if not line.strip():
+                    break  # the first processor only
+                key, _, value = line.partition(":")
+                fields[key.strip()] = value.strip()
+    except OSError:
+        pass
+    flags = fields.get("flags", "").split()
+    return {"model_name": fields.get("model name", platform.processor()),
+            "family": fields.get("cpu family", ""),
+            "model": fields.get("model", ""),
+            "vector_extensions": [f for f in ("avx", "avx2", "fma", "avx512f")
+                                  if f in flags]}
+
+
+def openblas_description():
+    """OpenBLAS's version and the kernels it chose for this processor (both
+    sides use the same library: NumPy through libblas, tabletop directly)."""
+    name = ctypes.util.find_library("openblas") or "libopenblas.so.0"
+    try:
+        lib = ctypes.CDLL(name)
+        lib.openblas_get_config.restype = ctypes.c_char_p
+        lib.openblas_get_corename.restype = ctypes.c_char_p
+        return {"config": lib.openblas_get_config().decode(),
+                "core": lib.openblas_get_corename().decode()}
+    except (OSError, AttributeError):
+        return {"config": f"not found ({name})", "core": ""}
+
+
+def machine_line(meta):
+    """bench.md's description of the machine."""
+    cpu, blas = meta["cpu"], meta["openblas"]
+    extensions = " ".join(cpu["vector_extensions"]) or "none of avx, avx2, fma"
+    if "avx512f" not in cpu["vector_extensions"]:
+        extensions += " (no avx512f)"
+    return (f"Machine: {cpu['model_name']} (family {cpu['family']}, model "
+            f"{cpu['model']}), {meta['machine']}, {meta['cpus']} CPUs, "
+            f"vector extensions {extensions}; {blas['config']}, kernels "
+            f"'{blas['core']}'.")
+
+
 def markdown(summary, meta):
     """bench.md."""
     lines = [f"# tabletop against its peers ({meta['date']})", "",
-             f"Machine: {meta['machine']}, {meta['cpus']} CPUs; one thread "
-             f"per process; {meta['repeat']} interleaved repetitions; median "
+             machine_line(meta), "",
+             f"One thread per process; {meta['repeat']} interleaved "
+             "repetitions; median "
              "CPU time of the timed region (wall time beside it); ratio = "
              "peer CPU / tabletop CPU (above 1: tabletop is faster).", "",
              "| comparison | peer | tabletop CPU [s] | peer CPU [s] | ratio "
@@ -376,8 +427,9 @@ def main(argv):
     """Entry point; returns the exit status."""
     args = parse_args(argv)
     meta = {"date": datetime.datetime.now().isoformat(timespec="seconds"),
-            "machine": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count(), "repeat": args.repeat}
+            "machine": platform.machine(), "cpus": os.cpu_count(),
+            "cpu": cpu_description(), "openblas": openblas_description(),
+            "repeat": args.repeat}
     summary, raw = [], {}
     with tempfile.TemporaryDirectory() as work:
         for name in args.names:

@@ -14,6 +14,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
   --only heightmap-nearest,icp > "$work/log" 2>&1 || { cat "$work/log"; fail "bench.py failed"; }
 md="$work/out/bench.md"
 [ -f "$md" ] && [ -f "$work/out/bench.json" ] || fail "no bench.md / bench.json"
+# The machine as the timings depend on it: processor, vector extensions, OpenBLAS's kernels.
+grep -q "^Machine: .*(family [0-9]*, model [0-9]*), .* CPUs, vector extensions .*; OpenBLAS .*, kernels '[A-Za-z0-9]*'\.$" "$md" ||
+  { cat "$md"; fail "bench.md does not describe the machine"; }
 # Both sides ran and gave the same map (under tabletop's tie rule).
 grep -q "^| heightmap-nearest | scipy .* | yes: coverage 1.0000 / 1.0000" "$md" ||
   { cat "$md"; fail "heightmap-nearest row missing or the results disagree"; }
@@ -31,6 +34,8 @@ r = s['heightmap-nearest']
 assert r['ours_cpu_s'] > 0 and r['theirs_cpu_s'] > 0, r
 assert abs(r['ratio'] - r['theirs_cpu_s'] / r['ours_cpu_s']) < 1e-12, r
 assert len(j['runs']['heightmap-nearest']['ours']) == 1, j['runs']
+assert j['meta']['openblas']['core'], j['meta']
+assert j['meta']['cpu']['family'] and j['meta']['cpu']['model'], j['meta']
 " || fail "bench.json"
 
 # Bad arguments: an error naming the argument and its value, exit status 2, nothing written.
