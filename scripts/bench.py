@@ -209,8 +209,9 @@ def poisson_comparison(build, work):
 
     def agree(a, b):
         # Two implementations of screened Poisson (PCL's of PoissonRecon 6,
-        # Open3D's of a later one): the same input, comparable meshes, not
-        # the same bits.
+        # Open3D's of a later one; PCL's B-splines of degree 2, the only one
+        # it runs, Open3D's elements of degree 1): the same input, comparable
+        # meshes, not the same bits.
         return a["points"] == b["points"], (
             f"same {a['points']:.0f} points; faces {a['faces']:.0f} / "
             f"{b['faces']:.0f} (different implementations)")

@@ -102,6 +102,12 @@ TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
   if (params.depth < 1 || params.depth > 12)
     throw std::invalid_argument("poisson_mesh: depth = " + std::to_string(params.depth) +
                                 " (must be in [1, 12])");
+  // PCL 1.13's Poisson (its 3rdparty/poisson4 copy of Kazhdan's code) runs at B-spline degree 2
+  // only: at 1 it crashes (SIGSEGV), at 3 to 5 its up-sampling throws, at any other degree it
+  // logs an error and gives no mesh.
+  if (params.degree != 2)
+    throw std::invalid_argument("poisson_mesh: degree = " + std::to_string(params.degree) +
+                                " (PCL's Poisson supports only degree 2)");
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double c = confidence.empty() ? 1.0 : confidence[i];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 #include "tabletop/shape/mesh_deviation.hpp"
 
@@ -121,6 +122,26 @@ TEST(PoissonMesh, DegenerateInputsGiveAnEmptyMeshOrAClearError) {
   EXPECT_THROW(poisson_mesh(three, {}, {}, {}), std::invalid_argument);
   EXPECT_THROW(poisson_mesh(three, up, {0.5, 1.5, 0.5}, {}), std::invalid_argument);
   EXPECT_THROW(poisson_mesh(three, up, {}, PoissonParams{.depth = 0}), std::invalid_argument);
+}
+
+// PCL's Poisson crashes at degree 1 and aborts at 3 to 5 (an uncaught exception from its
+// B-spline up-sampling); poisson_mesh refuses every degree but 2 before PCL sees it.
+TEST(PoissonMesh, ADegreePclCannotRunIsRefusedNamingIt) {
+  const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> normals;
+  for (const auto& p : pts) normals.push_back(p.normalized());
+  for (int degree : {0, 1, 3, 5, 6}) {
+    PoissonParams params;
+    params.degree = degree;
+    try {
+      poisson_mesh(pts, normals, {}, params);
+      ADD_FAILURE() << "degree " << degree << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "poisson_mesh: degree = " + std::to_string(degree) +
+                                           " (PCL's Poisson supports only degree 2)");
+    }
+  }
+  EXPECT_FALSE(poisson_mesh(pts, normals, {}, PoissonParams{.degree = 2}).faces.empty());
 }
 
 TEST(DelaunayMesh, TheTableBackExtrudesAHeightFieldIntoASolid) {

@@ -33,7 +33,7 @@ struct PoissonParams {
   float samples_per_node = 1;  // PCL's default
   float point_weight = 4;      // PCL's default (screening weight)
   float scale = 1.1f;          // reconstruction cube / bounding cube (PCL's default)
-  int degree = 2;              // B-spline degree (PCL's default)
+  int degree = 2;              // B-spline degree: PCL's default and the only one it supports
 };
 
 /// Fewer usable points than this (finite point, finite non-zero normal) give an empty mesh.
@@ -46,7 +46,7 @@ inline constexpr std::size_t kMinPoissonPoints = 16;
 /// (eq. 6.16-6.18); a point of confidence 0 has no weight and is dropped. Points with a
 /// non-finite or zero normal are dropped too; fewer than kMinPoissonPoints left give an empty
 /// mesh (a documented result, not an error). Throws std::invalid_argument for size mismatches,
-/// depth outside [1, 12], or a confidence outside [0, 1].
+/// depth outside [1, 12], a degree other than 2, or a confidence outside [0, 1].
 TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<Eigen::Vector3d>& normals,
                           const std::vector<double>& confidence, const PoissonParams& params);
