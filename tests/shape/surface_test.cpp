@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -142,6 +143,36 @@ TEST(PoissonMesh, ADegreePclCannotRunIsRefusedNamingIt) {
     }
   }
   EXPECT_FALSE(poisson_mesh(pts, normals, {}, PoissonParams{.degree = 2}).faces.empty());
+}
+
+// Values PCL takes silently and answers with an empty mesh (scale or samples per node 0 or NaN),
+// a wrong one (a negative scale) or a default (a negative or NaN point weight) are refused.
+TEST(PoissonMesh, ParametersOutsideTheirRangeAreRefusedNamingThem) {
+  const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> normals;
+  for (const auto& p : pts) normals.push_back(p.normalized());
+  const auto message = [&](const PoissonParams& params) -> std::string {
+    try {
+      poisson_mesh(pts, normals, {}, params);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(message({.scale = 0}), "poisson_mesh: scale = 0.000000 (must be finite and >= 1)");
+  EXPECT_EQ(message({.scale = -1.1f}), "poisson_mesh: scale = -1.100000 (must be finite and >= 1)");
+  EXPECT_EQ(message({.scale = nan}), "poisson_mesh: scale = nan (must be finite and >= 1)");
+  EXPECT_EQ(message({.samples_per_node = 0}),
+            "poisson_mesh: samples_per_node = 0.000000 (must be finite and >= 1)");
+  EXPECT_EQ(message({.samples_per_node = nan}),
+            "poisson_mesh: samples_per_node = nan (must be finite and >= 1)");
+  EXPECT_EQ(message({.point_weight = -1}),
+            "poisson_mesh: point_weight = -1.000000 (must be finite and >= 0)");
+  EXPECT_EQ(message({.point_weight = nan}),
+            "poisson_mesh: point_weight = nan (must be finite and >= 0)");
+  // The edges of each range are accepted.
+  EXPECT_EQ(message({.samples_per_node = 1, .point_weight = 0, .scale = 1}), "accepted");
 }
 
 TEST(DelaunayMesh, TheTableBackExtrudesAHeightFieldIntoASolid) {

@@ -30,9 +30,9 @@ std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>
 
 struct PoissonParams {
   int depth = 7;               // octree depth (the thesis: 5 and 7)
-  float samples_per_node = 1;  // PCL's default
-  float point_weight = 4;      // PCL's default (screening weight)
-  float scale = 1.1f;          // reconstruction cube / bounding cube (PCL's default)
+  float samples_per_node = 1;  // PCL's default; >= 1
+  float point_weight = 4;      // PCL's default (screening weight); >= 0
+  float scale = 1.1f;          // reconstruction cube / bounding cube (PCL's default); >= 1
   int degree = 2;              // B-spline degree: PCL's default and the only one it supports
 };
 
@@ -46,7 +46,8 @@ inline constexpr std::size_t kMinPoissonPoints = 16;
 /// (eq. 6.16-6.18); a point of confidence 0 has no weight and is dropped. Points with a
 /// non-finite or zero normal are dropped too; fewer than kMinPoissonPoints left give an empty
 /// mesh (a documented result, not an error). Throws std::invalid_argument for size mismatches,
-/// depth outside [1, 12], a degree other than 2, or a confidence outside [0, 1].
+/// depth outside [1, 12], a degree other than 2, a parameter outside its range above (PCL
+/// itself answers those with an empty or wrong mesh), or a confidence outside [0, 1].
 TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<Eigen::Vector3d>& normals,
                           const std::vector<double>& confidence, const PoissonParams& params);
