@@ -24,6 +24,7 @@ import datetime
 import json
 import os
 import platform
+import re
 import statistics
 import subprocess
 import sys
@@ -346,6 +347,33 @@ def openblas_description():
         return {"config": f"not found ({name})", "core": ""}
 
 
+BLAS_LIBRARY = re.compile(r"/lib[^ ]*/lib(open)?(blas|lapack)[^/ ]*\.so[^/ ]*$")
+PEER_BLAS = ("import numpy\ntry:\n    import scipy.linalg\nexcept ImportError:\n"
+             "    pass\nfor line in open('/proc/self/maps'):\n"
+             "    print(line.split()[-1])")
+
+
+def blas_libraries(build):
+    """The BLAS and LAPACK libraries each side loads, resolved through
+    Debian's alternatives: tabletop's (ldd of its benchmark) and NumPy's and
+    SciPy's (mapped into a Python process that imports them)."""
+    def system_libraries(paths):
+        return sorted({os.path.realpath(p) for p in paths
+                       if BLAS_LIBRARY.search(p)})
+    ours, peers = [], []
+    try:
+        out = subprocess.run(["ldd", os.path.join(build, "tabletop_bench_gpc")],
+                             capture_output=True, text=True, check=False).stdout
+        ours = system_libraries(line.split("=>")[-1].split("(")[0].strip()
+                                for line in out.splitlines() if "=>" in line)
+        out = subprocess.run(["/usr/bin/python3", "-c", PEER_BLAS],
+                             capture_output=True, text=True, check=False).stdout
+        peers = system_libraries(out.split())
+    except OSError:
+        pass
+    return {"tabletop": ours, "peers": peers}
+
+
 def machine_line(meta):
     """bench.md's description of the machine."""
     cpu, blas = meta["cpu"], meta["openblas"]
@@ -358,10 +386,20 @@ def machine_line(meta):
             f"'{blas['core']}'.")
 
 
+def libraries_line(meta):
+    """bench.md's BLAS and LAPACK libraries of both sides."""
+    libs = meta["blas_libraries"]
+    same = ("the same" if libs["tabletop"] and libs["tabletop"] == libs["peers"]
+            else "NOT the same: the comparison is not like for like")
+    return (f"BLAS and LAPACK ({same}): tabletop "
+            f"{', '.join(libs['tabletop']) or 'none found'}; NumPy and SciPy "
+            f"{', '.join(libs['peers']) or 'none found'}.")
+
+
 def markdown(summary, meta):
     """bench.md."""
     lines = [f"# tabletop against its peers ({meta['date']})", "",
-             machine_line(meta), "",
+             machine_line(meta), "", libraries_line(meta), "",
              f"One thread per process; {meta['repeat']} interleaved "
              "repetitions; median "
              "CPU time of the timed region (wall time beside it); ratio = "
@@ -430,6 +468,7 @@ def main(argv):
     meta = {"date": datetime.datetime.now().isoformat(timespec="seconds"),
             "machine": platform.machine(), "cpus": os.cpu_count(),
             "cpu": cpu_description(), "openblas": openblas_description(),
+            "blas_libraries": blas_libraries(args.build),
             "repeat": args.repeat}
     summary, raw = [], {}
     with tempfile.TemporaryDirectory() as work:
