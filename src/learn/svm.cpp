@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -18,7 +19,7 @@ void quiet(const char*) {}
 
 // The prediction's packed support vectors: panels of kPanelVectors vectors of kLanes doubles.
 constexpr int kLanes = 4, kPanelVectors = 8;
-constexpr Eigen::Index kPanel = kLanes * kPanelVectors;
+constexpr Eigen::Index kPanel = Eigen::Index{kLanes} * kPanelVectors;
 
 // A libsvm problem over the rows of x: dense nodes (index 1..d, then -1), kept alive with it.
 struct Problem {
@@ -210,7 +211,7 @@ __attribute__((target_clones("avx2", "default"))) void panel_distances(const dou
     const double* s = panel + k * kPanel;
     for (int b = 0; b < kPanelVectors; ++b) {
       Lanes v;
-      std::memcpy(&v, s + kLanes * b, sizeof v);
+      std::memcpy(&v, s + std::ptrdiff_t{kLanes} * b, sizeof v);
       const Lanes t = x[k] - v;
       sum[b] += t * t;
     }

@@ -80,7 +80,7 @@ std::vector<Eigen::Vector3d> estimate_normals(const std::vector<Eigen::Vector3d>
       cov += d * d.transpose();
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+    const Eigen::Vector3d& lambda = eig.eigenvalues();  // ascending
     // A plane needs two directions of spread: collinear (or coincident) neighbours have none.
     if (!(lambda(1) > 1e-10 * lambda(2))) continue;
     Eigen::Vector3d n = eig.eigenvectors().col(0);

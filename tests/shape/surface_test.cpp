@@ -81,6 +81,14 @@ TEST(EstimateNormals, PlaneNormalFacesTheViewpointAndCollinearHasNone) {
   EXPECT_THROW(estimate_normals(pts, 2, {0, 0, 1}), std::invalid_argument);
 }
 
+// The outward normals of points on a sphere about the origin.
+std::vector<Eigen::Vector3d> outward_normals(const std::vector<Eigen::Vector3d>& pts) {
+  std::vector<Eigen::Vector3d> normals;
+  normals.reserve(pts.size());
+  for (const auto& p : pts) normals.push_back(p.normalized());
+  return normals;
+}
+
 TEST(PoissonMesh, ReconstructsASphereClosedAndDeterministically) {
   const Eigen::Vector3d c(0.1, -0.05, 0.2);
   const double r = 0.05;
@@ -129,8 +137,7 @@ TEST(PoissonMesh, DegenerateInputsGiveAnEmptyMeshOrAClearError) {
 // B-spline up-sampling); poisson_mesh refuses every degree but 2 before PCL sees it.
 TEST(PoissonMesh, ADegreePclCannotRunIsRefusedNamingIt) {
   const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector3d> normals;
-  for (const auto& p : pts) normals.push_back(p.normalized());
+  const auto normals = outward_normals(pts);
   for (int degree : {0, 1, 3, 5, 6}) {
     PoissonParams params;
     params.degree = degree;
@@ -149,8 +156,7 @@ TEST(PoissonMesh, ADegreePclCannotRunIsRefusedNamingIt) {
 // a wrong one (a negative scale) or a default (a negative or NaN point weight) are refused.
 TEST(PoissonMesh, ParametersOutsideTheirRangeAreRefusedNamingThem) {
   const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector3d> normals;
-  for (const auto& p : pts) normals.push_back(p.normalized());
+  const auto normals = outward_normals(pts);
   const auto message = [&](const PoissonParams& params) -> std::string {
     try {
       poisson_mesh(pts, normals, {}, params);
