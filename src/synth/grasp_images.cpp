@@ -137,7 +137,7 @@ LabelledMesh grasp_class_mesh(GraspClass c, double jitter, Rng& rng) {
       const bool mug = c == GraspClass::kMug;
       const double radius = j(mug ? 0.04 : 0.042), height = j(mug ? 0.095 : 0.06);
       const double wall = mug ? 0.005 : 0.004;
-      const double hr = mug ? 0.3 * height : 0.3 * height, tube = mug ? 0.007 : 0.005;
+      const double hr = 0.3 * height, tube = mug ? 0.007 : 0.005;  // handle radius
       return label(
           mug_mesh(radius, wall, mug ? 0.008 : 0.006, height, hr, tube),
           [=](const Eigen::Vector3d& p, const Eigen::Vector3d&) { return p.x() > radius + 0.001; });
