@@ -111,15 +111,14 @@ TriangleMesh poisson_mesh(const std::vector<Eigen::Vector3d>& points,
   // PCL takes any float and answers nonsense with an empty mesh (a scale or samples per node of
   // 0 or NaN) or a mesh all the same (a negative scale), or reads a negative or NaN point
   // weight as 0.
-  const auto check_param = [](float v, bool ok, const char* name, const char* rule) {
-    if (!std::isfinite(v) || !ok)
+  const auto check_at_least = [](float v, int minimum, const char* name) {
+    if (!std::isfinite(v) || !(v >= static_cast<float>(minimum)))
       throw std::invalid_argument(std::string("poisson_mesh: ") + name + " = " + std::to_string(v) +
-                                  " (must be " + rule + ")");
+                                  " (must be finite and >= " + std::to_string(minimum) + ")");
   };
-  check_param(params.samples_per_node, params.samples_per_node >= 1, "samples_per_node",
-              "finite and >= 1");
-  check_param(params.point_weight, params.point_weight >= 0, "point_weight", "finite and >= 0");
-  check_param(params.scale, params.scale >= 1, "scale", "finite and >= 1");
+  check_at_least(params.samples_per_node, 1, "samples_per_node");
+  check_at_least(params.point_weight, 0, "point_weight");
+  check_at_least(params.scale, 1, "scale");
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double c = confidence.empty() ? 1.0 : confidence[i];

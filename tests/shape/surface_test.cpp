@@ -89,6 +89,18 @@ std::vector<Eigen::Vector3d> outward_normals(const std::vector<Eigen::Vector3d>&
   return normals;
 }
 
+// What poisson_mesh says of params on a small sphere: its std::invalid_argument, else
+// "accepted".
+std::string poisson_refusal(const PoissonParams& params) {
+  const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
+  try {
+    poisson_mesh(pts, outward_normals(pts), {}, params);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(PoissonMesh, ReconstructsASphereClosedAndDeterministically) {
   const Eigen::Vector3d c(0.1, -0.05, 0.2);
   const double r = 0.05;
@@ -136,49 +148,34 @@ TEST(PoissonMesh, DegenerateInputsGiveAnEmptyMeshOrAClearError) {
 // PCL's Poisson crashes at degree 1 and aborts at 3 to 5 (an uncaught exception from its
 // B-spline up-sampling); poisson_mesh refuses every degree but 2 before PCL sees it.
 TEST(PoissonMesh, ADegreePclCannotRunIsRefusedNamingIt) {
+  for (int degree : {0, 1, 3, 5, 6})
+    EXPECT_EQ(poisson_refusal(PoissonParams{.degree = degree}),
+              "poisson_mesh: degree = " + std::to_string(degree) +
+                  " (PCL's Poisson supports only degree 2)");
   const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
-  const auto normals = outward_normals(pts);
-  for (int degree : {0, 1, 3, 5, 6}) {
-    PoissonParams params;
-    params.degree = degree;
-    try {
-      poisson_mesh(pts, normals, {}, params);
-      ADD_FAILURE() << "degree " << degree << " was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()), "poisson_mesh: degree = " + std::to_string(degree) +
-                                           " (PCL's Poisson supports only degree 2)");
-    }
-  }
-  EXPECT_FALSE(poisson_mesh(pts, normals, {}, PoissonParams{.degree = 2}).faces.empty());
+  EXPECT_FALSE(
+      poisson_mesh(pts, outward_normals(pts), {}, PoissonParams{.degree = 2}).faces.empty());
 }
 
 // Values PCL takes silently and answers with an empty mesh (scale or samples per node 0 or NaN),
 // a wrong one (a negative scale) or a default (a negative or NaN point weight) are refused.
 TEST(PoissonMesh, ParametersOutsideTheirRangeAreRefusedNamingThem) {
-  const auto pts = sphere_points(500, 0.05, Eigen::Vector3d::Zero());
-  const auto normals = outward_normals(pts);
-  const auto message = [&](const PoissonParams& params) -> std::string {
-    try {
-      poisson_mesh(pts, normals, {}, params);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "accepted";
-  };
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_EQ(message({.scale = 0}), "poisson_mesh: scale = 0.000000 (must be finite and >= 1)");
-  EXPECT_EQ(message({.scale = -1.1f}), "poisson_mesh: scale = -1.100000 (must be finite and >= 1)");
-  EXPECT_EQ(message({.scale = nan}), "poisson_mesh: scale = nan (must be finite and >= 1)");
-  EXPECT_EQ(message({.samples_per_node = 0}),
+  EXPECT_EQ(poisson_refusal({.scale = 0}),
+            "poisson_mesh: scale = 0.000000 (must be finite and >= 1)");
+  EXPECT_EQ(poisson_refusal({.scale = -1.1f}),
+            "poisson_mesh: scale = -1.100000 (must be finite and >= 1)");
+  EXPECT_EQ(poisson_refusal({.scale = nan}), "poisson_mesh: scale = nan (must be finite and >= 1)");
+  EXPECT_EQ(poisson_refusal({.samples_per_node = 0}),
             "poisson_mesh: samples_per_node = 0.000000 (must be finite and >= 1)");
-  EXPECT_EQ(message({.samples_per_node = nan}),
+  EXPECT_EQ(poisson_refusal({.samples_per_node = nan}),
             "poisson_mesh: samples_per_node = nan (must be finite and >= 1)");
-  EXPECT_EQ(message({.point_weight = -1}),
+  EXPECT_EQ(poisson_refusal({.point_weight = -1}),
             "poisson_mesh: point_weight = -1.000000 (must be finite and >= 0)");
-  EXPECT_EQ(message({.point_weight = nan}),
+  EXPECT_EQ(poisson_refusal({.point_weight = nan}),
             "poisson_mesh: point_weight = nan (must be finite and >= 0)");
   // The edges of each range are accepted.
-  EXPECT_EQ(message({.samples_per_node = 1, .point_weight = 0, .scale = 1}), "accepted");
+  EXPECT_EQ(poisson_refusal({.samples_per_node = 1, .point_weight = 0, .scale = 1}), "accepted");
 }
 
 TEST(DelaunayMesh, TheTableBackExtrudesAHeightFieldIntoASolid) {
