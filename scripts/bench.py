@@ -334,8 +334,8 @@ def cpu_description():
 
 
 def openblas_description():
-    """OpenBLAS's version and the kernels it chose for this processor (both
-    sides use the same library: NumPy through libblas, tabletop directly)."""
+    """OpenBLAS's version and the kernels it chooses for this processor (as
+    loaded here; blas_libraries says which library each side loads)."""
     name = ctypes.util.find_library("openblas") or "libopenblas.so.0"
     try:
         lib = ctypes.CDLL(name)
@@ -357,21 +357,20 @@ def blas_libraries(build):
     """The BLAS and LAPACK libraries each side loads, resolved through
     Debian's alternatives: tabletop's (ldd of its benchmark) and NumPy's and
     SciPy's (mapped into a Python process that imports them)."""
-    def system_libraries(paths):
-        return sorted({os.path.realpath(p) for p in paths
+    def system_libraries(cmd, paths_of):
+        try:
+            out = subprocess.run(cmd, capture_output=True, text=True,
+                                 check=False).stdout
+        except OSError:
+            return []
+        return sorted({os.path.realpath(p) for p in paths_of(out)
                        if BLAS_LIBRARY.search(p)})
-    ours, peers = [], []
-    try:
-        out = subprocess.run(["ldd", os.path.join(build, "tabletop_bench_gpc")],
-                             capture_output=True, text=True, check=False).stdout
-        ours = system_libraries(line.split("=>")[-1].split("(")[0].strip()
-                                for line in out.splitlines() if "=>" in line)
-        out = subprocess.run(["/usr/bin/python3", "-c", PEER_BLAS],
-                             capture_output=True, text=True, check=False).stdout
-        peers = system_libraries(out.split())
-    except OSError:
-        pass
-    return {"tabletop": ours, "peers": peers}
+    return {"tabletop": system_libraries(
+                ["ldd", os.path.join(build, "tabletop_bench_gpc")],
+                lambda out: (line.split("=>")[-1].split("(")[0].strip()
+                             for line in out.splitlines() if "=>" in line)),
+            "peers": system_libraries(["/usr/bin/python3", "-c", PEER_BLAS],
+                                      str.split)}
 
 
 def machine_line(meta):
@@ -389,8 +388,12 @@ def machine_line(meta):
 def libraries_line(meta):
     """bench.md's BLAS and LAPACK libraries of both sides."""
     libs = meta["blas_libraries"]
-    same = ("the same" if libs["tabletop"] and libs["tabletop"] == libs["peers"]
-            else "NOT the same: the comparison is not like for like")
+    if not (libs["tabletop"] and libs["peers"]):
+        same = "unknown: a side's libraries were not found"
+    elif libs["tabletop"] == libs["peers"]:
+        same = "the same"
+    else:
+        same = "NOT the same: the comparison is not like for like"
     return (f"BLAS and LAPACK ({same}): tabletop "
             f"{', '.join(libs['tabletop']) or 'none found'}; NumPy and SciPy "
             f"{', '.join(libs['peers']) or 'none found'}.")
