@@ -20,7 +20,7 @@ namespace {
 
 fs::path experiments_dir() {
   if (const char* e = std::getenv("TABLETOP_EXPERIMENTS"); e && *e) return e;
-  const fs::path here = fs::current_path() / "experiments";
+  fs::path here = fs::current_path() / "experiments";
   if (fs::is_directory(here)) return here;
   return resources().experiments;  // beside the installed binary, or in its checkout
 }

@@ -17,9 +17,9 @@ extern "C" void on_signal(int sig) {
     return;
   }
   g_signal = sig;
-  static const char msg[] =
+  static const char kMessage[] =
       "\ntabletop: stopping; finished trials are kept (signal again to stop at once)\n";
-  const ssize_t unused = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  const ssize_t unused = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
   (void)unused;
 }
 

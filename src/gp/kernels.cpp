@@ -114,7 +114,7 @@ class Matern : public Isotropic {
  protected:
   ArrayXXd profile(const ArrayXXd& d) const override {
     const ArrayXXd t = std::sqrt(double(twice_nu_)) * d.sqrt();
-    const ArrayXXd e = (-t).exp();
+    ArrayXXd e = (-t).exp();
     if (twice_nu_ == 1) return e;
     if (twice_nu_ == 3) return (1.0 + t) * e;
     return (1.0 + t + t.square() / 3.0) * e;
@@ -277,8 +277,8 @@ void Kernel::set_params(const VectorXd& theta) {
 }
 
 const std::vector<std::string>& kernel_names() {
-  static const std::vector<std::string> names{"SE", "SEARD", "Mat1", "Mat3", "Mat5", "RQ", "NN"};
-  return names;
+  static const std::vector<std::string> kNames{"SE", "SEARD", "Mat1", "Mat3", "Mat5", "RQ", "NN"};
+  return kNames;
 }
 
 std::unique_ptr<Kernel> make_kernel(const std::string& name, int input_dim,

@@ -47,8 +47,8 @@ std::vector<Filter> make_filters() {
 }  // namespace
 
 const std::vector<Filter>& saxena_filters() {
-  static const std::vector<Filter> filters = make_filters();
-  return filters;
+  static const std::vector<Filter> kFilters = make_filters();
+  return kFilters;
 }
 
 std::vector<GrayImage> ycbcr(const RgbImage& image) {

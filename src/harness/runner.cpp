@@ -283,7 +283,7 @@ ResolvedConfig resolve_config(const Registry& registry, const fs::path& config,
 }
 
 std::string run_name(const std::string& name, const std::string& default_name) {
-  const std::string n = name.empty() ? default_name : name;
+  std::string n = name.empty() ? default_name : name;
   if (n.find('/') != std::string::npos || n.empty() || n[0] == '.')
     throw ConfigError("--name '" + n + "': must be a plain directory name");
   return n;
@@ -343,7 +343,7 @@ std::string write_run(PreparedRun& p, const RunDirectory& run, std::vector<Trial
   if (!p.plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
 
   const auto tp = std::chrono::steady_clock::now();
-  const std::string headline = write_report(
+  std::string headline = write_report(
       *p.study, p.params, tables, run.staging(),
       [&](const std::string& rel, const std::string& content) { run.write(rel, content); }, log,
       "Run `" + p.name + "` of config `" + config_shown + "`, seed " + std::to_string(p.env.seed) +

@@ -32,7 +32,7 @@ std::string quote(const fs::path& p) { return quote(p.string()); }
 // The binary that is running, so that the jobs run the same build.
 fs::path this_program() {
   std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw IoError("/proc/self/exe: cannot find the running tabletop: " + ec.message());
   return self;
 }
@@ -65,7 +65,7 @@ std::string run_command(const std::string& command) {
 
 // `sbatch --parsable` prints "<id>" or "<id>;<cluster>".
 std::string job_id(const std::string& sbatch_output, const std::string& command) {
-  const std::string id = sbatch_output.substr(0, sbatch_output.find(';'));
+  std::string id = sbatch_output.substr(0, sbatch_output.find(';'));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw IoError(command + ": expected a job id, got '" + detail::one_line(sbatch_output) + "'");
   return id;

@@ -28,7 +28,7 @@ namespace {
 
 cv::Mat read_any(const fs::path& path, int flags) {
   if (!fs::exists(path)) fail(path, "no such image file");
-  const cv::Mat m = cv::imread(path.string(), flags);
+  cv::Mat m = cv::imread(path.string(), flags);
   if (m.empty()) fail(path, "cannot read the image (not an image OpenCV can decode)");
   note_input(path);
   return m;

@@ -257,7 +257,7 @@ HeaderKeys read_header_lines(const std::filesystem::path& path, std::istream& in
                              std::size_t& header_bytes, std::size_t& line_no) {
   HeaderKeys keys;
   std::string line;
-  const std::size_t kMaxHeaderBytes = 1 << 16;
+  constexpr std::size_t kMaxHeaderBytes = 1 << 16;
   while (std::getline(in, line)) {
     ++line_no;
     header_bytes += line.size() + 1;

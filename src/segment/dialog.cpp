@@ -307,7 +307,7 @@ class Robot {
                   const std::function<std::string(const std::string&)>& f) {
     result_.transcript.push_back("robot: " + line);
     ++result_.questions;
-    const std::string answer = f(line);
+    std::string answer = f(line);
     result_.transcript.push_back("person: " + answer);
     return answer;
   }

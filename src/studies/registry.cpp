@@ -17,7 +17,7 @@
 namespace tabletop::studies {
 
 const harness::Registry& registry() {
-  static const harness::Registry r = [] {
+  static const harness::Registry kRegistry = [] {
     harness::Registry r;
     r.add(occupancy_kernels::make_study());
     r.add(haptic_exploration::make_study());
@@ -38,7 +38,7 @@ const harness::Registry& registry() {
     });
     return r;
   }();
-  return r;
+  return kRegistry;
 }
 
 }  // namespace tabletop::studies

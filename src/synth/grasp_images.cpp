@@ -77,9 +77,9 @@ std::vector<Eigen::Vector2d> refined(const std::vector<Eigen::Vector2d>& p, doub
 }  // namespace
 
 const std::vector<std::string>& grasp_class_names() {
-  static const std::vector<std::string> names{"book", "cereal_bowl", "eraser", "martini_glass",
-                                              "cup",  "pencil",      "mug",    "stapler"};
-  return names;
+  static const std::vector<std::string> kNames{"book", "cereal_bowl", "eraser", "martini_glass",
+                                               "cup",  "pencil",      "mug",    "stapler"};
+  return kNames;
 }
 
 GraspClass grasp_class(const std::string& name) {

@@ -56,14 +56,14 @@ std::vector<double> gp_se(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
 }  // namespace
 
 const harness::MethodTable<Predict>& methods() {
-  static const harness::MethodTable<Predict> table{
+  static const harness::MethodTable<Predict> kTable{
       {"nearest", &nearest}, {"linear", &linear}, {"gp", &gp_se}};
-  return table;
+  return kTable;
 }
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = methods().names();
-  return names;
+  static const std::vector<std::string> kNames = methods().names();
+  return kNames;
 }
 
 }  // namespace tabletop::studies::example

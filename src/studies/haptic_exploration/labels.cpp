@@ -3,7 +3,7 @@
 namespace tabletop::studies::haptic_exploration {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"auc_area", "Area under the AUC-over-steps curve"},
       {"at_steps", "Metrics at chosen steps"},
       {"over_steps", "Metrics over exploration steps"},
@@ -46,7 +46,7 @@ const harness::Labels& labels() {
       {"mean_difference", "mean difference"},
       {"log_ell", "log length scale"},
       {"log_sf", "log signal std"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::haptic_exploration

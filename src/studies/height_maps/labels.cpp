@@ -3,7 +3,7 @@
 namespace tabletop::studies::height_maps {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"method_table", "SMSE and MSLL per method"},
       {"summary", "Every metric per resolution, recognition and method"},
       {"example", "Example height maps"},
@@ -25,7 +25,7 @@ const harness::Labels& labels() {
       {"smse_pred_obs", "SMSE, prediction vs observations"},
       {"smse_pred_truth_all", "SMSE, prediction vs truth (all cells)"},
       {"smse_pred_truth_observed", "SMSE, prediction vs truth (observed cells)"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::height_maps

@@ -137,7 +137,7 @@ Prediction compact(Problem& p) {
 }  // namespace
 
 const harness::MethodTable<Predictor>& predictors() {
-  static const harness::MethodTable<Predictor> table{
+  static const harness::MethodTable<Predictor> kTable{
       {"sod_confidence", {true, &sod_confidence}},
       {"sod_uniform", {true, &sod_uniform}},
       {"sr", {true, &sr}},
@@ -147,12 +147,12 @@ const harness::MethodTable<Predictor>& predictors() {
       {"nearest", {false, &interpolate<maps::interpolate_nearest>}},
       {"natural", {false, &interpolate<maps::interpolate_natural_neighbor>}},
       {"trivial", {false, &interpolate<maps::interpolate_trivial>}}};
-  return table;
+  return kTable;
 }
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = predictors().names();
-  return names;
+  static const std::vector<std::string> kNames = predictors().names();
+  return kNames;
 }
 
 std::vector<std::size_t> draw_subset(const Options& o, const FusedMap& m,

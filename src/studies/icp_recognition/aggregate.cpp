@@ -46,7 +46,7 @@ std::vector<Cell> rate_cells(std::size_t k, std::size_t n) {
 using Outcome = std::function<std::optional<bool>(const Table&, std::size_t)>;
 // Five columns (count, views, rate, interval) of a per-row outcome; rows without one are not
 // counted.
-std::vector<Column> rate_columns(const std::array<std::string, 5>& names, Outcome outcome) {
+std::vector<Column> rate_columns(const std::array<std::string, 5>& names, const Outcome& outcome) {
   std::vector<Column> out;
   for (std::size_t j = 0; j < names.size(); ++j)
     out.push_back({names[j], [outcome, j](const Table& t, const std::vector<std::size_t>& rows) {

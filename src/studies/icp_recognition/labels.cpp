@@ -3,7 +3,7 @@
 namespace tabletop::studies::icp_recognition {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"recognition_table", "Recognition rate per target"},
       {"recognition", "Recognition rates with intervals"},
       {"basin", "Convergence basin over the initial pose"},
@@ -63,7 +63,7 @@ const harness::Labels& labels() {
       {"mse_mm2", "MSE [mm²]"},
       {"adds_mm", "ADD-S [mm]"},
       {"rot_err_deg", "rotation error [deg]"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::icp_recognition

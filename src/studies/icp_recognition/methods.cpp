@@ -26,14 +26,14 @@ Target weighted(const TargetSource& s) {
 }  // namespace
 
 const harness::MethodTable<MakeTarget>& targets() {
-  static const harness::MethodTable<MakeTarget> table{
+  static const harness::MethodTable<MakeTarget> kTable{
       {"original", &original}, {"completed", &completed}, {"weighted", &weighted}};
-  return table;
+  return kTable;
 }
 
 const std::vector<std::string>& target_names() {
-  static const std::vector<std::string> names = targets().names();
-  return names;
+  static const std::vector<std::string> kNames = targets().names();
+  return kNames;
 }
 
 }  // namespace tabletop::studies::icp_recognition

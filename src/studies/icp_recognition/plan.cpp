@@ -74,9 +74,10 @@ struct PreparedView {
 
 // An outside method's poses file's columns: its fitness and the 3 x 4 pose [R | t].
 const std::vector<std::string>& pose_columns() {
-  static const std::vector<std::string> c{"fitness", "m00", "m01", "m02", "m03", "m10", "m11",
-                                          "m12",     "m13", "m20", "m21", "m22", "m23"};
-  return c;
+  static const std::vector<std::string> kColumns{"fitness", "m00", "m01", "m02", "m03",
+                                                 "m10",     "m11", "m12", "m13", "m20",
+                                                 "m21",     "m22", "m23"};
+  return kColumns;
 }
 
 // One initial pose of one model.
@@ -265,8 +266,9 @@ class IcpPlan : public harness::GridPlan {
     std::vector<std::pair<double, Eigen::Isometry3d>> out;
     for (std::size_t r = 0; r < rows; ++r) {
       Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 4; ++b) m(a, b) = values[static_cast<std::size_t>(1 + 4 * a + b)][r];
+      for (Eigen::Index a = 0; a < 3; ++a)
+        for (Eigen::Index b = 0; b < 4; ++b)
+          m(a, b) = values[static_cast<std::size_t>(1 + 4 * a + b)][r];
       const Eigen::Matrix3d rot = m.topLeftCorner<3, 3>();
       const double off =
           (rot.transpose() * rot - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();

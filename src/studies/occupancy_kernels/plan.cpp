@@ -291,7 +291,8 @@ class SyntheticPlan final : public KernelPlan {
   }
   std::vector<std::string> check_predictions(std::size_t /* every unit has the grid's cells */,
                                              const std::filesystem::path& dir) const override {
-    (void)read_prediction(dir, static_cast<std::size_t>(o_.scene.cols * o_.scene.rows));
+    (void)read_prediction(
+        dir, static_cast<std::size_t>(o_.scene.cols) * static_cast<std::size_t>(o_.scene.rows));
     return {"p_occupied.csv"};
   }
 
@@ -765,9 +766,9 @@ std::vector<RecordedScene> load_recorded(const Options& o, const Params& p,
 }  // namespace
 
 const std::vector<std::string>& hyperparameter_columns() {
-  static const std::vector<std::string> cols{"log_ell",   "log_ell1",   "log_ell2", "log_sf",
-                                             "log_alpha", "log_sigma0", "log_sigma"};
-  return cols;
+  static const std::vector<std::string> kColumns{"log_ell",   "log_ell1",   "log_ell2", "log_sf",
+                                                 "log_alpha", "log_sigma0", "log_sigma"};
+  return kColumns;
 }
 
 std::unique_ptr<harness::StudyPlan> make_plan(const Options& o, const Params& p,

@@ -3,7 +3,7 @@
 namespace tabletop::studies::segment_entropy {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"detection_auc", "AUC of detecting wrong segments per feature set"},
       {"detection", "Detection of wrong segments per evaluation and feature set"},
       {"detection_roc", "ROC of the detection"},
@@ -58,7 +58,7 @@ const harness::Labels& labels() {
       {"mean_difference", "mean difference"},
       {"true_object", "true object"},
       {"predicted", "assigned to"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::segment_entropy

@@ -98,14 +98,14 @@ Eigen::VectorXd combined_vector(const SceneData& scene, const std::vector<int>& 
 }
 
 const harness::MethodTable<Repair>& repairs() {
-  static const harness::MethodTable<Repair> table{
+  static const harness::MethodTable<Repair> kTable{
       {"none", &none}, {"clicks", &clicks}, {"dialog", &dialog}};
-  return table;
+  return kTable;
 }
 
 const std::vector<std::string>& repair_names() {
-  static const std::vector<std::string> names = repairs().names();
-  return names;
+  static const std::vector<std::string> kNames = repairs().names();
+  return kNames;
 }
 
 }  // namespace tabletop::studies::segment_entropy

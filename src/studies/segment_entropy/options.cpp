@@ -170,8 +170,8 @@ void declare(OptionSchema<O>& s) {
 }  // namespace
 
 const std::vector<std::string>& source_names() {
-  static const std::vector<std::string> names{"synthetic", "mosd", "ycb_video"};
-  return names;
+  static const std::vector<std::string> kNames{"synthetic", "mosd", "ycb_video"};
+  return kNames;
 }
 
 const OptionSchema<Options>& options() { return declared_once(&declare); }

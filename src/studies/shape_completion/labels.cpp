@@ -3,7 +3,7 @@
 namespace tabletop::studies::shape_completion {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"summary", "Deviation from the true surface per search and method"},
       {"faces", "Faces per mesh"},
       {"panels", "Per view"},
@@ -44,7 +44,7 @@ const harness::Labels& labels() {
       {"dev_median_norm", "median deviation / object size"},
       {"slope_std", "slope std"},
       {"noise_std", "noise std"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::shape_completion

@@ -76,9 +76,9 @@ void declare(OptionSchema<O>& s) {
 }  // namespace
 
 const std::vector<std::string>& search_names() {
-  static const std::vector<std::string> names{"shift", "shift_orientation", "shift_footprint",
-                                              "shift_orientation_footprint"};
-  return names;
+  static const std::vector<std::string> kNames{"shift", "shift_orientation", "shift_footprint",
+                                               "shift_orientation_footprint"};
+  return kNames;
 }
 
 bool search_within_footprint(const std::string& search) {

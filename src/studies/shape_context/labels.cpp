@@ -3,7 +3,7 @@
 namespace tabletop::studies::shape_context {
 
 const harness::Labels& labels() {
-  static const harness::Labels table = {
+  static const harness::Labels kTable = {
       {"table:auc", "AUC per training set and model"},
       {"auc", "AUC"},
       {"best_balanced_accuracy", "best balanced accuracy"},
@@ -39,7 +39,7 @@ const harness::Labels& labels() {
       {"h_untrained", "h (new objects)"},
       {"h_per_point", "h per point"},
       {"deviation", "deviation (share of the image diagonal)"}};
-  return table;
+  return kTable;
 }
 
 }  // namespace tabletop::studies::shape_context

@@ -5,30 +5,30 @@
 namespace tabletop::studies::shape_context {
 
 const harness::MethodTable<TrainingSet>& training_sets() {
-  static const harness::MethodTable<TrainingSet> table{
+  static const harness::MethodTable<TrainingSet> kTable{
       {"pencils", {{"pencil"}}},
       {"mugs_cups", {{"mug", "cup"}}},
       {"pencils_erasers_martini", {{"pencil", "eraser", "martini_glass"}}},
       {"pencils_mugs", {{"pencil", "mug"}}}};
-  return table;
+  return kTable;
 }
 
 const harness::MethodTable<Model>& models() {
-  static const harness::MethodTable<Model> table{{"SCOrigSVM", {true, true, true}},
-                                                 {"SCSVM", {true, false, true}},
-                                                 {"OrigSVM", {false, true, true}},
-                                                 {"OrigLog", {false, true, false}}};
-  return table;
+  static const harness::MethodTable<Model> kTable{{"SCOrigSVM", {true, true, true}},
+                                                  {"SCSVM", {true, false, true}},
+                                                  {"OrigSVM", {false, true, true}},
+                                                  {"OrigLog", {false, true, false}}};
+  return kTable;
 }
 
 const std::vector<std::string>& training_set_names() {
-  static const std::vector<std::string> names = training_sets().names();
-  return names;
+  static const std::vector<std::string> kNames = training_sets().names();
+  return kNames;
 }
 
 const std::vector<std::string>& model_names() {
-  static const std::vector<std::string> names = models().names();
-  return names;
+  static const std::vector<std::string> kNames = models().names();
+  return kNames;
 }
 
 }  // namespace tabletop::studies::shape_context

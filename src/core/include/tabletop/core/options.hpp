@@ -205,12 +205,12 @@ class OptionSchema {
 /// The schema `declare` builds, built once per options struct (each study's `options()`).
 template <class O>
 const OptionSchema<O>& declared_once(void (*declare)(OptionSchema<O>&)) {
-  static const OptionSchema<O> schema = [declare] {
+  static const OptionSchema<O> kSchema = [declare] {
     OptionSchema<O> s;
     declare(s);
     return s;
   }();
-  return schema;
+  return kSchema;
 }
 
 /// An index into a list of `count` things (an example scene, an example object): Params::fail
