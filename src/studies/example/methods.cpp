@@ -61,9 +61,6 @@ const harness::MethodTable<Predict>& methods() {
   return kTable;
 }
 
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> kNames = methods().names();
-  return kNames;
-}
+const std::vector<std::string>& method_names() { return methods().names(); }
 
 }  // namespace tabletop::studies::example

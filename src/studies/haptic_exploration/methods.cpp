@@ -13,9 +13,6 @@ const harness::MethodTable<Strategy>& strategies() {
   return kTable;
 }
 
-const std::vector<std::string>& strategy_names() {
-  static const std::vector<std::string> kNames = strategies().names();
-  return kNames;
-}
+const std::vector<std::string>& strategy_names() { return strategies().names(); }
 
 }  // namespace tabletop::studies::haptic_exploration

@@ -150,10 +150,7 @@ const harness::MethodTable<Predictor>& predictors() {
   return kTable;
 }
 
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> kNames = predictors().names();
-  return kNames;
-}
+const std::vector<std::string>& method_names() { return predictors().names(); }
 
 std::vector<std::size_t> draw_subset(const Options& o, const FusedMap& m,
                                      const std::vector<std::size_t>& candidates, bool by_confidence,

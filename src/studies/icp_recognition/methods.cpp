@@ -31,9 +31,6 @@ const harness::MethodTable<MakeTarget>& targets() {
   return kTable;
 }
 
-const std::vector<std::string>& target_names() {
-  static const std::vector<std::string> kNames = targets().names();
-  return kNames;
-}
+const std::vector<std::string>& target_names() { return targets().names(); }
 
 }  // namespace tabletop::studies::icp_recognition

@@ -103,9 +103,6 @@ const harness::MethodTable<Repair>& repairs() {
   return kTable;
 }
 
-const std::vector<std::string>& repair_names() {
-  static const std::vector<std::string> kNames = repairs().names();
-  return kNames;
-}
+const std::vector<std::string>& repair_names() { return repairs().names(); }
 
 }  // namespace tabletop::studies::segment_entropy

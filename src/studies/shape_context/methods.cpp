@@ -21,14 +21,8 @@ const harness::MethodTable<Model>& models() {
   return kTable;
 }
 
-const std::vector<std::string>& training_set_names() {
-  static const std::vector<std::string> kNames = training_sets().names();
-  return kNames;
-}
+const std::vector<std::string>& training_set_names() { return training_sets().names(); }
 
-const std::vector<std::string>& model_names() {
-  static const std::vector<std::string> kNames = models().names();
-  return kNames;
-}
+const std::vector<std::string>& model_names() { return models().names(); }
 
 }  // namespace tabletop::studies::shape_context

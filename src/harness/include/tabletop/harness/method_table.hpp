@@ -14,7 +14,9 @@ namespace tabletop::harness {
 template <class Method>
 class MethodTable {
  public:
-  MethodTable(std::initializer_list<std::pair<std::string, Method>> methods) : methods_(methods) {}
+  MethodTable(std::initializer_list<std::pair<std::string, Method>> methods) : methods_(methods) {
+    for (const auto& [n, m] : methods_) names_.push_back(n);
+  }
 
   /// The method of that name; std::logic_error when there is none (the schema's choices come
   /// from names(), so a config cannot name a missing one).
@@ -24,14 +26,11 @@ class MethodTable {
     throw std::logic_error("no method '" + name + "'");
   }
   /// The names, in registration order.
-  std::vector<std::string> names() const {
-    std::vector<std::string> out;
-    for (const auto& [n, m] : methods_) out.push_back(n);
-    return out;
-  }
+  const std::vector<std::string>& names() const { return names_; }
 
  private:
   std::vector<std::pair<std::string, Method>> methods_;
+  std::vector<std::string> names_;
 };
 
 }  // namespace tabletop::harness
