@@ -51,14 +51,19 @@ add_test(NAME Install.InstalledAndCopiedBinariesUseTheirOwnFiles
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.InstalledAndCopiedBinariesUseTheirOwnFiles PROPERTIES LABELS app)
 
+# scripts/bench's comparison driver on its two cheapest comparisons, and its bad-argument
+# refusals (the speed itself is measured by scripts/bench, not by a test). It runs the benchmark
+# programs, so it exists only in builds that have them (not the sanitized build of
+# scripts/test --sanitize, which leaves them out).
+if(TABLETOP_BUILD_BENCHMARKS)
+  add_test(NAME Bench.PeerComparisonsRunAndRefuseBadArguments
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/run.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(Bench.PeerComparisonsRunAndRefuseBadArguments
+                       PROPERTIES LABELS app TIMEOUT 600)
+endif()
+
 # The README's bring-your-own-data commands: examples/byod/run.sh writes its own small inputs
 # (clouds, meshes, Jacquard and Cornell views) and runs every study that reads user files.
-# scripts/bench's comparison driver on its two cheapest comparisons, and its bad-argument
-# refusals (the speed itself is measured by scripts/bench, not by a test).
-add_test(NAME Bench.PeerComparisonsRunAndRefuseBadArguments
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/run.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(Bench.PeerComparisonsRunAndRefuseBadArguments PROPERTIES LABELS app TIMEOUT 600)
-
 add_test(NAME Examples.BringYourOwnDataRunsAsWritten
          COMMAND bash ${CMAKE_SOURCE_DIR}/examples/byod/run.sh ${CMAKE_BINARY_DIR}/examples_byod
                  ${CMAKE_BINARY_DIR}/tabletop)
