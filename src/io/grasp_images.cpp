@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "image_file.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
 
@@ -27,11 +28,7 @@ namespace {
 }
 
 cv::Mat read_any(const fs::path& path, int flags) {
-  if (!fs::exists(path)) fail(path, "no such image file");
-  cv::Mat m = cv::imread(path.string(), flags);
-  if (m.empty()) fail(path, "cannot read the image (not an image OpenCV can decode)");
-  note_input(path);
-  return m;
+  return detail::read_image_file(path, flags, "image file");
 }
 
 // Numbers of one line split on `sep` (whitespace when sep is ' '); false if any is not a number.

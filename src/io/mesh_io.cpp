@@ -222,76 +222,167 @@ std::string too_many_corners(long long n) {
          ")";
 }
 
+void check_corners(const std::filesystem::path& path, long long corners, long long line) {
+  if (corners > kMaxFaceCorners || corners < 3)
+    throw DataError(path.string() + ": line " + std::to_string(line) + ": " +
+                    (corners < 3 ? too_few_corners(corners) : too_many_corners(corners)));
+}
+
 // OBJ: every `v` line's coordinates (assimp reads "nan" or "1.2.3" as some number) and every `f`
-// line's corner count. OFF: every face line's leading count (after the `OFF`
-// line, the counts line and the vertex lines).
-void check_polygon_sizes(const std::filesystem::path& path, const std::string& ext) {
+// line's corner count.
+void check_obj(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open mesh file");
-  auto check = [&](long long corners, long long number) {
-    if (corners > kMaxFaceCorners || corners < 3)
-      throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
-                      (corners < 3 ? too_few_corners(corners) : too_many_corners(corners)));
-  };
   std::string line;
-  long long number = 0, vertices_left = -1;  // OFF: -1 until the counts are read
-  long long declared_vertices = 0, declared_faces = 0, faces_seen = 0;
-  bool header = false;
-  // OFF's counts must be numbers the file can hold (assimp allocates them first: a face count of
-  // 111111111111111111112 had made it ask for 48 GB; found by tests/fuzz).
-  auto count = [&](const std::string& w) {
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(w.c_str(), &end, 10);
-    if (*end != '\0' || errno == ERANGE || v < 0)
-      throw DataError(path.string() + ": line " + std::to_string(number) + ": OFF count '" + w +
-                      "' is not a count");
-    return v;
-  };
+  long long number = 0;
   while (std::getline(in, line)) {
     ++number;
     std::istringstream words(line);
     std::string first;
     if (!(words >> first) || first[0] == '#') continue;
-    if (ext == ".obj") {
-      if (first == "v") {  // x y z [w | r g b]: the coordinates must be finite numbers
-        for (int k = 0; k < 3; ++k) {
-          std::string w;
-          char* end = nullptr;
-          const bool read = static_cast<bool>(words >> w);
-          const double v = read ? std::strtod(w.c_str(), &end) : 0;
-          if (!read || *end != '\0' || !std::isfinite(v))
-            throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
-                            (read ? "'" + w + "' is not a finite coordinate"
-                                  : std::string("a vertex needs x, y and z")));
-        }
+    if (first == "v") {  // x y z [w | r g b]: the coordinates must be finite numbers
+      for (int k = 0; k < 3; ++k) {
+        std::string w;
+        char* end = nullptr;
+        const bool read = static_cast<bool>(words >> w);
+        const double v = read ? std::strtod(w.c_str(), &end) : 0;
+        if (!read || *end != '\0' || !std::isfinite(v))
+          throw DataError(path.string() + ": line " + std::to_string(number) + ": " +
+                          (read ? "'" + w + "' is not a finite coordinate"
+                                : std::string("a vertex needs x, y and z")));
       }
-      if (first != "f") continue;
-      long long corners = 0;
-      for (std::string w; words >> w;) ++corners;
-      check(corners, number);
-    } else if (!header) {
-      header = true;
-      if (first != "OFF") return;       // COFF, NOFF, a missing keyword: left to assimp
-      if (std::string v; words >> v) {  // "OFF nv nf ne" on one line
-        vertices_left = declared_vertices = count(v);
-        if (std::string f; words >> f) declared_faces = count(f);
-      }
-    } else if (vertices_left < 0) {
-      vertices_left = declared_vertices = count(first);
-      if (std::string f; words >> f) declared_faces = count(f);
-    } else if (vertices_left > 0) {
-      --vertices_left;
-    } else {
-      ++faces_seen;
-      check(std::atoll(first.c_str()), number);
     }
+    if (first != "f") continue;
+    long long corners = 0;
+    for (std::string w; words >> w;) ++corners;
+    check_corners(path, corners, number);
   }
-  if (ext == ".off" && header && (vertices_left > 0 || faces_seen < declared_faces))
-    throw DataError(path.string() + ": the OFF header declares " +
-                    std::to_string(declared_vertices) + " vertices and " +
-                    std::to_string(declared_faces) + " faces; the file holds " +
-                    std::to_string(declared_vertices - std::max(0LL, vertices_left)) + " and " +
+}
+
+// The vertex and face counts of an OFF header as assimp 5.2's OFF reader takes them, which it
+// allocates before reading further: its grammar, not the format's, since assimp is what reads
+// the file. Between tokens it skips blanks, line ends and '#' lines. The first token may start
+// with the prefixes ST, C, N, 4 and n (in that order), then OFF; the counts may follow OFF with
+// no blank ("OFF4 1111111111111111111" declares 4 vertices and that many faces: it had made
+// assimp ask for 11.7 GB; found by tests/fuzz). Without OFF the counts start where the prefixes
+// end. With n, a dimension comes first. A count is a run of digits (assimp's strtoul10, which
+// wraps past 2^32). `parsed` is false where assimp itself refuses the header.
+struct OffHeader {
+  bool parsed = false;
+  long long vertices = 0, faces = 0;
+  long long line = 1;     // the line of the face count
+  std::size_t after = 0;  // where the line after the face count's begins
+};
+
+OffHeader read_off_header(const std::filesystem::path& path, const std::string& s) {
+  const std::size_t n = s.size();
+  std::size_t p = 0;
+  auto skip = [&] {
+    for (;;) {
+      while (p < n && (s[p] == ' ' || s[p] == '\t' || s[p] == '\r' || s[p] == '\n')) ++p;
+      if (p >= n || s[p] != '#') return;
+      while (p < n && s[p] != '\n') ++p;
+    }
+  };
+  auto line_at = [&](std::size_t q) {
+    return 1 + static_cast<long long>(
+                   std::count(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(q), '\n'));
+  };
+  auto digits = [&] {  // a count; one that would wrap is refused, as no file can hold it
+    const std::size_t from = p;
+    while (p < n && s[p] >= '0' && s[p] <= '9') ++p;
+    const std::string run = s.substr(from, p - from);
+    if (run.size() > 10 || (run.size() == 10 && run > "4294967295"))
+      throw DataError(path.string() + ": line " + std::to_string(line_at(from)) + ": OFF count '" +
+                      run + "' is not a count");
+    return run.empty() ? 0LL : std::stoll(run);
+  };
+  OffHeader h;
+  skip();
+  if (p + 2 < n && s.compare(p, 2, "ST") == 0) p += 2;
+  for (const char prefix : {'C', 'N', '4'})
+    if (p + 1 < n && s[p] == prefix) ++p;
+  bool dimension = false;
+  if (p + 1 < n && s[p] == 'n') dimension = true, ++p;
+  if (p + 3 < n && s.compare(p, 3, "OFF") == 0) {
+    p += 3;
+    skip();
+  } else {
+    skip();
+    if (p + 1 >= n || s[p] < '0' || s[p] > '9') return h;  // assimp: "OFF: Header is invalid"
+  }
+  if (dimension) {
+    if (digits() > 3) return h;  // assimp: "higher than 3 unsupported"
+    skip();
+  }
+  h.vertices = digits();
+  skip();
+  const std::size_t faces_at = p;
+  h.faces = digits();
+  if (h.vertices == 0 || h.faces == 0) return h;  // assimp: "There are no valid vertices/faces"
+  h.line = line_at(faces_at);
+  const std::size_t eol = s.find('\n', p);
+  h.after = eol == std::string::npos ? n : eol + 1;
+  h.parsed = true;
+  return h;
+}
+
+// assimp 5.2's OFF reader drops a face of more than 9 corners without a word.
+constexpr long long kMaxOffFaceCorners = 9;
+
+// OFF: the header's counts (above) must be what the file holds, checked before assimp allocates
+// them. In the body assimp reads one line per vertex, then one per face: a blank or comment line
+// there it takes for one (an error among the vertices, a face silently lost among the faces), so
+// such lines are refused; before the first vertex it skips them, and so does this. Every face
+// needs 3 to 9 corners.
+void check_off(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path.string() + ": cannot open mesh file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // assimp converts UTF-16 and UTF-32 text to UTF-8 before parsing, which this check would not
+  // see, so those are refused; a UTF-8 byte-order mark it drops, and so does this.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    text.erase(0, 3);
+  } else if (text.compare(0, 2, "\xFE\xFF") == 0 || text.compare(0, 2, "\xFF\xFE") == 0 ||
+             text.compare(0, 4, std::string("\0\0\xFE\xFF", 4)) == 0) {
+    throw DataError(path.string() +
+                    ": a UTF-16 or UTF-32 byte-order mark; OFF files are read as ASCII text");
+  }
+  const OffHeader h = read_off_header(path, text);
+  if (!h.parsed) return;  // assimp refuses it with its own message
+  std::istringstream rest(text.substr(h.after));
+  std::string line;
+  long long number = h.line, vertices_left = h.vertices, faces_seen = 0;
+  bool body = false;  // a vertex line has been read
+  while ((vertices_left > 0 || faces_seen < h.faces) && std::getline(rest, line)) {
+    ++number;
+    if (line.find_first_not_of('\r') == std::string::npos) continue;  // an empty line
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first[0] == '#') {
+      if (!body) continue;
+      throw DataError(path.string() + ": line " + std::to_string(number) +
+                      ": a blank or comment line among the OFF vertices and faces (assimp reads "
+                      "it as one)");
+    }
+    body = true;
+    if (vertices_left > 0) {
+      --vertices_left;
+      continue;
+    }
+    ++faces_seen;
+    const long long corners = std::atoll(first.c_str());
+    check_corners(path, corners, number);
+    if (corners > kMaxOffFaceCorners)
+      throw DataError(path.string() + ": line " + std::to_string(number) + ": a face of " +
+                      std::to_string(corners) + " corners (at most " +
+                      std::to_string(kMaxOffFaceCorners) +
+                      " in OFF: assimp drops larger faces; use OBJ or PLY)");
+  }
+  if (vertices_left > 0 || faces_seen < h.faces)
+    throw DataError(path.string() + ": the OFF header declares " + std::to_string(h.vertices) +
+                    " vertices and " + std::to_string(h.faces) + " faces; the file holds " +
+                    std::to_string(h.vertices - vertices_left) + " and " +
                     std::to_string(faces_seen));
 }
 
@@ -446,7 +537,8 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   note_input(path);
   const std::string ext = lower_extension(path);
   if (ext == ".ply") check_ply(path);
-  if (ext == ".obj" || ext == ".off") check_polygon_sizes(path, ext);
+  if (ext == ".obj") check_obj(path);
+  if (ext == ".off") check_off(path);
   Assimp::Importer importer;
   // Points and lines are removed so that only triangles remain after triangulation.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

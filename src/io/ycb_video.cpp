@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "image_file.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
 
@@ -44,11 +45,7 @@ std::vector<std::string> ycb_video_frame_ids(const fs::path& frames_dir) {
 namespace {
 
 cv::Mat read_image(const fs::path& path) {
-  if (!fs::exists(path)) throw DataError(path.string() + ": no such file");
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw DataError(path.string() + ": not an image OpenCV can read");
-  note_input(path);
-  return m;
+  return detail::read_image_file(path, cv::IMREAD_UNCHANGED, "file");
 }
 
 double number(const nlohmann::json& j, const fs::path& file, const std::string& field) {

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <fstream>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "../data_root.hpp"
 #include "tabletop/core/error.hpp"
 
@@ -32,6 +35,39 @@ std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "(no error)";
+}
+
+// OpenCV decodes by content, and Debian's GDCM decoder aborts the process on a malformed DICOM
+// file (a ".png" with "DICM" at byte 128; found by tests/fuzz): only the format the name
+// promises is decoded, anything else is a one-line error.
+TEST(ImageFiles, OnlyTheFormatTheNameSaysIsDecoded) {
+  const fs::path d = scratch("formats");
+  ASSERT_TRUE(cv::imwrite((d / "ok.png").string(), cv::Mat(2, 3, CV_8UC3, cv::Scalar(1, 2, 3))));
+  const RgbImage ok = read_rgb_image(d / "ok.png");
+  EXPECT_EQ(ok.width, 3);
+  EXPECT_EQ(ok.height, 2);
+  EXPECT_EQ(ok.rgb[0], 3);  // RGB order
+  std::string dicom(128, '\0');
+  dicom += "DICM" + std::string(64, '\x01');
+  write(d / "dicom.png", dicom);
+  write(d / "pgm.png", std::string("P5\n2 2\n255\n") + std::string(4, '\0'));
+  fs::copy_file(d / "ok.png", d / "png.jpg");
+  fs::copy_file(d / "ok.png", d / "ok.bmp");
+  const std::string not_png = ": not a PNG file (its first bytes are not the format's signature)";
+  EXPECT_EQ(error_of([&] { read_rgb_image(d / "dicom.png"); }),
+            (d / "dicom.png").string() + not_png);
+  EXPECT_EQ(error_of([&] { read_mask_image(d / "pgm.png"); }), (d / "pgm.png").string() + not_png);
+  EXPECT_EQ(error_of([&] { read_rgb_image(d / "png.jpg"); }),
+            (d / "png.jpg").string() +
+                ": not a JPEG file (its first bytes are not the format's signature)");
+  EXPECT_EQ(
+      error_of([&] { read_rgb_image(d / "ok.bmp"); }),
+      (d / "ok.bmp").string() + ": images are read as PNG or JPEG (.png, .jpg, .jpeg), not '.bmp'");
+  EXPECT_EQ(error_of([&] { read_rgb_image(d / "none.png"); }),
+            (d / "none.png").string() + ": no such image file");
+  write(d / "short.png", "\x89PN");
+  EXPECT_EQ(error_of([&] { read_rgb_image(d / "short.png"); }),
+            (d / "short.png").string() + not_png);
 }
 
 TEST(JacquardGrasps, RectangleGeometry) {
@@ -159,15 +195,10 @@ TEST(JacquardSample, BadMasksNameTheFile) {
     const fs::path d = scratch("jq_mask_" + kind);
     fs::copy_file(rgb, d / rgb.filename());
     fs::copy_file(src / (stem + "_grasps.txt"), d / (stem + "_grasps.txt"));
-    // An all-zero mask, 8 x 8 (wrong size) or of the image's size (no object pixel), written
-    // as a binary PGM under the PNG name (OpenCV decodes by content).
+    // An all-zero mask, 8 x 8 (wrong size) or of the image's size (no object pixel).
     const RgbImage im = read_rgb_image(rgb);
     const int w = kind == "small" ? 8 : im.width, h = kind == "small" ? 8 : im.height;
-    std::ofstream pgm(d / (stem + "_mask.png"), std::ios::binary);
-    pgm << "P5\n"
-        << w << " " << h << "\n255\n"
-        << std::string(static_cast<std::size_t>(w) * h, '\0');
-    pgm.close();
+    ASSERT_TRUE(cv::imwrite((d / (stem + "_mask.png")).string(), cv::Mat::zeros(h, w, CV_8U)));
     const std::string err = error_of([&] { load_jacquard(d); });
     const std::string mask = (d / (stem + "_mask.png")).string();
     if (kind == "small")

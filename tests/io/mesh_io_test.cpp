@@ -265,8 +265,20 @@ TEST(MeshIoTest, HugeFacesAreRefusedAtOnce) {
   const fs::path huge_off = write("huge.off", polygon(2000, false));
   EXPECT_EQ(error_of(huge_off),
             huge_off.string() + ": line 2003: a face of 2000 corners (at most 1024)");
+  // assimp's OFF reader drops a face of more than 9 corners, and takes a blank or comment line
+  // in the body for a vertex or a face (a face lost without a word): both refused.
+  const fs::path decagon = write("decagon.off", polygon(10, false));
+  EXPECT_EQ(error_of(decagon), decagon.string() +
+                                   ": line 13: a face of 10 corners (at most 9 in OFF: assimp "
+                                   "drops larger faces; use OBJ or PLY)");
+  const fs::path comment = write("comment.off",
+                                 "OFF\n# before the body: skipped\n4 2 0\n\n0 0 0\n1 0 0\n0 1 0\n"
+                                 "1 1 0\n# lost\n3 0 1 2\n3 1 3 2\n");
+  EXPECT_EQ(error_of(comment), comment.string() +
+                                   ": line 9: a blank or comment line among the OFF vertices "
+                                   "and faces (assimp reads it as one)");
   EXPECT_EQ(read_mesh(write("ok.obj", polygon(1024, true))).faces.size(), 1022u);
-  EXPECT_EQ(read_mesh(write("ok.off", polygon(8, false))).faces.size(), 6u);
+  EXPECT_EQ(read_mesh(write("ok.off", polygon(9, false))).faces.size(), 7u);
   const fs::path nan_vertex = write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
   EXPECT_EQ(error_of(nan_vertex),
             nan_vertex.string() + ": line 3: 'nan' is not a finite coordinate");
@@ -279,6 +291,31 @@ TEST(MeshIoTest, HugeFacesAreRefusedAtOnce) {
   const fs::path counts = write("counts.off", "OFF\n4 111111111111111111112 0\n0 0 0\n");
   EXPECT_EQ(error_of(counts),
             counts.string() + ": line 2: OFF count '111111111111111111112' is not a count");
+  // assimp's grammar: counts glued to OFF, after the C/N/4/n prefixes, or with no OFF at all are
+  // counts it allocates, and are checked as such (the first made it ask for 11.7 GB; tests/fuzz).
+  const fs::path glued = write("glued.off", "OFF4 1111111111111111111\nOFF\n4 2 ");
+  EXPECT_EQ(error_of(glued),
+            glued.string() + ": line 1: OFF count '1111111111111111111' is not a count");
+  const fs::path coff = write("coff.off", "COFF\n3 4000000000 0\n0 0 0 1 1 1 1\n");
+  EXPECT_EQ(error_of(coff), coff.string() +
+                                ": the OFF header declares 3 vertices and 4000000000 faces; "
+                                "the file holds 1 and 0");
+  const fs::path bare = write("bare.off", "# no keyword\n3000000000 1 0\n0 0 0\n");
+  EXPECT_EQ(error_of(bare), bare.string() +
+                                ": the OFF header declares 3000000000 vertices and 1 faces; "
+                                "the file holds 1 and 0");
+  const fs::path utf16 = write("utf16.off", std::string("\xFF\xFEO\0F\0F\0\n\0", 10));
+  EXPECT_EQ(
+      error_of(utf16),
+      utf16.string() + ": a UTF-16 or UTF-32 byte-order mark; OFF files are read as ASCII text");
+  const std::string triangle = "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_EQ(read_mesh(write("glued_ok.off", "OFF" + triangle)).faces.size(), 1u);
+  EXPECT_EQ(read_mesh(write("bom.off", "\xEF\xBB\xBFOFF\n" + triangle)).faces.size(), 1u);
+  EXPECT_EQ(read_mesh(write("bare_ok.off", triangle)).faces.size(), 1u);
+  EXPECT_EQ(
+      read_mesh(write("crlf.off", "OFF\r\n3 1 0\r\n\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n"))
+          .faces.size(),
+      1u);
   const fs::path fewer = write("fewer.off", "OFF\n3 5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_EQ(error_of(fewer), fewer.string() +
                                  ": the OFF header declares 3 vertices and 5 faces; "

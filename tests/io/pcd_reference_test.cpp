@@ -68,7 +68,9 @@ void expect_as_pcl_reads(const fs::path& path, const pcl::PointCloud<pcl::PointX
     const pcl::PointXYZRGBL& p = pcl_read[i];
     for (int k = 0; k < 3; ++k) {
       EXPECT_TRUE(same_float(ours.points[i][k], p.getVector3fMap()[k])) << path << " point " << i;
-      if (exact) EXPECT_TRUE(same_float(ours.points[i][k], written[i].getVector3fMap()[k])) << i;
+      if (exact) {
+        EXPECT_TRUE(same_float(ours.points[i][k], written[i].getVector3fMap()[k])) << i;
+      }
     }
     EXPECT_EQ(ours.labels[i], p.label) << path << " point " << i;
     EXPECT_EQ(ours.colours[i], (Rgb{p.r, p.g, p.b})) << path << " point " << i;
