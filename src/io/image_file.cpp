@@ -1,7 +1,7 @@
 #include "image_file.hpp"
 
-#include <array>
-#include <cctype>
+#include "file_names.hpp"
+
 #include <fstream>
 #include <string>
 
@@ -11,15 +11,6 @@
 #include "tabletop/core/inputs.hpp"
 
 namespace tabletop::io::detail {
-namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-}  // namespace
 
 cv::Mat read_image_file(const std::filesystem::path& path, int flags, const char* what) {
   std::error_code ec;

@@ -19,6 +19,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "file_names.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
 #include "tabletop/core/run_dir.hpp"
@@ -26,12 +27,6 @@
 namespace tabletop::io {
 
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // assimp's PLY parser can loop forever on a malformed header (seen with Debian's assimp 5.2) and
 // crashes on a face index outside the vertices or a truncated body, so a PLY file is checked
@@ -350,7 +345,8 @@ void check_off(const std::filesystem::path& path) {
   }
   const OffHeader h = read_off_header(path, text);
   if (!h.parsed) return;  // assimp refuses it with its own message
-  std::istringstream rest(text.substr(h.after));
+  std::istringstream rest(text);
+  rest.seekg(static_cast<std::streamoff>(h.after));
   std::string line;
   long long number = h.line, vertices_left = h.vertices, faces_seen = 0;
   bool body = false;  // a vertex line has been read
@@ -535,7 +531,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw DataError(path.string() + ": no such mesh file");
   note_input(path);
-  const std::string ext = lower_extension(path);
+  const std::string ext = detail::lower_extension(path);
   if (ext == ".ply") check_ply(path);
   if (ext == ".obj") check_obj(path);
   if (ext == ".off") check_off(path);

@@ -22,6 +22,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/pcl_config.h>
 
+#include "file_names.hpp"
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/inputs.hpp"
 #include "tabletop/core/table.hpp"
@@ -175,10 +176,7 @@ bool natural_less(const std::string& a, const std::string& b) {
 }
 
 bool has_pcd_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".pcd";
+  return detail::lower_extension(path) == ".pcd";
 }
 
 // The header is checked in full before any body byte is read: the keywords PCD v0.7 requires,
