@@ -175,6 +175,10 @@ std::string headline_text(const Aggregation& agg) {
 std::string write_report(const Study& study, const Params& params, const TrialTables& tables,
                          const fs::path& dir, const Writer& write, RunLog& log,
                          const std::string& run_title) {
+  if (tables.seed != static_cast<std::uint64_t>(params.get_int("seed")))
+    throw std::logic_error("write_report: the trial tables carry seed " +
+                           std::to_string(tables.seed) + ", the config " +
+                           std::to_string(params.get_int("seed")));
   const Aggregation agg = study.aggregate(params, tables);
   std::ostringstream md;
   md << "# " << study.title() << "\n\n" << run_title << "\n\n";
@@ -252,6 +256,7 @@ void report_run(const Registry& registry, const fs::path& run_dir, bool quiet) {
   const Params params = resolve_params(config_schema(study), config, {});
   TrialTables tables;
   tables.dir = run_dir;
+  tables.seed = static_cast<std::uint64_t>(params.get_int("seed"));
   tables.trials =
       Table::from_csv(read_file(run_dir / "trials.csv"), (run_dir / "trials.csv").string());
   if (fs::exists(run_dir / "curves.csv"))

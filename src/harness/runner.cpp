@@ -407,6 +407,7 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
     tables = run_trials(
         *p.plan, req.jobs, req.quiet, p.study->name(), [&](const std::string& l) { log.line(l); },
         &outputs, &store, req.limits);
+    tables.seed = p.env.seed;
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), detail::interrupted_message(e.signal(), store.count(), n, req));
   }

@@ -105,6 +105,13 @@ TEST(SegmentEntropyCi, RunsWritesTheTablesAndIsByteIdenticalAtOneAndTwoJobs) {
             testing::slurp(testing::run_ci_config("segment-entropy", 2) / "curves.csv"));
 }
 
+// The curves table of a run's segments, without rows.
+Table empty_curves() {
+  return Table(std::vector<std::string>{
+      "trial", "source", "scene", "segment", "kind", "truth", "orientation", "n_points", "hue",
+      "bb_voxels", "grid_voxels", "bb_x", "bb_y", "bb_z", "grid_x", "grid_y", "grid_z"});
+}
+
 // Segments whose hue entropy alone tells the classes apart (incorrect: higher), the rest noise.
 void add_segments(Table& curves, const std::string& source, const std::string& kind, int correct,
                   int incorrect, Rng& rng) {
@@ -133,9 +140,7 @@ TEST(SegmentEntropyAggregate, RecordedSegmentsAreScoredByTheSyntheticClassifier)
       "    folds: 3\n");
   const Options o = options().parse(p);
   harness::TrialTables tt;
-  tt.curves = Table(std::vector<std::string>{
-      "trial", "source", "scene", "segment", "kind", "truth", "orientation", "n_points", "hue",
-      "bb_voxels", "grid_voxels", "bb_x", "bb_y", "bb_z", "grid_x", "grid_y", "grid_z"});
+  tt.curves = empty_curves();
   Rng rng(5);
   add_segments(tt.curves, "synthetic", "object", 12, 10, rng);
   add_segments(tt.curves, "mosd", "object", 9, 4, rng);   // 4 pairs: no splits of its own
@@ -159,6 +164,47 @@ TEST(SegmentEntropyAggregate, RecordedSegmentsAreScoredByTheSyntheticClassifier)
                                     "correct and 2 incorrect"),
             std::string::npos)
       << agg.notes_markdown;
+}
+
+// The detection splits are drawn from the run's seed, once per evaluation: two feature sets with
+// the same values are scored on the same splits and libsvm folds (so their AUCs pair split by
+// split), and another seed draws other splits.
+TEST(SegmentEntropyAggregate, FeatureSetsShareTheRunsSplits) {
+  const Params p = resolve(
+      "sources: [synthetic]\ndetection:\n  train_per_class: 6\n  splits: 3\n"
+      "  min_test_per_class: 3\n  svm:\n    log2_c: [-1, 1]\n    log2_gamma: [-1, 1]\n"
+      "    folds: 3\n");
+  const Options o = options().parse(p);
+  harness::TrialTables tt;
+  tt.curves = empty_curves();
+  Rng rng(7);
+  for (int i = 0; i < 30; ++i) {
+    const bool wrong = i >= 16;
+    const double hue = (wrong ? 0.5 : 0.3) + 0.3 * rng.uniform();  // overlapping classes
+    std::vector<Cell> row{
+        std::int64_t{0},  std::string("synthetic"), std::string("scene 0"),
+        std::int64_t{i},  std::string("object"),    std::string(wrong ? "incorrect" : "correct"),
+        std::int64_t{-1}, std::int64_t{500},        hue};
+    for (int f = 0; f < 8; ++f) row.push_back(f == 5 ? hue : rng.uniform());  // grid_x = hue
+    tt.curves.add_row(row);
+  }
+  const auto splits_of = [&](std::uint64_t seed, const std::string& feature_set) {
+    tt.seed = seed;
+    const harness::Aggregation agg = aggregate(o, tt);
+    const Table& s = testing::table_named(agg, "detection_splits");
+    std::vector<std::vector<double>> rows;
+    for (std::size_t r = 0; r < s.size(); ++r) {
+      if (s.text(r, "feature_set") != feature_set) continue;
+      rows.push_back({*s.number(r, "split"), *s.number(r, "c"), *s.number(r, "gamma"),
+                      *s.number(r, "cv_accuracy"), *s.number(r, "auc_decision"),
+                      *s.number(r, "auc_probability")});
+    }
+    return rows;
+  };
+  const auto hue = splits_of(1, "hue");
+  ASSERT_EQ(hue.size(), 3u);
+  EXPECT_EQ(splits_of(1, "grid_x"), hue);
+  EXPECT_NE(splits_of(2, "hue"), hue);
 }
 
 TEST(SegmentEntropyRecorded, AMosdSceneHasObjectsColoursAndTouchingPairs) {

@@ -151,7 +151,8 @@ std::vector<Evaluation> evaluations(const Table& curves, const Options& o, Detec
   return evals;
 }
 
-void detect(const Table& curves, const Evaluation& e, const Options& o, DetectionTables& out) {
+void detect(const Table& curves, const Evaluation& e, const Options& o, std::uint64_t seed,
+            DetectionTables& out) {
   const Pool train = pool_of(curves, e.trained_on, "constructed");
   const bool within = e.trained_on == e.source && e.segments == "constructed";
   const Pool test = within ? train : pool_of(curves, e.source, e.segments);
@@ -160,7 +161,9 @@ void detect(const Table& curves, const Evaluation& e, const Options& o, Detectio
     p.train_per_class = o.detection.train_per_class;
     p.splits = o.detection.splits;
     p.grid = o.detection.svm;
-    p.seed = Rng::derive(0, "segment-entropy/detection/" + e.label + "/" + fs.name, 0).next_u64();
+    // One seed per evaluation, the same for every feature set: the feature sets are scored on the
+    // same splits (and libsvm's folds), so their AUCs pair split by split.
+    p.seed = Rng::derive(seed, "segment-entropy/detection/" + e.label, 0).next_u64();
     const Eigen::MatrixXd x = features_of(curves, train, fs);
     const segment::DetectionResult r =
         within ? segment::evaluate_detection(x, train.labels, p)
@@ -373,7 +376,7 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   Aggregation agg;
   agg.headline = "detection_auc";
   DetectionTables det;
-  for (const Evaluation& e : evaluations(tt.curves, o, det)) detect(tt.curves, e, o, det);
+  for (const Evaluation& e : evaluations(tt.curves, o, det)) detect(tt.curves, e, o, tt.seed, det);
   agg.tables.push_back(
       {"segments",
        "Segments per source, kind (object, pair, alone: constructed; cluster: "

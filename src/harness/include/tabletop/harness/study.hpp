@@ -132,6 +132,9 @@ struct TrialTables {
   // The run directory with the trials' artifacts (TrialOutput::artifacts) already in it; empty
   // when there is none (an aggregation then leaves out what it would read from them).
   std::filesystem::path dir;
+  // The run's master seed, for an aggregation that draws at random (segment-entropy's detection
+  // splits): it derives its generators from this, as a trial does from RunEnv::seed.
+  std::uint64_t seed = 1;
 };
 
 struct ReportTable {
