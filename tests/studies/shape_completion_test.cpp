@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <set>
+
 #include "../cli_util.hpp"
 #include "../data_root.hpp"
 #include "tabletop/core/table.hpp"
@@ -74,6 +77,27 @@ TEST(ShapeCompletion, WritesEachMeshAsPlyOnRequest) {
     ASSERT_TRUE(fs::exists(meshes / f)) << f;
     EXPECT_EQ(slurp(meshes / f).rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   }
+}
+
+// Deviations and centroid errors are normalised by the object's size: the diagonal of its own
+// box (13 x 7.5 x 7 cm for the tea box), the same at 45 degrees as at 0 (the table-aligned box
+// of the turned box would be 31% larger).
+TEST(ShapeCompletion, NormalisesByTheObjectsOwnBoxAtEveryOrientation) {
+  const fs::path root = fresh_dir("shape_diagonal_" + std::to_string(::getpid()));
+  const CliResult r = run_tabletop(
+      {"run", kCi.string(), "--out", (root / "out").string(), "-q", "--set", "objects=[box_tea]",
+       "--set", "orientations_deg=[0, 45]", "--set", "eval.samples=500"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = Table::from_csv(slurp(root / "out/shape-completion/ci/trials.csv"), "trials.csv");
+  std::set<double> orientations;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    orientations.insert(*t.number(k, "orientation_deg"));
+    EXPECT_NEAR(*t.number(k, "bbox_diagonal_m"),
+                std::sqrt(0.13 * 0.13 + 0.075 * 0.075 + 0.07 * 0.07), 1e-12)
+        << t.text(k, "method") << " at " << *t.number(k, "orientation_deg");
+  }
+  EXPECT_EQ(orientations, (std::set<double>{0, 45}));
 }
 
 fs::path data_root() { return tabletop::testing::test_data_root(); }

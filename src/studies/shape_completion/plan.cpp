@@ -73,7 +73,8 @@ Json mesh_json(const TriangleMesh& m) {
 }
 
 // The truth a trial scores every mesh against: uniform samples of the true surface (shared by
-// every mesh: paired comparisons), its surface centroid and its bounding-box diagonal.
+// every mesh: paired comparisons), its surface centroid and its bounding-box diagonal (in the
+// object's own frame).
 struct Truth {
   std::vector<Eigen::Vector3d> samples;
   Eigen::Vector3d centroid;
@@ -93,15 +94,14 @@ struct ViewInput {
   Truth truth;
 };
 
-// The surface samples' centroid and bounding-box diagonal.
-void describe_samples(Truth& t) {
-  Eigen::AlignedBox3d box;
+// The surface samples' centroid, and the diagonal of the model's bounding box in its own frame
+// (the object's size: the same in every view, however the object is turned).
+void describe_samples(Truth& t, const std::vector<Eigen::Vector3d>& model_frame) {
   t.centroid = Eigen::Vector3d::Zero();
-  for (const auto& q : t.samples) {
-    t.centroid += q;
-    box.extend(q);
-  }
+  for (const auto& q : t.samples) t.centroid += q;
   t.centroid /= static_cast<double>(std::max<std::size_t>(1, t.samples.size()));
+  Eigen::AlignedBox3d box;
+  for (const auto& q : model_frame) box.extend(q);
   t.diagonal = box.diagonal().norm();
 }
 
@@ -430,7 +430,9 @@ class SyntheticPlan final : public ShapePlan {
     in.truth.samples =
         shape::sample_surface(truth_mesh, static_cast<std::size_t>(o_.eval.samples), eval_rng);
     in.truth.centroid = surface_centroid(truth_mesh);
-    in.truth.diagonal = bounding_box(truth_mesh).diagonal().norm();
+    // The object's own box, not the table-aligned box of the turned mesh (which grows by up to
+    // 31% for the tea box at 45 degrees): the normaliser is the object's size.
+    in.truth.diagonal = bounding_box(obj.mesh).diagonal().norm();
     std::int64_t outliers = 0;
     for (auto q : view.is_outlier) outliers += q;
     in.truth.view_outliers = outliers;
@@ -468,7 +470,7 @@ class RecordedPlan final : public ShapePlan {
     in.geom = std::move(rv.geom);
     in.eye = rv.table_from_camera.translation();
     for (const auto& q : views_.model_points[rv.model]) in.truth.samples.push_back(rv.truth * q);
-    describe_samples(in.truth);
+    describe_samples(in.truth, views_.model_points[rv.model]);
     return in;
   }
 
