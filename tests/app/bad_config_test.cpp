@@ -208,6 +208,16 @@ INSTANTIATE_TEST_SUITE_P(
                   "FILE:4: eval.example_frame: '999999' is not a frame of the views (7 frames, "
                   "e.g. 000001)",
                   true},
+        BadConfig{"shape_plaus_max_at_half",
+                  "study: shape-completion\nsymmetry:\n  plaus_max: 0.5\n",
+                  {},
+                  "FILE:3: symmetry.plaus_max: must be above 0.5 (a far point's plausibility), "
+                  "is 0.5"},
+        BadConfig{"icp_plaus_max_at_half",
+                  "study: icp-recognition\nsymmetry:\n  plaus_max: 0.5\n",
+                  {},
+                  "FILE:3: symmetry.plaus_max: must be above 0.5 (a far point's plausibility), "
+                  "is 0.5"},
         BadConfig{"shape_object_twice",
                   "study: shape-completion\nobjects: [box_tea, box_tea]\n",
                   {},

@@ -76,7 +76,8 @@ class MapModel {
   }
 
  private:
-  // Hyperparameters learned once on the camera's training cells (study 1's draw), then kept.
+  // Hyperparameters learned once on the camera's training cells (drawn as study 1 draws them,
+  // from this study's own stream), then kept.
   void fit_gp(const EpisodeSetup& s, Episode& ep) {
     const auto t0 = Clock::now();
     std::vector<Eigen::Vector2d> coords;

@@ -20,8 +20,9 @@ void declare_exploration(OptionSchema<O>& s) {
   s.add("roadmap.samples", {1, 10000}, "Roadmap nodes drawn by predictive variance.", &O::roadmap,
         &R::samples);
   s.add("roadmap.connect_radius_cells", {1.0, 1000.0},
-        "Nodes closer than this are joined by a straight collision-free edge [cells].", &O::roadmap,
-        &R::connect_radius);
+        "Nodes whose shortest 4-connected path through traversable cells is at most this "
+        "long are joined, the path being the edge [cells of path].",
+        &O::roadmap, &R::connect_radius);
   s.add("roadmap.neighbours", {0, 1000},
         "Each node is also joined to this many nearest nodes, however far (keeps the arm "
         "connected when no node lies within the radius).",

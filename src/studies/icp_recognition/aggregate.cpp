@@ -333,9 +333,14 @@ void add_basin(const Options& o, const Table& t, Aggregation& agg) {
              {"title", "Correct poses (" + harness::label(labels(), criterion) +
                            ") by initial yaw offset, shift " + number_label(shift) + " m"},
              {"ylabel", "share of views with a correct pose"}};
+      const std::string stem =
+          file_stem("basin_" + std::string(criterion == "ADD" ? "add" : "adds") + "_shift_" +
+                    number_label(shift));
+      agg.labels[stem] =
+          "Convergence basin (" + criterion + ", " +
+          (shift == 0 ? std::string("no shift") : number_label(shift * 100) + " cm shift") + ")";
       agg.figures.push_back(
-          {file_stem("basin_" + std::string(criterion == "ADD" ? "add" : "adds") + "_shift_" +
-                     number_label(shift)),
+          {stem,
            "Share of views whose true model converged to a correct pose (" + criterion +
                "), per initial yaw offset, with Wilson 95% intervals; initial shift " +
                number_label(shift) + " m.",

@@ -69,13 +69,17 @@ void declare(OptionSchema<O>& s) {
         "clouds/<object>_<view>_truth.txt (4 x 4, model to table).",
         &O::write_clouds);
   s.add("eval.success_adds", {0.0, 10.0},
-        "A pose is correct when its ADD-S is below this fraction of the model's bounding-box "
-        "diagonal (Hinterstoisser et al.'s criterion).",
+        "A pose is correct when its ADD-S (ADD for the ADD criterion) is below this fraction of "
+        "the model's bounding-box diagonal: Hinterstoisser et al.'s criterion with the box's "
+        "diagonal for the object's diameter (the same for a box, larger for a cylinder: "
+        "sqrt(h^2 + 8 r^2) against sqrt(h^2 + 4 r^2)).",
         &O::success_adds);
 }
 
 }  // namespace
 
 const OptionSchema<Options>& options() { return declared_once(&declare); }
+
+void check(const Options& o, const Params& p) { objects::check_completion_keys(o.completion, p); }
 
 }  // namespace tabletop::studies::icp_recognition

@@ -44,5 +44,7 @@ struct Options {
 };
 
 const OptionSchema<Options>& options();
+/// Cross-key checks beyond each key's range (symmetry.plaus_max above 0.5).
+void check(const Options& o, const Params& p);
 
 }  // namespace tabletop::studies::icp_recognition

@@ -14,6 +14,7 @@ std::unique_ptr<harness::Study> make_study() {
        .title = "ICP and weighted ICP of known models to partial and completed clouds: pose and "
                 "recognition",
        .options = &options,
+       .check = &check,
        .plan = &make_plan,
        .aggregate = &aggregate,
        .headline =

@@ -74,6 +74,14 @@ void add_view_keys(OptionSchema<O>& s, Path... path) {
         &V::cloud_stride);
 }
 
+/// The completion keys' cross-checks beyond their ranges: symmetry.plaus_max must lie above 0.5
+/// (the plausibility of a point far from where it should be), not only at or above it.
+inline void check_completion_keys(const shape::CompletionParams& c, const Params& p) {
+  if (!(c.symmetry.plaus_max > 0.5))
+    p.fail("symmetry.plaus_max", "must be above 0.5 (a far point's plausibility), is " +
+                                     number_label(c.symmetry.plaus_max));
+}
+
 /// symmetry.* (the search, not its shift-only switch) and the completion's outlier and normal
 /// keys under `prefix` ("mesh." or "completion."), filling the CompletionParams at `path`.
 template <class O, class... Path>
@@ -95,8 +103,8 @@ void add_completion_keys(OptionSchema<O>& s, const std::string& prefix, Path... 
         "normal): a plane beside the object cannot mirror the seen part out of a narrow image.",
         path..., &C::symmetry, &Sy::within_footprint);
   s.add("symmetry.plaus_max", {0.5, 1.0},
-        "Plausibility of a point exactly where it should be (and of the originals).", path...,
-        &C::symmetry, &Sy::plaus_max);
+        "Plausibility of a point exactly where it should be (and of the originals); above 0.5.",
+        path..., &C::symmetry, &Sy::plaus_max);
   s.add("symmetry.delta_max_m", {1e-4, 1.0},
         "Depth difference at which the plausibility bottoms out [m].", path..., &C::symmetry,
         &Sy::delta_max_m);

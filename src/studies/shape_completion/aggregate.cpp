@@ -236,6 +236,12 @@ Aggregation aggregate(const Options& o, const harness::TrialTables& tt) {
   const Table& t = tt.trials;
   Aggregation agg;
   agg.headline = "summary";
+  for (auto d : o.mesh.poisson_depths) {
+    const int depth = static_cast<int>(d);
+    const std::string base = "Poisson (depth " + std::to_string(depth) + ")";
+    agg.labels[poisson_name(depth, false)] = base;
+    agg.labels[poisson_name(depth, true)] = base + ", plausibility-weighted";
+  }
   agg.tables.push_back(
       {"summary",
        "Per search and method over every view: the mean (95% interval) and median of "

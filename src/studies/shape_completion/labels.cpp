@@ -24,8 +24,6 @@ const harness::Labels& labels() {
       {"shift_orientation", "shift and orientation"},
       {"cloud", "cloud only"},
       {"delaunay", "Delaunay"},
-      {"poisson5", "Poisson (depth 5)"},
-      {"poisson5_plaus", "Poisson (depth 5), most plausible"},
       {"box_tea", "tea box"},
       {"meshes", "meshes"},
       {"empty", "empty"},

@@ -91,6 +91,7 @@ const OptionSchema<Options>& options() { return declared_once(&declare); }
 
 void check(const Options& o, const Params& p) {
   if (o.searches.empty()) p.fail("symmetry.searches", "the list is empty");
+  objects::check_completion_keys(o.completion, p);
   if (o.source == Source::kRecorded) return;  // the example's names: checked against the views
   if (o.objects.empty()) p.fail("objects", "the list is empty");
   if (o.orientations_deg.empty()) p.fail("orientations_deg", "the list is empty");

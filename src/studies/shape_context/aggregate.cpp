@@ -88,6 +88,12 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
 
 // What was run on what, from the resolved options and the trials actually scored.
 std::string notes(const Options& o, const Table& t, bool repeat) {
+  // Recorded views (Jacquard and Cornell alike) label their patches by jacquard.label.
+  const std::string recorded_positives = o.jacquard_label == JacquardLabel::kCentres
+                                             ? "a grasp rectangle's centre"
+                                             : "mostly grasp rectangles";
+  const bool loo = o.test_images == TestImages::kJacquard &&
+                   o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut;
   std::string test;
   switch (o.test_images) {
     case TestImages::kSynthetic:
@@ -97,17 +103,15 @@ std::string notes(const Options& o, const Table& t, bool repeat) {
     case TestImages::kJacquard:
       test = std::string("the test set is the Jacquard-format views under `") + o.jacquard_dir +
              "` (relative paths are under the data root), positive patches those holding " +
-             (o.jacquard_label == JacquardLabel::kCentres ? "a grasp rectangle's centre"
-                                                          : "mostly grasp rectangles") +
-             (o.jacquard_protocol == JacquardProtocol::kLeaveOneObjectOut
-                  ? ", trained and tested leaving one object out (the training_set column names "
+             recorded_positives +
+             (loo ? ", trained and tested leaving one object out (the training_set column names "
                     "the held-out object)"
                   : ", scored by models trained on the synthetic images");
       break;
     case TestImages::kCornell:
       test = "the test set is the Cornell-format views under `" + o.cornell_dir +
-             "` (relative paths are under the data root), positive patches those mostly inside "
-             "a positive grasp rectangle, scored by models trained on the synthetic images";
+             "` (relative paths are under the data root), positive patches those holding " +
+             recorded_positives + ", scored by models trained on the synthetic images";
       break;
   }
   const bool counted = t.has_column("test_patches") && t.has_column("test_positives");
@@ -123,15 +127,19 @@ std::string notes(const Options& o, const Table& t, bool repeat) {
                   n.max, k.min, k.max);
     counts = buf;
   }
+  const std::string trained_on =
+      loo ? std::string("The other objects' Jacquard views train each model")
+          : "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`, " +
+                std::to_string(o.train_per_class) + " per class) train each model";
   std::string text =
-      "Synthetic labelled images of the training set's classes (`synth/grasp_images.hpp`, " +
-      std::to_string(o.train_per_class) +
-      " per class) train each model: per-patch shape-context and filter-bank descriptors "
-      "standardised with the training statistics, SVMs with C and gamma from a cross-validated "
-      "grid search, and logistic regression; " +
-      test + counts +
-      ". A patch is positive when enough of it is grasp region; every patch that shows the "
-      "object is scored.";
+      trained_on +
+      ": per-patch shape-context and filter-bank descriptors standardised with the training "
+      "statistics, SVMs with C and gamma from a cross-validated grid search, and logistic "
+      "regression; " +
+      test + counts + ". " +
+      (loo ? "Every"
+           : "A synthetic image's patch is positive when enough of it is grasp region; every") +
+      " patch that shows the object is scored.";
   if (repeat)
     text += " Repeatability: the best local maxima of each model's probability map on " +
             std::to_string(o.repeat_images_per_class) +

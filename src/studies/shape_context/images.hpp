@@ -33,8 +33,8 @@ void append_row(const ImageFeatures& f, std::size_t patch, bool sc, bool fb,
 /// The segmentations of decreasing quality of the robustness test (thesis sec. 7.4.5 used zero
 /// disparity, a dominant plane and hue; here the true mask is degraded in three documented
 /// ways): "dilated" leaks `dilate_px` into the background; "ragged" is eroded by 3 px with 20%
-/// of the pixels in a 6 px band around its outline flipped at random; "box" is the object's
-/// bounding box.
+/// of the pixels in a 9 px band across its outline (from 6 px inside to 3 px outside) flipped at
+/// random; "box" is the object's bounding box.
 Mask degraded(const Mask& m, const std::string& level, int dilate_px, Rng& rng);
 
 /// The image at half size as binary PPM (for the probability-map figure), the grasp region

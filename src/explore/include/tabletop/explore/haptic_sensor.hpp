@@ -10,8 +10,11 @@
 // impossible under "empty". The distance is therefore standardised by its own null
 // distribution: s = Phi^-1(F(d^2)), F the distribution of d^2 for a new no-contact reading
 // under the learned profile (Hotelling's T^2: a scaled F(k, n - k) for k taxels and n profile
-// readings), clamped below at 0. Under no contact s is a half-normal, so phi is the standard
-// normal quantile of the false-alarm rate, and p(z | empty) = exp(-s^2 / 2).
+// readings), clamped below at 0. Under no contact s is a standard normal clamped at 0 (not a
+// half-normal), so phi is the standard normal quantile of the false-alarm rate, and
+// p(z | empty) = exp(-s^2 / 2). With the protocol's p(no contact | occupied) = 0.1, a reading
+// below phi but with s > sqrt(2 ln 10) = 2.146 still raises the cell's log-odds of occupancy
+// (log 0.1 + s^2 / 2 > 0): under no contact that is 1.5% of the readings.
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>
