@@ -45,6 +45,12 @@ std::string study_of(const fs::path& dir) {
   }
 }
 
+Summary summarize_headline(const std::vector<double>& values) {
+  const bool rate = !values.empty() && std::all_of(values.begin(), values.end(),
+                                                   [](double v) { return v == 0 || v == 1; });
+  return summarize(values, true, rate);
+}
+
 HeadlineValues headline_values(const fs::path& dir, const HeadlineMetric& h) {
   const fs::path path = dir / "trials.csv";
   if (!fs::is_regular_file(path)) throw DataError(path.string() + ": missing");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tabletop/core/stats.hpp"
 #include "tabletop/harness/study.hpp"
 
 namespace tabletop::harness::detail {
@@ -31,5 +32,10 @@ std::optional<HeadlineMetric> run_headline(const Study& study, const std::filesy
 
 /// Reads `dir`/trials.csv; DataError when it is missing or lacks the metric's columns.
 HeadlineValues headline_values(const std::filesystem::path& dir, const HeadlineMetric& h);
+
+/// Mean and 95% interval of one method's headline values, as a study's own tables give them: the
+/// Wilson interval when every value is 0 or 1 (a rate, e.g. icp-recognition's pose_ok), the
+/// expanded percentile bootstrap otherwise.
+Summary summarize_headline(const std::vector<double>& values);
 
 }  // namespace tabletop::harness::detail

@@ -99,8 +99,8 @@ fs::path summarize_runs(const Registry& registry, const SummarizeRequest& req) {
     for (const std::string& m : v.method_order) {
       std::vector<double> x;
       for (const auto& [pair, value] : v.by_method.at(m)) x.push_back(value);
-      rows.push_back(
-          {study_name, h->metric, e.sweep, e.run, m, h->higher_is_better, e.values, summarize(x)});
+      rows.push_back({study_name, h->metric, e.sweep, e.run, m, h->higher_is_better, e.values,
+                      detail::summarize_headline(x)});
     }
   }
 
@@ -145,7 +145,8 @@ fs::path summarize_runs(const Registry& registry, const SummarizeRequest& req) {
   std::string text = "# Summary of " + std::to_string(entries.size()) + " run(s)\n\n";
   text +=
       "Each run's headline metric per method: the mean over its ok trials and a 95% "
-      "interval of the mean (as in the runs' own tables).\n\n";
+      "interval of the mean (as in the runs' own tables: Wilson's for a metric of 0s and 1s, "
+      "the expanded percentile bootstrap otherwise).\n\n";
   text += md.to_markdown() + "\n";
   if (!missing.empty()) {
     text += "Not run (yet), so not summarised:";
