@@ -35,6 +35,10 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
     const std::string m = t.text(r, "model");
     EXPECT_EQ(*t.number(r, "dim"), m == "SCSVM" ? 180.0 : m == "SCOrigSVM" ? 282.0 : 102.0);
     EXPECT_EQ(t.number(r, "svm_c").has_value(), m != "OrigLog");
+    // Whether libsvm's Platt sigmoid came out inverted: recorded for every SVM, 0 or 1.
+    const auto inverted = t.number(r, "svm_platt_inverted");
+    EXPECT_EQ(inverted.has_value(), m != "OrigLog");
+    if (inverted) EXPECT_TRUE(*inverted == 0 || *inverted == 1) << *inverted;
     // Repeatability: 2 images x 8 classes, at most 10 points each, each term in [0, 1].
     const double h = *t.number(r, "repeat_h"), points = *t.number(r, "repeat_points");
     EXPECT_GT(points, 0.0);
@@ -63,6 +67,32 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
 TEST(ShapeContextCi, IsByteIdenticalAtOneAndTwoJobs) {
   EXPECT_EQ(slurp(run_ci(1) / "trials.csv"), slurp(run_ci(2) / "trials.csv"));
   EXPECT_EQ(slurp(run_ci(1) / "curves.csv"), slurp(run_ci(2) / "curves.csv"));
+}
+
+// A training set's sample and SVM folds are keyed by its name, not by its place in the config:
+// run alone, mugs_cups (the second of CI's four sets) scores as it does beside the others.
+TEST(ShapeContextCi, ATrainingSetScoresTheSameAloneAsBesideOthers) {
+  const Table all = Table::from_csv(slurp(run_ci(2) / "trials.csv"), "trials.csv");
+  const fs::path root = fresh_dir("shape_context_alone_" + std::to_string(::getpid()));
+  const CliResult r = run_tabletop(
+      {"run", (fs::path(TABLETOP_SOURCE_DIR) / "experiments/shape-context/ci.yaml").string(),
+       "--out", (root / "out").string(), "-q", "--set", "training_sets=[mugs_cups]"},
+      root / "io");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table alone = Table::from_csv(slurp(root / "out/shape-context/ci/trials.csv"), "alone");
+  ASSERT_EQ(alone.size(), 4u);
+  std::size_t matched = 0;
+  for (std::size_t a = 0; a < alone.size(); ++a)
+    for (std::size_t b = 0; b < all.size(); ++b) {
+      if (all.text(b, "training_set") != "mugs_cups" ||
+          all.text(b, "model") != alone.text(a, "model"))
+        continue;
+      ++matched;
+      for (const char* c : {"auc", "best_accuracy", "train_patches", "svm_c", "svm_gamma",
+                            "svm_cv_accuracy", "repeat_h"})
+        EXPECT_EQ(alone.number(a, c), all.number(b, c)) << alone.text(a, "model") << " " << c;
+    }
+  EXPECT_EQ(matched, 4u);
 }
 
 fs::path data_root() { return tabletop::testing::test_data_root(); }

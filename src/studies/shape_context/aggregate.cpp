@@ -2,6 +2,7 @@
 #include "shape_context/labels.hpp"
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tabletop/core/table_ops.hpp"
 #include "tabletop/harness/stage_clock.hpp"
@@ -86,6 +87,29 @@ void add_figures(const Options& o, const Table& t, Aggregation& agg) {
   }
 }
 
+// How many SVM fits got a Platt sigmoid of positive slope (their probabilities, which every AUC
+// and map here is made of, rank in reverse), and which.
+std::string platt_note(const Table& t) {
+  if (!t.has_column("svm_platt_inverted")) return "";
+  std::size_t fits = 0;
+  std::string inverted;
+  std::size_t n_inverted = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::optional<double> v = t.number(r, "svm_platt_inverted");
+    if (!v) continue;
+    ++fits;
+    if (*v != 1) continue;
+    ++n_inverted;
+    inverted +=
+        (inverted.empty() ? "" : ", ") + t.text(r, "model") + " on " + t.text(r, "training_set");
+  }
+  if (fits == 0) return "";
+  return " libsvm's Platt sigmoid came out inverted (positive slope, probabilities ranked in "
+         "reverse) in " +
+         std::to_string(n_inverted) + " of the " + std::to_string(fits) + " SVM fits" +
+         (inverted.empty() ? "" : ": " + inverted) + " (trials.csv: svm_platt_inverted).";
+}
+
 // What was run on what, from the resolved options and the trials actually scored.
 std::string notes(const Options& o, const Table& t, bool repeat) {
   // Recorded views (Jacquard and Cornell alike) label their patches by jacquard.label.
@@ -147,6 +171,7 @@ std::string notes(const Options& o, const Table& t, bool repeat) {
             "true mask is replaced by degraded ones.";
   else
     text += " Repeatability and robustness were not run (repeat.images_per_class is 0).";
+  text += platt_note(t);
   return text;
 }
 

@@ -83,6 +83,8 @@ struct Fitted {
   learn::SvmModel svm;
   bool use_svm = true;
   Cell c, gamma, cv_accuracy;  // the SVM's grid-search optimum
+  // libsvm's Platt sigmoid came out with a positive slope: its probabilities rank in reverse.
+  bool platt_inverted = false;
   double probability(const Eigen::VectorXd& standardised) const {
     return use_svm ? svm.probability(standardised) : logistic.probability(standardised);
   }
@@ -189,6 +191,7 @@ class ScPlan final : public harness::GridPlan {
                               "svm_c",
                               "svm_gamma",
                               "svm_cv_accuracy",
+                              "svm_platt_inverted",
                               "repeat_h",
                               "repeat_h_trained",
                               "repeat_h_untrained",
@@ -214,10 +217,10 @@ class ScPlan final : public harness::GridPlan {
     TrialOutput out;
     StageClock clock(out);
     const bool loo = leave_one_out(o_);
-    const std::string set = loo ? objects_[i] : o_.training_sets[i];
+    const std::string set = set_of(i);
     const Images im = loo ? jacquard_fold(set) : render(training_sets().at(set).classes, out);
     clock.lap("render_and_describe");
-    const Patches train = balanced_sample(i, im.train);
+    const Patches train = balanced_sample(set, im.train);
     const Patches test = scored_patches(im);
     Json maps = Json::object(), jacquard_maps = Json::object();
     const std::vector<std::size_t> shown = shown_views(im);
@@ -225,7 +228,7 @@ class ScPlan final : public harness::GridPlan {
     for (const auto& name : o_.models) {
       const Model& model = models().at(name);
       const Eigen::MatrixXd x = design(im.train, train, model);
-      const Fitted f = fit(model, x, train.y, i);
+      const Fitted f = fit(model, x, train.y, set);
       const std::vector<double> score = test_scores(model, f, im, test);
       clock.lap("fit_" + name);
       const Repeatability rep = repeatability(
@@ -241,6 +244,7 @@ class ScPlan final : public harness::GridPlan {
       r["svm_c"] = f.c;
       r["svm_gamma"] = f.gamma;
       r["svm_cv_accuracy"] = f.cv_accuracy;
+      if (model.svm) r["svm_platt_inverted"] = static_cast<std::int64_t>(f.platt_inverted);
       out.rows.push_back(r.cells());
     }
     if (external_) {  // one more model: its p(grasp) of every patch, from files
@@ -339,9 +343,9 @@ class ScPlan final : public harness::GridPlan {
     harness::require_method(method, o_.models, "a model of shape-context");
     const Images im = images_of(i, nullptr);
     const Model& model = models().at(method);
-    const Patches train = balanced_sample(i, im.train);
+    const Patches train = balanced_sample(set_of(i), im.train);
     const Patches test = scored_patches(im);
-    const Fitted f = fit(model, design(im.train, train, model), train.y, i);
+    const Fitted f = fit(model, design(im.train, train, model), train.y, set_of(i));
     const std::vector<double> score = test_scores(model, f, im, test);
     std::vector<std::vector<double>> maps;
     for (const auto& img : im.test) maps.emplace_back(patch_count(img), 0.5);
@@ -652,10 +656,17 @@ class ScPlan final : public harness::GridPlan {
       }
   }
 
+  // Trial i's training set (leave one object out: the held-out object). The training sample and
+  // the SVMs' seeds are keyed by it, not by its place in the config, so a set draws the same
+  // sample and folds whichever other sets run beside it.
+  const std::string& set_of(std::size_t i) const {
+    return leave_one_out(o_) ? objects_[i] : o_.training_sets[i];
+  }
+
   // Balanced training sample: up to max positives per image, negatives_per_positive as many
   // negatives (uniformly among the image's scored negatives).
-  Patches balanced_sample(std::size_t i, const std::vector<ImageFeatures>& train) const {
-    Rng rng = Rng::derive(seed_, "shape-context/sample", i);
+  Patches balanced_sample(const std::string& set, const std::vector<ImageFeatures>& train) const {
+    Rng rng = Rng::derive(seed_, "shape-context/sample/" + set, 0);
     Patches p;
     for (std::size_t m = 0; m < train.size(); ++m) {
       std::vector<std::size_t> pos, neg;
@@ -681,7 +692,7 @@ class ScPlan final : public harness::GridPlan {
   // Standardise with the training statistics (constant features left at 0), then logistic
   // regression, or an SVM with C and gamma from the cross-validated grid search.
   Fitted fit(const Model& model, Eigen::MatrixXd x, const std::vector<int>& y,
-             std::size_t i) const {
+             const std::string& set) const {
     Fitted f;
     f.mean = x.colwise().mean();
     f.sd = ((x.rowwise() - f.mean).array().square().colwise().sum() /
@@ -696,9 +707,10 @@ class ScPlan final : public harness::GridPlan {
       return f;
     }
     learn::SvmGridParams g = o_.svm;
-    g.seed = seed_ + i;
+    g.seed = Rng::derive(seed_, "shape-context/svm/" + set, 0).next_u64();
     const learn::SvmGridResult best = learn::grid_search_svm(x, y, g);
-    f.svm = learn::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = seed_ + i});
+    f.svm = learn::train_svm(x, y, {.c = best.c, .gamma = best.gamma, .seed = g.seed});
+    f.platt_inverted = f.svm.platt_slope() > 0;
     f.c = number_cell(best.c), f.gamma = number_cell(best.gamma);
     f.cv_accuracy = number_cell(best.accuracy);
     return f;
