@@ -11,6 +11,10 @@ view:
   outlier_fraction: 0.01
   outlier_disparity_px: 8
   cloud_stride: 1
+eval:
+  samples: 20000
+  example_orientation_deg: 0
+  example_object: ""
 symmetry:
   searches: [shift, shift_orientation]
   orientations: 9
@@ -31,9 +35,5 @@ delaunay:
   samples: 500
   back: contour_cap
   edge_factor: 3
-eval:
-  samples: 20000
-  example_orientation_deg: 0
-  example_object: ""
 output:
   write_meshes: false
