@@ -137,7 +137,22 @@ TEST(HapticCi, RunsThroughTheCommand) {
   const auto dir = testing::run_ci_config("haptic-exploration", 1);
   const Table t = Table::from_csv(testing::slurp(dir / "trials.csv"), "trials.csv");
   EXPECT_EQ(t.size(), 2u * 4u * 2u);  // scenes x strategies x (og, gp SE)
-  for (std::size_t r = 0; r < t.size(); ++r) EXPECT_EQ(t.text(r, "status"), "ok");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.text(r, "status"), "ok");
+    // The GP model records its hyperparameter fit's outcome and its updates' (B always factors:
+    // W >= 0); the grid model has none.
+    const bool gp = t.text(r, "model") == "gp";
+    const std::string fit = t.text(r, "gp_fit_status");
+    if (gp) {
+      EXPECT_TRUE(fit == "CONVERGENCE" || fit == "NO_CONVERGENCE" || fit == "FIXED") << fit;
+      EXPECT_EQ(*t.number(r, "gp_not_pd_updates"), 0.0);
+      EXPECT_GE(*t.number(r, "gp_unconverged_updates"), 0.0);
+      EXPECT_LE(*t.number(r, "gp_unconverged_updates"), *t.number(r, "gp_points"));
+    } else {
+      EXPECT_EQ(fit, "");
+      EXPECT_FALSE(t.number(r, "gp_not_pd_updates").has_value());
+    }
+  }
   for (const char* f : {"tables/over_steps.csv", "tables/paired.csv", "example/stc_og_frames.json",
                         "example/prm_u3_gp_SE_plan.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;

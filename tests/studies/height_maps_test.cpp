@@ -38,6 +38,25 @@ TEST(HeightMapsCi, EveryMethodScoresEveryScene) {
     const std::string m = t.text(r, "method");
     const bool gp = m != "nearest" && m != "natural" && m != "trivial";
     EXPECT_EQ(t.number(r, "msll_all").has_value(), gp) << m;
+    // What each method conditions on: the subset GPs their subset (at most 150 free and 100
+    // occupied cells), every other method every observed cell; the GPs' hyperparameter fit
+    // (on the subset, n_subset) and its outcome are recorded.
+    const double n_train = *t.number(r, "n_train"), n_observed = *t.number(r, "n_observed");
+    if (m == "sod_confidence" || m == "sod_uniform") {
+      EXPECT_EQ(n_train, *t.number(r, "n_subset")) << m;
+      EXPECT_LE(n_train, 250.0) << m;
+    } else {
+      EXPECT_EQ(n_train, n_observed) << m;
+    }
+    EXPECT_EQ(t.number(r, "n_subset").has_value(), gp) << m;
+    if (gp) {
+      EXPECT_LT(*t.number(r, "n_subset"), n_observed) << m;
+      const std::string fit = t.text(r, "fit_status");
+      EXPECT_TRUE(fit == "CONVERGENCE" || fit == "NO_CONVERGENCE") << m << ": " << fit;
+      EXPECT_GE(*t.number(r, "fit_iterations"), 1.0) << m;
+    } else {
+      EXPECT_EQ(t.text(r, "fit_status"), "") << m;
+    }
   }
   EXPECT_TRUE(fs::exists(dir / "tables/summary.csv"));
   EXPECT_TRUE(fs::exists(dir / "example/example_map.csv"));

@@ -48,6 +48,8 @@ class MapModel {
     ep.update_s += since(t0);
     ++ep.gp_updates;
     ep.newton_iterations += u.newton_iterations;
+    ep.unconverged_updates += !u.converged;
+    ep.not_pd_updates += !u.positive_definite;
     ep.gp_points = static_cast<int>(u.points);
   }
 
@@ -94,7 +96,7 @@ class MapModel {
         static_cast<std::size_t>(o.free_samples), o.sampling == "confidence", rng);
     const gp::Likelihood lik = gp::parse_likelihood(o.likelihood);
     gp::GpClassifier gpc(gp::make_kernel(s.kernel, 2, o.init), lik);
-    gpc.fit(train.x, train.y, o.fit);
+    ep.fit_status = gpc.fit(train.x, train.y, o.fit).status;
     const Eigen::VectorXd theta = gpc.kernel().params();
     ep.log_hyperparameters.assign(theta.data(), theta.data() + theta.size());
     ep.hyperparameter_names = gpc.kernel().param_names();

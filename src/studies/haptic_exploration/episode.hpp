@@ -39,6 +39,10 @@ struct Episode {
                                         // no_reachable_goal (roadmap)
   int false_alarms = 0;                 // contacts at free cells
   int gp_updates = 0, newton_iterations = 0, gp_points = 0;
+  // The GP model's record: the one-off hyperparameter fit's outcome (Ceres' status, or FIXED)
+  // and the updates whose Newton search stopped short of its tolerance or whose B did not factor.
+  std::string fit_status;
+  int unconverged_updates = 0, not_pd_updates = 0;
   double fit_s = 0, update_s = 0, predict_s = 0, plan_s = 0;
   std::vector<double> log_hyperparameters;  // the one-off fit's (GP model)
   std::vector<std::string> hyperparameter_names;

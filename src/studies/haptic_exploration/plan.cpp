@@ -105,6 +105,9 @@ class ExplorationPlan final : public harness::GridPlan {
                               "auc_area_unknown",
                               "gp_points",
                               "newton_per_update",
+                              "gp_fit_status",
+                              "gp_unconverged_updates",
+                              "gp_not_pd_updates",
                               "log_ell",
                               "log_ell1",
                               "log_ell2",
@@ -200,6 +203,11 @@ class ExplorationPlan final : public harness::GridPlan {
       r["gp_points"] = static_cast<std::int64_t>(ep.gp_points);
       r["newton_per_update"] =
           number_cell(static_cast<double>(ep.newton_iterations) / ep.gp_updates);
+    }
+    if (!ep.fit_status.empty()) {
+      r["gp_fit_status"] = ep.fit_status;
+      r["gp_unconverged_updates"] = static_cast<std::int64_t>(ep.unconverged_updates);
+      r["gp_not_pd_updates"] = static_cast<std::int64_t>(ep.not_pd_updates);
     }
     for (std::size_t k = 0; k < ep.hyperparameter_names.size(); ++k)
       r[ep.hyperparameter_names[k]] = number_cell(ep.log_hyperparameters[k]);

@@ -188,7 +188,7 @@ const gp::GpRegressor* SubsetFit::gp() {
     y(static_cast<Eigen::Index>(k)) = map_.mean[cells_[k]];
   gp::HyperFitOptions fit;
   fit.max_iterations = o_.gp.max_iterations;
-  gp_->fit(x_, y, fit);
+  report_ = gp_->fit(x_, y, fit);
   done_ = true;
   seconds_ = seconds_since(t0);
   return gp_.get();

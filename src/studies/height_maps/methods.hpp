@@ -35,6 +35,8 @@ class SubsetFit {
   const Eigen::MatrixXd& inducing() const { return x_; }
   bool fitted() const { return done_; }
   double seconds() const { return seconds_; }  // wall time of the fit
+  /// The hyperparameter fit's outcome (valid once gp() has fitted a non-empty subset).
+  const gp::HyperFitReport& report() const { return report_; }
 
  private:
   const Options& o_;
@@ -42,6 +44,7 @@ class SubsetFit {
   std::vector<std::size_t> cells_;
   Eigen::MatrixXd x_;
   std::unique_ptr<gp::GpRegressor> gp_;
+  gp::HyperFitReport report_;
   bool done_ = false;
   double seconds_ = 0;
 };

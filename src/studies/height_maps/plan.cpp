@@ -51,9 +51,10 @@ class SyntheticPlan final : public harness::GridPlan {
                      .add("resolution", o.resolutions)
                      .add("recognition", o.fusion.recognition),
                  {.inner_keys = {"method"},
-                  .results = {"n_cells", "n_observed", "n_train", "coverage", "smse_obs_truth",
-                              "smse_pred_obs", "smse_pred_truth_observed", "smse_pred_truth_all",
-                              "msll_all", "msll_observed", "log_ell", "log_sf", "log_noise"},
+                  .results = {"n_cells", "n_observed", "n_train", "n_subset", "coverage",
+                              "smse_obs_truth", "smse_pred_obs", "smse_pred_truth_observed",
+                              "smse_pred_truth_all", "msll_all", "msll_observed", "log_ell",
+                              "log_sf", "log_noise", "fit_status", "fit_iterations"},
                   .timings = {"method", "predict_s"}}),
         o_(o),
         seed_(env.seed),
@@ -95,7 +96,14 @@ class SyntheticPlan final : public harness::GridPlan {
       row["method"] = method;
       row["n_cells"] = static_cast<std::int64_t>(n);
       row["n_observed"] = static_cast<std::int64_t>(observed.size());
-      row["n_train"] = static_cast<std::int64_t>(subset.cells().size());
+      // What the method conditions on: the subset GPs their subset; SR, FITC, grid FITC, the
+      // compact GP and the interpolators every training cell (SR and FITC with the subset's
+      // cells as inducing inputs, and every GP with the subset's hyperparameters: n_subset).
+      const bool on_subset = method == "sod_confidence" || method == "sod_uniform";
+      if (!(external_ && method == external_->name))
+        row["n_train"] =
+            static_cast<std::int64_t>(on_subset ? subset.cells().size() : problem.train.size());
+      if (mo.prediction.fit) row["n_subset"] = static_cast<std::int64_t>(subset.cells().size());
       row["smse_obs_truth"] = number_cell(smse(m.truth, m.mean, obs_mask));
       if (ok) {
         row["coverage"] = number_cell(static_cast<double>(finite_count(mean)) / n);
@@ -113,6 +121,8 @@ class SyntheticPlan final : public harness::GridPlan {
         row["log_ell"] = number_cell(h->kernel().params()(0));
         row["log_sf"] = number_cell(h->kernel().params()(1));
         row["log_noise"] = number_cell(std::log(h->noise_std()));
+        row["fit_status"] = subset.report().status;
+        row["fit_iterations"] = static_cast<std::int64_t>(subset.report().iterations);
       }
       out.rows.push_back(row.cells());
       out.row_status.push_back(row_status(mo.status));
