@@ -105,6 +105,29 @@ TEST(SegmentEntropyCi, RunsWritesTheTablesAndIsByteIdenticalAtOneAndTwoJobs) {
             testing::slurp(testing::run_ci_config("segment-entropy", 2) / "curves.csv"));
 }
 
+// The purity rule judges a hypothesis by the points the segmenter can see: an object with 3 of
+// its 10 points within the table's margin is whole in a hypothesis of its 7 visible points
+// (coverage 7 / 7), which counting every point (7 / 10 < 0.8) would call a fragment.
+TEST(SegmentEntropyScenes, CoverageCountsOnlyThePointsAboveTheTable) {
+  SceneData s;
+  for (int i = 0; i < 16; ++i) {
+    s.points.emplace_back(0.01F * static_cast<float>(i), 0.0F, i < 3 ? 0.01F : 0.05F);
+    s.object.push_back(i < 10 ? 0 : 1);  // object 0: points 0-9, object 1: 10-15
+    if (i >= 3) s.above.push_back(i);
+  }
+  const std::vector<int> seen = seen_objects(s);
+  EXPECT_EQ(seen[0], -1);
+  EXPECT_EQ(seen[3], 0);
+  EXPECT_EQ(seen[12], 1);
+  segment::PurityParams purity;
+  purity.min_object_points = 5;
+  const std::vector<int> visible{3, 4, 5, 6, 7, 8, 9};
+  EXPECT_EQ(segment::hypothesis_truth(visible, seen, purity).kind,
+            segment::HypothesisKind::kCorrect);
+  EXPECT_EQ(segment::hypothesis_truth(visible, s.object, purity).kind,
+            segment::HypothesisKind::kFragment);
+}
+
 // The curves table of a run's segments, without rows.
 Table empty_curves() {
   return Table(std::vector<std::string>{

@@ -68,7 +68,7 @@ RepairOutput dialog(const RepairInput& in) {
   const SceneData& s = in.scene;
   segment::OracleParams oracle = in.options.repair.oracle;
   oracle.seed = in.seed;
-  segment::ScriptedPerson person(s.points, s.object, s.camera, in.options.purity, oracle);
+  segment::ScriptedPerson person(s.points, seen_objects(s), s.camera, in.options.purity, oracle);
   const segment::IncorrectProbability score = [&](const std::vector<int>& h) {
     return in.detector.model.probability(combined_vector(s, h, in.options));
   };

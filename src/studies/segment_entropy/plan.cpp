@@ -99,7 +99,8 @@ double labelled_right(const SceneData& s, const std::vector<std::vector<int>>& h
 int count_kind(const SceneData& s, const std::vector<std::vector<int>>& hyps,
                segment::HypothesisKind kind, const segment::PurityParams& purity) {
   int n = 0;
-  for (const auto& h : hyps) n += segment::hypothesis_truth(h, s.object, purity).kind == kind;
+  const std::vector<int> seen = seen_objects(s);
+  for (const auto& h : hyps) n += segment::hypothesis_truth(h, seen, purity).kind == kind;
   return n;
 }
 
@@ -271,9 +272,9 @@ class SegmentEntropyPlan final : public harness::GridPlan {
     harness::TrialOutput out;
     std::vector<Segment> segments = constructed_segments(s, o_);
     const std::vector<std::vector<int>> clusters = clusters_of(s, o_);
+    const std::vector<int> seen = seen_objects(s);
     for (const std::vector<int>& c : clusters) {
-      segments.push_back(
-          {"cluster", c, segment::hypothesis_truth(c, s.object, o_.purity).kind, -1});
+      segments.push_back({"cluster", c, segment::hypothesis_truth(c, seen, o_.purity).kind, -1});
     }
     add_segment_rows(s, segments, out);
     if (cs) add_alone_rows(*cs, name, out);

@@ -187,4 +187,10 @@ SceneData ycb_video_scene(const std::filesystem::path& dir, const std::string& i
   return s;
 }
 
+std::vector<int> seen_objects(const SceneData& s) {
+  std::vector<int> seen(s.object.size(), -1);
+  for (int i : s.above) seen[static_cast<std::size_t>(i)] = s.object[static_cast<std::size_t>(i)];
+  return seen;
+}
+
 }  // namespace tabletop::studies::segment_entropy

@@ -35,6 +35,11 @@ struct SceneData {
 SceneData render_scene(const synth::ColouredScene& scene, const Options& o,
                        std::uint64_t render_seed, const std::string& name);
 
+/// The objects as the segmenter can see them: each point's object where the point is above the
+/// table (SceneData::above), -1 elsewhere. The purity rule and the scripted person judge a
+/// hypothesis against these, so an object's coverage counts only points a segment can hold.
+std::vector<int> seen_objects(const SceneData& s);
+
 /// A synthetic scene's geometry and colours: scene i of the stream `stream` ("scene",
 /// "training").
 synth::ColouredScene synthetic_scene(const Options& o, std::uint64_t seed,
