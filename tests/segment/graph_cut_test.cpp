@@ -146,7 +146,9 @@ TEST(GraphCut, AlphaExpansionEndsInAnExpansionMinimumWithinTwiceTheOptimum) {
       for (int alpha = 0; alpha < k; ++alpha) {
         bool reachable = true;
         for (int i = 0; i < n; ++i) reachable = reachable && (l[i] == r.labels[i] || l[i] == alpha);
-        if (reachable) EXPECT_GE(e.evaluate(l), r.energy - 1e-9) << "trial " << trial;
+        if (reachable) {
+          EXPECT_GE(e.evaluate(l), r.energy - 1e-9) << "trial " << trial;
+        }
       }
     }
     EXPECT_LE(r.energy, 2 * best + 1e-9);  // the expansion bound for Potts (Boykov et al. 2001)

@@ -38,7 +38,9 @@ TEST(ShapeContextCi, EveryTrainingSetScoresEveryModel) {
     // Whether libsvm's Platt sigmoid came out inverted: recorded for every SVM, 0 or 1.
     const auto inverted = t.number(r, "svm_platt_inverted");
     EXPECT_EQ(inverted.has_value(), m != "OrigLog");
-    if (inverted) EXPECT_TRUE(*inverted == 0 || *inverted == 1) << *inverted;
+    if (inverted) {
+      EXPECT_TRUE(*inverted == 0 || *inverted == 1) << *inverted;
+    }
     // Repeatability: 2 images x 8 classes, at most 10 points each, each term in [0, 1].
     const double h = *t.number(r, "repeat_h"), points = *t.number(r, "repeat_points");
     EXPECT_GT(points, 0.0);

@@ -42,7 +42,9 @@ TEST(ColouredScene, PlacementsHoldTheirGeometry) {
         EXPECT_NEAR(footprint_distance(a, b), r.gap_m, 1e-6) << "seed " << seed;
         EXPECT_LE(r.gap_m, p.max_gap_m);
         const Eigen::Vector2d d = b.center_xy() - a.center_xy();
-        if (r.placement == Placement::kInFrontOf) EXPECT_LT(d.x(), 0.0);
+        if (r.placement == Placement::kInFrontOf) {
+          EXPECT_LT(d.x(), 0.0);
+        }
         ++beside;
       }
     }
