@@ -66,11 +66,13 @@ Eigen::Vector3d surface_centroid(const TriangleMesh& mesh) {
   return sum / area;
 }
 
-Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh) {
+Eigen::AlignedBox3d bounding_box(const std::vector<Eigen::Vector3d>& points) {
   Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& v : mesh.vertices) box.extend(v);
+  for (const Eigen::Vector3d& v : points) box.extend(v);
   return box;
 }
+
+Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh) { return bounding_box(mesh.vertices); }
 
 std::size_t boundary_or_nonmanifold_edges(const TriangleMesh& mesh) {
   std::map<std::pair<int, int>, int> uses;

@@ -338,6 +338,7 @@ std::string write_run(PreparedRun& p, const RunDirectory& run, std::vector<Trial
   for (const auto& o : outputs)
     for (const auto& [path, content] : o.artifacts) run.write(path, content);
   tables.dir = run.staging();
+  tables.seed = p.env.seed;
   run.write("trials.csv", tables.trials.to_csv());
   if (!p.plan->curve_columns().empty()) run.write("curves.csv", tables.curves.to_csv());
   if (!p.plan->timing_columns().empty()) run.write("timings.csv", tables.timings.to_csv());
@@ -407,7 +408,6 @@ fs::path run_config(const Registry& registry, const RunRequest& req) {
     tables = run_trials(
         *p.plan, req.jobs, req.quiet, p.study->name(), [&](const std::string& l) { log.line(l); },
         &outputs, &store, req.limits);
-    tables.seed = p.env.seed;
   } catch (const Interrupted& e) {
     throw Interrupted(e.signal(), detail::interrupted_message(e.signal(), store.count(), n, req));
   }

@@ -332,7 +332,6 @@ fs::path merge_shards(const Registry& registry, const MergeRequest& req) {
   std::vector<TrialOutput> all;
   TrialTables tables = run_trials(
       *p.plan, 1, true, p.study->name(), [&](const std::string& l) { log.line(l); }, &all, &merged);
-  tables.seed = p.env.seed;
   const std::string headline = detail::write_run(p, dir, all, tables, log, first.config);
   if (const int sig = interrupt_signal()) throw Interrupted(sig, "interrupted; nothing written");
   dir.commit();

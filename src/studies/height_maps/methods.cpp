@@ -138,15 +138,15 @@ Prediction compact(Problem& p) {
 
 const harness::MethodTable<Predictor>& predictors() {
   static const harness::MethodTable<Predictor> kTable{
-      {"sod_confidence", {true, &sod_confidence}},
-      {"sod_uniform", {true, &sod_uniform}},
-      {"sr", {true, &sr}},
-      {"fitc", {true, &fitc}},
-      {"fitc_grid", {true, &fitc_grid}},
-      {"compact", {true, &compact}},
-      {"nearest", {false, &interpolate<maps::interpolate_nearest>}},
-      {"natural", {false, &interpolate<maps::interpolate_natural_neighbor>}},
-      {"trivial", {false, &interpolate<maps::interpolate_trivial>}}};
+      {"sod_confidence", {true, true, &sod_confidence}},
+      {"sod_uniform", {true, true, &sod_uniform}},
+      {"sr", {true, false, &sr}},
+      {"fitc", {true, false, &fitc}},
+      {"fitc_grid", {true, false, &fitc_grid}},
+      {"compact", {true, false, &compact}},
+      {"nearest", {false, false, &interpolate<maps::interpolate_nearest>}},
+      {"natural", {false, false, &interpolate<maps::interpolate_natural_neighbor>}},
+      {"trivial", {false, false, &interpolate<maps::interpolate_trivial>}}};
   return kTable;
 }
 
@@ -207,6 +207,8 @@ MethodOutcome run_method(const std::string& method, Problem& p) {
   out.seconds = seconds_since(t0);
   const Prediction& pr = out.prediction;
   out.status = pr.status + (pr.message.empty() ? "" : ": " + pr.message);
+  out.n_train =
+      predictor.on_subset ? (pr.fit ? pr.fit : &p.confidence)->cells().size() : p.train.size();
   if (SubsetFit* fit = pr.fit) {
     // A shared fit made for an earlier method counts in this one's time too.
     const bool earlier = fit == &p.confidence ? had_confidence : had_uniform;

@@ -72,6 +72,9 @@ struct Prediction {
 
 struct Predictor {
   bool gp;  // a GP: learned hyperparameters and (usually) a predictive variance
+  // Conditions on its subset only (the subset GPs); the others on every training cell (SR and
+  // FITC with the subset's cells as inducing inputs).
+  bool on_subset;
   Prediction (*predict)(Problem& problem);
 };
 
@@ -83,7 +86,8 @@ struct MethodOutcome {
   std::string status;                  // "ok", or the outcome and its message
   std::vector<double> noisy_variance;  // + the noise variance: the predictive variance of y
   const gp::GpRegressor* hyperparameters = nullptr;
-  double seconds = 0;  // the prediction and the subset fit it used
+  double seconds = 0;       // the prediction and the subset fit it used
+  std::size_t n_train = 0;  // the cells the method conditions on
 };
 /// Runs `method` on the problem; an exception is the outcome "error".
 MethodOutcome run_method(const std::string& method, Problem& problem);

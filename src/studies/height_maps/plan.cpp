@@ -96,13 +96,10 @@ class SyntheticPlan final : public harness::GridPlan {
       row["method"] = method;
       row["n_cells"] = static_cast<std::int64_t>(n);
       row["n_observed"] = static_cast<std::int64_t>(observed.size());
-      // What the method conditions on: the subset GPs their subset; SR, FITC, grid FITC, the
-      // compact GP and the interpolators every training cell (SR and FITC with the subset's
-      // cells as inducing inputs, and every GP with the subset's hyperparameters: n_subset).
-      const bool on_subset = method == "sod_confidence" || method == "sod_uniform";
+      // What the method conditions on (Predictor::on_subset), and the subset whose
+      // hyperparameters a GP uses; neither for an outside method.
       if (!(external_ && method == external_->name))
-        row["n_train"] =
-            static_cast<std::int64_t>(on_subset ? subset.cells().size() : problem.train.size());
+        row["n_train"] = static_cast<std::int64_t>(mo.n_train);
       if (mo.prediction.fit) row["n_subset"] = static_cast<std::int64_t>(subset.cells().size());
       row["smse_obs_truth"] = number_cell(smse(m.truth, m.mean, obs_mask));
       if (ok) {

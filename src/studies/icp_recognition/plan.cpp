@@ -50,9 +50,7 @@ struct Model {
 
 Model make_model(std::string name, std::vector<Eigen::Vector3d> points) {
   Model m{std::move(name), std::move(points), 0};
-  Eigen::AlignedBox3d box;
-  for (const auto& q : m.points) box.extend(q);
-  m.diagonal_m = box.diagonal().norm();
+  m.diagonal_m = bounding_box(m.points).diagonal().norm();
   return m;
 }
 

@@ -96,10 +96,10 @@ double labelled_right(const SceneData& s, const std::vector<std::vector<int>>& h
   return total > 0 ? right / total : NAN;
 }
 
-int count_kind(const SceneData& s, const std::vector<std::vector<int>>& hyps,
+// How many of `hyps` the purity rule calls `kind`, judged against the seen objects.
+int count_kind(const std::vector<int>& seen, const std::vector<std::vector<int>>& hyps,
                segment::HypothesisKind kind, const segment::PurityParams& purity) {
   int n = 0;
-  const std::vector<int> seen = seen_objects(s);
   for (const auto& h : hyps) n += segment::hypothesis_truth(h, seen, purity).kind == kind;
   return n;
 }
@@ -363,18 +363,19 @@ class SegmentEntropyPlan final : public harness::GridPlan {
                  const std::vector<std::vector<int>>& hypotheses) const {
     int object_points = 0;
     for (int i : s.above) object_points += s.object[i] >= 0;
+    const std::vector<int> seen = seen_objects(s);
     Row row = this->row();
     row["method"] = method;
     row["object_points"] = static_cast<std::int64_t>(object_points);
     row["hypotheses_before"] = static_cast<std::int64_t>(clusters.size());
     row["incorrect_before"] = static_cast<std::int64_t>(
-        count_kind(s, clusters, segment::HypothesisKind::kIncorrect, o_.purity));
+        count_kind(seen, clusters, segment::HypothesisKind::kIncorrect, o_.purity));
     row["labelled_right"] = number_cell(labelled_right(s, hypotheses));
     row["hypotheses"] = static_cast<std::int64_t>(hypotheses.size());
     row["correct_hypotheses"] = static_cast<std::int64_t>(
-        count_kind(s, hypotheses, segment::HypothesisKind::kCorrect, o_.purity));
+        count_kind(seen, hypotheses, segment::HypothesisKind::kCorrect, o_.purity));
     row["incorrect_hypotheses"] = static_cast<std::int64_t>(
-        count_kind(s, hypotheses, segment::HypothesisKind::kIncorrect, o_.purity));
+        count_kind(seen, hypotheses, segment::HypothesisKind::kIncorrect, o_.purity));
     return row;
   }
 

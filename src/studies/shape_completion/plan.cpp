@@ -100,9 +100,7 @@ void describe_samples(Truth& t, const std::vector<Eigen::Vector3d>& model_frame)
   t.centroid = Eigen::Vector3d::Zero();
   for (const auto& q : t.samples) t.centroid += q;
   t.centroid /= static_cast<double>(std::max<std::size_t>(1, t.samples.size()));
-  Eigen::AlignedBox3d box;
-  for (const auto& q : model_frame) box.extend(q);
-  t.diagonal = box.diagonal().norm();
+  t.diagonal = bounding_box(model_frame).diagonal().norm();
 }
 
 std::vector<Cell> object_names(const std::vector<objects::Object>& objs) {

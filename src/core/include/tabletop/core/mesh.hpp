@@ -33,6 +33,8 @@ double signed_volume(const TriangleMesh& mesh);
 Eigen::Vector3d surface_centroid(const TriangleMesh& mesh);
 /// Axis-aligned bounding box of the vertices (empty box for no vertices).
 Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh);
+/// Axis-aligned bounding box of points (empty box for none).
+Eigen::AlignedBox3d bounding_box(const std::vector<Eigen::Vector3d>& points);
 /// Edges used by other than exactly two faces (0 for a closed 2-manifold surface), counting each
 /// undirected edge once.
 std::size_t boundary_or_nonmanifold_edges(const TriangleMesh& mesh);
