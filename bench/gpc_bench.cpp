@@ -90,7 +90,8 @@ std::string& predictions_path() {
 }
 
 // The breakdown of the last repetition (thread CPU seconds per part) and the rate of the dense
-// algebra in it: n^3/3 flops per factorisation, 2n^3/3 per inverse, n^2 per solved column.
+// algebra in it: n^3/3 flops per factorisation, 2n^3/3 per inverse, and the prediction's own count
+// (n^2 per solved column, or the grid way's products).
 void report_profile(benchmark::State& state, const gp::LaplaceProfile& p, double n) {
   const double gflop = 1e-9;
   auto rate = [&](double flops, double s) { return s > 0 ? flops * gflop / s : 0.0; };
@@ -105,8 +106,7 @@ void report_profile(benchmark::State& state, const gp::LaplaceProfile& p, double
   state.counters["inverses"] = static_cast<double>(p.inverses);
   state.counters["gflops_factor"] = rate(p.factorizations * n * n * n / 3.0, p.factor_s);
   state.counters["gflops_gradient"] = rate(p.inverses * 2.0 * n * n * n / 3.0, p.gradient_s);
-  state.counters["gflops_predict_solve"] =
-      rate(static_cast<double>(p.solved_columns) * n * n, p.predict_solve_s);
+  state.counters["gflops_predict_solve"] = rate(p.predict_flops, p.predict_solve_s);
   state.counters["mentries_per_s_kernel"] =
       rate(static_cast<double>(p.kernel_entries) * 1e3,
            p.kernel_s + p.predict_kernel_s);  // 1e-9 * 1e3: millions of entries per second

@@ -37,6 +37,23 @@ MatrixXd sq_dist_dim(const MatrixXd& a, const MatrixXd& b, Eigen::Index k, doubl
   return d;
 }
 
+// One input dimension's factor of an SE kernel: scale * exp(-((a_i - b_j) inv_ell)^2 / 2).
+MatrixXd se_axis(const VectorXd& a, const VectorXd& b, double inv_ell, double scale) {
+  MatrixXd k(a.size(), b.size());
+  for (Eigen::Index j = 0; j < b.size(); ++j)
+    for (Eigen::Index i = 0; i < a.size(); ++i) {
+      const double t = (a(i) - b(j)) * inv_ell;
+      k(i, j) = t * t;
+    }
+  return scale * (-0.5 * k.array()).exp().matrix();
+}
+
+void check_axis(int d, int dim, const std::string& who) {
+  if (d < 0 || d >= dim)
+    throw std::invalid_argument(who + ": axis " + std::to_string(d) + " of " + std::to_string(dim) +
+                                " input dimensions");
+}
+
 void check_dims(const MatrixXd& a, const MatrixXd& b, Eigen::Index d, const std::string& who) {
   if (a.cols() != d || b.cols() != d)
     throw std::invalid_argument(who + ": inputs have " + std::to_string(a.cols()) + " and " +
@@ -95,6 +112,11 @@ class SquaredExponential : public Isotropic {
   std::vector<std::string> param_names() const override { return {"log_ell", "log_sf"}; }
   std::unique_ptr<Kernel> clone() const override {
     return std::make_unique<SquaredExponential>(*this);
+  }
+  bool separable() const override { return true; }
+  MatrixXd axis_cross(const VectorXd& a, const VectorXd& b, int d) const override {
+    check_axis(d, dim_, name());
+    return se_axis(a, b, std::exp(-theta_(0)), d == 0 ? sf2() : 1.0);
   }
 
  protected:
@@ -182,6 +204,11 @@ class SquaredExponentialArd : public Kernel {
     return sf2() * (-0.5 * scaled_sq_dist(a, b, inv_ell()).array()).exp().matrix();
   }
   VectorXd diag(const MatrixXd& x) const override { return VectorXd::Constant(x.rows(), sf2()); }
+  bool separable() const override { return true; }
+  MatrixXd axis_cross(const VectorXd& a, const VectorXd& b, int d) const override {
+    check_axis(d, dim_, name());
+    return se_axis(a, b, std::exp(-theta_(d)), d == 0 ? sf2() : 1.0);
+  }
   std::vector<MatrixXd> gradients(const MatrixXd& x) const override {
     check_dims(x, x, dim_, name());
     const VectorXd s = inv_ell();
@@ -268,6 +295,10 @@ class NeuralNetwork : public Kernel {
 };
 
 }  // namespace
+
+MatrixXd Kernel::axis_cross(const VectorXd&, const VectorXd&, int) const {
+  throw std::logic_error(name() + " does not factor over the input dimensions");
+}
 
 void Kernel::set_params(const VectorXd& theta) {
   if (theta.size() != theta_.size())

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grid_predict.hpp"
 #include "tabletop/gp/linalg.hpp"
 #include "tabletop/gp/profile.hpp"
 
@@ -249,20 +250,28 @@ LaplacePrediction laplace_predict(const Kernel& kernel, const MatrixXd& x, const
                                   const MatrixXd& x_star, Likelihood lik) {
   const ProfileTimer timer(&LaplaceProfile::predict_other_s);  // kernel and solve count apart
   LaplacePrediction p;
-  MatrixXd ks;  // n x m
-  {
-    const ProfileTimer kernel_timer(&LaplaceProfile::predict_kernel_s);
-    ks = kernel.cross(x, x_star);
-    if (LaplaceProfile* prof = laplace_profile()) prof->kernel_entries += ks.size();
+  if (auto grid = detail::grid_terms(kernel, x, fit.dlogp, fit.sqrt_w, fit.chol_b, x_star)) {
+    p.mean = std::move(grid->mean);
+    p.variance = (kernel.diag(x_star) - grid->reduction).cwiseMax(0.0);
+    if (LaplaceProfile* prof = laplace_profile()) prof->predict_flops += grid->flops;
+  } else {
+    MatrixXd ks;  // n x m
+    {
+      const ProfileTimer kernel_timer(&LaplaceProfile::predict_kernel_s);
+      ks = kernel.cross(x, x_star);
+      if (LaplaceProfile* prof = laplace_profile()) prof->kernel_entries += ks.size();
+    }
+    p.mean = ks.transpose() * fit.dlogp;
+    MatrixXd v = fit.sqrt_w.asDiagonal() * ks;
+    {
+      const ProfileTimer solve_timer(&LaplaceProfile::predict_solve_s);
+      solve_lower(fit.chol_b, v);
+      if (LaplaceProfile* prof = laplace_profile())
+        prof->predict_flops += static_cast<double>(v.cols()) * static_cast<double>(v.rows()) *
+                               static_cast<double>(v.rows());
+    }
+    p.variance = (kernel.diag(x_star) - v.colwise().squaredNorm().transpose()).cwiseMax(0.0);
   }
-  p.mean = ks.transpose() * fit.dlogp;
-  MatrixXd v = fit.sqrt_w.asDiagonal() * ks;
-  {
-    const ProfileTimer solve_timer(&LaplaceProfile::predict_solve_s);
-    solve_lower(fit.chol_b, v);
-    if (LaplaceProfile* prof = laplace_profile()) prof->solved_columns += v.cols();
-  }
-  p.variance = (kernel.diag(x_star) - v.colwise().squaredNorm().transpose()).cwiseMax(0.0);
   p.probability.resize(p.mean.size());
   // Logistic: sigmoid(f) ~ sum_i c_i Phi(kappa_i f) with kappa_i = sqrt(2) lambda_i, whose
   // Gaussian average is sum_i c_i Phi(kappa_i mu / sqrt(1 + kappa_i^2 s^2)).

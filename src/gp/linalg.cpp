@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 extern "C" {
 void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
@@ -11,6 +12,8 @@ void dtrsm_(const char* side, const char* uplo, const char* transa, const char* 
             const int* ldb);
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
+             int* info);
 void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy);
@@ -92,6 +95,34 @@ Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l) {
   dpotri_("L", &n, inv.data(), &n, &info);
   inv.triangularView<Eigen::StrictlyUpper>() = inv.transpose();
   return inv;
+}
+
+Eigen::MatrixXd inverse_lower(const Eigen::MatrixXd& l) {
+  Eigen::MatrixXd inv = l;
+  const int n = static_cast<int>(l.rows());
+  if (n == 0) return inv;
+  int info = 0;
+  dtrtri_("L", "N", &n, inv.data(), &n, &info);
+  inv.triangularView<Eigen::StrictlyUpper>().setZero();
+  if (info != 0) throw std::runtime_error("inverse_lower: the factor is singular");
+  return inv;
+}
+
+void multiply_into(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                   const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c) {
+  if (a.cols() != b.rows() || c.rows() != a.rows() || c.cols() != b.cols())
+    throw std::invalid_argument("multiply_into: shapes do not agree");
+  const int m = static_cast<int>(c.rows()), n = static_cast<int>(c.cols());
+  const int k = static_cast<int>(a.cols());
+  if (m == 0 || n == 0) return;
+  if (k == 0) {
+    c.setZero();
+    return;
+  }
+  const double one = 1.0, zero = 0.0;
+  const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.outerStride());
+  const int ldc = static_cast<int>(c.outerStride());
+  dgemm_("N", "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &zero, c.data(), &ldc);
 }
 
 void use_single_threaded_blas() {

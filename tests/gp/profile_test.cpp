@@ -67,7 +67,7 @@ TEST(LaplaceProfile, AFitsPartsAddUpToItsTimeAndNothingIsRecordedWithoutASink) {
                        p.predict_kernel_s + p.predict_solve_s + p.predict_other_s;
   EXPECT_GT(p.factorizations, 1);
   EXPECT_EQ(p.inverses, 1);
-  EXPECT_EQ(p.solved_columns, n);
+  EXPECT_GT(p.predict_flops, 0.0);
   EXPECT_GT(p.factor_s, 0.0);
   EXPECT_GE(p.mode_other_s, 0.0);
   EXPECT_GE(p.predict_other_s, 0.0);

@@ -43,6 +43,14 @@ class Kernel {
     k = matrix(x);
     g = gradients(x);
   }
+  /// True for kernels that factor over the input dimensions, k(x, x') = prod_d k_d(x_d, x'_d)
+  /// (SE and SEARD); then axis_cross gives the factors.
+  virtual bool separable() const { return false; }
+  /// k_d(a_i, b_j) for values a, b of input dimension d, the signal variance folded into d = 0,
+  /// so that K(A, B)_ij = prod_d axis_cross(A.col(d), B.col(d), d)_ij up to rounding. Throws for
+  /// a kernel that is not separable.
+  virtual Eigen::MatrixXd axis_cross(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                     int d) const;
 
  protected:
   Eigen::VectorXd theta_;

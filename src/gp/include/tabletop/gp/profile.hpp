@@ -12,11 +12,11 @@ struct LaplaceProfile {
   double mode_other_s = 0;          // the rest of mode finding: products, solves, likelihood terms
   double gradient_s = 0;            // alg. 5.1: B's inverse, the traces, the products
   double predict_kernel_s = 0;      // the cross-covariance of the test points
-  double predict_solve_s = 0;       // the predictive variance's triangular solve
+  double predict_solve_s = 0;       // the predictive variance's solve (or its grid products)
   double predict_other_s = 0;       // the mean, the rest of the variance, the probabilities
   std::int64_t factorizations = 0;  // Cholesky factorisations of an n x n B
   std::int64_t inverses = 0;        // inverses of B from its factor (gradients)
-  std::int64_t solved_columns = 0;  // right-hand sides of prediction's triangular solve
+  double predict_flops = 0;         // of the predictive variance's dense algebra (solve or grid)
   std::int64_t kernel_entries = 0;  // kernel values computed (the symmetric half counted once)
 };
 
