@@ -20,6 +20,8 @@ struct GridTerms {
 /// The terms through the grid's factors: with M = L^-1 diag(s) formed once and the training
 /// points grouped by their value on one axis, the reduction of every grid point costs two
 /// products with the axes' factors instead of a triangular solve of n^2 flops per test point.
+/// Forming L^-1 loses nothing here: B = I + W^1/2 K W^1/2 has every eigenvalue at least 1, so
+/// |L^-1| <= 1 (for a regression's chol(K + sn^2 I) it would be 1 / sn, and this is not used).
 /// Empty (nothing computed) when the kernel does not factor, the inputs are not 2-D or not
 /// finite, or the grid way would not take under half the direct way's time (estimated).
 std::optional<GridTerms> grid_terms(const Kernel& kernel, const Eigen::MatrixXd& x,
