@@ -55,8 +55,9 @@ constexpr Index kBlockNumbers = Index{1} << 20;
 std::optional<GridTerms> grid_terms(const Kernel& kernel, const MatrixXd& x, const VectorXd& a,
                                     const VectorXd& s, const MatrixXd& l, const MatrixXd& x_star) {
   const Index n = x.rows(), m = x_star.rows();
-  if (!kernel.separable() || x.cols() != 2 || x_star.cols() != 2 || n == 0 || m == 0)
-    return std::nullopt;
+  if (!kernel.separable() || x.cols() != 2 || x_star.cols() != 2 || n == 0 || m == 0 ||
+      l.rows() != n || l.cols() != n || a.size() != n || s.size() != n)
+    return std::nullopt;  // (sizes that do not agree are left to the direct way, as before)
   std::optional<Axis> test[2] = {axis_of(x_star, 0), axis_of(x_star, 1)};
   std::optional<Axis> train[2] = {axis_of(x, 0), axis_of(x, 1)};
   if (!test[0] || !test[1] || !train[0] || !train[1]) return std::nullopt;
