@@ -46,8 +46,9 @@ double grid_flops(double n, double groups, double n_g, double n_o) {
 }
 
 // Numbers in a block of P or v: 8 MB each, so that a block is written and read in the cache,
-// not through memory (tabletop_bench_gpc, fixed hyperparameters: 0.100 s at 0.5 MB, 0.094 s at
-// 2 MB, 0.089 s at 8 MB, 0.091 s at 32 MB and 0.135 s for its first repetition).
+// not through memory. tabletop_bench_gpc, fixed hyperparameters, fit + predict after the first
+// repetition: 0.100 s with 0.5 MB blocks, 0.094 s at 2 MB, 0.089 s at 8 MB, 0.091 s at 32 MB;
+// the first repetition (fresh memory) 0.109 s at 8 MB and 0.135 s at 32 MB.
 constexpr Index kBlockNumbers = Index{1} << 20;
 
 }  // namespace
