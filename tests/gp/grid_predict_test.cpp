@@ -131,6 +131,35 @@ TEST(GridPrediction, FewOrScatteredTestPointsAndOtherKernelsTakeTheDirectSolve) 
   }
 }
 
+TEST(GridPrediction, OneTrainingPointAndRepeatedTestPointsMatchTheDirectSolve) {
+  Rng rng(13);
+  for (const Eigen::Index n : {Eigen::Index{1}, Eigen::Index{2}}) {
+    Eigen::MatrixXd x(n, 2);
+    x.row(0) << 3, 4;
+    if (n == 2) x.row(1) << 3, 4;  // the same cell twice
+    Eigen::VectorXd y = Eigen::VectorXd::Ones(n);
+    auto k = make_kernel("SE", 2);
+    const LaplaceFit fit = laplace_fit(*k, x, y, Likelihood::kProbit, false);
+    Eigen::MatrixXd xs = grid_cells(12, 9, rng);
+    xs.conservativeResize(xs.rows() + 5, 2);
+    xs.bottomRows(5) = xs.topRows(5);  // five cells asked twice
+    LaplaceProfile prof;
+    set_laplace_profile(&prof);
+    const LaplacePrediction p = laplace_predict(*k, x, fit, xs, Likelihood::kProbit);
+    set_laplace_profile(nullptr);
+    // (at one or two points the grid way's count, L's inverse and the products, exceeds the
+    // solve's n^2 per point, but it spares the kernel entries; the direct way counts exactly
+    // n^2 m)
+    EXPECT_NE(prof.predict_flops, double(n * n) * double(xs.rows()))
+        << "the grid way was not taken";
+    const Direct d = direct(*k, x, fit, xs);
+    EXPECT_LE((p.mean - d.mean).cwiseAbs().maxCoeff(), 1e-12) << n;
+    EXPECT_LE((p.variance - d.variance).cwiseAbs().maxCoeff(), 1e-12) << n;
+    for (Eigen::Index i = 0; i < 5; ++i)
+      EXPECT_EQ(p.probability(i), p.probability(xs.rows() - 5 + i)) << i;
+  }
+}
+
 TEST(KernelAxes, TheFactorsMultiplyToTheKernelAndOnlySeparableKernelsHaveThem) {
   Rng rng(9);
   Eigen::MatrixXd a(7, 2), b(5, 2);
