@@ -129,9 +129,9 @@ std::optional<GridTerms> grid_terms(const Kernel& kernel, const MatrixXd& x, con
       const Index k = group_start[static_cast<std::size_t>(c)];
       const Index cnt = group_start[static_cast<std::size_t>(c) + 1] - k;
       Eigen::Map<MatrixXd> pc(p.col(c).data(), n, nb);
-      multiply_into(mp.middleCols(k, cnt), kop.block(k, b0, cnt, nb), pc);
+      multiply_into(mp.middleCols(k, cnt), false, kop.block(k, b0, cnt, nb), false, pc);
     }
-    multiply_into(p, kg, v);
+    multiply_into(p, false, kg, false, v);
     for (Index t = 0; t < ng; ++t)
       for (Index b = 0; b < nb; ++b)
         reduction(t, b0 + b) = v.col(t).segment(n * b, n).squaredNorm();

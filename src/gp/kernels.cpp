@@ -39,13 +39,7 @@ MatrixXd sq_dist_dim(const MatrixXd& a, const MatrixXd& b, Eigen::Index k, doubl
 
 // One input dimension's factor of an SE kernel: scale * exp(-((a_i - b_j) inv_ell)^2 / 2).
 MatrixXd se_axis(const VectorXd& a, const VectorXd& b, double inv_ell, double scale) {
-  MatrixXd k(a.size(), b.size());
-  for (Eigen::Index j = 0; j < b.size(); ++j)
-    for (Eigen::Index i = 0; i < a.size(); ++i) {
-      const double t = (a(i) - b(j)) * inv_ell;
-      k(i, j) = t * t;
-    }
-  return scale * (-0.5 * k.array()).exp().matrix();
+  return scale * (-0.5 * sq_dist_dim(a, b, 0, inv_ell).array()).exp().matrix();
 }
 
 void check_axis(int d, int dim, const std::string& who) {

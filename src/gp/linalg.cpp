@@ -74,16 +74,8 @@ Eigen::MatrixXd gram(const Eigen::MatrixXd& a) {
 
 Eigen::MatrixXd multiply(const Eigen::MatrixXd& a, bool transpose_a, const Eigen::MatrixXd& b,
                          bool transpose_b) {
-  const int m = static_cast<int>(transpose_a ? a.cols() : a.rows());
-  const int k = static_cast<int>(transpose_a ? a.rows() : a.cols());
-  const int n = static_cast<int>(transpose_b ? b.rows() : b.cols());
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(m, n);
-  if (m == 0 || n == 0 || k == 0) return c;
-  const double one = 1.0, zero = 0.0;
-  const int lda = std::max<int>(1, static_cast<int>(a.rows()));
-  const int ldb = std::max<int>(1, static_cast<int>(b.rows()));
-  dgemm_(transpose_a ? "T" : "N", transpose_b ? "T" : "N", &m, &n, &k, &one, a.data(), &lda,
-         b.data(), &ldb, &zero, c.data(), &m);
+  Eigen::MatrixXd c(transpose_a ? a.cols() : a.rows(), transpose_b ? b.rows() : b.cols());
+  multiply_into(a, transpose_a, b, transpose_b, c);
   return c;
 }
 
@@ -108,21 +100,25 @@ Eigen::MatrixXd inverse_lower(const Eigen::MatrixXd& l) {
   return inv;
 }
 
-void multiply_into(const Eigen::Ref<const Eigen::MatrixXd>& a,
-                   const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c) {
-  if (a.cols() != b.rows() || c.rows() != a.rows() || c.cols() != b.cols())
+void multiply_into(const Eigen::Ref<const Eigen::MatrixXd>& a, bool transpose_a,
+                   const Eigen::Ref<const Eigen::MatrixXd>& b, bool transpose_b,
+                   Eigen::Ref<Eigen::MatrixXd> c) {
+  const int m = static_cast<int>(transpose_a ? a.cols() : a.rows());
+  const int k = static_cast<int>(transpose_a ? a.rows() : a.cols());
+  const int n = static_cast<int>(transpose_b ? b.rows() : b.cols());
+  if (k != (transpose_b ? b.cols() : b.rows()) || c.rows() != m || c.cols() != n)
     throw std::invalid_argument("multiply_into: shapes do not agree");
-  const int m = static_cast<int>(c.rows()), n = static_cast<int>(c.cols());
-  const int k = static_cast<int>(a.cols());
   if (m == 0 || n == 0) return;
   if (k == 0) {
     c.setZero();
     return;
   }
   const double one = 1.0, zero = 0.0;
-  const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.outerStride());
+  const int lda = std::max<int>(1, static_cast<int>(a.outerStride()));
+  const int ldb = std::max<int>(1, static_cast<int>(b.outerStride()));
   const int ldc = static_cast<int>(c.outerStride());
-  dgemm_("N", "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &zero, c.data(), &ldc);
+  dgemm_(transpose_a ? "T" : "N", transpose_b ? "T" : "N", &m, &n, &k, &one, a.data(), &lda,
+         b.data(), &ldb, &zero, c.data(), &ldc);
 }
 
 void use_single_threaded_blas() {

@@ -15,9 +15,11 @@ void solve_lower_transposed(const Eigen::MatrixXd& l, Eigen::MatrixXd& b);
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& l);
 /// L^-1 for lower-triangular L (LAPACK trtri: n^3/3 flops), lower triangle (upper zero).
 Eigen::MatrixXd inverse_lower(const Eigen::MatrixXd& l);
-/// C <- A B on blocks (BLAS gemm with the blocks' leading dimensions); C is m x n, A m x k.
-void multiply_into(const Eigen::Ref<const Eigen::MatrixXd>& a,
-                   const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c);
+/// C <- op(A) op(B) on blocks (BLAS gemm with the blocks' leading dimensions), op transposing
+/// when asked; C must have the product's shape.
+void multiply_into(const Eigen::Ref<const Eigen::MatrixXd>& a, bool transpose_a,
+                   const Eigen::Ref<const Eigen::MatrixXd>& b, bool transpose_b,
+                   Eigen::Ref<Eigen::MatrixXd> c);
 /// A x for symmetric A, reading its lower triangle (BLAS symv).
 Eigen::VectorXd symmetric_times(const Eigen::MatrixXd& a, const Eigen::VectorXd& x);
 /// op(A) op(B), op transposing when asked (BLAS gemm); inner dimensions must agree.
