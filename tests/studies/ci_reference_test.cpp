@@ -1,11 +1,16 @@
 // Regenerating the CI results: every study's experiments/<study>/ci.yaml is run through the
 // `tabletop` command and its tables are compared with `tabletop compare` against the reference
 // committed in tests/reference/<study>/ci/tables/ (see tests/reference/README.md for how to
-// regenerate one when a change alters results on purpose).
+// regenerate one when a change alters results on purpose). The same run's report.md is read for
+// a labelling slip no table comparison sees: a column headed with a table's title.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../cli_util.hpp"
 #include "every_study.hpp"
@@ -24,6 +29,37 @@ namespace fs = std::filesystem;
 // to rounding (a difference of two equal means).
 constexpr double kReferenceRtol = 1e-6;
 constexpr double kReferenceAtol = 1e-9;
+
+// A markdown table row's cells, trimmed: "| a | b |" -> {"a", "b"}.
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::stringstream in(row.substr(1));
+  std::string cell;
+  while (std::getline(in, cell, '|')) {
+    const auto first = cell.find_first_not_of(' '), last = cell.find_last_not_of(' ');
+    if (first != std::string::npos) out.push_back(cell.substr(first, last - first + 1));
+  }
+  return out;
+}
+
+// The report's column headers that repeat one of its section titles ("## <title>"): a study's
+// label for a table's name also labels a column of that name unless the title is keyed
+// "table:<name>" (harness/labels.hpp).
+std::vector<std::string> columns_titled_like_sections(const fs::path& report) {
+  std::ifstream in(report);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::set<std::string> titles;
+  for (const auto& l : lines)
+    if (l.rfind("## ", 0) == 0) titles.insert(l.substr(3));
+  std::vector<std::string> found;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    if (lines[i].rfind("| ", 0) != 0 || lines[i + 1].rfind("|---", 0) != 0) continue;
+    for (const auto& c : cells(lines[i]))
+      if (titles.count(c)) found.push_back(c);
+  }
+  return found;
+}
 
 class CiReference : public ::testing::TestWithParam<std::string> {};
 
@@ -45,6 +81,11 @@ TEST_P(CiReference, MatchesTheCommittedReferenceResults) {
   for (const auto& e : fs::directory_iterator(reference / "tables"))
     tables += e.path().extension() == ".csv";
   EXPECT_GT(tables, 0);
+  ASSERT_TRUE(fs::exists(run / "report.md"));
+  for (const auto& c : columns_titled_like_sections(run / "report.md"))
+    ADD_FAILURE() << run / "report.md"
+                  << ": a column is headed with the section title '" << c
+                  << "' (key the title \"table:<name>\" in the study's labels)";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStudy, CiReference, every_study(), study_test_name);

@@ -8,7 +8,7 @@ const harness::Labels& labels() {
       {"recognition", "Recognition rates with intervals"},
       {"basin", "Convergence basin over the initial pose"},
       {"confusion", "Confusion of true and recognised objects"},
-      {"f1", "Precision, recall and F1 per class"},
+      {"table:f1", "Precision, recall and F1 per class"},
       {"paired_tests", "Targets paired by view (McNemar)"},
       {"pose", "Pose error per target"},
       {"pose_per_orientation", "Pose error per object and orientation"},

@@ -5,7 +5,7 @@ namespace tabletop::studies::shape_completion {
 const harness::Labels& labels() {
   static const harness::Labels kTable = {
       {"summary", "Deviation from the true surface per search and method"},
-      {"faces", "Faces per mesh"},
+      {"table:faces", "Faces per mesh"},
       {"panels", "Per view"},
       {"per_object", "Deviation per object"},
       {"plausibility_curve", "Plausibility against deviation (fit)"},
