@@ -102,6 +102,17 @@ tabletop_module(harness DEPS tabletop::core PRIVATE_DEPS nlohmann_json::nlohmann
 target_compile_options(tabletop_harness PRIVATE ${TABLETOP_DESIGNATED_INIT})
 tabletop_module(gp DEPS tabletop::core PRIVATE_DEPS Ceres::ceres ${OPENBLAS_LIBRARY} ${CHOLMOD_LIBRARY})
 target_include_directories(tabletop_gp PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# The kernels' exponentials at AVX2 width (src/gp/vector_exp.hpp): one file built with -mavx2
+# and no FMA, taken where the CPU has AVX2, equal bit for bit to Eigen's baseline expression. A
+# build that adds its own -march/-mavx/-mfma flags has Eigen's expression use them and keeps it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT TABLETOP_CXX_FLAGS MATCHES "-march|-mavx|-mfma")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/gp/vector_exp_avx2.cpp PROPERTIES
+                              COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_compile_definitions(tabletop_gp PRIVATE TABLETOP_AVX2_EXP)
+else()
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/gp/vector_exp_avx2.cpp PROPERTIES
+                              HEADER_FILE_ONLY ON)
+endif()
 tabletop_module(synth DEPS tabletop::core tabletop::maps PRIVATE_DEPS CGAL::CGAL)
 # Haptic exploration (study 2): the tactile sensor, spanning-tree coverage, the roadmap and the
 # incremental GP map; Boost.Graph (header-only) behind plain edge lists.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "vector_exp.hpp"
+
 namespace tabletop::gp {
 namespace {
 
@@ -39,7 +41,7 @@ MatrixXd sq_dist_dim(const MatrixXd& a, const MatrixXd& b, Eigen::Index k, doubl
 
 // One input dimension's factor of an SE kernel: scale * exp(-((a_i - b_j) inv_ell)^2 / 2).
 MatrixXd se_axis(const VectorXd& a, const VectorXd& b, double inv_ell, double scale) {
-  return scale * (-0.5 * sq_dist_dim(a, b, 0, inv_ell).array()).exp().matrix();
+  return scale * detail::exp_of_scaled(sq_dist_dim(a, b, 0, inv_ell), -0.5).matrix();
 }
 
 void check_axis(int d, int dim, const std::string& who) {
@@ -114,7 +116,7 @@ class SquaredExponential : public Isotropic {
   }
 
  protected:
-  ArrayXXd profile(const ArrayXXd& d) const override { return (-0.5 * d).exp(); }
+  ArrayXXd profile(const ArrayXXd& d) const override { return detail::exp_of_scaled(d, -0.5); }
   ArrayXXd dprofile_dlogell(const ArrayXXd& d, const ArrayXXd& g) const override { return d * g; }
 };
 
@@ -130,7 +132,7 @@ class Matern : public Isotropic {
  protected:
   ArrayXXd profile(const ArrayXXd& d) const override {
     const ArrayXXd t = std::sqrt(double(twice_nu_)) * d.sqrt();
-    ArrayXXd e = (-t).exp();
+    ArrayXXd e = detail::exp_of_scaled(t, -1.0);
     if (twice_nu_ == 1) return e;
     if (twice_nu_ == 3) return (1.0 + t) * e;
     return (1.0 + t + t.square() / 3.0) * e;
@@ -195,7 +197,7 @@ class SquaredExponentialArd : public Kernel {
   }
   MatrixXd cross(const MatrixXd& a, const MatrixXd& b) const override {
     check_dims(a, b, dim_, name());
-    return sf2() * (-0.5 * scaled_sq_dist(a, b, inv_ell()).array()).exp().matrix();
+    return sf2() * detail::exp_of_scaled(scaled_sq_dist(a, b, inv_ell()), -0.5).matrix();
   }
   VectorXd diag(const MatrixXd& x) const override { return VectorXd::Constant(x.rows(), sf2()); }
   bool separable() const override { return true; }

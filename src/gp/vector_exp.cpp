@@ -1,0 +1,30 @@
+#include "vector_exp.hpp"
+
+namespace tabletop::gp::detail {
+
+#if defined(TABLETOP_AVX2_EXP)
+bool exp_uses_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#else
+bool exp_uses_avx2() { return false; }
+void exp_of_scaled_avx2(const double*, Eigen::Index, double, double*) {}
+#endif
+
+namespace {
+
+template <typename Dense>
+Eigen::ArrayXXd exp_of(const Dense& x, double a) {
+  if (!exp_uses_avx2()) return (a * x.array()).exp();
+  Eigen::ArrayXXd out(x.rows(), x.cols());
+  exp_of_scaled_avx2(x.data(), x.size(), a, out.data());
+  return out;
+}
+
+}  // namespace
+
+Eigen::ArrayXXd exp_of_scaled(const Eigen::ArrayXXd& x, double a) { return exp_of(x, a); }
+Eigen::ArrayXXd exp_of_scaled(const Eigen::MatrixXd& x, double a) { return exp_of(x, a); }
+
+}  // namespace tabletop::gp::detail
