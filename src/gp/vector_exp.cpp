@@ -4,7 +4,10 @@ namespace tabletop::gp::detail {
 
 #if defined(TABLETOP_AVX2_EXP)
 bool exp_uses_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
+  static const bool yes = [] {
+    __builtin_cpu_init();  // also when first asked during static initialisation
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
   return yes;
 }
 #else
