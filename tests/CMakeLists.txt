@@ -51,10 +51,11 @@ add_test(NAME Install.InstalledAndCopiedBinariesUseTheirOwnFiles
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.InstalledAndCopiedBinariesUseTheirOwnFiles PROPERTIES LABELS app)
 
-# The main job's command line (scripts/run --dry-run: no setup, build or run).
-add_test(NAME Scripts.RunPassesOptionsWithTheirValues
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/run_args.sh)
-set_tests_properties(Scripts.RunPassesOptionsWithTheirValues PROPERTIES LABELS app)
+# The scripts' command lines (scripts/run --dry-run, scripts/fuzz's refusals: nothing is set up,
+# built or run).
+add_test(NAME Scripts.CommandLinesKeepValuesAndRefuseBadArguments
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/args.sh)
+set_tests_properties(Scripts.CommandLinesKeepValuesAndRefuseBadArguments PROPERTIES LABELS app)
 
 # scripts/bench's comparison driver on its two cheapest comparisons, and its bad-argument
 # refusals (the speed itself is measured by scripts/bench, not by a test). It runs the benchmark
