@@ -399,10 +399,34 @@ def libraries_line(meta):
             f"{', '.join(libs['peers']) or 'none found'}.")
 
 
+def build_state(build):
+    """The commit the benchmark programs were built from, as the build recorded it
+    (generated/git_state.h, written by cmake/git_state.cmake at every build)."""
+    path = os.path.join(build, "generated", "git_state.h")
+    try:
+        with open(path, encoding="utf-8") as stream:
+            text = stream.read()
+    except OSError:
+        return {"commit": "", "dirty": None}
+    commit = re.search(r'TABLETOP_GIT_COMMIT "([0-9a-f]*)"', text)
+    dirty = re.search(r"TABLETOP_GIT_DIRTY (true|false)", text)
+    return {"commit": commit.group(1) if commit else "",
+            "dirty": dirty.group(1) == "true" if dirty else None}
+
+
+def build_line(meta):
+    """bench.md's line naming the commit of the programs measured."""
+    b = meta["build"]
+    if not b["commit"]:
+        return "Built from: unknown (no git state in the build directory)."
+    return (f"Built from: commit {b['commit'][:12]}"
+            f"{' with uncommitted changes' if b['dirty'] else ''}.")
+
+
 def markdown(summary, meta):
     """bench.md."""
     lines = [f"# tabletop against its peers ({meta['date']})", "",
-             machine_line(meta), "", libraries_line(meta), "",
+             machine_line(meta), "", build_line(meta), "", libraries_line(meta), "",
              f"One thread per process; {meta['repeat']} interleaved "
              "repetitions; median "
              "CPU time of the timed region (wall time beside it); ratio = "
@@ -472,6 +496,7 @@ def main(argv):
             "machine": platform.machine(), "cpus": os.cpu_count(),
             "cpu": cpu_description(), "openblas": openblas_description(),
             "blas_libraries": blas_libraries(args.build),
+            "build": build_state(args.build),
             "repeat": args.repeat}
     summary, raw = [], {}
     with tempfile.TemporaryDirectory() as work:

@@ -17,6 +17,8 @@ md="$work/out/bench.md"
 # The machine as the timings depend on it: processor, vector extensions, OpenBLAS's kernels.
 grep -q "^Machine: .*(family [0-9]*, model [0-9]*), .* CPUs, vector extensions .*; OpenBLAS .*, kernels '[A-Za-z0-9]*'\.$" "$md" ||
   { cat "$md"; fail "bench.md does not describe the machine"; }
+grep -q "^Built from: commit [0-9a-f]\{12\}\( with uncommitted changes\)\?\.$" "$md" ||
+  { cat "$md"; fail "bench.md does not name the commit it measured"; }
 grep -q "^BLAS and LAPACK (\(the same\|NOT the same: .*\)): tabletop /.*; NumPy and SciPy /.*\.$" "$md" ||
   { cat "$md"; fail "bench.md does not name both sides' BLAS libraries"; }
 # Both sides ran and gave the same map (under tabletop's tie rule).
@@ -38,6 +40,7 @@ assert abs(r['ratio'] - r['theirs_cpu_s'] / r['ours_cpu_s']) < 1e-12, r
 assert len(j['runs']['heightmap-nearest']['ours']) == 1, j['runs']
 assert j['meta']['openblas']['core'], j['meta']
 assert j['meta']['blas_libraries']['tabletop'], j['meta']
+assert len(j['meta']['build']['commit']) == 40, j['meta']
 assert j['meta']['blas_libraries']['peers'], j['meta']
 assert j['meta']['cpu']['family'] and j['meta']['cpu']['model'], j['meta']
 " || fail "bench.json"
