@@ -1,5 +1,7 @@
 #include "vector_exp.hpp"
 
+#include <stdexcept>
+
 namespace tabletop::gp::detail {
 
 #if defined(TABLETOP_AVX2_EXP)
@@ -12,7 +14,10 @@ bool exp_uses_avx2() {
 }
 #else
 bool exp_uses_avx2() { return false; }
-void exp_of_scaled_avx2(const double*, Eigen::Index, double, double*) {}
+void exp_of_scaled_avx2(const double*, Eigen::Index, double, double*) {
+  throw std::logic_error(
+      "exp_of_scaled_avx2: this build has no AVX2 path (exp_uses_avx2 is false)");
+}
 #endif
 
 namespace {

@@ -79,6 +79,23 @@ TEST(VectorExp, EqualsEigensExpressionBitForBitAtEveryLength) {
   }
 }
 
+TEST(VectorExp, TakesTheOddLastEntryAsEigenDoes) {
+  // An argument where Eigen's packet exp and std::exp differ in the last bit, so that the rule
+  // for an odd last entry (Eigen's scalar std::exp) is what decides the test.
+  const Eigen::ArrayXd probe = Eigen::ArrayXd::LinSpaced(100000, -60.0, 0.0);
+  const Eigen::ArrayXd packet = probe.exp();  // even length: every entry in a packet
+  double arg = 0;
+  bool found = false;
+  for (Index i = 0; i < probe.size() && !found; ++i)
+    if (bits(packet(i)) != bits(std::exp(probe(i)))) arg = probe(i), found = true;
+  ASSERT_TRUE(found) << "Eigen's packet exp equals std::exp on every probe";
+  for (Index n = 1; n <= 9; ++n) {
+    const ArrayXXd x = ArrayXXd::Constant(n, 1, -2.0 * arg);
+    const ArrayXXd want = (-0.5 * x).exp();
+    EXPECT_EQ(first_difference(detail::exp_of_scaled(x, -0.5), want), -1) << "n " << n;
+  }
+}
+
 TEST(VectorExp, EqualsEigensExpressionBitForBitOnLargeArrays) {
   if (!detail::exp_uses_avx2())
     GTEST_SKIP() << "this CPU has no AVX2: exp_of_scaled is Eigen's expression itself";
