@@ -127,12 +127,15 @@ def gpc_comparison(build, work, fixed):
                            predictions, *(["--fixed"] if fixed else []))
 
     def ours():
-        return ours_from(binary, name, work, ("auc", "ell", "sf", "lml"),
+        return ours_from(binary, name, work,
+                         ("auc", "ell", "sf", "lml", "evaluations", "factorizations",
+                          "inverses"),
                          [f"--predictions-out={predictions}"])
 
     def peer():
         r = peer_from(peer_cmd, "scikit-learn",
-                      ("auc", "lml", "learned", "max_abs_probability_difference"),
+                      ("auc", "lml", "learned", "max_abs_probability_difference",
+                       "work"),
                       "total_cpu_s", "total_s")
         r["result"].update(r["result"].pop("learned"))  # ell, sf
         return r
@@ -149,8 +152,25 @@ def gpc_comparison(build, work, fixed):
                              f"sf {a['sf']:.4f} / {b['sf']:.4f}, probabilities "
                              f"within {b['max_abs_probability_difference']:.1e}")
 
+    def work_done(a, b):
+        # The O(n^3) steps of each side's fit + predict (the last repetition):
+        # what the ratio is made of, as both sides run them at OpenBLAS's rate.
+        w = b.get("work")
+        if not w:
+            return None
+        rows = [("evaluations of the likelihood with its gradient",
+                 f"{a['evaluations']:.0f}", f"{w['evaluations']}"),
+                ("Cholesky factorisations of B = I + W^1/2 K W^1/2 (n x n)",
+                 f"{a['factorizations']:.0f}", f"{w['factorizations']}")]
+        if a["inverses"] or w["solves_n_rhs"]:
+            rows.append(("the gradients' O(n^3) step",
+                         f"{a['inverses']:.0f} inverses of B (potri, 2n^3/3 flops each)",
+                         f"{w['solves_n_rhs']} solves with n right-hand sides "
+                         "(2n^3 flops each)"))
+        return rows
+
     what = "fixed" if fixed else "learned"
-    return {"name": f"gpc-{what}",
+    return {"name": f"gpc-{what}", "work": work_done,
             "task": f"GP classification, hyperparameters {what}: fit on 1000 "
                     "cells + predict 4,900 (SE, logistic)",
             "peer": "scikit-learn GaussianProcessClassifier",
@@ -308,7 +328,9 @@ def summarise(comparison, rows):
                                                for r in rows["theirs"]),
             "ratio": theirs / ours, "target": comparison.get("target"),
             "agree": ok, "agreement": detail,
-            "load_min": min(loads), "load_max": max(loads)}
+            "load_min": min(loads), "load_max": max(loads),
+            "work": comparison.get("work", lambda a, b: None)(
+                rows["ours"][-1]["result"], rows["theirs"][-1]["result"])}
 
 
 def cpu_description():
@@ -456,6 +478,12 @@ def markdown(summary, meta):
                       "repetition, thread CPU seconds and rates)", "",
                       "| part | value |", "|---|---|"]
             lines += [f"| {k} | {v:.4g} |" for k, v in s["breakdown"].items()]
+            lines.append("")
+        if s.get("work"):
+            lines += [f"## {s['name']}: the work each side does (last repetition, "
+                      "fit and predict)", "",
+                      f"| step | tabletop | {s['peer']} |", "|---|---|---|"]
+            lines += [f"| {step} | {ours} | {theirs} |" for step, ours, theirs in s["work"]]
             lines.append("")
     return "\n".join(lines)
 

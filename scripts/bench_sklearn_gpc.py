@@ -24,7 +24,10 @@ OPENBLAS_NUM_THREADS=1 for one BLAS thread (scripts/bench does).  With
 ``--compare`` (a file of the test rows' probabilities, one per line, as
 tabletop_bench_gpc --predictions-out writes), the result also gives the
 largest absolute difference between those and scikit-learn's
-(``max_abs_probability_difference``).  One
+(``max_abs_probability_difference``).  ``work`` counts the last repeat's
+Cholesky factorisations, solves with n right-hand sides and evaluations
+of the log marginal likelihood with a gradient (null where this
+scikit-learn names its internals otherwise).  One
 JSON object is printed to stdout (``warnings`` lists sklearn's warnings,
 e.g. a hyperparameter stuck at a bound); on bad input one line goes to
 stderr and the exit status is 2.
@@ -37,6 +40,7 @@ import warnings
 
 import numpy as np
 import sklearn
+import sklearn.gaussian_process._gpc as gpc_module
 from sklearn.gaussian_process import GaussianProcessClassifier
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 from sklearn.metrics import roc_auc_score
@@ -110,9 +114,66 @@ def read_data(path):
     return kernel_start(settings), arrays["train"], arrays["test"]
 
 
+class WorkCounter:
+    """Counts, while active, the O(n^3) steps scikit-learn's Laplace GPC takes
+    (the Cholesky factorisations of B = I + W^1/2 K W^1/2, and the solves with
+    n right-hand sides its gradient makes for R) and its evaluations of the
+    log marginal likelihood with a gradient (the optimiser's). It wraps the
+    names sklearn.gaussian_process._gpc calls them by; where a scikit-learn
+    release calls them otherwise, `available` is False and nothing is
+    counted. A wrapper's cost, one Python call per counted step (about 160
+    in a learned fit), is far below the timer's resolution."""
+
+    def __init__(self):
+        self.counts = {"factorizations": 0, "solves_n_rhs": 0, "evaluations": 0}
+        laplace = getattr(gpc_module, "_BinaryGaussianProcessClassifierLaplace", None)
+        self.available = all(hasattr(gpc_module, n) for n in ("cholesky", "cho_solve")) \
+            and laplace is not None and hasattr(laplace, "log_marginal_likelihood")
+        self._saved = None
+
+    def __enter__(self):
+        if not self.available:
+            return self
+        laplace = gpc_module._BinaryGaussianProcessClassifierLaplace
+        saved = (gpc_module.cholesky, gpc_module.cho_solve, laplace.log_marginal_likelihood)
+        counts = self.counts
+        cholesky, cho_solve, lml = saved
+
+        def counted_cholesky(*args, **kwargs):
+            counts["factorizations"] += 1
+            return cholesky(*args, **kwargs)
+
+        def counted_cho_solve(factor, rhs, *args, **kwargs):
+            if np.ndim(rhs) == 2 and np.shape(rhs)[1] > 1:
+                counts["solves_n_rhs"] += 1
+            return cho_solve(factor, rhs, *args, **kwargs)
+
+        def counted_lml(model, theta=None, eval_gradient=False, *args, **kwargs):
+            if eval_gradient:
+                counts["evaluations"] += 1
+            return lml(model, theta, eval_gradient, *args, **kwargs)
+
+        gpc_module.cholesky, gpc_module.cho_solve = counted_cholesky, counted_cho_solve
+        laplace.log_marginal_likelihood = counted_lml
+        self._saved = saved
+        return self
+
+    def __exit__(self, *exc):
+        if self._saved is not None:
+            gpc_module.cholesky, gpc_module.cho_solve = self._saved[:2]
+            gpc_module._BinaryGaussianProcessClassifierLaplace.log_marginal_likelihood = \
+                self._saved[2]
+            self._saved = None
+        return False
+
+    def result(self):
+        """The counts, or None where they could not be taken."""
+        return dict(self.counts) if self.available else None
+
+
 def run_once(start, train, test, fixed):
     """Fit and predict once; returns (model, probabilities, (fit_s, predict_s),
-    (fit_cpu_s, predict_cpu_s), warning messages)."""
+    (fit_cpu_s, predict_cpu_s), warning messages, work counts or None)."""
     sf, ell = start
     kernel = ConstantKernel(sf**2, BOUNDS) * RBF(ell, BOUNDS)
     gpc = GaussianProcessClassifier(
@@ -121,7 +182,7 @@ def run_once(start, train, test, fixed):
         n_restarts_optimizer=0,
         max_iter_predict=100,
     )
-    with warnings.catch_warnings(record=True) as caught:
+    with warnings.catch_warnings(record=True) as caught, WorkCounter() as counter:
         warnings.simplefilter("always")
         t0, c0 = time.perf_counter(), time.process_time()
         gpc.fit(train[0], (train[1] > 0).astype(int))
@@ -129,7 +190,8 @@ def run_once(start, train, test, fixed):
         probabilities = gpc.predict_proba(test[0])[:, 1]
         t2, c2 = time.perf_counter(), time.process_time()
     messages = sorted({str(w.message) for w in caught})
-    return gpc, probabilities, (t1 - t0, t2 - t1), (c1 - c0, c2 - c1), messages
+    return (gpc, probabilities, (t1 - t0, t2 - t1), (c1 - c0, c2 - c1), messages,
+            counter.result())
 
 
 def blas_info():
@@ -172,6 +234,7 @@ def benchmark(path, repeat, fixed):
         "lml": float(gpc.log_marginal_likelihood_value_),
         "blas": blas_info(),
         "warnings": runs[-1][4],
+        "work": runs[-1][5],
         "probabilities": probabilities,
     }
 

@@ -57,7 +57,8 @@ add_test(NAME Scripts.CommandLinesKeepValuesAndRefuseBadArguments
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/args.sh)
 set_tests_properties(Scripts.CommandLinesKeepValuesAndRefuseBadArguments PROPERTIES LABELS app)
 
-# scripts/bench's comparison driver on its two cheapest comparisons, and its bad-argument
+# scripts/bench's comparison driver on its cheapest comparisons (the GP classifier at fixed
+# hyperparameters among them, with both sides' factorisation counts), and its bad-argument
 # refusals (the speed itself is measured by scripts/bench, not by a test). It runs the benchmark
 # programs, so it exists only in builds that have them (not the sanitized build of
 # scripts/test --sanitize, which leaves them out).

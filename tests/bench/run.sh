@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# scripts/bench.py as scripts/bench runs it, on its two cheapest comparisons (the height map's
+# scripts/bench.py as scripts/bench runs it, on its cheapest comparisons (the height map's
 # nearest neighbour against scipy's griddata, ICP against Open3D, which is skipped with its reason
-# where Open3D is not installed), and its refusals of bad arguments.
+# where Open3D is not installed, and the GP classifier at fixed hyperparameters where
+# scikit-learn is), and its refusals of bad arguments.
 #   tests/bench/run.sh BUILD_DIR
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -29,6 +30,16 @@ if /usr/bin/python3 -c "import open3d" 2>/dev/null; then
 else
   grep -q "^| icp | .*skipped: Python module open3d is not installed" "$md" ||
     { cat "$md"; fail "icp not reported as skipped"; }
+fi
+# Where scikit-learn is installed: the classifier at fixed hyperparameters, and the work table
+# counting both sides' factorisations (the peer's counted inside scikit-learn's own module).
+if /usr/bin/python3 -c "import sklearn" 2>/dev/null; then
+  /usr/bin/python3 "$root/scripts/bench.py" --build "$build" --out "$work/gpc" --repeat 1 \
+    --only gpc-fixed > "$work/gpc.log" 2>&1 || { cat "$work/gpc.log"; fail "bench.py gpc-fixed"; }
+  grep -q "^| gpc-fixed | scikit-learn .* | yes: AUC" "$work/gpc/bench.md" ||
+    { cat "$work/gpc/bench.md"; fail "gpc-fixed row missing or the results disagree"; }
+  grep -q "^| Cholesky factorisations of B = I + W^1/2 K W^1/2 (n x n) | [1-9][0-9]* | [1-9][0-9]* |$" \
+    "$work/gpc/bench.md" || { cat "$work/gpc/bench.md"; fail "no factorisation counts"; }
 fi
 /usr/bin/python3 -c "
 import json, sys
