@@ -3,7 +3,7 @@
 # learned length scales (about 45 cells at 500 x 500), so its kernel matrix has thousands of
 # entries per observed cell and one scene takes longer than all the other methods together (see
 # the README; quick.yaml runs it at 100 x 100). Full-resolution clouds (camera.cloud_stride
-# defaults to 1, the protocol's dense stereo). About 1 h 20 min on 2 cores (1.6 min per scene).
+# defaults to 1, the protocol's dense stereo). About 56 min on 2 cores (the committed run at 5366d48).
 study: height-maps
 seed: 2011
 scenes: 50
