@@ -155,17 +155,19 @@ def gpc_comparison(build, work, fixed):
     def work_done(a, b):
         # The O(n^3) steps of each side's fit + predict (the last repetition):
         # what the ratio is made of, as both sides run them at OpenBLAS's rate.
-        w = b.get("work")
-        if not w:
-            return None
+        # Where the peer's steps could not be counted (its internals named
+        # otherwise), its column says so.
+        w = b.get("work") or {}
+        theirs = {k: w.get(k, "not counted")
+                  for k in ("evaluations", "factorizations", "solves_n_rhs")}
         rows = [("evaluations of the likelihood with its gradient",
-                 f"{a['evaluations']:.0f}", f"{w['evaluations']}"),
+                 f"{a['evaluations']:.0f}", f"{theirs['evaluations']}"),
                 ("Cholesky factorisations of B = I + W^1/2 K W^1/2 (n x n)",
-                 f"{a['factorizations']:.0f}", f"{w['factorizations']}")]
-        if a["inverses"] or w["solves_n_rhs"]:
+                 f"{a['factorizations']:.0f}", f"{theirs['factorizations']}")]
+        if a["inverses"] or w.get("solves_n_rhs"):
             rows.append(("the gradients' O(n^3) step",
                          f"{a['inverses']:.0f} inverses of B (potri, 2n^3/3 flops each)",
-                         f"{w['solves_n_rhs']} solves with n right-hand sides "
+                         f"{theirs['solves_n_rhs']} solves with n right-hand sides "
                          "(2n^3 flops each)"))
         return rows
 

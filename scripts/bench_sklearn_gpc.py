@@ -167,8 +167,12 @@ class WorkCounter:
         return False
 
     def result(self):
-        """The counts, or None where they could not be taken."""
-        return dict(self.counts) if self.available else None
+        """The counts, or None where they could not be taken (the names are
+        missing, or a fit that factorised nothing through them: a release
+        whose internals go another way)."""
+        if not self.available or self.counts["factorizations"] == 0:
+            return None
+        return dict(self.counts)
 
 
 def run_once(start, train, test, fixed):
