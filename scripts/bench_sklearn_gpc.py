@@ -33,10 +33,12 @@ e.g. a hyperparameter stuck at a bound); on bad input one line goes to
 stderr and the exit status is 2.
 """
 import argparse
+import contextlib
 import csv
 import sys
 import time
 import warnings
+from unittest import mock
 
 import numpy as np
 import sklearn
@@ -119,25 +121,24 @@ class WorkCounter:
     (the Cholesky factorisations of B = I + W^1/2 K W^1/2, and the solves with
     n right-hand sides its gradient makes for R) and its evaluations of the
     log marginal likelihood with a gradient (the optimiser's). It wraps the
-    names sklearn.gaussian_process._gpc calls them by; where a scikit-learn
-    release calls them otherwise, `available` is False and nothing is
-    counted. A wrapper's cost, one Python call per counted step (about 160
-    in a learned fit), is far below the timer's resolution."""
+    names sklearn.gaussian_process._gpc calls them by (unittest.mock restores
+    them on leaving); where a scikit-learn release names them otherwise,
+    nothing is counted. A wrapper's cost, one Python call per counted step
+    (about 160 in a learned fit), is far below the timer's resolution."""
 
     def __init__(self):
         self.counts = {"factorizations": 0, "solves_n_rhs": 0, "evaluations": 0}
-        laplace = getattr(gpc_module, "_BinaryGaussianProcessClassifierLaplace", None)
+        self._laplace = getattr(gpc_module, "_BinaryGaussianProcessClassifierLaplace", None)
         self.available = all(hasattr(gpc_module, n) for n in ("cholesky", "cho_solve")) \
-            and laplace is not None and hasattr(laplace, "log_marginal_likelihood")
-        self._saved = None
+            and hasattr(self._laplace, "log_marginal_likelihood")
+        self._patches = contextlib.ExitStack()
 
     def __enter__(self):
         if not self.available:
             return self
-        laplace = gpc_module._BinaryGaussianProcessClassifierLaplace
-        saved = (gpc_module.cholesky, gpc_module.cho_solve, laplace.log_marginal_likelihood)
         counts = self.counts
-        cholesky, cho_solve, lml = saved
+        cholesky, cho_solve = gpc_module.cholesky, gpc_module.cho_solve
+        lml = self._laplace.log_marginal_likelihood
 
         def counted_cholesky(*args, **kwargs):
             counts["factorizations"] += 1
@@ -153,18 +154,14 @@ class WorkCounter:
                 counts["evaluations"] += 1
             return lml(model, theta, eval_gradient, *args, **kwargs)
 
-        gpc_module.cholesky, gpc_module.cho_solve = counted_cholesky, counted_cho_solve
-        laplace.log_marginal_likelihood = counted_lml
-        self._saved = saved
+        for owner, name, wrapper in ((gpc_module, "cholesky", counted_cholesky),
+                                     (gpc_module, "cho_solve", counted_cho_solve),
+                                     (self._laplace, "log_marginal_likelihood", counted_lml)):
+            self._patches.enter_context(mock.patch.object(owner, name, wrapper))
         return self
 
     def __exit__(self, *exc):
-        if self._saved is not None:
-            gpc_module.cholesky, gpc_module.cho_solve = self._saved[:2]
-            gpc_module._BinaryGaussianProcessClassifierLaplace.log_marginal_likelihood = \
-                self._saved[2]
-            self._saved = None
-        return False
+        return self._patches.__exit__(*exc)
 
     def result(self):
         """The counts, or None where they could not be taken (the names are
