@@ -357,18 +357,34 @@ def cpu_description():
                                   if f in flags]}
 
 
+CORENAME = ("import ctypes, ctypes.util, sys\n"
+            "lib = ctypes.CDLL(sys.argv[1])\n"
+            "lib.openblas_get_corename.restype = ctypes.c_char_p\n"
+            "print(lib.openblas_get_corename().decode())")
+
+
 def openblas_description():
     """OpenBLAS's version and the kernels it chooses for this processor (as
-    loaded here; blas_libraries says which library each side loads)."""
+    loaded here; blas_libraries says which library each side loads). Where
+    OPENBLAS_CORETYPE sets them, also the kernels OpenBLAS would choose
+    itself (asked in a process without the variable)."""
     name = ctypes.util.find_library("openblas") or "libopenblas.so.0"
     try:
         lib = ctypes.CDLL(name)
         lib.openblas_get_config.restype = ctypes.c_char_p
         lib.openblas_get_corename.restype = ctypes.c_char_p
-        return {"config": lib.openblas_get_config().decode(),
-                "core": lib.openblas_get_corename().decode()}
+        d = {"config": lib.openblas_get_config().decode(),
+             "core": lib.openblas_get_corename().decode()}
     except (OSError, AttributeError):
         return {"config": f"not found ({name})", "core": ""}
+    forced = os.environ.get("OPENBLAS_CORETYPE")
+    if forced is not None:
+        env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_CORETYPE"}
+        detected = subprocess.run([sys.executable, "-c", CORENAME, name], env=env,
+                                  capture_output=True, text=True, check=False)
+        d["coretype_env"] = forced
+        d["core_detected"] = detected.stdout.strip() or "unknown"
+    return d
 
 
 BLAS_LIBRARY = re.compile(r"/lib[^ ]*/lib(open)?(blas|lapack)[^/ ]*\.so[^/ ]*$")
@@ -406,7 +422,17 @@ def machine_line(meta):
     return (f"Machine: {cpu['model_name']} (family {cpu['family']}, model "
             f"{cpu['model']}), {meta['machine']}, {meta['cpus']} CPUs, "
             f"vector extensions {extensions}; {blas['config']}, kernels "
-            f"'{blas['core']}'.")
+            f"'{blas['core']}'{coretype_note(blas)}.")
+
+
+def coretype_note(blas):
+    """Where OPENBLAS_CORETYPE chose the kernels: what it says, and what
+    OpenBLAS would have chosen (both sides run with the same environment)."""
+    if "coretype_env" not in blas:
+        return ""
+    return (f" (set by OPENBLAS_CORETYPE={blas['coretype_env']} in the "
+            f"environment, for both sides; OpenBLAS's own choice here: "
+            f"'{blas['core_detected']}')")
 
 
 def libraries_line(meta):

@@ -4,11 +4,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -77,6 +80,39 @@ std::string host_name() {
   return buf;
 }
 
+std::string cpu_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::map<std::string, std::string> first;  // the first processor's fields
+  for (std::string line; std::getline(in, line) && !line.empty();) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string key = line.substr(0, colon);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    const auto start = line.find_first_not_of(' ', colon + 1);
+    first.emplace(key, start == std::string::npos ? "" : line.substr(start));
+  }
+  const auto field = [&](const char* k) { return first.count(k) ? first.at(k) : std::string(); };
+  std::string d = field("model name");
+  if (!field("vendor_id").empty())
+    d += (d.empty() ? "" : " ") + std::string("(") + field("vendor_id") + " family " +
+         field("cpu family") + " model " + field("model") + ")";
+  return d;
+}
+
+std::vector<std::pair<std::string, std::string>> numeric_environment() {
+  std::vector<std::pair<std::string, std::string>> vars;
+  for (char** e = environ; e && *e; ++e) {
+    const std::string kv = *e;
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string name = kv.substr(0, eq);
+    for (const char* prefix : {"OPENBLAS_", "GOTO_", "OMP_"})
+      if (name.rfind(prefix, 0) == 0) vars.emplace_back(name, kv.substr(eq + 1));
+  }
+  std::sort(vars.begin(), vars.end());
+  return vars;
+}
+
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -113,7 +149,12 @@ std::string manifest_json(const Manifest& m) {
                 {"cxx_flags", b.cxx_flags},
                 {"compiler", b.compiler},
                 {"libraries", libs}};
-  j["host"] = {{"name", host_name()}, {"cores", std::thread::hardware_concurrency()}};
+  j["host"] = {{"name", host_name()},
+               {"cores", std::thread::hardware_concurrency()},
+               {"cpu", cpu_description()}};
+  nlohmann::ordered_json environment = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : numeric_environment()) environment[name] = value;
+  j["environment"] = environment;
   nlohmann::ordered_json stages;
   for (const auto& [name, s] : m.stage_seconds) stages[name] = s;
   j["stage_seconds"] = stages;

@@ -104,6 +104,56 @@ void check_tolerance(const char* flag, double v) {
 
 std::string g4(double v) { return detail::format_g4(v); }
 
+// What made the run (manifest.json's build, git commit, seed, CPU and the environment that picks
+// OpenBLAS's kernels), flattened to "/build/libraries/openblas" -> value; empty when the
+// directory has no manifest (a committed reference).
+std::map<std::string, std::string> making_of(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  const fs::path manifest = dir / "manifest.json";
+  if (!fs::is_regular_file(manifest)) return m;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(manifest));
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(manifest.string() + ": not valid JSON: " + e.what());
+  }
+  nlohmann::json parts = nlohmann::json::object();
+  for (const char* key : {"seed", "build", "environment"})
+    if (j.contains(key)) parts[key] = j[key];
+  if (j.contains("git") && j["git"].is_object())
+    for (const char* key : {"commit", "dirty"})
+      if (j["git"].contains(key)) parts["git"][key] = j["git"][key];
+  if (j.contains("host") && j["host"].is_object() && j["host"].contains("cpu"))
+    parts["host"]["cpu"] = j["host"]["cpu"];
+  const nlohmann::json flat = parts.flatten();  // (kept: items() only refers to it)
+  for (const auto& [path, value] : flat.items())
+    if (!value.is_object() && !value.is_array())  // (an empty object flattens to null)
+      m[path] = value.is_string() ? value.get<std::string>() : value.dump();
+  return m;
+}
+
+// Where both runs have a manifest, the lines of what made them that differ: another commit,
+// compiler, library version or OpenBLAS kernel (by CPU or OPENBLAS_CORETYPE) can round
+// differently, another seed draws other scenes. Informative only; the tables decide.
+void note_making_differences(const fs::path& a, const fs::path& b, std::ostream& out) {
+  const auto ma = making_of(a), mb = making_of(b);
+  if (ma.empty() || mb.empty()) return;
+  std::set<std::string> keys;
+  for (const auto& m : {ma, mb})
+    for (const auto& [k, v] : m) keys.insert(k);
+  std::ostringstream lines;
+  for (const std::string& k : keys) {
+    const auto in = [&](const std::map<std::string, std::string>& m) {
+      return m.count(k) ? m.at(k) : std::string("(not recorded)");
+    };
+    if (in(ma) != in(mb)) lines << "  " << k.substr(1) << ": " << in(ma) << " | " << in(mb) << "\n";
+  }
+  if (!lines.str().empty())
+    out << "A and B were made differently (manifest.json, A | B; the tables are compared all the "
+           "same):\n"
+        << lines.str() << "\n";
+}
+
 double mean_of(const std::map<std::string, double>& values) {
   double sum = 0;
   for (const auto& [pair, x] : values) sum += x;
@@ -193,6 +243,7 @@ int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& opt
   if (!sa.empty() && !sb.empty() && sa != sb)
     throw DataError(a.string() + " is a run of " + sa + ", " + b.string() + " of " + sb +
                     ": runs of different studies cannot be compared");
+  note_making_differences(a, b, out);
   std::set<std::string> names;
   for (const auto& dir : {a, b})
     for (const auto& e : fs::directory_iterator(dir / "tables"))

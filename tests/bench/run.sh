@@ -15,9 +15,14 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
   --only heightmap-nearest,icp > "$work/log" 2>&1 || { cat "$work/log"; fail "bench.py failed"; }
 md="$work/out/bench.md"
 [ -f "$md" ] && [ -f "$work/out/bench.json" ] || fail "no bench.md / bench.json"
-# The machine as the timings depend on it: processor, vector extensions, OpenBLAS's kernels.
-grep -q "^Machine: .*(family [0-9]*, model [0-9]*), .* CPUs, vector extensions .*; OpenBLAS .*, kernels '[A-Za-z0-9]*'\.$" "$md" ||
+# The machine as the timings depend on it: processor, vector extensions, OpenBLAS's kernels,
+# and where OPENBLAS_CORETYPE chose them, that and OpenBLAS's own choice.
+grep -q "^Machine: .*(family [0-9]*, model [0-9]*), .* CPUs, vector extensions .*; OpenBLAS .*, kernels '[A-Za-z0-9]*'\( (set by OPENBLAS_CORETYPE=[^ ]* in the environment, for both sides; OpenBLAS's own choice here: '[A-Za-z0-9]*')\)\?\.$" "$md" ||
   { cat "$md"; fail "bench.md does not describe the machine"; }
+if [ -n "${OPENBLAS_CORETYPE+set}" ]; then
+  grep -q "^Machine: .* (set by OPENBLAS_CORETYPE=$OPENBLAS_CORETYPE in the environment" "$md" ||
+    { cat "$md"; fail "bench.md does not say OPENBLAS_CORETYPE chose the kernels"; }
+fi
 grep -q "^Built from: commit [0-9a-f]\{12\}\( with uncommitted changes\)\?\.$" "$md" ||
   { cat "$md"; fail "bench.md does not name the commit it measured"; }
 grep -q "^BLAS and LAPACK (\(the same\|NOT the same: .*\)): tabletop /.*; NumPy and SciPy /.*\.$" "$md" ||

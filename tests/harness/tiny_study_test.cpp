@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tabletop/core/error.hpp"
 #include "tabletop/core/rng.hpp"
 #include "tabletop/core/table_ops.hpp"
@@ -295,6 +297,66 @@ TEST(TinyStudy, CompareRefusesBadTolerancesAndRunsOfDifferentStudies) {
   }
   fs::remove(other / "manifest.json");  // a reference holds only tables/: compared as before
   EXPECT_EQ(compare_runs(run, other, {}, out), 0);
+}
+
+// compare says where two runs were made differently (another OpenBLAS kernel, CPU or seed), and
+// still compares their tables; runs made alike, or a reference without a manifest, get no note.
+TEST(TinyStudy, CompareNotesWhatMadeTheRunsDifferently) {
+  const fs::path dir = fresh("compare-making");
+  RunRequest req = tiny_request(dir, "study: tiny\nscenes: 2\n", dir / "results");
+  const fs::path run = run_config(tiny_registry(), req);
+  const auto manifest = nlohmann::json::parse(slurp(run / "manifest.json"));
+  ASSERT_TRUE(manifest["host"].contains("cpu"));
+  ASSERT_TRUE(manifest["environment"].is_object());
+  const char* note = "A and B were made differently";
+  std::ostringstream same;
+  EXPECT_EQ(compare_runs(run, run, {}, same), 0);
+  EXPECT_EQ(same.str().find(note), std::string::npos) << same.str();
+
+  const fs::path other = dir / "other";
+  fs::create_directories(other);
+  fs::copy(run / "tables", other / "tables");
+  auto changed = manifest;
+  changed["build"]["libraries"]["openblas"] = "OpenBLAS 0.3.21 Cooperlake";
+  changed["build"]["libraries"]["eigen"] = "9.9.9";
+  changed["host"]["cpu"] = "another CPU";
+  changed["environment"]["OPENBLAS_CORETYPE"] = "Cooperlake";
+  changed["host"]["name"] = "elsewhere";  // not a difference in what made the numbers
+  changed["start_time"] = "2000-01-01T00:00:00Z";
+  std::ofstream(other / "manifest.json") << changed.dump(2);
+  std::ostringstream differ;
+  EXPECT_EQ(compare_runs(run, other, {}, differ), 0);  // the tables are the same
+  const std::string text = differ.str();
+  EXPECT_NE(text.find(note), std::string::npos) << text;
+  // The tiny study records no OpenBLAS, so A's side of that line says so.
+  ASSERT_FALSE(manifest["build"]["libraries"].contains("openblas"));
+  EXPECT_NE(text.find("  build/libraries/openblas: (not recorded) | OpenBLAS 0.3.21 Cooperlake\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  build/libraries/eigen: " +
+                      manifest["build"]["libraries"]["eigen"].get<std::string>() + " | 9.9.9\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(
+      text.find("  host/cpu: " + manifest["host"]["cpu"].get<std::string>() + " | another CPU\n"),
+      std::string::npos)
+      << text;
+  const std::string env_a = manifest["environment"].contains("OPENBLAS_CORETYPE")
+                                ? manifest["environment"]["OPENBLAS_CORETYPE"].get<std::string>()
+                                : "(not recorded)";
+  if (env_a != "Cooperlake") {
+    EXPECT_NE(text.find("  environment/OPENBLAS_CORETYPE: " + env_a + " | Cooperlake\n"),
+              std::string::npos)
+        << text;
+  }
+  EXPECT_EQ(text.find("host/name"), std::string::npos) << text;
+  EXPECT_EQ(text.find("start_time"), std::string::npos) << text;
+  EXPECT_NE(text.find("SAME: 0"), std::string::npos) << text;
+
+  fs::remove(other / "manifest.json");  // a reference: nothing to say about how it was made
+  std::ostringstream reference;
+  EXPECT_EQ(compare_runs(run, other, {}, reference), 0);
+  EXPECT_EQ(reference.str().find(note), std::string::npos) << reference.str();
 }
 
 // A run whose estimate exceeds the machine's memory is refused on the driving key before

@@ -38,6 +38,13 @@ struct Resources {
 Resources resources();
 
 std::string host_name();
+/// The first processor's model name, vendor, family and model from /proc/cpuinfo, e.g.
+/// "AMD EPYC (AuthenticAMD family 26 model 2)"; empty where there is no /proc/cpuinfo. OpenBLAS
+/// picks its kernels by it, and their rounding differs (README, "Speed").
+std::string cpu_description();
+/// The environment variables that choose OpenBLAS's kernels or any library's threads: every
+/// OPENBLAS_*, GOTO_* and OMP_* that is set, sorted by name.
+std::vector<std::pair<std::string, std::string>> numeric_environment();
 /// ISO-8601 UTC time of now, e.g. 2026-12-13T11:26:11Z.
 std::string utc_now();
 
