@@ -106,6 +106,9 @@ struct ShardInfo {
   std::size_t num_trials = 0;
   std::vector<std::size_t> trials;
   std::string study, run_name, config, identity_sha256, build, host, start_time;
+  // What chose the shard's rounding (absent in shards of older builds: empty): the CPU, OpenBLAS
+  // and its kernels, the OPENBLAS_*/GOTO_*/OMP_* environment as "NAME=value ...".
+  std::string cpu, blas, environment;
   double wall_s = 0;
   std::vector<InputFile> inputs;
 };
@@ -145,6 +148,12 @@ ShardInfo read_shard(fs::path dir) {
   s.start_time = field<std::string>(j, "start_time", file);
   s.wall_s = field<double>(j, "wall_s", file);
   s.trials = field<std::vector<std::size_t>>(j, "trials", file);
+  if (j.contains("cpu")) s.cpu = field<std::string>(j, "cpu", file);
+  if (j.contains("blas")) s.blas = field<std::string>(j, "blas", file);
+  if (j.contains("environment"))
+    for (const auto& [name, value] :
+         field<std::map<std::string, std::string>>(j, "environment", file))
+      s.environment += (s.environment.empty() ? "" : " ") + name + "=" + value;
   if (j.contains("inputs"))
     for (const auto& f : j["inputs"])
       s.inputs.push_back({field<std::string>(f, "path", file),
@@ -165,6 +174,16 @@ std::string shard_name(const ShardInfo& s) {
 }
 
 // The shards must be one run's, each once, all of them; DataError naming the first that is not.
+// ", build B, cpu C, blas X, environment E" of a shard: what can change its trials' rounding
+// (the parts an older shard did not record left out).
+std::string making_of(const ShardInfo& s) {
+  std::string m = ", build " + s.build;
+  if (!s.cpu.empty()) m += ", cpu " + s.cpu;
+  if (!s.blas.empty()) m += ", blas " + s.blas;
+  if (!s.environment.empty()) m += ", environment " + s.environment;
+  return m;
+}
+
 void check_shard_set(const std::vector<ShardInfo>& shards) {
   const ShardInfo& first = shards.front();
   std::map<int, const ShardInfo*> seen;
@@ -256,6 +275,11 @@ fs::path run_shard(PreparedRun& p, const RunRequest& req, const CheckpointStore&
   j["seed"] = p.env.seed;
   j["build"] = build_code();
   j["host"] = host_name();
+  j["cpu"] = cpu_description();
+  for (const auto& [key, value] : p.manifest.notes)
+    if (key == "blas") j["blas"] = value;
+  j["environment"] = Json::object();
+  for (const auto& [name, value] : numeric_environment()) j["environment"][name] = value;
   j["jobs"] = req.jobs;
   j["command_line"] = req.command_line;
   j["start_time"] = p.manifest.start_time;
@@ -315,16 +339,23 @@ fs::path merge_shards(const Registry& registry, const MergeRequest& req) {
   std::string list;
   for (const ShardInfo& s : shards) {
     list += (list.empty() ? "" : ", ") + s.dir.string();
-    p.manifest.notes.emplace_back(shard_name(s), "host " + s.host + ", build " + s.build + ", " +
-                                                     std::to_string(s.trials.size()) +
-                                                     " trials, started " + s.start_time + ", " +
-                                                     format_duration(s.wall_s));
+    p.manifest.notes.emplace_back(
+        shard_name(s), "host " + s.host + making_of(s) + ", " + std::to_string(s.trials.size()) +
+                           " trials, started " + s.start_time + ", " + format_duration(s.wall_s));
     for (const InputFile& f : s.inputs)
       if (std::none_of(p.manifest.inputs.begin(), p.manifest.inputs.end(),
                        [&](const InputFile& g) { return g.path == f.path; }))
         p.manifest.inputs.push_back(f);
   }
   p.manifest.notes.emplace_back("merged_from", std::to_string(shards.size()) + " shards: " + list);
+  if (std::any_of(shards.begin(), shards.end(),
+                  [&](const ShardInfo& s) { return making_of(s) != making_of(first); })) {
+    const std::string why =
+        "the shards were made by different builds, CPUs, OpenBLAS kernels or environments (see "
+        "the shard notes): their trials can differ from an unsharded run's in the last digits";
+    p.manifest.notes.emplace_back("shards_made_differently", why);
+    log.line("note: " + why);
+  }
   log.line("study " + p.study->name() + ", run " + p.name + ": merging " +
            std::to_string(first.num_trials) + " trials from " + std::to_string(shards.size()) +
            " shards");

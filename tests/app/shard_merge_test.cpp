@@ -3,6 +3,8 @@
 // damaged trial, an unfinished shard): one line naming it, exit 2, and nothing written.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "../cli_util.hpp"
@@ -168,6 +170,49 @@ TEST_F(ShardMerge, MergesIntoTheShardsResultsRootByDefaultAndRefusesToReplaceARu
   EXPECT_NE(notes.find("shard 1 of 2"), std::string::npos) << notes;
   EXPECT_NE(notes.find("shard 2 of 2"), std::string::npos) << notes;
   EXPECT_NE(notes.find("merged_from"), std::string::npos) << notes;
+}
+
+// Each shard records what chose its rounding (CPU, OpenBLAS and its kernels, the OPENBLAS_*
+// environment); merge notes it per shard and says so when the shards were made differently.
+TEST_F(ShardMerge, NotesWhatMadeEachShardAndWhenTheShardsDiffer) {
+  const fs::path s1 = shard(1, 2), s2 = shard(2, 2);
+  nlohmann::json j2 = nlohmann::json::parse(slurp(s2 / "shard.json"));
+  ASSERT_TRUE(j2.contains("cpu") && j2.contains("blas")) << j2.dump();
+  ASSERT_TRUE(j2.at("environment").is_object()) << j2.dump();
+  EXPECT_NE(j2.at("blas").get<std::string>().find("OpenBLAS"), std::string::npos) << j2.dump();
+  const auto notes_of_merge = [&]() {
+    const CliResult r = merge({s1, s2});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const nlohmann::json m =
+        nlohmann::json::parse(slurp(root_ / "merged" / "example" / "ci" / "manifest.json"));
+    fs::remove_all(root_ / "merged");
+    return m.at("notes");
+  };
+  const nlohmann::json alike = notes_of_merge();
+  const std::string cpu = j2.at("cpu").get<std::string>();
+  EXPECT_NE(alike.at("shard 2 of 2").get<std::string>().find(", cpu " + cpu + ", blas "),
+            std::string::npos)
+      << alike.dump();
+  EXPECT_FALSE(alike.contains("shards_made_differently")) << alike.dump();
+
+  j2["cpu"] = "another CPU";
+  std::ofstream(s2 / "shard.json") << j2.dump(2);
+  const nlohmann::json differ = notes_of_merge();
+  EXPECT_NE(differ.at("shard 2 of 2").get<std::string>().find(", cpu another CPU, "),
+            std::string::npos)
+      << differ.dump();
+  EXPECT_NE(differ.at("shards_made_differently").get<std::string>().find("last digits"),
+            std::string::npos)
+      << differ.dump();
+
+  // A shard of an older build recorded none of it: merged all the same, and that counts as made
+  // differently from one that did.
+  j2.erase("cpu"), j2.erase("blas"), j2.erase("environment");
+  std::ofstream(s2 / "shard.json") << j2.dump(2);
+  const nlohmann::json older = notes_of_merge();
+  EXPECT_EQ(older.at("shard 2 of 2").get<std::string>().find(", cpu "), std::string::npos)
+      << older.dump();
+  EXPECT_TRUE(older.contains("shards_made_differently")) << older.dump();
 }
 
 }  // namespace
