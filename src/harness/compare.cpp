@@ -149,9 +149,7 @@ void note_making_differences(const fs::path& a, const fs::path& b, std::ostream&
     if (in(ma) != in(mb)) lines << "  " << k.substr(1) << ": " << in(ma) << " | " << in(mb) << "\n";
   }
   if (!lines.str().empty())
-    out << "A and B were made differently (manifest.json, A | B; the tables are compared all the "
-           "same):\n"
-        << lines.str() << "\n";
+    out << "A and B were made differently (from manifest.json, A | B):\n" << lines.str() << "\n";
 }
 
 double mean_of(const std::map<std::string, double>& values) {
@@ -230,6 +228,18 @@ void compare_summary(const Registry& registry, const fs::path& a, const fs::path
     t.add_row(std::move(row));
   }
   out << t.to_markdown();
+  // Trials are drawn from (seed, study, trial index): under other seeds "the same scene" is
+  // another draw, and the pairs are not paired observations.
+  const auto ma = making_of(a), mb = making_of(b);
+  if (ma.count("/seed") && mb.count("/seed") && ma.at("/seed") != mb.at("/seed"))
+    out << "\nWarning: A ran with seed " << ma.at("/seed") << ", B with seed " << mb.at("/seed")
+        << ": their trials of the same " << (pair_label.empty() ? "trial" : pair_label)
+        << " were drawn differently, so the pairs and the Wilcoxon test do not apply; compare "
+           "the means.\n";
+  std::ostringstream made;
+  note_making_differences(a, b, made);
+  const std::string lines = made.str();
+  if (!lines.empty()) out << "\n" << lines.substr(0, lines.size() - 1);  // (no blank line last)
 }
 
 int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& options,

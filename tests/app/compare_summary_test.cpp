@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "../cli_util.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/core/table.hpp"
@@ -68,6 +70,28 @@ TEST(CompareSummary, HeadlineMetricPerMethodWithPairedTest) {
                             (w.n > 0 ? g4(w.p_value) : std::string("(all equal)")) + " |\n";
     EXPECT_NE(r.out.find(row), std::string::npos) << row << "\nin\n" << r.out;
   }
+  EXPECT_EQ(r.out.find("Warning"), std::string::npos) << r.out;  // the same seed: paired
+
+  // Another seed draws other scenes under the same scene numbers: said, with the seeds.
+  write_text(dir / "reseeded.yaml", std::string(kTiny) + "seed: 5\n");
+  ASSERT_EQ(
+      run_tabletop({"run", (dir / "reseeded.yaml").string(), "--out", out, "-q"}, dir / "reseeded")
+          .status,
+      0);
+  const fs::path c = dir / "results/occupancy-kernels/reseeded";
+  const CliResult rc = run_tabletop({"compare", a.string(), c.string(), "--summary"}, dir / "c3");
+  ASSERT_EQ(rc.status, 0) << rc.err;
+  const std::string seed_a = std::to_string(
+      nlohmann::json::parse(slurp(a / "manifest.json")).at("seed").get<std::uint64_t>());
+  ASSERT_NE(seed_a, "5");
+  EXPECT_NE(rc.out.find("\nWarning: A ran with seed " + seed_a +
+                        ", B with seed 5: their trials "
+                        "of the same scene were drawn differently, so the pairs and the Wilcoxon "
+                        "test do not apply; compare the means.\n"),
+            std::string::npos)
+      << rc.out;
+  EXPECT_NE(rc.out.find("\n  seed: " + seed_a + " | 5\n"), std::string::npos) << rc.out;
+
   // Not a run, and runs of two studies: one-line errors, exit 2.
   const CliResult bad =
       run_tabletop({"compare", a.string(), dir.string(), "--summary"}, dir / "c2");
