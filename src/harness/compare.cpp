@@ -107,8 +107,9 @@ std::string g4(double v) { return detail::format_g4(v); }
 // What made the run (manifest.json's build, git commit, seed, CPU and the environment that picks
 // OpenBLAS's kernels), flattened to "/build/libraries/openblas" -> value; empty when the
 // directory has no manifest (a committed reference).
-std::map<std::string, std::string> making_of(const fs::path& dir) {
-  std::map<std::string, std::string> m;
+using Making = std::map<std::string, std::string>;
+Making making_of(const fs::path& dir) {
+  Making m;
   const fs::path manifest = dir / "manifest.json";
   if (!fs::is_regular_file(manifest)) return m;
   nlohmann::json j;
@@ -127,7 +128,7 @@ std::map<std::string, std::string> making_of(const fs::path& dir) {
     parts["host"]["cpu"] = j["host"]["cpu"];
   const nlohmann::json flat = parts.flatten();  // (kept: items() only refers to it)
   for (const auto& [path, value] : flat.items())
-    if (!value.is_object() && !value.is_array())  // (an empty object flattens to null)
+    if (!value.is_null())  // (an empty object, e.g. no environment variable set, flattens to null)
       m[path] = value.is_string() ? value.get<std::string>() : value.dump();
   return m;
 }
@@ -135,15 +136,14 @@ std::map<std::string, std::string> making_of(const fs::path& dir) {
 // Where both runs have a manifest, the lines of what made them that differ: another commit,
 // compiler, library version or OpenBLAS kernel (by CPU or OPENBLAS_CORETYPE) can round
 // differently, another seed draws other scenes. Informative only; the tables decide.
-void note_making_differences(const fs::path& a, const fs::path& b, std::ostream& out) {
-  const auto ma = making_of(a), mb = making_of(b);
+void note_making_differences(const Making& ma, const Making& mb, std::ostream& out) {
   if (ma.empty() || mb.empty()) return;
   std::set<std::string> keys;
-  for (const auto& m : {ma, mb})
-    for (const auto& [k, v] : m) keys.insert(k);
+  for (const Making* m : {&ma, &mb})
+    for (const auto& [k, v] : *m) keys.insert(k);
   std::ostringstream lines;
   for (const std::string& k : keys) {
-    const auto in = [&](const std::map<std::string, std::string>& m) {
+    const auto in = [&](const Making& m) {
       return m.count(k) ? m.at(k) : std::string("(not recorded)");
     };
     if (in(ma) != in(mb)) lines << "  " << k.substr(1) << ": " << in(ma) << " | " << in(mb) << "\n";
@@ -237,7 +237,7 @@ void compare_summary(const Registry& registry, const fs::path& a, const fs::path
         << " were drawn differently, so the pairs and the Wilcoxon test do not apply; compare "
            "the means.\n";
   std::ostringstream made;
-  note_making_differences(a, b, made);
+  note_making_differences(ma, mb, made);
   const std::string lines = made.str();
   if (!lines.empty()) out << "\n" << lines.substr(0, lines.size() - 1);  // (no blank line last)
 }
@@ -253,7 +253,7 @@ int compare_runs(const fs::path& a, const fs::path& b, const CompareOptions& opt
   if (!sa.empty() && !sb.empty() && sa != sb)
     throw DataError(a.string() + " is a run of " + sa + ", " + b.string() + " of " + sb +
                     ": runs of different studies cannot be compared");
-  note_making_differences(a, b, out);
+  note_making_differences(making_of(a), making_of(b), out);
   std::set<std::string> names;
   for (const auto& dir : {a, b})
     for (const auto& e : fs::directory_iterator(dir / "tables"))

@@ -173,7 +173,6 @@ std::string shard_name(const ShardInfo& s) {
   return "shard " + std::to_string(s.index) + " of " + std::to_string(s.count);
 }
 
-// The shards must be one run's, each once, all of them; DataError naming the first that is not.
 // ", build B, cpu C, blas X, environment E" of a shard: what can change its trials' rounding
 // (the parts an older shard did not record left out).
 std::string making_of(const ShardInfo& s) {
@@ -184,6 +183,7 @@ std::string making_of(const ShardInfo& s) {
   return m;
 }
 
+// The shards must be one run's, each once, all of them; DataError naming the first that is not.
 void check_shard_set(const std::vector<ShardInfo>& shards) {
   const ShardInfo& first = shards.front();
   std::map<int, const ShardInfo*> seen;

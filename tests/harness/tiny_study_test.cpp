@@ -353,6 +353,19 @@ TEST(TinyStudy, CompareNotesWhatMadeTheRunsDifferently) {
   EXPECT_EQ(text.find("start_time"), std::string::npos) << text;
   EXPECT_NE(text.find("SAME: 0"), std::string::npos) << text;
 
+  // No variable set (an empty environment) and an older manifest without one say the same.
+  const fs::path third = dir / "third";
+  fs::create_directories(third);
+  fs::copy(run / "tables", third / "tables");
+  auto empty_env = manifest, no_env = manifest;
+  empty_env["environment"] = nlohmann::json::object();
+  no_env.erase("environment");
+  std::ofstream(other / "manifest.json") << empty_env.dump(2);
+  std::ofstream(third / "manifest.json") << no_env.dump(2);
+  std::ostringstream empty;
+  EXPECT_EQ(compare_runs(other, third, {}, empty), 0);
+  EXPECT_EQ(empty.str().find(note), std::string::npos) << empty.str();
+
   fs::remove(other / "manifest.json");  // a reference: nothing to say about how it was made
   std::ostringstream reference;
   EXPECT_EQ(compare_runs(run, other, {}, reference), 0);
