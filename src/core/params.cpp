@@ -604,6 +604,33 @@ std::string read_config_study(const std::filesystem::path& file) {
   return study.Scalar();
 }
 
+namespace {
+
+void collect_leaves(const YAML::Node& node, const std::string& prefix,
+                    std::map<std::string, std::string>& out) {
+  if (node.IsMap() && node.size() > 0) {
+    for (const auto& kv : node)
+      collect_leaves(kv.second, prefix + (prefix.empty() ? "" : ".") + kv.first.as<std::string>(),
+                     out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  out[prefix] = e.c_str();
+}
+
+}  // namespace
+
+std::map<std::string, std::string> config_leaves(const std::filesystem::path& file) {
+  std::map<std::string, std::string> leaves;
+  try {
+    collect_leaves(load_yaml(read_text(file), file.string()), "", leaves);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(where(file.string(), e.mark) + ": " + e.msg);
+  }
+  return leaves;
+}
+
 Params resolve_params(const ParamSchema& schema, const std::filesystem::path& file,
                       const std::vector<std::string>& overrides) {
   return resolve_params_text(schema, read_text(file), file.string(), overrides);

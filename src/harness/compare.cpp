@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tabletop/core/error.hpp"
+#include "tabletop/core/params.hpp"
 #include "tabletop/core/run_dir.hpp"
 #include "tabletop/core/stats.hpp"
 #include "tabletop/core/table.hpp"
@@ -105,8 +106,9 @@ void check_tolerance(const char* flag, double v) {
 std::string g4(double v) { return detail::format_g4(v); }
 
 // What made the run (manifest.json's build, git commit, seed, CPU and the environment that picks
-// OpenBLAS's kernels), flattened to "/build/libraries/openblas" -> value; empty when the
-// directory has no manifest (a committed reference).
+// OpenBLAS's kernels; config.resolved.yaml's keys as "/config/gp.likelihood"), flattened to
+// "/build/libraries/openblas" -> value; empty when the directory has no manifest (a committed
+// reference).
 using Making = std::map<std::string, std::string>;
 Making making_of(const fs::path& dir) {
   Making m;
@@ -126,6 +128,16 @@ Making making_of(const fs::path& dir) {
       if (j["git"].contains(key)) parts["git"][key] = j["git"][key];
   if (j.contains("host") && j["host"].is_object() && j["host"].contains("cpu"))
     parts["host"]["cpu"] = j["host"]["cpu"];
+  // The resolved config (defaults included), but its seed: the manifest's says it.
+  // A damaged one is said, not fatal: this is a note beside the tables.
+  if (const fs::path config = dir / "config.resolved.yaml"; fs::is_regular_file(config)) {
+    try {
+      for (const auto& [key, value] : config_leaves(config))
+        if (key != "seed") m["/config/" + key] = value;
+    } catch (const ConfigError& e) {
+      m["/config"] = std::string("(unreadable: ") + e.what() + ")";
+    }
+  }
   const nlohmann::json flat = parts.flatten();  // (kept: items() only refers to it)
   for (const auto& [path, value] : flat.items())
     if (!value.is_null())  // (an empty object, e.g. no environment variable set, flattens to null)
@@ -149,7 +161,8 @@ void note_making_differences(const Making& ma, const Making& mb, std::ostream& o
     if (in(ma) != in(mb)) lines << "  " << k.substr(1) << ": " << in(ma) << " | " << in(mb) << "\n";
   }
   if (!lines.str().empty())
-    out << "A and B were made differently (from manifest.json, A | B):\n" << lines.str() << "\n";
+    out << "A and B were made differently (manifest.json and config.resolved.yaml, A | B):\n"
+        << lines.str() << "\n";
 }
 
 double mean_of(const std::map<std::string, double>& values) {

@@ -324,6 +324,11 @@ TEST(TinyStudy, CompareNotesWhatMadeTheRunsDifferently) {
   changed["host"]["name"] = "elsewhere";  // not a difference in what made the numbers
   changed["start_time"] = "2000-01-01T00:00:00Z";
   std::ofstream(other / "manifest.json") << changed.dump(2);
+  std::string config = slurp(run / "config.resolved.yaml");
+  ASSERT_NE(config.find("\nscenes: 2\n"), std::string::npos) << config;
+  config.replace(config.find("\nscenes: 2\n"), 11, "\nscenes: 3\n");
+  config.replace(config.find("\nseed: "), 7, "\nseed: 99");  // the manifest's seed says it
+  std::ofstream(other / "config.resolved.yaml") << config;
   std::ostringstream differ;
   EXPECT_EQ(compare_runs(run, other, {}, differ), 0);  // the tables are the same
   const std::string text = differ.str();
@@ -349,9 +354,20 @@ TEST(TinyStudy, CompareNotesWhatMadeTheRunsDifferently) {
               std::string::npos)
         << text;
   }
+  EXPECT_NE(text.find("  config/scenes: 2 | 3\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("config/seed"), std::string::npos) << text;
+  EXPECT_EQ(text.find("config/draws"), std::string::npos) << text;  // the same
   EXPECT_EQ(text.find("host/name"), std::string::npos) << text;
   EXPECT_EQ(text.find("start_time"), std::string::npos) << text;
   EXPECT_NE(text.find("SAME: 0"), std::string::npos) << text;
+
+  // A damaged config is said in the note, and the tables are still compared.
+  std::ofstream(other / "config.resolved.yaml") << "scenes: [unclosed\n";
+  std::ostringstream damaged;
+  EXPECT_EQ(compare_runs(run, other, {}, damaged), 0);
+  EXPECT_NE(damaged.str().find("  config: (not recorded) | (unreadable: "), std::string::npos)
+      << damaged.str();
+  fs::remove(other / "config.resolved.yaml");
 
   // No variable set (an empty environment) and an older manifest without one say the same.
   const fs::path third = dir / "third";

@@ -102,6 +102,11 @@ class Params {
 /// Reads the top-level `study:` key of a config file (ConfigError when missing).
 std::string read_config_study(const std::filesystem::path& file);
 
+/// Every leaf of a config file as "key.path" -> its YAML text (a sequence in flow style,
+/// "[SE, NN]"), without resolving it against a schema: to show how two runs' configs differ
+/// even when the build reading them no longer knows some key. ConfigError as for a config.
+std::map<std::string, std::string> config_leaves(const std::filesystem::path& file);
+
 /// Strict resolution: file values, then `key=value` overrides, then defaults; then checks
 /// "set but unused" keys. Every problem is a ConfigError "file:line: key: problem".
 Params resolve_params(const ParamSchema& schema, const std::filesystem::path& file,
