@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -33,17 +34,23 @@ std::string format_g4(double v) {
   return buf;
 }
 
-// The study a run directory's manifest names; empty when it has none (e.g. a committed
-// reference, which holds only tables/).
-std::string study_of(const fs::path& dir) {
+// A run directory's manifest.json; none when it has none (e.g. a committed reference, which
+// holds only tables/).
+std::optional<nlohmann::json> run_manifest(const fs::path& dir) {
   const fs::path manifest = dir / "manifest.json";
-  if (!fs::is_regular_file(manifest)) return "";
+  if (!fs::is_regular_file(manifest)) return std::nullopt;
   try {
-    const auto j = nlohmann::json::parse(read_file(manifest));
-    return j.contains("study") && j["study"].is_string() ? j["study"].get<std::string>() : "";
+    return nlohmann::json::parse(read_file(manifest));
   } catch (const nlohmann::json::exception& e) {
     throw DataError(manifest.string() + ": not valid JSON: " + e.what());
   }
+}
+
+// The study a run directory's manifest names; empty when it has none.
+std::string study_of(const fs::path& dir) {
+  const auto j = run_manifest(dir);
+  return j && j->contains("study") && (*j)["study"].is_string() ? (*j)["study"].get<std::string>()
+                                                                : "";
 }
 
 Summary summarize_headline(const std::vector<double>& values) {
@@ -112,14 +119,9 @@ std::string g4(double v) { return detail::format_g4(v); }
 using Making = std::map<std::string, std::string>;
 Making making_of(const fs::path& dir) {
   Making m;
-  const fs::path manifest = dir / "manifest.json";
-  if (!fs::is_regular_file(manifest)) return m;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(manifest));
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(manifest.string() + ": not valid JSON: " + e.what());
-  }
+  const std::optional<nlohmann::json> manifest = detail::run_manifest(dir);
+  if (!manifest) return m;
+  const nlohmann::json& j = *manifest;
   nlohmann::json parts = nlohmann::json::object();
   for (const char* key : {"seed", "build", "environment"})
     if (j.contains(key)) parts[key] = j[key];
